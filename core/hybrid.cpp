@@ -1,0 +1,568 @@
+#include "core/hybrid.h"
+
+#include "core/friction.h"
+#include "core/geometry.h"
+#include "core/linear_analysis.h"
+
+#include <Eigen/Eigenvalues>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace stickslip::detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+enum class HMode { Stick, SlipPos, SlipNeg, BandStuck, BandPos, BandNeg };
+
+Mode publicMode(HMode m) {
+    switch (m) {
+    case HMode::Stick:
+    case HMode::BandStuck: return Mode::Stick;
+    case HMode::SlipPos:
+    case HMode::BandPos: return Mode::SlipPositive;
+    case HMode::SlipNeg:
+    case HMode::BandNeg: return Mode::SlipNegative;
+    }
+    return Mode::Stick;
+}
+
+enum class GuardId { SlipEnd, EnterBand, BreakPos, BreakNeg, LeaveBand, Restick, ZeroCross };
+
+// g(z) = w·z + w0; the guard fires when g crosses zero in `direction` (+1 rising, -1 falling).
+struct Guard {
+    Eigen::Vector3d w;
+    double w0;
+    int direction;
+    GuardId id;
+    double operator()(const State& z) const { return w.dot(z) + w0; }
+};
+
+// The switched system: one smooth ODE per mode.
+class System {
+public:
+    explicit System(const Parameters& p) : p_(p), wu_(-p.integralGain(), -p.Kp, -p.Kd) {}
+
+    const Parameters& parameters() const { return p_; }
+    double u(const State& z) const { return wu_.dot(z); }
+
+    double friction(HMode m, const State& z) const {
+        switch (m) {
+        case HMode::Stick:
+        case HMode::BandStuck: return stickForce(u(z), p_.Fs);  // eq. (4)
+        case HMode::SlipPos: return slipForcePositive(p_, z[2]);
+        case HMode::SlipNeg: return -slipForcePositive(p_, -z[2]);
+        case HMode::BandPos: return p_.Fs;
+        case HMode::BandNeg: return -p_.Fs;
+        }
+        return 0.0;
+    }
+
+    State rhs(HMode m, const State& z) const {
+        if (m == HMode::Stick) return State(z[1], 0.0, 0.0);
+        if (m == HMode::BandStuck) return State(z[1], z[2], 0.0);
+        return State(z[1], z[2], (u(z) - friction(m, z)) / p_.m);
+    }
+
+    // z' = A z + c for the piecewise-linear laws (Coulomb, stiction).
+    void affine(HMode m, Eigen::Matrix3d& A, Eigen::Vector3d& c) const {
+        A = closedLoopMatrix(p_, false);
+        c.setZero();
+        const double F0 = p_.law == SlipLaw::Coulomb ? p_.Fs : p_.Fk;
+        switch (m) {
+        case HMode::Stick:
+            A.setZero();
+            A(0, 1) = 1.0;
+            break;
+        case HMode::BandStuck:
+            A.row(2).setZero();
+            break;
+        case HMode::SlipPos:
+            A(2, 2) -= p_.b / p_.m;
+            c[2] = -F0 / p_.m;
+            break;
+        case HMode::SlipNeg:
+            A(2, 2) -= p_.b / p_.m;
+            c[2] = F0 / p_.m;
+            break;
+        case HMode::BandPos: c[2] = -p_.Fs / p_.m; break;
+        case HMode::BandNeg: c[2] = p_.Fs / p_.m; break;
+        }
+    }
+
+    int guards(HMode m, std::array<Guard, 3>& out) const {
+        const Eigen::Vector3d ev(0, 0, 1);
+        const double a = p_.alpha, Fs = p_.Fs;
+        switch (m) {
+        case HMode::Stick: return 0;  // closed form
+        case HMode::SlipPos:
+            if (p_.formulation == Formulation::Ideal) {
+                out[0] = {ev, 0.0, -1, GuardId::SlipEnd};
+            } else {
+                out[0] = {ev, -a, -1, GuardId::EnterBand};
+            }
+            return 1;
+        case HMode::SlipNeg:
+            if (p_.formulation == Formulation::Ideal) {
+                out[0] = {ev, 0.0, +1, GuardId::SlipEnd};
+            } else {
+                out[0] = {ev, a, +1, GuardId::EnterBand};
+            }
+            return 1;
+        case HMode::BandStuck:
+            out[0] = {wu_, -Fs, +1, GuardId::BreakPos};
+            out[1] = {wu_, Fs, -1, GuardId::BreakNeg};
+            return 2;
+        case HMode::BandPos:
+            out[0] = {ev, -a, +1, GuardId::LeaveBand};
+            out[1] = {wu_, -Fs, -1, GuardId::Restick};
+            out[2] = {ev, 0.0, +1, GuardId::ZeroCross};
+            return 3;
+        case HMode::BandNeg:
+            out[0] = {ev, a, -1, GuardId::LeaveBand};
+            out[1] = {wu_, Fs, +1, GuardId::Restick};
+            out[2] = {ev, 0.0, -1, GuardId::ZeroCross};
+            return 3;
+        }
+        return 0;
+    }
+
+    HMode initialMode(const State& z) const {
+        const double v = z[2], uz = u(z);
+        if (p_.formulation == Formulation::Ideal) {
+            if (v > 0) return HMode::SlipPos;
+            if (v < 0) return HMode::SlipNeg;
+            if (uz > p_.Fs) return HMode::SlipPos;
+            if (uz < -p_.Fs) return HMode::SlipNeg;
+            return HMode::Stick;
+        }
+        if (v > p_.alpha) return HMode::SlipPos;
+        if (v < -p_.alpha) return HMode::SlipNeg;
+        if (uz > p_.Fs) return HMode::BandPos;
+        if (uz < -p_.Fs) return HMode::BandNeg;
+        return HMode::BandStuck;
+    }
+
+private:
+    const Parameters& p_;
+    Eigen::Vector3d wu_;
+};
+
+// A propagator advances one mode's smooth ODE and offers its continuous solution on the last step.
+class Propagator {
+public:
+    virtual ~Propagator() = default;
+    virtual void start(HMode mode, double t, const State& z) = 0;
+    virtual void step(double tMax) = 0;  // one step from t0() to t1() <= tMax
+    virtual State at(double t) const = 0;  // t in [t0(), t1()]
+    double t0() const { return t0_; }
+    double t1() const { return t1_; }
+    const State& z1() const { return z1_; }
+    long steps = 0;
+
+protected:
+    double t0_ = 0.0, t1_ = 0.0;
+    State z0_ = State::Zero(), z1_ = State::Zero();
+};
+
+// Dormand–Prince 5(4) (Dormand & Prince 1980) with FSAL and Hairer's 4th-order dense output.
+class DormandPrince final : public Propagator {
+public:
+    DormandPrince(const System& sys, double relTol, double absTol, double hMax)
+        : sys_(sys), rtol_(relTol), atol_(absTol), hMax_(hMax) {}
+
+    void start(HMode mode, double t, const State& z) override {
+        mode_ = mode;
+        t0_ = t1_ = t;
+        z0_ = z1_ = z;
+        k1_ = sys_.rhs(mode_, z);
+        if (h_ <= 0) {  // initial step (Hairer's hinit, simplified)
+            const Eigen::Array3d sc = atol_ + rtol_ * z.array().abs();
+            const double d0 = (z.array() / sc).matrix().norm(), d1 = (k1_.array() / sc).matrix().norm();
+            h_ = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+        }
+        h_ = std::min(h_, hMax_);
+    }
+
+    void step(double tMax) override {
+        static constexpr double a21 = 1.0 / 5, a31 = 3.0 / 40, a32 = 9.0 / 40, a41 = 44.0 / 45,
+                                a42 = -56.0 / 15, a43 = 32.0 / 9, a51 = 19372.0 / 6561,
+                                a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729,
+                                a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
+                                a64 = 49.0 / 176, a65 = -5103.0 / 18656, a71 = 35.0 / 384,
+                                a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                                a76 = 11.0 / 84;
+        static constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
+                                e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+        static constexpr double d1 = -12715105075.0 / 11282082432.0,
+                                d3 = 87487479700.0 / 32700410799.0,
+                                d4 = -10690763975.0 / 1880347072.0,
+                                d5 = 701980252875.0 / 199316789632.0,
+                                d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+        t0_ = t1_;
+        z0_ = z1_;
+        for (int attempt = 0;; ++attempt) {
+            double h = std::min(h_, tMax - t0_);
+            const bool last = h >= tMax - t0_;
+            if (last) h = tMax - t0_;
+            const State& y = z0_;
+            const State k2 = sys_.rhs(mode_, y + h * a21 * k1_);
+            const State k3 = sys_.rhs(mode_, y + h * (a31 * k1_ + a32 * k2));
+            const State k4 = sys_.rhs(mode_, y + h * (a41 * k1_ + a42 * k2 + a43 * k3));
+            const State k5 = sys_.rhs(mode_, y + h * (a51 * k1_ + a52 * k2 + a53 * k3 + a54 * k4));
+            const State k6 =
+                sys_.rhs(mode_, y + h * (a61 * k1_ + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
+            const State y1 = y + h * (a71 * k1_ + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
+            const State k7 = sys_.rhs(mode_, y1);
+            const State e = h * (e1 * k1_ + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+            const Eigen::Array3d sc = atol_ + rtol_ * y.array().abs().max(y1.array().abs());
+            const double err = std::sqrt((e.array() / sc).square().mean());
+            ++steps;
+            if (err <= 1.0 || h <= 1e-14 * std::max(1.0, std::abs(t0_)) || attempt > 60) {
+                // Accepted: prepare the dense output.
+                r1_ = y;
+                r2_ = y1 - y;
+                r3_ = h * k1_ - r2_;
+                r4_ = r2_ - h * k7 - r3_;
+                r5_ = h * (d1 * k1_ + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
+                hLast_ = h;
+                t1_ = last ? tMax : t0_ + h;
+                z1_ = y1;
+                k1_ = k7;  // FSAL
+                const double factor =
+                    err == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0);
+                if (!last || factor < 1.0) h_ = std::min(hMax_, h * factor);
+                return;
+            }
+            h_ = h * std::clamp(0.9 * std::pow(err, -0.2), 0.1, 1.0);
+        }
+    }
+
+    State at(double t) const override {
+        if (t >= t1_) return z1_;
+        const double s = (t - t0_) / hLast_, s1 = 1.0 - s;
+        return r1_ + s * (r2_ + s1 * (r3_ + s * (r4_ + s1 * r5_)));
+    }
+
+private:
+    const System& sys_;
+    double rtol_, atol_, hMax_;
+    double h_ = 0.0, hLast_ = 1.0;
+    HMode mode_ = HMode::SlipPos;
+    State k1_ = State::Zero();
+    State r1_, r2_, r3_, r4_, r5_;
+};
+
+// Exact propagation of z' = A z + c: the augmented state (z, 1) evolves by exp(M t),
+// M = [[A, c], [0, 0]]. A step of the preferred length reuses one cached exponential per mode.
+class ExactAffine final : public Propagator {
+public:
+    ExactAffine(const System& sys, double preferredStep) : sys_(sys), dt_(preferredStep) {}
+
+    void start(HMode mode, double t, const State& z) override {
+        mode_ = mode;
+        Cache& c = cache_[static_cast<int>(mode)];
+        if (!c.ready) {
+            Eigen::Matrix3d A;
+            Eigen::Vector3d cv;
+            sys_.affine(mode, A, cv);
+            c.M.setZero();
+            c.M.topLeftCorner<3, 3>() = A;
+            c.M.topRightCorner<3, 1>() = cv;
+            c.phi = (c.M * dt_).exp();
+            c.ready = true;
+        }
+        M_ = &c;
+        t0_ = t1_ = t;
+        z0_ = z1_ = z;
+    }
+
+    void step(double tMax) override {
+        t0_ = t1_;
+        z0_ = z1_;
+        const double h = std::min(dt_, tMax - t0_);
+        Eigen::Vector4d a;
+        a << z0_, 1.0;
+        const Eigen::Matrix4d phi = std::abs(h - dt_) <= 1e-15 * dt_ ? M_->phi
+                                                                     : Eigen::Matrix4d((M_->M * h).exp());
+        z1_ = (phi * a).head<3>();
+        t1_ = h >= tMax - t0_ ? tMax : t0_ + h;
+        ++steps;
+    }
+
+    State at(double t) const override {
+        if (t <= t0_) return z0_;
+        if (t >= t1_) return z1_;
+        Eigen::Vector4d a;
+        a << z0_, 1.0;
+        return (Eigen::Matrix4d((M_->M * (t - t0_)).exp()) * a).head<3>();
+    }
+
+private:
+    struct Cache {
+        bool ready = false;
+        Eigen::Matrix4d M, phi;
+    };
+    const System& sys_;
+    double dt_;
+    HMode mode_ = HMode::SlipPos;
+    std::array<Cache, 6> cache_;
+    const Cache* M_ = nullptr;
+};
+
+// Locates the crossing of g on [a, b] (g(a) on the pre-crossing side, g(b) at or past zero) by
+// Newton steps with g' = w·f(z), falling back to bisection whenever Newton leaves the bracket.
+// Returns a time on the far side (g at or past zero), within ~1e-15 relative of the root.
+double locate(const Guard& g, HMode mode, const System& sys, const Propagator& prop, double a,
+              double b) {
+    double ga = g(prop.at(a));
+    double t = a + (b - a) * ga / (ga - g(prop.at(b)));
+    if (!(t > a && t < b)) t = 0.5 * (a + b);
+    for (int i = 0; i < 100; ++i) {
+        const State z = prop.at(t);
+        const double gt = g(z);
+        if (g.direction * gt >= 0) b = t; else a = t;
+        if (b - a <= 4e-16 * std::max(1.0, std::abs(b)) || gt == 0.0) break;
+        const double dg = g.w.dot(sys.rhs(mode, z));
+        double next = dg != 0.0 ? t - gt / dg : 0.5 * (a + b);
+        if (!(next > a && next < b)) next = 0.5 * (a + b);
+        // Step to the far side of a Newton iterate that is already very close, to shrink the bracket.
+        t = next;
+    }
+    return b;
+}
+
+class Engine {
+public:
+    Engine(const Parameters& p, const SimulationOptions& o, Integrator integrator,
+           const CancelToken& cancel, const EventObserver& observer)
+        : p_(p), o_(o), sys_(p), cancel_(cancel), observer_(observer) {
+        tr_.integrator = integrator;
+        // Guards are only checked at step ends: keep steps short against the fastest dynamics
+        // so that no crossing and re-crossing fits inside one step.
+        const Eigen::Matrix3d A = closedLoopMatrix(p, true);
+        const double rho = A.eigenvalues().cwiseAbs().maxCoeff();
+        double hMax = rho > 0 ? 0.1 / rho : 1.0;
+        hMax = std::min({hMax, 1.0, o.tEnd});
+        if (o.recordSamples) hMax = std::min(hMax, o.step);
+        if (integrator == Integrator::Exact)
+            prop_ = std::make_unique<ExactAffine>(sys_, hMax);
+        else
+            prop_ = std::make_unique<DormandPrince>(sys_, o.relTol, o.absTol, hMax);
+        if (o.recordSamples)
+            tr_.reserve(static_cast<std::size_t>(std::min(o.tEnd / o.step, 5e7)) + 64);
+    }
+
+    Trajectory run(const State& z0) {
+        double t = 0.0;
+        State z = z0;
+        HMode mode = sys_.initialMode(z);
+        stuckSinceSign_ = publicMode(mode) == Mode::Stick;
+        sample(t, z, mode);
+        nextSample_ = 1;
+        bool running = true;
+        while (running) {
+            if (cancel_.cancelled()) { tr_.stopReason = StopReason::Cancelled; break; }
+            if (mode == HMode::Stick) {
+                running = stick(t, z, mode);
+                continue;
+            }
+            running = integrateMode(t, z, mode);
+        }
+        if (tr_.t.empty() || tr_.t.back() < t) sample(t, z, mode);
+        tr_.steps = prop_->steps;
+        return std::move(tr_);
+    }
+
+private:
+    double sampleTime(long k) const { return std::min(o_.tEnd, k * o_.step); }
+
+    void sample(double t, const State& z, HMode m) {
+        if (!o_.recordSamples) return;
+        tr_.append(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
+    }
+
+    // Samples strictly before tUpper (or up to and including it when inclusive).
+    template <class F>
+    void samplesUntil(double tUpper, bool inclusive, HMode m, F&& stateAt) {
+        if (!o_.recordSamples) return;
+        for (;;) {
+            const double ts = sampleTime(nextSample_);
+            if (ts > tUpper || (!inclusive && ts >= tUpper)) break;
+            if (!tr_.t.empty() && ts <= tr_.t.back()) { ++nextSample_; continue; }
+            sample(ts, stateAt(ts), m);
+            ++nextSample_;
+            if (ts >= o_.tEnd) break;
+        }
+    }
+
+    bool emit(double t, EventKind kind, const State& z) {
+        tr_.events.push_back({t, kind, z});
+        if (observer_ && !observer_(tr_.events.back())) {
+            tr_.stopReason = StopReason::Observer;
+            return false;
+        }
+        if (static_cast<long>(tr_.events.size()) > o_.maxEvents) {
+            tr_.stopReason = StopReason::EventLimit;
+            return false;
+        }
+        return true;
+    }
+
+    bool diverged(const State& z) {
+        const double bound = o_.divergenceBound;
+        if (std::abs(z[0]) <= bound && std::abs(z[1]) <= bound && std::abs(z[2]) <= bound)
+            return false;
+        tr_.stopReason = StopReason::Diverged;
+        return true;
+    }
+
+    // Ideal stick: v = 0, x constant, y grows at rate x until |u| = F_s (the paper's t_sf).
+    bool stick(double& t, State& z, HMode& mode) {
+        z[2] = 0.0;
+        const double tb = breakFreeTime(p_, z);
+        const double x = z[1];
+        const double tBreak = t + std::max(0.0, tb);
+        const double y0 = z[0], tStart = t;
+        auto stateAt = [&](double ts) { return State(y0 + x * (ts - tStart), x, 0.0); };
+        if (!(tBreak < o_.tEnd)) {
+            samplesUntil(o_.tEnd, true, mode, stateAt);
+            t = o_.tEnd;
+            z = stateAt(t);
+            tr_.stopReason = std::isinf(tb) ? StopReason::Settled : StopReason::EndTime;
+            return false;
+        }
+        samplesUntil(tBreak, false, mode, stateAt);
+        t = tBreak;
+        z = stateAt(t);
+        // Eq. (10): x > 0 drives y up until u = -F_s, so the mass breaks free towards v < 0.
+        mode = x > 0 ? HMode::SlipNeg : HMode::SlipPos;
+        sample(t, z, mode);
+        return emit(t, EventKind::BreakFree, z);
+    }
+
+    // Integrates one mode until a guard fires (then switches), t_end, or a stop.
+    bool integrateMode(double& t, State& z, HMode& mode) {
+        std::array<Guard, 3> guards;
+        const int n = sys_.guards(mode, guards);
+        std::array<bool, 3> armed{};
+        // A guard that starts at zero fires at once when the flow clearly leaves through it
+        // (the Karnopp band's sliding at |v| = alpha). A rate that is zero up to rounding, as at
+        // the break-free of a law with F_slip(0+) = F_s, leaves the guard to arm in the first step.
+        const State f = sys_.rhs(mode, z);
+        const double scale = 1e-13 * (1.0 + z.cwiseAbs().maxCoeff() + p_.Fs);
+        const double rateScale = 1e-9 * (p_.Fs + std::abs(sys_.u(z)) + 1.0) / p_.m;
+        for (int i = 0; i < n; ++i) {
+            const double g = guards[i](z);
+            const double wScale = guards[i].w.cwiseAbs().maxCoeff() + 1.0;
+            if (std::abs(g) <= scale * wScale) {
+                if (guards[i].direction * guards[i].w.dot(f) > rateScale * wScale)
+                    return fire(guards[i], t, z, mode);
+                armed[i] = false;
+            } else {
+                armed[i] = guards[i].direction * g < 0;
+            }
+        }
+        prop_->start(mode, t, z);
+        long stepsHere = 0;
+        for (;;) {
+            if ((++stepsHere & 1023) == 0 && cancel_.cancelled()) {
+                tr_.stopReason = StopReason::Cancelled;
+                return false;
+            }
+            prop_->step(o_.tEnd);
+            const double t0 = prop_->t0(), t1 = prop_->t1();
+            const State& z1 = prop_->z1();
+            int which = -1;
+            double tHit = kInf;
+            for (int i = 0; i < n; ++i) {
+                if (!armed[i] || guards[i].direction * guards[i](z1) < 0) continue;
+                const double th = locate(guards[i], mode, sys_, *prop_, t0, t1);
+                if (th < tHit) { tHit = th; which = i; }
+            }
+            if (which >= 0) {
+                samplesUntil(tHit, false, mode, [&](double ts) { return prop_->at(ts); });
+                t = tHit;
+                z = prop_->at(tHit);
+                if (diverged(z)) return false;
+                return fire(guards[which], t, z, mode);
+            }
+            samplesUntil(t1, true, mode, [&](double ts) { return prop_->at(ts); });
+            t = t1;
+            z = z1;
+            if (diverged(z)) return false;
+            if (t >= o_.tEnd) { tr_.stopReason = StopReason::EndTime; return false; }
+            for (int i = 0; i < n; ++i)
+                if (!armed[i]) armed[i] = guards[i].direction * guards[i](z) < 0;
+        }
+    }
+
+    // The mode switch at a guard crossing (see hybrid.h).
+    bool fire(const Guard& g, double t, State& z, HMode& mode) {
+        if (++switches_ > 4 * o_.maxEvents + 16) {
+            tr_.stopReason = StopReason::EventLimit;
+            return false;
+        }
+        const double Fs = p_.Fs, a = p_.alpha;
+        const double uz = sys_.u(z);
+        std::optional<EventKind> kind;
+        switch (g.id) {
+        case GuardId::SlipEnd:  // ideal: v reaches 0
+            z[2] = 0.0;
+            if (mode == HMode::SlipPos && sys_.u(z) < -Fs) { mode = HMode::SlipNeg; kind = EventKind::Reversal; }
+            else if (mode == HMode::SlipNeg && sys_.u(z) > Fs) { mode = HMode::SlipPos; kind = EventKind::Reversal; }
+            else { mode = HMode::Stick; kind = EventKind::Stick; }
+            break;
+        case GuardId::EnterBand:  // Karnopp: |v| reaches alpha from outside
+            z[2] = mode == HMode::SlipPos ? a : -a;
+            if (std::abs(sys_.u(z)) <= Fs) { mode = HMode::BandStuck; kind = EventKind::Stick; }
+            else mode = sys_.u(z) > 0 ? HMode::BandPos : HMode::BandNeg;
+            break;
+        case GuardId::BreakPos: mode = HMode::BandPos; kind = EventKind::BreakFree; break;
+        case GuardId::BreakNeg: mode = HMode::BandNeg; kind = EventKind::BreakFree; break;
+        case GuardId::LeaveBand:
+            z[2] = mode == HMode::BandPos ? a : -a;
+            mode = mode == HMode::BandPos ? HMode::SlipPos : HMode::SlipNeg;
+            break;
+        case GuardId::Restick: mode = HMode::BandStuck; kind = EventKind::Stick; break;
+        case GuardId::ZeroCross:
+            z[2] = 0.0;
+            if (!stuckSinceSign_) kind = EventKind::Reversal;
+            stuckSinceSign_ = false;
+            break;
+        }
+        (void)uz;
+        if (kind == EventKind::Stick) stuckSinceSign_ = true;
+        if (kind == EventKind::Reversal && g.id == GuardId::SlipEnd) stuckSinceSign_ = false;
+        sample(t, z, mode);
+        if (kind && !emit(t, *kind, z)) return false;
+        if (t >= o_.tEnd) { tr_.stopReason = StopReason::EndTime; return false; }
+        return true;
+    }
+
+    const Parameters& p_;
+    const SimulationOptions& o_;
+    System sys_;
+    const CancelToken& cancel_;
+    const EventObserver& observer_;
+    std::unique_ptr<Propagator> prop_;
+    Trajectory tr_;
+    long nextSample_ = 1;
+    long switches_ = 0;
+    bool stuckSinceSign_ = false;
+};
+
+}  // namespace
+
+Trajectory simulateHybrid(const Parameters& p, const State& z0, const SimulationOptions& o,
+                          Integrator integrator, const CancelToken& cancel,
+                          const EventObserver& observer) {
+    Engine engine(p, o, integrator, cancel, observer);
+    return engine.run(z0);
+}
+
+}  // namespace stickslip::detail

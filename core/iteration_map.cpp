@@ -1,0 +1,233 @@
+#include "core/iteration_map.h"
+
+#include "core/geometry.h"
+#include "core/simulation.h"
+
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace stickslip {
+
+MapOptions defaultMapOptions(const Parameters& p) {
+    MapOptions o;
+    if (p.Kp > 0) {
+        o.from = p.Fs / (4.0 * p.Kp);
+        o.to = 9.0 * p.Fs / (8.0 * p.Kp);
+    }
+    o.points = 36;
+    o.simulation.tEnd = 60.0;  // time limit for one return to S1
+    o.simulation.recordSamples = false;
+    return o;
+}
+
+std::optional<ValidationError> validate(const Parameters& p, const MapOptions& o) {
+    if (auto e = validate(p, o.simulation)) return e;
+    if (p.control != Control::PID || p.Ki <= 0)
+        return ValidationError{"control", "the iteration map needs PID control with Ki > 0 "
+                                          "(the sticking band S1 is defined by the integral term)"};
+    if (!std::isfinite(o.from) || !std::isfinite(o.to) || !(o.from > 0))
+        return ValidationError{"from", "the map range must start at x > 0 m (inside S1)"};
+    if (!(o.from < o.to))
+        return ValidationError{"from", "the map range must satisfy from < to"};
+    if (o.points < 3)
+        return ValidationError{"points", "the map needs at least 3 points for its quadratic fit"};
+    if (o.points > 100000)
+        return ValidationError{"points", "the map takes at most 100000 points"};
+    return std::nullopt;
+}
+
+State mapStartState(const Parameters& p, double xi) {
+    return State(equilibriumSetPID(p).hi - (p.Kp / p.integralGain()) * xi, xi, 0.0);
+}
+
+MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options,
+                const CancelToken& cancel) {
+    SimulationOptions o = options;
+    o.recordSamples = false;
+    MapStep step;
+    bool leftStart = false;
+    const Trajectory tr = simulate(p, mapStartState(p, xi), o, cancel, [&](const Event& e) {
+        if (e.kind == EventKind::BreakFree) leftStart = true;
+        if (e.kind != EventKind::Stick) return true;
+        if (e.z[1] < 0 && step.xOpposite == 0.0) step.xOpposite = e.z[1];
+        if (e.z[1] > 0 && (leftStart || e.t > 0)) {
+            step.returned = true;
+            step.next = e.z[1];
+            step.time = e.t;
+            return false;
+        }
+        return true;
+    });
+    step.stopReason = tr.stopReason;
+    return step;
+}
+
+QuadraticFit fitQuadratic(const std::vector<double>& xs, const std::vector<double>& ys) {
+    QuadraticFit fit;
+    const int n = static_cast<int>(std::min(xs.size(), ys.size()));
+    if (n < 3) return fit;
+    Eigen::MatrixXd V(n, 3);
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) {
+        V(i, 0) = 1.0;
+        V(i, 1) = xs[i];
+        V(i, 2) = xs[i] * xs[i];
+        b[i] = ys[i];
+    }
+    const Eigen::Vector3d a = V.colPivHouseholderQr().solve(b);
+    fit.a0 = a[0];
+    fit.a1 = a[1];
+    fit.a2 = a[2];
+    for (int i = 0; i < n; ++i) fit.maxResidual = std::max(fit.maxResidual, std::abs(fit(xs[i]) - ys[i]));
+    fit.valid = a.allFinite();
+    return fit;
+}
+
+namespace {
+
+// x_{n+1} = f(x_n) until |x_{n+1} - x_n| < 1e-9 (the paper's procedure).
+std::optional<double> iterateToFixedPoint(const QuadraticFit& f, double shift, double guess,
+                                          int* iterations) {
+    double x = guess;
+    for (int i = 1; i <= 1000000; ++i) {
+        const double next = f(x) + shift;
+        if (!std::isfinite(next) || std::abs(next) > 1e6) return std::nullopt;
+        if (std::abs(next - x) < 1e-9) {
+            if (iterations) *iterations = i;
+            return next;
+        }
+        x = next;
+    }
+    return std::nullopt;
+}
+
+// Brent's method on a bracket [a, b] with f(a) f(b) <= 0.
+template <class F>
+double brent(F&& f, double a, double b, double fa, double fb, double xtol, const CancelToken& cancel) {
+    if (fa == 0) return a;
+    if (fb == 0) return b;
+    double c = a, fc = fa, d = b - a, e = d;
+    for (int iter = 0; iter < 100 && !cancel.cancelled(); ++iter) {
+        if ((fb > 0) == (fc > 0)) { c = a; fc = fa; d = e = b - a; }
+        if (std::abs(fc) < std::abs(fb)) { a = b; b = c; c = a; fa = fb; fb = fc; fc = fa; }
+        const double tol = 2 * std::numeric_limits<double>::epsilon() * std::abs(b) + 0.5 * xtol;
+        const double m = 0.5 * (c - b);
+        if (std::abs(m) <= tol || fb == 0) return b;
+        if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
+            double p, q, r, s = fb / fa;
+            if (a == c) { p = 2 * m * s; q = 1 - s; }
+            else {
+                q = fa / fc; r = fb / fc;
+                p = s * (2 * m * q * (q - r) - (b - a) * (r - 1));
+                q = (q - 1) * (r - 1) * (s - 1);
+            }
+            if (p > 0) q = -q; else p = -p;
+            if (2 * p < std::min(3 * m * q - std::abs(tol * q), std::abs(e * q))) { e = d; d = p / q; }
+            else { d = m; e = m; }
+        } else { d = m; e = m; }
+        a = b; fa = fb;
+        b += std::abs(d) > tol ? d : (m > 0 ? tol : -tol);
+        fb = f(b);
+    }
+    return b;
+}
+
+}  // namespace
+
+FitFixedPoint fitFixedPoint(const QuadraticFit& fit, double guess) {
+    FitFixedPoint r;
+    if (!fit.valid) return r;
+    const auto x = iterateToFixedPoint(fit, 0.0, guess, &r.iterations);
+    if (!x) return r;
+    r.found = true;
+    r.x = *x;
+    // The paper's conservative estimate: fixed points of the band edges f ± max residual.
+    const auto up = iterateToFixedPoint(fit, fit.maxResidual, *x, nullptr);
+    const auto down = iterateToFixedPoint(fit, -fit.maxResidual, *x, nullptr);
+    r.epsilon = (up && down) ? std::max(std::abs(*up - *x), std::abs(*down - *x))
+                             : std::numeric_limits<double>::infinity();
+    return r;
+}
+
+MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelToken& cancel) {
+    if (auto e = validate(p, o)) throw std::invalid_argument(e->message);
+    MapResult result;
+    result.parameters = p;
+    result.options = o;
+    const int n = o.points;
+    result.points.resize(static_cast<std::size_t>(n));
+    const double dx = (o.to - o.from) / (n - 1);
+
+    std::atomic<int> nextIndex{0};
+    auto worker = [&] {
+        for (int i = nextIndex++; i < n && !cancel.cancelled(); i = nextIndex++) {
+            const double xi = i == n - 1 ? o.to : o.from + i * dx;
+            const MapStep s = mapNext(p, xi, o.simulation, cancel);
+            result.points[static_cast<std::size_t>(i)] = {xi, s.next, s.returned};
+        }
+    };
+    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, n);
+    if (threads == 1) {
+        worker();
+    } else {
+        std::vector<std::thread> pool;
+        for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+        worker();
+        for (auto& t : pool) t.join();
+    }
+    if (cancel.cancelled()) {
+        result.cancelled = true;
+        return result;
+    }
+
+    std::vector<double> xs, ys;
+    for (const MapPoint& pt : result.points)
+        if (pt.returned) { xs.push_back(pt.x); ys.push_back(pt.next); }
+    result.fit = fitQuadratic(xs, ys);
+    result.fitFixed = fitFixedPoint(result.fit, 0.5 * (o.from + o.to));
+
+    if (o.findMapFixedPoints) {
+        const bool smooth = resolveIntegrator(p, o.simulation.integrator) != Integrator::RK4;
+        auto g = [&](double x) {
+            const MapStep s = mapNext(p, x, o.simulation, cancel);
+            return s.returned ? s.next - x : std::numeric_limits<double>::quiet_NaN();
+        };
+        for (std::size_t i = 0; i + 1 < result.points.size(); ++i) {
+            const MapPoint& a = result.points[i];
+            const MapPoint& b = result.points[i + 1];
+            if (!a.returned || !b.returned) continue;
+            const double ga = a.next - a.x, gb = b.next - b.x;
+            if ((ga > 0) == (gb > 0) && ga != 0) continue;
+            if (ga == 0 && i > 0) continue;  // counted in the previous interval
+            const double x = brent(g, a.x, b.x, ga, gb, 1e-10, cancel);
+            if (cancel.cancelled()) break;
+            FixedPoint fp;
+            fp.x = x;
+            if (smooth) {
+                const double h = 1e-4 * (o.to - o.from);
+                const double gp = g(x + h), gm = g(x - h);
+                fp.slope = 1.0 + (gp - gm) / (2 * h);
+            } else {
+                // The fixed-step map carries step noise; take the slope of a local least-squares
+                // quadratic through the neighbouring grid points instead.
+                std::vector<double> lx, ly;
+                for (const MapPoint& q : result.points)
+                    if (q.returned && std::abs(q.x - x) <= 3.5 * dx) { lx.push_back(q.x); ly.push_back(q.next); }
+                const QuadraticFit local = fitQuadratic(lx, ly);
+                fp.slope = local.valid ? local.a1 + 2 * local.a2 * x : std::nan("");
+            }
+            fp.stable = std::abs(fp.slope) < 1.0;
+            result.fixedPoints.push_back(fp);
+        }
+        if (cancel.cancelled()) result.cancelled = true;
+    }
+    return result;
+}
+
+}  // namespace stickslip

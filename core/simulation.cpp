@@ -1,0 +1,26 @@
+#include "core/simulation.h"
+
+#include "core/friction.h"
+#include "core/hybrid.h"
+#include "core/rk4_karnopp.h"
+
+#include <stdexcept>
+
+namespace stickslip {
+
+State karnoppDerivative(const Parameters& p, const State& z) {
+    const double u = p.controlForce(z);
+    return State(z[1], z[2], (u - karnoppFriction(p, z[2], u)) / p.m);  // eqs. (2), (3)
+}
+
+Trajectory simulate(const Parameters& p, const State& z0, const SimulationOptions& options,
+                    const CancelToken& cancel, const EventObserver& observer) {
+    if (auto error = validate(p, options)) throw std::invalid_argument(error->message);
+    if (!z0.allFinite()) throw std::invalid_argument("the initial state is not finite");
+    const Integrator integrator = resolveIntegrator(p, options.integrator);
+    if (integrator == Integrator::RK4)  // validate() admits it for the Karnopp band only
+        return detail::simulateKarnoppRK4(p, z0, options, cancel, observer);
+    return detail::simulateHybrid(p, z0, options, integrator, cancel, observer);
+}
+
+}  // namespace stickslip
