@@ -1,7 +1,7 @@
 # core: the physics and numerics of the paper. Plain C++17 + Eigen, no Qt.
 file(GLOB STICKSLIP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stickslip_core STATIC ${STICKSLIP_CORE_SOURCES})
-target_include_directories(stickslip_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(stickslip_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(Threads REQUIRED)
 target_link_libraries(stickslip_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 if(TARGET stickslip_warnings)

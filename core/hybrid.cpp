@@ -354,7 +354,7 @@ public:
         else
             prop_ = std::make_unique<DormandPrince>(sys_, o.relTol, o.absTol, hMax);
         if (o.recordSamples)
-            tr_.reserve(static_cast<std::size_t>(std::min(o.tEnd / o.step, 5e7)) + 64);
+            tr_.reserve(static_cast<std::size_t>(std::min(o.tEnd / o.step, 2e6)) + 64);
     }
 
     Trajectory run(const State& z0) {
@@ -460,7 +460,8 @@ private:
             const double g = guards[i](z);
             const double wScale = guards[i].w.cwiseAbs().maxCoeff() + 1.0;
             if (std::abs(g) <= scale * wScale) {
-                if (guards[i].direction * guards[i].w.dot(f) > rateScale * wScale)
+                // v = 0 inside the band only records a reversal: it never fires twice.
+                if (guards[i].id != GuardId::ZeroCross && guards[i].direction * guards[i].w.dot(f) > rateScale * wScale)
                     return fire(guards[i], t, z, mode);
                 armed[i] = false;
             } else {

@@ -60,8 +60,8 @@ std::optional<ValidationError> validate(const Parameters& p, const SimulationOpt
     if (auto e = finite("t-end", o.tEnd)) return e;
     if (auto e = require(o.step > 0, "step", o.step, "the step must be > 0 s")) return e;
     if (auto e = require(o.tEnd > 0, "t-end", o.tEnd, "the end time must be > 0 s")) return e;
-    if (auto e = require(o.tEnd / o.step <= 5e8, "step", o.step,
-                         "t-end / step must be at most 5e8 samples"))
+    if (auto e = require(o.tEnd / o.step <= 2e7, "step", o.step,
+                         "t-end / step must be at most 2e7 samples"))
         return e;
     if (auto e = require(o.relTol > 0 && o.relTol < 1, "rtol", o.relTol, "0 < rtol < 1")) return e;
     if (auto e = require(o.absTol > 0, "atol", o.absTol, "atol > 0")) return e;

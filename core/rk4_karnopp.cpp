@@ -57,7 +57,7 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
 
     Trajectory tr;
     tr.integrator = Integrator::RK4;
-    if (o.recordSamples) tr.reserve(static_cast<std::size_t>(n) + 1);
+    if (o.recordSamples) tr.reserve(static_cast<std::size_t>(std::min<long>(n, 2000000)) + 1);
 
     double y = z0[0], x = z0[1], v = z0[2];
     double dv, f, u;

@@ -1,0 +1,46 @@
+// Every tolerance of the core tests in one place, with fuzzy comparisons whose failure messages say
+// what was expected.
+#pragma once
+
+#include <QTest>
+
+#include <cmath>
+#include <cstdio>
+
+namespace tolerance {
+
+// Table 5 (exponential law): fit coefficients and the fit's fixed point against the paper.
+constexpr double table5A0 = 0.005;
+constexpr double table5A1 = 0.01;
+constexpr double table5A2 = 0.02;
+// Table 4 (stiction): the fit's fixed point within the paper's eps plus this (the paper does not
+// state the range it fitted over).
+constexpr double table4Extra = 0.003;
+// Table 3 (Coulomb): the slope a1, and an upper bound on the (numerical-noise) fixed point.
+constexpr double table3A1 = 0.01;
+constexpr double table3FixedPointBound = 0.01;  // m
+// Exact propagator against Dormand–Prince at tight tolerances.
+constexpr double exactVsDopri = 1e-9;
+// Closed forms (stick phase, Coulomb half-cycles) reproduced by the event-located integrators.
+constexpr double closedForm = 1e-9;
+// The ideal Coulomb map is linear through the origin: its intercept is rounding noise.
+constexpr double idealCoulombIntercept = 1e-9;
+
+}  // namespace tolerance
+
+// Fails with "<what>: got G, expected E ± T" when |got - expected| > tol.
+#define EXPECT_NEAR_MSG(what, got, expected, tol)                                              \
+    do {                                                                                       \
+        const double got_ = (got), expected_ = (expected), tol_ = (tol);                       \
+        if (!(std::abs(got_ - expected_) <= tol_)) {                                           \
+            char message_[512];                                                                \
+            std::snprintf(message_, sizeof message_, "%s: got %.10g, expected %.10g ± %.3g",   \
+                          std::string(what).c_str(), got_, expected_, tol_);                   \
+            QFAIL(message_);                                                                   \
+        }                                                                                      \
+    } while (false)
+
+#define EXPECT_TRUE_MSG(cond, what)                                                            \
+    do {                                                                                       \
+        if (!(cond)) QFAIL(std::string(what).c_str());                                         \
+    } while (false)

@@ -1,0 +1,169 @@
+// The paper's static statements: slip laws (eqs. 6, 7, 11), the sticking force (eq. 4),
+// equilibrium sets (eqs. 8, 9), the sticking band (eq. 10), regions P/N, and the linear loop.
+#include "tolerances.h"
+
+#include "core/friction.h"
+#include "core/geometry.h"
+#include "core/linear_analysis.h"
+
+#include <QTest>
+
+using namespace stickslip;
+
+class TestGeometry : public QObject {
+    Q_OBJECT
+private slots:
+    void slipLawsAtTable2() {
+        Parameters p;
+        p.b = 1.0;
+        p.law = SlipLaw::Coulomb;
+        EXPECT_NEAR_MSG("Coulomb F(0.5)", slipForce(p, 0.5), 4.0 + 0.5, 1e-15);
+        p.law = SlipLaw::Stiction;
+        EXPECT_NEAR_MSG("stiction F(0.5)", slipForce(p, 0.5), 2.0 + 0.5, 1e-15);
+        EXPECT_NEAR_MSG("stiction F(-0.5) (odd)", slipForce(p, -0.5), -2.5, 1e-15);
+        p.law = SlipLaw::Exponential;
+        EXPECT_NEAR_MSG("exponential F(v0)", slipForce(p, 0.1), 2.0 + 2.0 * std::exp(-1.0) + 0.1, 1e-15);
+        EXPECT_NEAR_MSG("exponential F(0+) = F_s", slipForcePositive(p, 0.0), 4.0, 1e-15);
+    }
+
+    void stickForceSaturates() {  // eq. (4)
+        EXPECT_NEAR_MSG("F_stick(1)", stickForce(1.0, 4.0), 1.0, 0);
+        EXPECT_NEAR_MSG("F_stick(9)", stickForce(9.0, 4.0), 4.0, 0);
+        EXPECT_NEAR_MSG("F_stick(-9)", stickForce(-9.0, 4.0), -4.0, 0);
+    }
+
+    void lawsAreDissipative_data() {
+        QTest::addColumn<int>("law");
+        QTest::addColumn<double>("b");
+        for (int law = 0; law < 3; ++law)
+            for (double b : {0.0, 2.0})
+                QTest::newRow((std::string(name(SlipLaw(law))) + " b=" + std::to_string(int(b))).c_str())
+                    << law << b;
+    }
+    void lawsAreDissipative() {  // eq. (6)
+        QFETCH(int, law);
+        QFETCH(double, b);
+        Parameters p;
+        p.law = SlipLaw(law);
+        p.b = b;
+        QVERIFY(isDissipative(p));
+    }
+
+    void setUClassification() {  // eq. (11)
+        Parameters p;
+        p.law = SlipLaw::Coulomb;
+        QVERIFY2(!setUVerdict(p).inU, "Coulomb is not in U");
+        p.law = SlipLaw::Stiction;
+        QVERIFY2(setUVerdict(p).inU, "stiction (F_k < F_s) is in U");
+        p.Fk = p.Fs;
+        QVERIFY2(!setUVerdict(p).inU, "stiction with F_k = F_s is Coulomb-like, not in U");
+        p.law = SlipLaw::Exponential;
+        p.Fk = 2.0;
+        p.b = 1.0;
+        const SetUVerdict e = setUVerdict(p);
+        QVERIFY2(e.inU, "exponential with b < (F_s - F_k)/v0 is in U");
+        // v*: where 2 + 2 exp(-v/0.1) + v = 4 again.
+        EXPECT_NEAR_MSG("v* (m/s)", 2.0 + 2.0 * std::exp(-e.vStar / 0.1) + e.vStar, 4.0, 1e-9);
+        p.b = 25.0;  // slope at 0+ is b - (F_s - F_k)/v0 = 5 > 0
+        QVERIFY2(!setUVerdict(p).inU, "exponential with strong viscous damping is not in U");
+    }
+
+    void equilibriumSets() {
+        Parameters p;
+        EXPECT_NEAR_MSG("x_H = F_s/K_p (eq. 8)", equilibriumSetPD(p).hi, 0.4, 1e-15);
+        EXPECT_NEAR_MSG("x_L", equilibriumSetPD(p).lo, -0.4, 1e-15);
+        EXPECT_NEAR_MSG("y_H = F_s/K_i (eq. 9)", equilibriumSetPID(p).hi, 0.04, 1e-15);
+        EXPECT_NEAR_MSG("y_L", equilibriumSetPID(p).lo, -0.04, 1e-15);
+    }
+
+    void stickingBandAndRegions() {  // eq. (10)
+        Parameters p;
+        QVERIFY(inStickingBand(p, 0.0, 0.3));   // y + 0.1 x = 0.03 <= 0.04
+        QVERIFY(!inStickingBand(p, 0.02, 0.3)); // 0.05
+        QCOMPARE(classify(p, State(0.0, 0.3, 0.0)), Region::S1);
+        QCOMPARE(classify(p, State(0.0, -0.3, 0.0)), Region::S2);
+        QCOMPARE(classify(p, State(0.01, 0.0, 0.0)), Region::EquilibriumPID);
+        QCOMPARE(classify(p, State(0.02, 0.3, 0.0)), Region::N);   // N1: above the band
+        QCOMPARE(classify(p, State(-0.02, -0.3, 0.0)), Region::P); // P1
+        QCOMPARE(classify(p, State(0.0, 0.0, 0.1)), Region::P);
+        QCOMPARE(classify(p, State(0.0, 0.0, -0.1)), Region::N);
+        EXPECT_NEAR_MSG("t_sf from S1 (s)", breakFreeTime(p, State(0.0, 0.2, 0.0)),
+                        (0.04 - 0.02) / 0.2, 1e-15);
+        QVERIFY(std::isinf(breakFreeTime(p, State(0.01, 0.0, 0.0))));
+    }
+
+    void routhHurwitz_data() {
+        QTest::addColumn<double>("Kd");
+        QTest::addColumn<double>("Ki");
+        QTest::addColumn<int>("expected");
+        QTest::newRow("Table 2: Kd Kp = m Ki (marginal)") << 10.0 << 100.0 << int(Stability::Marginal);
+        QTest::newRow("Kd Kp > m Ki") << 20.0 << 100.0 << int(Stability::Stable);
+        QTest::newRow("Kd Kp < m Ki") << 5.0 << 100.0 << int(Stability::Unstable);
+    }
+    void routhHurwitz() {
+        QFETCH(double, Kd);
+        QFETCH(double, Ki);
+        QFETCH(int, expected);
+        Parameters p;
+        p.Kd = Kd;
+        p.Ki = Ki;
+        const LinearAnalysis a = analyseLinear(p);
+        QCOMPARE(int(a.stability), expected);
+        QCOMPARE(a.eigenvalues.size(), std::size_t(3));
+        const double maxRe = std::max({a.eigenvalues[0].real(), a.eigenvalues[1].real(),
+                                       a.eigenvalues[2].real()});
+        if (expected == int(Stability::Stable)) QVERIFY(maxRe < 0);
+        if (expected == int(Stability::Unstable)) QVERIFY(maxRe > 0);
+        if (expected == int(Stability::Marginal)) EXPECT_NEAR_MSG("max Re(lambda)", maxRe, 0.0, 1e-9);
+        // Table 2: s^3 + 10 s^2 + 10 s + 100 = (s + 10)(s^2 + 10).
+        if (Kd == 10.0) EXPECT_NEAR_MSG("real eigenvalue", a.eigenvalues[0].real(), -10.0, 1e-9);
+    }
+
+    void validationNamesTheParameter_data() {
+        QTest::addColumn<QString>("parameter");
+        QTest::addColumn<double>("value");
+        QTest::newRow("m = 0") << "m" << 0.0;
+        QTest::newRow("Fs < 0") << "Fs" << -1.0;
+        QTest::newRow("Fk > Fs") << "Fk" << 5.0;
+        QTest::newRow("v0 = 0") << "v0" << 0.0;
+        QTest::newRow("alpha = 0") << "alpha" << 0.0;
+        QTest::newRow("Kp < 0") << "Kp" << -1.0;
+        QTest::newRow("b NaN") << "b" << std::nan("");
+    }
+    void validationNamesTheParameter() {
+        QFETCH(QString, parameter);
+        QFETCH(double, value);
+        Parameters p;
+        p.law = SlipLaw::Exponential;
+        const std::string name = parameter.toStdString();
+        if (name == "m") p.m = value;
+        if (name == "Fs") p.Fs = value;
+        if (name == "Fk") p.Fk = value;
+        if (name == "v0") p.v0 = value;
+        if (name == "alpha") p.alpha = value;
+        if (name == "Kp") p.Kp = value;
+        if (name == "b") p.b = value;
+        const auto e = validate(p);
+        QVERIFY2(e.has_value(), "rejected");
+        QCOMPARE(QString::fromStdString(e->parameter), parameter);
+        QVERIFY2(e->message.find(name) == 0, e->message.c_str());
+        QVERIFY2(validate(Parameters{}) == std::nullopt, "Table 2 is valid");
+    }
+
+    void optionValidation() {
+        Parameters p;
+        SimulationOptions o;
+        o.step = 0;
+        QCOMPARE(QString::fromStdString(validate(p, o)->parameter), QString("step"));
+        o = {};
+        o.tEnd = -1;
+        QCOMPARE(QString::fromStdString(validate(p, o)->parameter), QString("t-end"));
+        o = {};
+        o.integrator = Integrator::Exact;
+        p.law = SlipLaw::Exponential;
+        QCOMPARE(QString::fromStdString(validate(p, o)->parameter), QString("integrator"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGeometry)
+#include "tst_geometry.moc"
