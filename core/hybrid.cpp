@@ -339,8 +339,8 @@ double locate(const Guard& g, HMode mode, const System& sys, const Propagator& p
 class Engine {
 public:
     Engine(const Parameters& p, const SimulationOptions& o, Integrator integrator,
-           const CancelToken& cancel, const EventObserver& observer)
-        : p_(p), o_(o), sys_(p), cancel_(cancel), observer_(observer) {
+           const CancelToken& cancel, const EventObserver& observer, const SampleSink& sink)
+        : p_(p), o_(o), sys_(p), cancel_(cancel), observer_(observer), sink_(sink) {
         tr_.integrator = integrator;
         // Guards are only checked at step ends: keep steps short against the fastest dynamics
         // so that no crossing and re-crossing fits inside one step.
@@ -353,7 +353,7 @@ public:
             prop_ = std::make_unique<ExactAffine>(sys_, hMax);
         else
             prop_ = std::make_unique<DormandPrince>(sys_, o.relTol, o.absTol, hMax);
-        if (o.recordSamples)
+        if (o.recordSamples && !sink)
             tr_.reserve(static_cast<std::size_t>(std::min(o.tEnd / o.step, 2e6)) + 64);
     }
 
@@ -373,7 +373,7 @@ public:
             }
             running = integrateMode(t, z, mode);
         }
-        if (tr_.t.empty() || tr_.t.back() < t) sample(t, z, mode);
+        if (lastSample_ < t) sample(t, z, mode);
         tr_.steps = prop_->steps;
         return std::move(tr_);
     }
@@ -383,7 +383,13 @@ private:
 
     void sample(double t, const State& z, HMode m) {
         if (!o_.recordSamples) return;
+        if (sink_) {
+            sink_(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
+            lastSample_ = t;
+            return;
+        }
         tr_.append(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
+        lastSample_ = t;
     }
 
     // Samples strictly before tUpper (or up to and including it when inclusive).
@@ -393,7 +399,7 @@ private:
         for (;;) {
             const double ts = sampleTime(nextSample_);
             if (ts > tUpper || (!inclusive && ts >= tUpper)) break;
-            if (!tr_.t.empty() && ts <= tr_.t.back()) { ++nextSample_; continue; }
+            if (ts <= lastSample_) { ++nextSample_; continue; }
             sample(ts, stateAt(ts), m);
             ++nextSample_;
             if (ts >= o_.tEnd) break;
@@ -550,6 +556,8 @@ private:
     System sys_;
     const CancelToken& cancel_;
     const EventObserver& observer_;
+    const SampleSink& sink_;
+    double lastSample_ = -kInf;
     std::unique_ptr<Propagator> prop_;
     Trajectory tr_;
     long nextSample_ = 1;
@@ -561,8 +569,8 @@ private:
 
 Trajectory simulateHybrid(const Parameters& p, const State& z0, const SimulationOptions& o,
                           Integrator integrator, const CancelToken& cancel,
-                          const EventObserver& observer) {
-    Engine engine(p, o, integrator, cancel, observer);
+                          const EventObserver& observer, const SampleSink& sink) {
+    Engine engine(p, o, integrator, cancel, observer, sink);
     return engine.run(z0);
 }
 

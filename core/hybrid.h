@@ -17,6 +17,6 @@ namespace stickslip::detail {
 
 Trajectory simulateHybrid(const Parameters& p, const State& z0, const SimulationOptions& o,
                           Integrator integrator, const CancelToken& cancel,
-                          const EventObserver& observer);
+                          const EventObserver& observer, const SampleSink& sink);
 
 }  // namespace stickslip::detail

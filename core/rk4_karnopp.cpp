@@ -49,7 +49,7 @@ inline Mode modeOf(const Loop& c, double v, double u) {
 
 template <class Law>
 Trajectory run(const Parameters& p, const Law& law, const State& z0, const SimulationOptions& o,
-               const CancelToken& cancel, const EventObserver& observer) {
+               const CancelToken& cancel, const EventObserver& observer, const SampleSink& sink) {
     const Loop c{p.integralGain(), p.Kp, p.Kd, 1.0 / p.m, p.Fs, p.alpha};
     const double h = o.step;
     const long n = std::max<long>(1, static_cast<long>(std::ceil(o.tEnd / h - 1e-9)));
@@ -57,13 +57,16 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
 
     Trajectory tr;
     tr.integrator = Integrator::RK4;
-    if (o.recordSamples) tr.reserve(static_cast<std::size_t>(std::min<long>(n, 2000000)) + 1);
+    const bool store = o.recordSamples && !sink;
+    const bool stream = o.recordSamples && sink;
+    if (store) tr.reserve(static_cast<std::size_t>(std::min<long>(n, 2000000)) + 1);
 
     double y = z0[0], x = z0[1], v = z0[2];
     double dv, f, u;
     derivative(c, law, y, x, v, dv, f, u);
     Mode mode = modeOf(c, v, u);
-    if (o.recordSamples) tr.append(0.0, z0, f, u, mode);
+    if (store) tr.append(0.0, z0, f, u, mode);
+    if (stream) sink(0.0, z0, f, u, mode);
 
     int sign = v > 0 ? 1 : (v < 0 ? -1 : 0);
     bool stuckSinceSign = mode == Mode::Stick;
@@ -103,7 +106,8 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
 
         derivative(c, law, y, x, v, dv, f, u);
         const Mode next = modeOf(c, v, u);
-        if (o.recordSamples) tr.append(t, State(y, x, v), f, u, next);
+        if (store) tr.append(t, State(y, x, v), f, u, next);
+        if (stream) sink(t, State(y, x, v), f, u, next);
 
         if (!(std::abs(y) <= bound && std::abs(x) <= bound && std::abs(v) <= bound)) {
             tr.stopReason = StopReason::Diverged;
@@ -132,13 +136,12 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
 }  // namespace
 
 Trajectory simulateKarnoppRK4(const Parameters& p, const State& z0, const SimulationOptions& o,
-                              const CancelToken& cancel, const EventObserver& observer) {
+                              const CancelToken& cancel, const EventObserver& observer, const SampleSink& sink) {
     switch (p.law) {
-    case SlipLaw::Coulomb: return run(p, CoulombLaw{p.Fs, p.b}, z0, o, cancel, observer);
-    case SlipLaw::Stiction: return run(p, StictionLaw{p.Fk, p.b}, z0, o, cancel, observer);
+    case SlipLaw::Coulomb: return run(p, CoulombLaw{p.Fs, p.b}, z0, o, cancel, observer, sink);
+    case SlipLaw::Stiction: return run(p, StictionLaw{p.Fk, p.b}, z0, o, cancel, observer, sink);
     case SlipLaw::Exponential:
-        return run(p, ExponentialLaw{p.Fk, p.Fs - p.Fk, 1.0 / p.v0, p.b}, z0, o, cancel,
-                   observer);
+        return run(p, ExponentialLaw{p.Fk, p.Fs - p.Fk, 1.0 / p.v0, p.b}, z0, o, cancel, observer, sink);
     }
     return {};
 }

@@ -11,6 +11,7 @@ namespace stickslip::detail {
 //   breakfree — the first step after a stick that leaves it,
 //   reversal  — v changes sign without a stick since the previous sign change.
 Trajectory simulateKarnoppRK4(const Parameters& p, const State& z0, const SimulationOptions& o,
-                              const CancelToken& cancel, const EventObserver& observer);
+                              const CancelToken& cancel, const EventObserver& observer,
+                              const SampleSink& sink);
 
 }  // namespace stickslip::detail

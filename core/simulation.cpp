@@ -14,13 +14,14 @@ State karnoppDerivative(const Parameters& p, const State& z) {
 }
 
 Trajectory simulate(const Parameters& p, const State& z0, const SimulationOptions& options,
-                    const CancelToken& cancel, const EventObserver& observer) {
+                    const CancelToken& cancel, const EventObserver& observer,
+                    const SampleSink& sink) {
     if (auto error = validate(p, options)) throw std::invalid_argument(error->message);
     if (!z0.allFinite()) throw std::invalid_argument("the initial state is not finite");
     const Integrator integrator = resolveIntegrator(p, options.integrator);
     if (integrator == Integrator::RK4)  // validate() admits it for the Karnopp band only
-        return detail::simulateKarnoppRK4(p, z0, options, cancel, observer);
-    return detail::simulateHybrid(p, z0, options, integrator, cancel, observer);
+        return detail::simulateKarnoppRK4(p, z0, options, cancel, observer, sink);
+    return detail::simulateHybrid(p, z0, options, integrator, cancel, observer, sink);
 }
 
 }  // namespace stickslip

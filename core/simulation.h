@@ -27,9 +27,15 @@ namespace stickslip {
 // Called on every event as it happens; return false to stop the run (StopReason::Observer).
 using EventObserver = std::function<bool(const Event&)>;
 
+// Receives each sample as it is computed (t in s, state, F_d and u in N, mode).
+using SampleSink = std::function<void(double t, const State& z, double friction, double u, Mode mode)>;
+
 // Preconditions: validate(p, options) holds (throws std::invalid_argument otherwise).
+// With a sink (and options.recordSamples), samples stream to it instead of being stored in the
+// Trajectory: a long run then needs no memory for its samples (the command line's CSV output).
 Trajectory simulate(const Parameters& p, const State& z0, const SimulationOptions& options,
-                    const CancelToken& cancel = {}, const EventObserver& observer = {});
+                    const CancelToken& cancel = {}, const EventObserver& observer = {},
+                    const SampleSink& sink = {});
 
 // Right-hand side of eq. (2) with the Karnopp friction of eq. (3), and F_d at z.
 State karnoppDerivative(const Parameters& p, const State& z);

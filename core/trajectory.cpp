@@ -10,11 +10,6 @@ void Trajectory::reserve(std::size_t n) {
     friction.reserve(n); u.reserve(n); mode.reserve(n);
 }
 
-void Trajectory::append(double ti, const State& z, double f, double ui, Mode m) {
-    t.push_back(ti); y.push_back(z[0]); x.push_back(z[1]); v.push_back(z[2]);
-    friction.push_back(f); u.push_back(ui); mode.push_back(m);
-}
-
 std::string_view name(Mode m) {
     switch (m) {
     case Mode::Stick: return "stick";

@@ -48,7 +48,10 @@ struct Trajectory {
     std::size_t size() const { return t.size(); }
     State state(std::size_t i) const { return State(y[i], x[i], v[i]); }
     void reserve(std::size_t n);
-    void append(double t, const State& z, double friction, double u, Mode m);
+    void append(double ti, const State& z, double f, double ui, Mode m) {
+        t.push_back(ti); y.push_back(z[0]); x.push_back(z[1]); v.push_back(z[2]);
+        friction.push_back(f); u.push_back(ui); mode.push_back(m);
+    }
 };
 
 std::string_view name(Mode);       // "stick", "slip+", "slip-"
