@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.25)
+
+project(stickslip
+  VERSION 0.1.0
+  DESCRIPTION "Stick-slip oscillator explorer"
+  LANGUAGES CXX)
+
+# ---- language and build type ------------------------------------------------
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+get_property(_stickslip_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(NOT _stickslip_multi_config AND NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Debug, Release, RelWithDebInfo, MinSizeRel)" FORCE)
+  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo MinSizeRel)
+endif()
+
+# Release uses -O2 instead of CMake's default -O3. Done once, on the first
+# configure, so that a value given with -DCMAKE_CXX_FLAGS_RELEASE=... later wins.
+if(NOT _STICKSLIP_RELEASE_FLAGS_DONE)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_CXX_FLAGS_RELEASE MATCHES "-O3")
+    string(REPLACE "-O3" "-O2" _stickslip_release_flags "${CMAKE_CXX_FLAGS_RELEASE}")
+    set(CMAKE_CXX_FLAGS_RELEASE "${_stickslip_release_flags}" CACHE STRING
+      "Flags used by the CXX compiler during RELEASE builds." FORCE)
+  endif()
+  set(_STICKSLIP_RELEASE_FLAGS_DONE ON CACHE INTERNAL "")
+endif()
+
+# All executables (apps, tests, benchmarks) go to <build>/bin.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+list(PREPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+# ---- dependencies -------------------------------------------------------------
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test)
+qt_standard_project_setup()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Qwt for Qt 6: pass -DQWT_ROOT=<prefix> (scripts/build.sh does, with the
+# prefix printed by scripts/install-deps.sh); see cmake/FindQwt.cmake.
+find_package(Qwt REQUIRED)
+message(STATUS "Qwt ${Qwt_VERSION}: ${Qwt_LIBRARY} (headers in ${Qwt_INCLUDE_DIR})")
+
+option(STICKSLIP_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+if(STICKSLIP_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    message(STATUS "Google Benchmark ${benchmark_VERSION}: benchmarks enabled")
+  else()
+    message(WARNING "STICKSLIP_BENCHMARKS is ON but Google Benchmark was not found "
+                    "(install libbenchmark-dev); benchmarks are skipped")
+  endif()
+endif()
+# Subdirectories test this to decide whether to add benchmark targets.
+if(STICKSLIP_BENCHMARKS AND benchmark_FOUND)
+  set(STICKSLIP_BUILD_BENCHMARKS ON)
+else()
+  set(STICKSLIP_BUILD_BENCHMARKS OFF)
+endif()
+
+# ---- warnings -----------------------------------------------------------------
+# Link this INTERFACE target PRIVATE-ly to project targets:
+#   target_link_libraries(foo PRIVATE stickslip_warnings)
+# or call stickslip_enable_warnings(foo).
+add_library(stickslip_warnings INTERFACE)
+add_library(stickslip::warnings ALIAS stickslip_warnings)
+target_compile_options(stickslip_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic>
+  $<$<CXX_COMPILER_ID:MSVC>:/W4>)
+
+function(stickslip_enable_warnings)
+  foreach(_target IN LISTS ARGN)
+    target_link_libraries(${_target} PRIVATE stickslip_warnings)
+  endforeach()
+endfunction()
+
+# ---- project parts ------------------------------------------------------------
+enable_testing()
+
+# core/, ui/, app/ and tests/ are added when they exist.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
+  add_subdirectory(core)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
+  add_subdirectory(tests)
+endif()
+
+# Qwt smoke test (owned by the build infrastructure, added from here).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/qwt_smoke/CMakeLists.txt AND NOT TARGET tst_qwtsmoke)
+  add_subdirectory(tests/qwt_smoke)
+endif()
+
+# Top-level benchmarks directory, if there is one (tests/bench is added by tests/).
+if(STICKSLIP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+  add_subdirectory(benchmarks)
+endif()
