@@ -1,0 +1,1194 @@
+#include "ui/views/phase3dview.h"
+
+#include "core/parameters.h"
+#include "core/trajectory.h"
+#include "ui/style.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QFontMetricsF>
+#include <QImage>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSaveFile>
+#include <QSvgGenerator>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <unordered_set>
+#include <vector>
+
+namespace stickslip::ui {
+
+namespace {
+
+using Eigen::Vector3d;
+
+// ---------------------------------------------------------------------------------------------
+// Look: every number that shapes the picture, in one place. Lengths are in pixels at 96 dpi.
+// ---------------------------------------------------------------------------------------------
+namespace look {
+constexpr double referenceDpi = 96.0;
+constexpr double margin = 14.0;
+constexpr double fitRadius = 1.60;          // cube half-widths that fill the cube viewport
+constexpr int depthBins = 4;                // depth cueing: 0 = nearest
+constexpr std::array<double, depthBins> depthWhiten{0.0, 0.12, 0.24, 0.36};
+constexpr std::array<double, depthBins> depthWidth{1.0, 0.92, 0.84, 0.76};
+constexpr double mainWidth = 1.25;          // x style::trajectoryPenWidth: depth cueing thins it
+constexpr double launchedWidth = 0.6;       // launched orbits: thinner than the main one
+constexpr double decimationTolerancePx = 1.5;
+constexpr double stickMarkerRadius = 3.6;
+constexpr double startMarkerRadius = 6.0;
+constexpr double tickLength = 6.0;
+constexpr double labelGap = 5.0;
+constexpr int targetTicks = 5;
+constexpr int maxStickMarkers = 4000;       // beyond this the markers are thinned
+const QColor background(Qt::white);
+const QColor backPlaneFill(0xF3, 0xF4, 0xF6);
+const QColor gridLine(0xD9, 0xDC, 0xE0);
+const QColor backEdge(0x8C, 0x90, 0x96);
+const QColor frontEdge(0xC4, 0xC8, 0xCC);
+const QColor planeOutline(0x9A, 0x8C, 0x00);
+const QColor planeTint(0xF0, 0xE4, 0x42, 22);   // the whole v = 0 plane, fainter than the strip
+const QColor text(0x20, 0x20, 0x20);
+const QColor subtleText(0x55, 0x55, 0x55);
+const QColor bandLabel(0x6E, 0x62, 0x00);
+const QColor noteFill(0xFF, 0xF8, 0xD6);
+const QColor noteBorder(0xB8, 0xA8, 0x00);
+const QColor warning(0xB0, 0x30, 0x00);
+}  // namespace look
+
+// ---------------------------------------------------------------------------------------------
+// Axes: a data interval mapped to [-1, 1] with 1-2-5 ticks.
+// ---------------------------------------------------------------------------------------------
+struct AxisScale {
+    double lo = -1.0, hi = 1.0, step = 0.5;
+    int decimals = 1;
+    std::vector<double> ticks;
+    double toUnit(double value) const { return -1.0 + 2.0 * (value - lo) / (hi - lo); }
+    double fromUnit(double unit) const { return lo + (unit + 1.0) * 0.5 * (hi - lo); }
+};
+
+double niceStep(double span, int targetTicks) {
+    const double raw = span / std::max(1, targetTicks);
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    const double n = raw / magnitude;
+    const double nice = n < 1.5 ? 1.0 : n < 3.0 ? 2.0 : n < 7.0 ? 5.0 : 10.0;
+    return nice * magnitude;
+}
+
+AxisScale makeScale(double mn, double mx) {
+    AxisScale s;
+    if (!std::isfinite(mn) || !std::isfinite(mx)) mn = -1.0, mx = 1.0;
+    if (mx - mn < 1e-12 * std::max({1.0, std::abs(mn), std::abs(mx)})) {
+        const double pad = std::max(1e-3, 0.1 * std::abs(mx));
+        mn -= pad;
+        mx += pad;
+    }
+    s.step = niceStep(mx - mn, look::targetTicks);
+    s.lo = std::floor(mn / s.step + 1e-9) * s.step;
+    s.hi = std::ceil(mx / s.step - 1e-9) * s.step;
+    if (s.hi <= s.lo) s.hi = s.lo + s.step;
+    s.decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(s.step) - 1e-9)));
+    const int n = static_cast<int>(std::lround((s.hi - s.lo) / s.step));
+    for (int i = 0; i <= n; ++i) s.ticks.push_back(s.lo + i * s.step);
+    return s;
+}
+
+QString formatTick(double value, const AxisScale& s) {
+    if (std::abs(value) < 1e-9 * s.step) return QStringLiteral("0");
+    QString t = QString::number(value, 'f', s.decimals);
+    if (t.startsWith(QLatin1Char('-'))) t.replace(0, 1, QChar(0x2212));
+    return t;
+}
+
+QString fromView(std::string_view sv) { return QString::fromUtf8(sv.data(), static_cast<int>(sv.size())); }
+
+// ---------------------------------------------------------------------------------------------
+// Text with subscripts: "E_{PID}" draws PID as a subscript.
+// ---------------------------------------------------------------------------------------------
+struct TextRun {
+    QString text;
+    bool sub = false;
+};
+
+std::vector<TextRun> parseRuns(const QString& s) {
+    std::vector<TextRun> runs;
+    QString cur;
+    for (int i = 0; i < s.size(); ++i) {
+        if (s[i] == QLatin1Char('_') && i + 1 < s.size() && s[i + 1] == QLatin1Char('{')) {
+            const int close = s.indexOf(QLatin1Char('}'), i + 2);
+            if (close > 0) {
+                if (!cur.isEmpty()) runs.push_back({cur, false}), cur.clear();
+                runs.push_back({s.mid(i + 2, close - i - 2), true});
+                i = close;
+                continue;
+            }
+        }
+        cur += s[i];
+    }
+    if (!cur.isEmpty()) runs.push_back({cur, false});
+    return runs;
+}
+
+QFont subFont(const QFont& f) {
+    QFont s = f;
+    s.setPixelSize(std::max(1, qRound(f.pixelSize() * 0.72)));
+    return s;
+}
+
+// Width and height (ascent + descent of the main font) of a label.
+QSizeF measure(const QString& label, const QFont& font, QPaintDevice* device) {
+    const QFontMetricsF fm(font, device), fs(subFont(font), device);
+    double w = 0.0;
+    for (const TextRun& r : parseRuns(label))
+        w += r.sub ? fs.horizontalAdvance(r.text) : fm.horizontalAdvance(r.text);
+    return QSizeF(w, fm.ascent() + fm.descent());
+}
+
+// Draws a label whose bounding box is centred at `centre`.
+void drawLabelCentred(QPainter* p, const QPointF& centre, const QString& label, const QFont& font) {
+    const QFontMetricsF fm(font, p->device()), fs(subFont(font), p->device());
+    const QSizeF sz = measure(label, font, p->device());
+    double x = centre.x() - sz.width() / 2;
+    const double baseline = centre.y() - sz.height() / 2 + fm.ascent();
+    for (const TextRun& r : parseRuns(label)) {
+        p->setFont(r.sub ? subFont(font) : font);
+        const double y = r.sub ? baseline + 0.28 * fm.ascent() : baseline;
+        p->drawText(QPointF(x, y), r.text);
+        x += r.sub ? fs.horizontalAdvance(r.text) : fm.horizontalAdvance(r.text);
+    }
+}
+
+QRectF centredRect(const QPointF& c, const QSizeF& s) {
+    return QRectF(c.x() - s.width() / 2, c.y() - s.height() / 2, s.width(), s.height());
+}
+
+// A label on a translucent white box, so that it stays legible over orbits and the strip.
+void drawLabelBoxed(QPainter* p, const QPointF& centre, const QString& label, const QFont& font,
+                    const QColor& colour, double u) {
+    const QRectF r = centredRect(centre, measure(label, font, p->device())).adjusted(-3 * u, 0, 3 * u, 0);
+    p->setPen(Qt::NoPen);
+    p->setBrush(QColor(255, 255, 255, 170));
+    p->drawRoundedRect(r, 3 * u, 3 * u);
+    p->setBrush(Qt::NoBrush);
+    p->setPen(colour);
+    drawLabelCentred(p, centre, label, font);
+}
+
+// How far a box of size s extends from its centre along the unit direction d.
+double extentAlong(const QSizeF& s, const QPointF& d) {
+    return 0.5 * (std::abs(d.x()) * s.width() + std::abs(d.y()) * s.height());
+}
+
+QPointF unit(const QPointF& d) {
+    const double n = std::hypot(d.x(), d.y());
+    return n > 1e-12 ? d / n : QPointF(0, 1);
+}
+
+QColor whiten(const QColor& c, double amount) {
+    return QColor::fromRgbF(static_cast<float>(c.redF() + (1.0 - c.redF()) * amount),
+                            static_cast<float>(c.greenF() + (1.0 - c.greenF()) * amount),
+                            static_cast<float>(c.blueF() + (1.0 - c.blueF()) * amount), c.alphaF());
+}
+
+QFont makeFont(double pointSize, double dpi, bool bold = false) {
+    QFont f = QApplication::font();
+    f.setPixelSize(std::max(1, qRound(pointSize * dpi / 72.0)));
+    f.setBold(bold);
+    return f;
+}
+
+// Sutherland–Hodgman: keeps the part of a convex polygon with n·p <= c.
+std::vector<Eigen::Vector2d> clipHalfPlane(const std::vector<Eigen::Vector2d>& poly,
+                                           const Eigen::Vector2d& n, double c) {
+    std::vector<Eigen::Vector2d> out;
+    if (poly.empty()) return out;
+    if (n.squaredNorm() == 0.0) return c >= 0.0 ? poly : out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Eigen::Vector2d& a = poly[i];
+        const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
+        const double da = n.dot(a) - c, db = n.dot(b) - c;
+        if (da <= 0) out.push_back(a);
+        if ((da < 0 && db > 0) || (da > 0 && db < 0)) out.push_back(a + (b - a) * (da / (da - db)));
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Layout of the view: title, the area the cube is fitted to, the legend.
+// ---------------------------------------------------------------------------------------------
+struct Fonts {
+    QFont title, subtitle, axisTitle, tick, legend, band;
+    explicit Fonts(double dpi)
+        : title(makeFont(style::titlePointSize, dpi, true)),
+          subtitle(makeFont(style::axisLabelPointSize, dpi)),
+          axisTitle(makeFont(style::axisTitlePointSize, dpi)),
+          tick(makeFont(style::axisLabelPointSize, dpi)),
+          legend(makeFont(style::axisLabelPointSize, dpi)),
+          band(makeFont(style::axisTitlePointSize + 2, dpi, true)) {}
+};
+
+struct LegendEntry {
+    enum Kind { Line, Dot, Ring, Swatch, ThickLine } kind;
+    QColor color;
+    QString label;
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The scene normalised to the cube.
+// ---------------------------------------------------------------------------------------------
+struct Phase3DView::Geometry {
+    struct Orbit {
+        std::vector<Vector3d> p;    // unit-cube coordinates (X = y, Y = x, Z = v)
+        std::vector<double> v;      // data v (sign decides the side of the v = 0 plane)
+        std::vector<Mode> mode;
+        std::vector<Vector3d> stickEntries;
+        Vector3d start = Vector3d::Zero();
+        bool hasStart = false;
+        bool launched = false;
+    };
+    std::array<AxisScale, 3> axis;  // y, x, v
+    std::vector<Orbit> orbits;
+    std::size_t samples = 0;
+    bool pid = true;
+    double planeZ = 0.0;                      // unit Z of v = 0
+    std::vector<Vector3d> band;               // S (PID) or E_PD (PD), in the v = 0 plane
+    std::vector<std::pair<Vector3d, Vector3d>> bandBorders;
+    Vector3d s1Centre, s2Centre;
+    bool hasS1 = false, hasS2 = false;
+    bool hasEquilibrium = false;              // E_PID segment
+    Vector3d eLo, eHi;
+    QString subtitle, warning;
+
+    // Scratch buffers of the paint routine, kept between paints so that a repaint allocates
+    // nothing proportional to the number of samples.
+    struct Scratch {
+        std::vector<QPointF> screen;
+        std::vector<double> depth;
+        std::vector<std::size_t> keep;
+        std::vector<std::uint8_t> coverage;
+    };
+    mutable Scratch scratch;
+
+    Vector3d toUnit(double y, double x, double v) const {
+        return Vector3d(axis[0].toUnit(y), axis[1].toUnit(x), axis[2].toUnit(v));
+    }
+};
+
+namespace {
+
+std::unique_ptr<Phase3DView::Geometry> buildGeometry(const Scene& scene) {
+    auto g = std::make_unique<Phase3DView::Geometry>();
+    const Parameters& p = scene.parameters;
+    g->pid = p.control == Control::PID;
+    const double ki = p.integralGain();
+
+    // Bounds: all orbits, launched starts, the origin and E_PID.
+    std::array<double, 3> mn{0.0, 0.0, 0.0}, mx{0.0, 0.0, 0.0};
+    auto include = [&](double y, double x, double v) {
+        const double c[3] = {y, x, v};
+        if (!std::isfinite(y) || !std::isfinite(x) || !std::isfinite(v)) return;
+        for (int k = 0; k < 3; ++k) mn[k] = std::min(mn[k], c[k]), mx[k] = std::max(mx[k], c[k]);
+    };
+    std::vector<const Trajectory*> trajectories{&scene.main};
+    for (const Trajectory& t : scene.launched) trajectories.push_back(&t);
+    for (const Trajectory* t : trajectories)
+        for (std::size_t i = 0; i < t->size(); ++i) include(t->y[i], t->x[i], t->v[i]);
+    for (const State& z : scene.launchedStarts) include(z[0], z[1], z[2]);
+    double yH = std::numeric_limits<double>::infinity();
+    if (g->pid && ki > 0.0) {
+        yH = p.Fs / ki;
+        include(-yH, 0.0, 0.0);
+        include(yH, 0.0, 0.0);
+    }
+    for (int k = 0; k < 3; ++k) g->axis[k] = makeScale(mn[k], mx[k]);
+    g->planeZ = g->axis[2].toUnit(0.0);
+
+    // Orbits.
+    for (std::size_t o = 0; o < trajectories.size(); ++o) {
+        const Trajectory& t = *trajectories[o];
+        Phase3DView::Geometry::Orbit orbit;
+        orbit.launched = o > 0;
+        orbit.p.reserve(t.size());
+        orbit.v.reserve(t.size());
+        orbit.mode.reserve(t.size());
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            if (!std::isfinite(t.y[i]) || !std::isfinite(t.x[i]) || !std::isfinite(t.v[i])) continue;
+            orbit.p.push_back(g->toUnit(t.y[i], t.x[i], t.v[i]));
+            orbit.v.push_back(t.v[i]);
+            orbit.mode.push_back(i < t.mode.size() ? t.mode[i] : Mode::SlipPositive);
+        }
+        for (const Event& e : t.events)
+            if (e.kind == EventKind::Stick && e.z.allFinite())
+                orbit.stickEntries.push_back(g->toUnit(e.z[0], e.z[1], e.z[2]));
+        if (!orbit.p.empty()) {
+            orbit.start = orbit.p.front();
+            orbit.hasStart = true;
+        } else if (o > 0 && o - 1 < scene.launchedStarts.size()) {
+            const State& z = scene.launchedStarts[o - 1];
+            orbit.start = g->toUnit(z[0], z[1], z[2]);
+            orbit.hasStart = z.allFinite();
+        }
+        g->samples += orbit.p.size();
+        g->orbits.push_back(std::move(orbit));
+    }
+
+    // The strip |K_i y + K_p x| <= F_s of the v = 0 plane (eq. 10; E_PD under PD), in data (y, x).
+    const AxisScale& ay = g->axis[0];
+    const AxisScale& ax = g->axis[1];
+    std::vector<Eigen::Vector2d> box{{ay.lo, ax.lo}, {ay.hi, ax.lo}, {ay.hi, ax.hi}, {ay.lo, ax.hi}};
+    const Eigen::Vector2d n(ki, p.Kp);
+    std::vector<Eigen::Vector2d> band = clipHalfPlane(clipHalfPlane(box, n, p.Fs), -n, p.Fs);
+    auto unit2 = [&](const Eigen::Vector2d& q) { return g->toUnit(q[0], q[1], 0.0); };
+    for (const auto& q : band) g->band.push_back(unit2(q));
+    const double tol = 1e-9 * std::max(1.0, p.Fs);
+    for (std::size_t i = 0; i < band.size() && band.size() > 2; ++i) {
+        const auto& a = band[i];
+        const auto& b = band[(i + 1) % band.size()];
+        const double fa = std::abs(n.dot(a)), fb = std::abs(n.dot(b));
+        if (std::abs(fa - p.Fs) < tol && std::abs(fb - p.Fs) < tol && n.dot(a) * n.dot(b) > 0)
+            g->bandBorders.emplace_back(unit2(a), unit2(b));
+    }
+    auto centreOf = [&](const std::vector<Eigen::Vector2d>& poly, Vector3d* c) {
+        if (poly.size() < 3) return false;
+        double area = 0.0;
+        Eigen::Vector2d m = Eigen::Vector2d::Zero();
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const auto& a = poly[i];
+            const auto& b = poly[(i + 1) % poly.size()];
+            const double cr = a[0] * b[1] - b[0] * a[1];
+            area += cr;
+            m += (a + b) * cr;
+        }
+        // Normalised area (fraction of the box) must be visible to deserve a label.
+        const double boxArea = (ay.hi - ay.lo) * (ax.hi - ax.lo);
+        if (std::abs(area) * 0.5 < 0.01 * boxArea) return false;
+        m /= 3.0 * area;
+        *c = unit2(m);
+        return true;
+    };
+    if (g->pid) {
+        g->hasS1 = centreOf(clipHalfPlane(band, Eigen::Vector2d(0, -1), 0.0), &g->s1Centre);
+        g->hasS2 = centreOf(clipHalfPlane(band, Eigen::Vector2d(0, 1), 0.0), &g->s2Centre);
+        // Prefer the outer ends of the strip (near the largest |x| of the box), where orbits seldom
+        // pass, over the centroids, which lie where the stick segments run.
+        auto outer = [&](double xs, Vector3d* c) {
+            const double ys = -p.Kp / ki * xs;  // the strip's centre line, u = 0
+            if (ys < ay.lo + 0.05 * (ay.hi - ay.lo) || ys > ay.hi - 0.05 * (ay.hi - ay.lo)) return;
+            *c = unit2(Eigen::Vector2d(ys, xs));
+        };
+        if (g->hasS1 && ax.hi > 0) outer(ax.hi - 0.06 * (ax.hi - ax.lo), &g->s1Centre);
+        if (g->hasS2 && ax.lo < 0) outer(ax.lo + 0.06 * (ax.hi - ax.lo), &g->s2Centre);
+        if (std::isfinite(yH)) {
+            g->hasEquilibrium = true;
+            g->eLo = g->toUnit(std::max(-yH, ay.lo), 0.0, 0.0);
+            g->eHi = g->toUnit(std::min(yH, ay.hi), 0.0, 0.0);
+        }
+    } else {
+        g->hasS1 = centreOf(band, &g->s1Centre);  // one label, E_PD
+    }
+
+    // Subtitle: the model in one line; a warning when the run did not end normally.
+    QString sub = fromView(title(p.law));
+    sub += QStringLiteral(", b = %1 N\u00b7s/m").arg(p.b, 0, 'g', 4);
+    if (p.law == SlipLaw::Exponential) sub += QStringLiteral(", v\u2080 = %1 m/s").arg(p.v0, 0, 'g', 4);
+    sub += g->pid ? QStringLiteral(" \u00b7 PID") : QStringLiteral(" \u00b7 PD");
+    sub += QStringLiteral(" \u00b7 ") + fromView(title(p.formulation));
+    if (p.formulation == Formulation::KarnoppBand)
+        sub += QStringLiteral(" (\u03b1 = %1 m/s)").arg(p.alpha, 0, 'g', 3);
+    if (!scene.launched.empty()) sub += QStringLiteral(" \u00b7 %1 launched").arg(scene.launched.size());
+    g->subtitle = sub;
+    const StopReason r = scene.main.stopReason;
+    if (r == StopReason::Diverged || r == StopReason::EventLimit || r == StopReason::Cancelled)
+        g->warning = QString::fromStdString(describeStop(scene.main));
+    return g;
+}
+
+struct Layout {
+    QRectF title;       // title and subtitle
+    QRectF cube;        // what the cube is fitted to
+    QRectF legend;      // legend box
+    QRectF note;        // PD note (empty when none)
+};
+
+std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
+    std::vector<LegendEntry> e{
+        {LegendEntry::Line, style::modeColor(Mode::Stick), style::modeLabel(Mode::Stick)},
+        {LegendEntry::Line, style::modeColor(Mode::SlipPositive), style::modeLabel(Mode::SlipPositive)},
+        {LegendEntry::Line, style::modeColor(Mode::SlipNegative), style::modeLabel(Mode::SlipNegative)},
+        {LegendEntry::Dot, style::stickMarker(), QStringLiteral("stick entry")},
+        {LegendEntry::Ring, Qt::black, QStringLiteral("start")},
+    };
+    if (!g) return e;
+    if (g->orbits.size() > 1)
+        e.push_back({LegendEntry::Ring, style::launchedAccent(), QStringLiteral("launched start")});
+    if (g->pid) {
+        e.push_back({LegendEntry::Swatch, style::stickingBandFill(), QStringLiteral("sticking band S (v = 0)")});
+        if (g->hasEquilibrium)
+            e.push_back({LegendEntry::ThickLine, style::equilibriumSet(), QStringLiteral("E_{PID}")});
+    } else {
+        e.push_back({LegendEntry::Swatch, style::stickingBandFill(),
+                     QStringLiteral("E_{PD}: v = 0, |x| \u2264 F_{s}/K_{p}")});
+    }
+    return e;
+}
+
+QString pdNote() { return QStringLiteral("PD: the phase space is the (x, v) plane; see phase-xv"); }
+
+Layout computeLayout(const QRectF& rect, double u, const Fonts& f, const Phase3DView::Geometry* g,
+                     bool showLegend, QPaintDevice* device) {
+    Layout l;
+    const double m = look::margin * u;
+    const QFontMetricsF ft(f.title, device), fs(f.subtitle, device), fl(f.legend, device);
+    double titleH = ft.height() + fs.height() * (g && !g->warning.isEmpty() ? 2 : 1) + 4 * u;
+    l.title = QRectF(rect.left() + m, rect.top() + m, rect.width() - 2 * m, titleH);
+    QRectF body(rect.left() + m, l.title.bottom() + m, rect.width() - 2 * m,
+                rect.bottom() - m - (l.title.bottom() + m));
+    QRectF area = body;
+    if (g && !g->pid) {
+        const QSizeF ns = measure(pdNote(), f.legend, device);
+        l.note = QRectF(body.left(), body.bottom() - ns.height() - 12 * u, ns.width() + 20 * u,
+                        ns.height() + 12 * u);
+        area.setBottom(l.note.top() - 4 * u);
+    }
+
+    // Legend: one row per entry.
+    const auto entries = legendEntries(g);
+    double w = 0.0;
+    for (const auto& e : entries) w = std::max(w, measure(e.label, f.legend, device).width());
+    const double rowH = fl.height() * 1.25;
+    const double legendW = w + 48 * u, legendH = rowH * entries.size() + 10 * u;
+
+    // The cube wants a roughly square area; in landscape the spare width holds the legend beside
+    // it, and the two are centred together.
+    const double cubeW = std::min(area.width(), area.height() * 1.2);
+    double left = area.left() + (area.width() - cubeW) / 2;
+    if (showLegend) {
+        if (area.width() >= cubeW + m + legendW) {
+            left = area.left() + (area.width() - (cubeW + m + legendW)) / 2;
+            l.legend = QRectF(left + cubeW + m, area.top(), legendW, legendH);
+        } else {
+            l.legend = QRectF(body.right() - legendW, body.top(), legendW, legendH);  // over the box
+        }
+    }
+    l.cube = QRectF(left, area.top(), cubeW, area.height());
+    // Room for tick labels and axis titles around the cube.
+    const double labelRoom = 3.2 * fl.height();
+    l.cube = l.cube.adjusted(labelRoom, labelRoom * 0.6, -labelRoom, -labelRoom);
+    if (l.cube.width() < 10 || l.cube.height() < 10) l.cube = area;
+    return l;
+}
+
+Vector3d corner(int sx, int sy, int sz) { return Vector3d(sx, sy, sz); }
+
+// Sign of the back face perpendicular to `axis` (the one seen from inside).
+int backSign(const Projector& pr, int axis) {
+    if (pr.faceFront(axis, +1)) return -1;
+    if (pr.faceFront(axis, -1)) return +1;
+    return pr.camera().eye()[axis] >= 0 ? -1 : +1;
+}
+
+// A point on the edge parallel to `axis` at the other two coordinates (sb, sc).
+Vector3d edgePoint(int axis, double t, int sb, int sc) {
+    Vector3d q;
+    q[axis] = t;
+    q[(axis + 1) % 3] = sb;
+    q[(axis + 2) % 3] = sc;
+    return q;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The painting, in layers from back to front.
+// ---------------------------------------------------------------------------------------------
+class Painter {
+public:
+    Painter(QPainter* p, const Projector& pr, const Phase3DView::Geometry* g, const Fonts& f, double u)
+        : p_(p), pr_(pr), g_(g), f_(f), u_(u) {
+        double dmin = std::numeric_limits<double>::infinity(), dmax = -dmin;
+        for (int sx : {-1, 1})
+            for (int sy : {-1, 1})
+                for (int sz : {-1, 1}) {
+                    const double d = pr.depth(corner(sx, sy, sz));
+                    dmin = std::min(dmin, d), dmax = std::max(dmax, d);
+                }
+        dmin_ = dmin;
+        dspan_ = std::max(dmax - dmin, 1e-9);
+        for (int k = 0; k < 3; ++k) back_[k] = backSign(pr, k);
+        const double planeZ = g ? g->planeZ : 0.0;
+        eyeAbove_ = pr.camera().perspective ? pr.camera().eye()[2] > planeZ : pr.camera().pitchDeg > 0;
+    }
+
+    QPointF at(const Vector3d& q) const { return pr_.project(q); }
+
+    void backPlanes() {
+        for (int k = 0; k < 3; ++k) {
+            const int i = (k + 1) % 3, j = (k + 2) % 3;
+            auto pt = [&](double a, double b) {
+                Vector3d q;
+                q[k] = back_[k];
+                q[i] = a;
+                q[j] = b;
+                return at(q);
+            };
+            QPolygonF face{pt(-1, -1), pt(1, -1), pt(1, 1), pt(-1, 1)};
+            p_->setPen(Qt::NoPen);
+            p_->setBrush(look::backPlaneFill);
+            p_->drawPolygon(face);
+            if (!g_) continue;
+            p_->setPen(QPen(look::gridLine, 1.0 * u_));
+            for (double tv : g_->axis[i].ticks) {
+                const double t = g_->axis[i].toUnit(tv);
+                if (std::abs(std::abs(t) - 1.0) < 1e-9) continue;
+                p_->drawLine(pt(t, -1), pt(t, 1));
+            }
+            for (double tv : g_->axis[j].ticks) {
+                const double t = g_->axis[j].toUnit(tv);
+                if (std::abs(std::abs(t) - 1.0) < 1e-9) continue;
+                p_->drawLine(pt(-1, t), pt(1, t));
+            }
+        }
+        p_->setBrush(Qt::NoBrush);
+    }
+
+    void boxEdges() {
+        for (int a = 0; a < 3; ++a)
+            for (int sb : {-1, 1})
+                for (int sc : {-1, 1}) {
+                    const int b = (a + 1) % 3, c = (a + 2) % 3;
+                    const bool onBack = sb == back_[b] || sc == back_[c];
+                    p_->setPen(onBack ? QPen(look::backEdge, 1.2 * u_) : QPen(look::frontEdge, 1.0 * u_));
+                    p_->drawLine(at(edgePoint(a, -1, sb, sc)), at(edgePoint(a, 1, sb, sc)));
+                }
+    }
+
+    // The v = 0 plane: a dashed outline through the box, with the sticking strip and E_PID in it.
+    void plane() {
+        if (!g_) return;
+        const double z = g_->planeZ;
+        const bool inside = z > -1.0 + 1e-9 && z < 1.0 - 1e-9;
+        if (inside) {
+            QPen pen(look::planeOutline, 1.1 * u_, Qt::DashLine);
+            pen.setDashPattern({6, 4});
+            p_->setPen(pen);
+            p_->setBrush(look::planeTint);
+            p_->drawPolygon(QPolygonF{at({-1, -1, z}), at({1, -1, z}), at({1, 1, z}), at({-1, 1, z})});
+        }
+        if (g_->band.size() >= 3) {
+            QPolygonF poly;
+            for (const auto& q : g_->band) poly << at(q);
+            p_->setPen(Qt::NoPen);
+            p_->setBrush(style::stickingBandFill());
+            p_->drawPolygon(poly);
+            p_->setPen(QPen(style::stickingBandBorder(), 1.6 * u_));
+            for (const auto& [a, b] : g_->bandBorders) p_->drawLine(at(a), at(b));
+        }
+        p_->setBrush(Qt::NoBrush);
+        if (inside) {
+            // "v = 0" at the corner of the plane that is farthest right on screen.
+            QPointF best = at({-1, -1, z});
+            for (int sx : {-1, 1})
+                for (int sy : {-1, 1}) {
+                    const QPointF q = at({double(sx), double(sy), z});
+                    if (q.x() > best.x()) best = q;
+                }
+            p_->setPen(look::bandLabel);
+            const QSizeF s = measure(QStringLiteral("v = 0"), f_.tick, p_->device());
+            drawLabelCentred(p_, best + QPointF(s.width() / 2 + 6 * u_, 0), QStringLiteral("v = 0"), f_.tick);
+        }
+    }
+
+    void planeLabels() {
+        if (!g_) return;
+        if (equilibriumLabel_)
+            drawLabelBoxed(p_, *equilibriumLabel_, QStringLiteral("E_{PID}"), f_.band, style::equilibriumSet(), u_);
+        if (g_->pid) {
+            if (g_->hasS1) drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("S_{1}"), f_.band, look::bandLabel, u_);
+            if (g_->hasS2) drawLabelBoxed(p_, at(g_->s2Centre), QStringLiteral("S_{2}"), f_.band, look::bandLabel, u_);
+        } else if (g_->hasS1) {
+            drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("E_{PD}"), f_.band, look::bandLabel, u_);
+        }
+    }
+
+    void equilibrium() {
+        if (!g_ || !g_->hasEquilibrium) return;
+        QPen pen(style::equilibriumSet(), style::equilibriumPenWidth * u_);
+        pen.setCapStyle(Qt::FlatCap);
+        p_->setPen(pen);
+        const QPointF a = at(g_->eLo), b = at(g_->eHi);
+        p_->drawLine(a, b);
+        // Label beside the segment, on the side away from the box centre, above it.
+        const QPointF along = unit(b - a);
+        QPointF normal(-along.y(), along.x());
+        if (normal.y() > 0) normal = -normal;
+        const QSizeF s = measure(QStringLiteral("E_{PID}"), f_.band, p_->device());
+        const QPointF end = a.x() > b.x() ? a : b;
+        const QPointF c = end + normal * (extentAlong(s, normal) + 6 * u_) + QPointF(s.width() * 0.35, 0);
+        equilibriumLabel_ = c;
+    }
+
+    // Orbits: sorted into polylines by side of the v = 0 plane, depth bin, mode and kind.
+    struct Buckets {
+        // [side: 0 far, 1 near][bin][launched][mode]
+        std::vector<QPolygonF> polys[2][look::depthBins][2][3];
+    };
+
+    // With `decimate`, two reductions that leave the picture unchanged at the pixel level:
+    // sub-pixel steps are dropped along each polyline (mode changes, v sign changes and the ends
+    // are kept; events are mode changes), and a short segment is skipped when the cells it covers
+    // were already drawn with the same pen (a converged limit cycle retraces itself every period).
+    void collectOrbits(bool decimate, const QRectF& area, Buckets* out, std::size_t* drawn) const {
+        if (!g_) return;
+        const double tol2 = std::pow(look::decimationTolerancePx * u_, 2);
+        // Coverage grid: one byte per cell holding the pen (1 + bucket index) that last drew it.
+        const double cell = std::max(1.0, std::sqrt(area.width() * area.height() / 4.0e6));
+        const int gw = decimate ? static_cast<int>(std::ceil(area.width() / cell)) + 1 : 0;
+        const int gh = decimate ? static_cast<int>(std::ceil(area.height() / cell)) + 1 : 0;
+        std::vector<std::uint8_t>& coverage = g_->scratch.coverage;
+        coverage.assign(static_cast<std::size_t>(gw) * gh, 0);
+        auto cellOf = [&](const QPointF& q) -> long {
+            const int cx = static_cast<int>(std::floor((q.x() - area.left()) / cell));
+            const int cy = static_cast<int>(std::floor((q.y() - area.top()) / cell));
+            if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) return -1;
+            return static_cast<long>(cy) * gw + cx;
+        };
+        std::vector<QPointF>& s = g_->scratch.screen;
+        std::vector<double>& d = g_->scratch.depth;
+        std::vector<std::size_t>& keep = g_->scratch.keep;
+        for (const auto& o : g_->orbits) {
+            const std::size_t n = o.p.size();
+            if (n < 2) continue;
+            s.resize(n);
+            d.resize(n);
+            for (std::size_t i = 0; i < n; ++i) s[i] = pr_.project(o.p[i], &d[i]);
+            keep.clear();
+            keep.push_back(0);
+            for (std::size_t i = 1; i < n; ++i) {
+                const bool last = i + 1 == n;
+                const bool change = o.mode[i] != o.mode[i - 1] || ((o.v[i] > 0) != (o.v[i - 1] > 0));
+                const bool nextChange = !last && o.mode[i + 1] != o.mode[i];
+                if (!decimate || last || change || nextChange) {
+                    keep.push_back(i);
+                    continue;
+                }
+                const QPointF delta = s[i] - s[keep.back()];
+                if (delta.x() * delta.x() + delta.y() * delta.y() >= tol2) keep.push_back(i);
+            }
+            const int launched = o.launched ? 1 : 0;
+            int curKey = -1;
+            QPolygonF cur;
+            auto flush = [&]() {
+                if (curKey >= 0 && cur.size() >= 2) {
+                    const int side = curKey / 1000, bin = (curKey / 10) % 100, mode = curKey % 10;
+                    *drawn += cur.size();
+                    out->polys[side][bin][launched][mode].push_back(cur);
+                }
+                cur.clear();
+                curKey = -1;
+            };
+            for (std::size_t j = 0; j + 1 < keep.size(); ++j) {
+                const std::size_t a = keep[j], b = keep[j + 1];
+                const Mode m = o.mode[a];
+                int side;
+                if (m == Mode::Stick) {
+                    side = 1;  // in the plane: drawn over the strip
+                } else {
+                    const bool above = o.v[a] + o.v[b] > 0;
+                    side = above == eyeAbove_ ? 1 : 0;
+                }
+                const double f = (d[a] - dmin_) / dspan_;
+                const int bin = std::clamp(static_cast<int>(f * look::depthBins), 0, look::depthBins - 1);
+                const int key = side * 1000 + bin * 10 + static_cast<int>(m);
+                if (decimate) {
+                    const auto pen = static_cast<std::uint8_t>(
+                        1 + ((side * look::depthBins + bin) * 2 + launched) * 3 + static_cast<int>(m));
+                    const QPointF delta = s[b] - s[a];
+                    const bool isShort = std::abs(delta.x()) + std::abs(delta.y()) <= 4.0 * cell;
+                    const long c0 = cellOf(s[a]), c1 = cellOf((s[a] + s[b]) / 2), c2 = cellOf(s[b]);
+                    if (isShort && c0 >= 0 && c1 >= 0 && c2 >= 0 && coverage[c0] == pen &&
+                        coverage[c1] == pen && coverage[c2] == pen) {
+                        flush();  // already drawn with this pen
+                        continue;
+                    }
+                    for (long c : {c0, c1, c2})
+                        if (c >= 0) coverage[static_cast<std::size_t>(c)] = pen;
+                }
+                if (key != curKey) {
+                    flush();
+                    curKey = key;
+                    cur << s[a];
+                }
+                cur << s[b];
+            }
+            flush();
+        }
+    }
+
+    void orbits(const Buckets& b, int side) {
+        for (int bin = look::depthBins - 1; bin >= 0; --bin)
+            for (int launched = 1; launched >= 0; --launched)
+                for (int m = 0; m < 3; ++m) {
+                    const auto& polys = b.polys[side][bin][launched][m];
+                    if (polys.empty()) continue;
+                    const QColor c = whiten(style::modeColor(static_cast<Mode>(m)), look::depthWhiten[bin]);
+                    const double w = style::trajectoryPenWidth * look::depthWidth[bin] *
+                                     (launched ? look::launchedWidth : look::mainWidth) * u_;
+                    QPen pen(c, w);
+                    pen.setCapStyle(Qt::FlatCap);
+                    pen.setJoinStyle(Qt::BevelJoin);
+                    p_->setPen(pen);
+                    for (const QPolygonF& poly : polys) p_->drawPolyline(poly);
+                }
+    }
+
+    void markers() {
+        if (!g_) return;
+        p_->setPen(QPen(Qt::white, 1.0 * u_));
+        p_->setBrush(style::stickMarker());
+        const double r = look::stickMarkerRadius * u_;
+        // One marker per spot: a converged limit cycle sticks at the same place every period.
+        std::unordered_set<std::uint64_t> used;
+        for (const auto& o : g_->orbits) {
+            const std::size_t n = o.stickEntries.size();
+            const std::size_t every = n > std::size_t(look::maxStickMarkers) ? n / look::maxStickMarkers + 1 : 1;
+            for (std::size_t i = 0; i < n; i += every) {
+                const QPointF c = at(o.stickEntries[i]);
+                const auto cx = static_cast<std::int64_t>(std::floor(c.x() / (2 * r)));
+                const auto cy = static_cast<std::int64_t>(std::floor(c.y() / (2 * r)));
+                if (!used.insert((static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy)).second)
+                    continue;
+                p_->drawEllipse(c, r, r);
+            }
+        }
+        const double rs = look::startMarkerRadius * u_;
+        for (const auto& o : g_->orbits) {
+            if (!o.hasStart) continue;
+            const QPointF c = at(o.start);
+            p_->setBrush(Qt::NoBrush);
+            p_->setPen(QPen(Qt::white, 4.0 * u_));
+            p_->drawEllipse(c, rs, rs);
+            p_->setPen(QPen(o.launched ? style::launchedAccent() : QColor(Qt::black), 2.0 * u_));
+            p_->drawEllipse(c, rs, rs);
+        }
+        p_->setBrush(Qt::NoBrush);
+    }
+
+    // Ticks, tick labels and the axis title of each axis, on the silhouette edge of the box that
+    // is lowest on screen (y and x) or leftmost (v).
+    void axes() {
+        static const QString titles[3] = {QStringLiteral("y = \u222Bx dt (m\u00b7s)"), QStringLiteral("x (m)"),
+                                          QStringLiteral("v (m/s)")};
+        const QPointF centre = at(Vector3d::Zero());
+        std::vector<QRectF> placed;  // tick labels of all axes: none may overlap another
+        for (int a = 0; a < 3; ++a) {
+            const int b = (a + 1) % 3, c = (a + 2) % 3;
+            int bestB = -1, bestC = -1;
+            bool found = false;
+            double bestScore = -std::numeric_limits<double>::infinity();
+            // Silhouette edges first; when the view is along an axis there may be none.
+            for (int pass = 0; pass < 2 && !found; ++pass) {
+                for (int sb : {-1, 1})
+                    for (int sc : {-1, 1}) {
+                        const bool silhouette = pr_.faceFront(b, sb) != pr_.faceFront(c, sc);
+                        if (pass == 0 && !silhouette) continue;
+                        const QPointF mid = at(edgePoint(a, 0, sb, sc));
+                        const double score = a == 2 ? -mid.x() : mid.y();
+                        if (score > bestScore) bestScore = score, bestB = sb, bestC = sc, found = true;
+                    }
+            }
+            const AxisScale& s = g_ ? g_->axis[a] : AxisScale();
+            const std::vector<double> fallbackTicks{-1.0, 0.0, 1.0};
+            const std::vector<double>& ticks = g_ ? s.ticks : fallbackTicks;
+            Vector3d outward = Vector3d::Zero();
+            outward[b] = bestB;
+            outward[c] = bestC;
+            const QPointF mid = at(edgePoint(a, 0, bestB, bestC));
+            QPointF dir = unit(at(edgePoint(a, 0, bestB, bestC) + 0.1 * outward) - mid);
+            // Keep the labels off the box: the direction must also point away from its centre.
+            if (QPointF::dotProduct(dir, mid - centre) < 0) dir = unit(mid - centre);
+
+            p_->setPen(QPen(look::backEdge, 1.2 * u_));
+            double maxExtent = 0.0;
+            for (double tv : ticks) {
+                const double t = g_ ? s.toUnit(tv) : tv;
+                const QPointF q = at(edgePoint(a, t, bestB, bestC));
+                p_->setPen(QPen(look::backEdge, 1.2 * u_));
+                p_->drawLine(q, q + dir * look::tickLength * u_);
+                if (!g_) continue;
+                const QString label = formatTick(tv, s);
+                const QSizeF sz = measure(label, f_.tick, p_->device());
+                const double ext = extentAlong(sz, dir);
+                const QPointF lc = q + dir * ((look::tickLength + look::labelGap) * u_ + ext);
+                const QRectF r = centredRect(lc, sz).adjusted(-2 * u_, -1 * u_, 2 * u_, 1 * u_);
+                bool overlaps = false;
+                for (const QRectF& o : placed) overlaps = overlaps || o.intersects(r);
+                if (overlaps) continue;
+                placed.push_back(r);
+                maxExtent = std::max(maxExtent, 2 * ext);
+                p_->setPen(look::text);
+                drawLabelCentred(p_, lc, label, f_.tick);
+            }
+            const QSizeF ts = measure(titles[a], f_.axisTitle, p_->device());
+            const QPointF tc = mid + dir * ((look::tickLength + 2 * look::labelGap + 4) * u_ + maxExtent +
+                                            extentAlong(ts, dir));
+            p_->setPen(look::text);
+            drawLabelCentred(p_, tc, titles[a], f_.axisTitle);
+        }
+    }
+
+private:
+    QPainter* p_;
+    const Projector& pr_;
+    const Phase3DView::Geometry* g_;
+    const Fonts& f_;
+    double u_;
+    double dmin_ = 0.0, dspan_ = 1.0;
+    int back_[3] = {-1, -1, -1};
+    bool eyeAbove_ = true;
+    std::optional<QPointF> equilibriumLabel_;  // drawn with the other plane labels, over the orbits
+};
+
+void drawLegend(QPainter* p, const QRectF& r, const std::vector<LegendEntry>& entries, const QFont& font,
+                double u) {
+    p->setPen(QPen(QColor(0xC8, 0xC8, 0xC8), 1.0 * u));
+    p->setBrush(QColor(255, 255, 255, 235));
+    p->drawRoundedRect(r, 4 * u, 4 * u);
+    const QFontMetricsF fm(font, p->device());
+    const double rowH = fm.height() * 1.25;
+    double y = r.top() + 5 * u + rowH / 2;
+    for (const auto& e : entries) {
+        const QPointF a(r.left() + 10 * u, y), b(r.left() + 34 * u, y), c = (a + b) / 2;
+        switch (e.kind) {
+        case LegendEntry::Line: {
+            QPen pen(e.color, style::trajectoryPenWidth * 1.5 * u);
+            pen.setCapStyle(Qt::RoundCap);
+            p->setPen(pen);
+            p->drawLine(a, b);
+            break;
+        }
+        case LegendEntry::ThickLine: {
+            QPen pen(e.color, style::equilibriumPenWidth * u);
+            pen.setCapStyle(Qt::FlatCap);
+            p->setPen(pen);
+            p->drawLine(a, b);
+            break;
+        }
+        case LegendEntry::Dot:
+            p->setPen(QPen(Qt::white, 1.0 * u));
+            p->setBrush(e.color);
+            p->drawEllipse(c, look::stickMarkerRadius * u, look::stickMarkerRadius * u);
+            break;
+        case LegendEntry::Ring:
+            p->setBrush(Qt::NoBrush);
+            p->setPen(QPen(e.color, 2.0 * u));
+            p->drawEllipse(c, look::startMarkerRadius * u, look::startMarkerRadius * u);
+            break;
+        case LegendEntry::Swatch:
+            p->setPen(QPen(style::stickingBandBorder(), 1.2 * u));
+            p->setBrush(e.color);
+            p->drawRect(QRectF(a.x(), y - 6 * u, b.x() - a.x(), 12 * u));
+            break;
+        }
+        p->setBrush(Qt::NoBrush);
+        p->setPen(look::text);
+        const QSizeF s = measure(e.label, font, p->device());
+        drawLabelCentred(p, QPointF(r.left() + 42 * u + s.width() / 2, y), e.label, font);
+        y += rowH;
+    }
+}
+
+bool fail(QString* error, const QString& message) {
+    if (error) *error = message;
+    return false;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Phase3DView
+// ---------------------------------------------------------------------------------------------
+Phase3DView::Phase3DView(QWidget* parent) : View(parent) {
+    setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setCursor(Qt::OpenHandCursor);
+    setToolTip(tr("Drag or arrow keys: rotate \u00b7 wheel or +/\u2212: zoom \u00b7 double-click or Home: "
+                  "reset view \u00b7 P: perspective/orthographic \u00b7 Shift+click: launch a trajectory "
+                  "from that point of the v = 0 plane"));
+}
+
+Phase3DView::~Phase3DView() = default;
+
+void Phase3DView::setScene(const ScenePtr& scene) {
+    scene_ = scene;
+    geometry_ = scene ? buildGeometry(*scene) : nullptr;
+    update();
+}
+
+void Phase3DView::setLegendVisible(bool visible) {
+    if (visible == legendVisible_) return;
+    legendVisible_ = visible;
+    update();
+}
+
+void Phase3DView::resetZoom() { setCamera(Camera3D::defaultView()); }
+
+void Phase3DView::setCamera(const Camera3D& camera) {
+    if (camera == camera_) return;
+    camera_ = camera;
+    update();
+}
+
+void Phase3DView::render(QPainter* painter, const QRectF& rect, double dpi) const {
+    QElapsedTimer timer;
+    timer.start();
+    if (!(dpi > 0)) dpi = look::referenceDpi;
+    const double u = dpi / look::referenceDpi;
+    const Fonts fonts(dpi);
+    const Geometry* g = geometry_.get();
+
+    painter->save();
+    painter->setClipRect(rect);
+    painter->fillRect(rect, look::background);
+    painter->setRenderHint(QPainter::Antialiasing, true);
+    painter->setRenderHint(QPainter::TextAntialiasing, true);
+
+    const Layout layout = computeLayout(rect, u, fonts, g, legendVisible_, painter->device());
+    const Projector pr(camera_, layout.cube, look::fitRadius);
+    Painter pt(painter, pr, g, fonts, u);
+
+    pt.backPlanes();
+    pt.boxEdges();
+    std::size_t drawn = 0;
+    Painter::Buckets buckets;
+    const bool decimate = g && g->samples > decimationThreshold;
+    pt.collectOrbits(decimate, rect, &buckets, &drawn);
+    pt.orbits(buckets, 0);  // the far side of the v = 0 plane, seen through the strip
+    pt.plane();
+    pt.equilibrium();
+    pt.orbits(buckets, 1);  // in the plane and on the near side
+    pt.markers();
+    pt.planeLabels();
+    pt.axes();
+
+    // Title, subtitle, legend, notes.
+    painter->setPen(look::text);
+    painter->setFont(fonts.title);
+    const QFontMetricsF ft(fonts.title, painter->device()), fs(fonts.subtitle, painter->device());
+    painter->drawText(QPointF(layout.title.left(), layout.title.top() + ft.ascent()), viewTitle());
+    if (g) {
+        painter->setFont(fonts.subtitle);
+        painter->setPen(look::subtleText);
+        const double y1 = layout.title.top() + ft.height() + 2 * u + fs.ascent();
+        painter->drawText(QPointF(layout.title.left(), y1), g->subtitle);
+        if (!g->warning.isEmpty()) {
+            painter->setPen(look::warning);
+            painter->drawText(QPointF(layout.title.left(), y1 + fs.height()), g->warning);
+        }
+    }
+    if (legendVisible_) drawLegend(painter, layout.legend, legendEntries(g), fonts.legend, u);
+    if (!layout.note.isEmpty()) {
+        painter->setPen(QPen(look::noteBorder, 1.0 * u));
+        painter->setBrush(look::noteFill);
+        painter->drawRoundedRect(layout.note, 4 * u, 4 * u);
+        painter->setPen(look::text);
+        drawLabelCentred(painter, layout.note.center(), pdNote(), fonts.legend);
+    }
+    if (!g || g->samples == 0) {
+        painter->setPen(look::subtleText);
+        drawLabelCentred(painter, layout.cube.center(), tr("No trajectory to show yet"), fonts.axisTitle);
+    }
+    painter->restore();
+
+    stats_.samples = g ? g->samples : 0;
+    stats_.drawn = drawn;
+    stats_.milliseconds = timer.nsecsElapsed() / 1e6;
+}
+
+QImage Phase3DView::renderImage(QSize sizePx) const {
+    if (sizePx.isEmpty()) return QImage();
+    QImage image(sizePx, QImage::Format_RGB32);
+    image.fill(look::background);
+    const int dpm = qRound(look::referenceDpi / 0.0254);
+    image.setDotsPerMeterX(dpm);
+    image.setDotsPerMeterY(dpm);
+    QPainter painter(&image);
+    render(&painter, QRectF(QPointF(0, 0), QSizeF(sizePx)), look::referenceDpi);
+    painter.end();
+    return image;
+}
+
+bool Phase3DView::exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const {
+    const QString suffix = QFileInfo(fileName).suffix().toLower();
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") && suffix != QLatin1String("pdf"))
+        return fail(error, tr("cannot export to \"%1\": unknown format \"%2\" (use .png, .svg or .pdf)")
+                               .arg(fileName, suffix.isEmpty() ? tr("no suffix") : suffix));
+    if (sizePx.width() <= 0 || sizePx.height() <= 0 || sizePx.width() > 20000 || sizePx.height() > 20000)
+        return fail(error, tr("cannot export to \"%1\": size %2x%3 px is outside 1..20000")
+                               .arg(fileName).arg(sizePx.width()).arg(sizePx.height()));
+    const double res = dpi > 0 ? dpi : look::referenceDpi;
+
+    QSaveFile file(fileName);  // written to a temporary file, renamed on commit: never partial
+    if (!file.open(QIODevice::WriteOnly))
+        return fail(error, tr("cannot write \"%1\": %2").arg(fileName, file.errorString()));
+    const QRectF target(QPointF(0, 0), QSizeF(sizePx));
+
+    if (suffix == QLatin1String("png")) {
+        QImage image(sizePx, QImage::Format_RGB32);
+        image.fill(look::background);
+        image.setDotsPerMeterX(qRound(res / 0.0254));
+        image.setDotsPerMeterY(qRound(res / 0.0254));
+        QPainter painter(&image);
+        render(&painter, target, res);
+        painter.end();
+        if (!image.save(&file, "PNG")) {
+            file.cancelWriting();
+            return fail(error, tr("cannot encode PNG \"%1\"").arg(fileName));
+        }
+    } else if (suffix == QLatin1String("svg")) {
+        QSvgGenerator svg;
+        svg.setOutputDevice(&file);
+        svg.setSize(sizePx);
+        svg.setViewBox(target);
+        svg.setResolution(qRound(res));
+        svg.setTitle(viewTitle());
+        svg.setDescription(tr("stick-slip explorer: %1").arg(viewName()));
+        QPainter painter;
+        if (!painter.begin(&svg)) {
+            file.cancelWriting();
+            return fail(error, tr("cannot start SVG output \"%1\"").arg(fileName));
+        }
+        render(&painter, target, res);
+        painter.end();
+    } else {
+        QPdfWriter pdf(&file);
+        pdf.setResolution(qRound(res));
+        pdf.setCreator(QStringLiteral("stick-slip explorer"));
+        pdf.setTitle(viewTitle());
+        const QSizeF mm(sizePx.width() * 25.4 / res, sizePx.height() * 25.4 / res);
+        pdf.setPageSize(QPageSize(mm, QPageSize::Millimeter, QString(), QPageSize::ExactMatch));
+        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+        QPainter painter;
+        if (!painter.begin(&pdf)) {
+            file.cancelWriting();
+            return fail(error, tr("cannot start PDF output \"%1\"").arg(fileName));
+        }
+        // The page is sizePx at `res` up to rounding of the page size: map sizePx onto it.
+        painter.scale(pdf.width() / double(sizePx.width()), pdf.height() / double(sizePx.height()));
+        render(&painter, target, res);
+        painter.end();
+    }
+    if (!file.commit())
+        return fail(error, tr("cannot write \"%1\": %2").arg(fileName, file.errorString()));
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Interaction
+// ---------------------------------------------------------------------------------------------
+namespace {
+constexpr double kDegreesPerPixel = 0.4;
+constexpr double kKeyStepDeg = 5.0;
+constexpr double kZoomPerNotch = 1.15;
+constexpr int kClickSlopPx = 4;
+}  // namespace
+
+void Phase3DView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    render(&painter, QRectF(rect()), logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi);
+}
+
+void Phase3DView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton) return View::mousePressEvent(event);
+    dragging_ = true;
+    dragMoved_ = false;
+    pressPos_ = lastPos_ = event->position().toPoint();
+    setCursor(Qt::ClosedHandCursor);
+    event->accept();
+}
+
+void Phase3DView::mouseMoveEvent(QMouseEvent* event) {
+    if (!dragging_) return View::mouseMoveEvent(event);
+    const QPoint pos = event->position().toPoint();
+    if ((pos - pressPos_).manhattanLength() > kClickSlopPx) dragMoved_ = true;
+    if (dragMoved_) {
+        const QPoint d = pos - lastPos_;
+        Camera3D c = camera_;
+        // The scene turns with the mouse: dragging right turns it right, dragging down tilts its
+        // near side down (the camera rises).
+        c.rotate(-d.x() * kDegreesPerPixel, d.y() * kDegreesPerPixel);
+        setCamera(c);
+        lastPos_ = pos;
+    }
+    event->accept();
+}
+
+void Phase3DView::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton || !dragging_) return View::mouseReleaseEvent(event);
+    dragging_ = false;
+    setCursor(Qt::OpenHandCursor);
+    if (!dragMoved_ && (event->modifiers() & Qt::ShiftModifier)) launchAt(event->position());
+    event->accept();
+}
+
+void Phase3DView::mouseDoubleClickEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton) return View::mouseDoubleClickEvent(event);
+    resetZoom();
+    event->accept();
+}
+
+void Phase3DView::wheelEvent(QWheelEvent* event) {
+    const double notches = event->angleDelta().y() / 120.0;
+    if (notches == 0.0) return View::wheelEvent(event);
+    Camera3D c = camera_;
+    c.zoom(std::pow(kZoomPerNotch, notches));
+    setCamera(c);
+    event->accept();
+}
+
+void Phase3DView::keyPressEvent(QKeyEvent* event) {
+    Camera3D c = camera_;
+    switch (event->key()) {
+    case Qt::Key_Left: c.rotate(kKeyStepDeg, 0); break;
+    case Qt::Key_Right: c.rotate(-kKeyStepDeg, 0); break;
+    case Qt::Key_Up: c.rotate(0, kKeyStepDeg); break;
+    case Qt::Key_Down: c.rotate(0, -kKeyStepDeg); break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal: c.zoom(kZoomPerNotch); break;
+    case Qt::Key_Minus: c.zoom(1.0 / kZoomPerNotch); break;
+    case Qt::Key_Home: c = Camera3D::defaultView(); break;
+    case Qt::Key_P: c.perspective = !c.perspective; break;
+    default: return View::keyPressEvent(event);
+    }
+    setCamera(c);
+    event->accept();
+}
+
+void Phase3DView::launchAt(const QPointF& devicePos) {
+    if (!geometry_) return;
+    const double dpi = logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi;
+    const Fonts fonts(dpi);
+    const Layout layout = computeLayout(QRectF(rect()), dpi / look::referenceDpi, fonts, geometry_.get(), legendVisible_, this);
+    const Projector pr(camera_, layout.cube, look::fitRadius);
+    Vector3d o, d;
+    pr.ray(devicePos, &o, &d);
+    const double z = geometry_->planeZ;
+    if (std::abs(d[2]) < 1e-9) return;
+    const double s = (z - o[2]) / d[2];
+    if (s <= 0) return;
+    const Vector3d q = o + s * d;
+    if (std::abs(q[0]) > 1.0 || std::abs(q[1]) > 1.0) return;  // outside the box
+    emit launchRequested(State(geometry_->axis[0].fromUnit(q[0]), geometry_->axis[1].fromUnit(q[1]), 0.0));
+}
+
+}  // namespace stickslip::ui
