@@ -1,0 +1,31 @@
+# stickslip: the command line (simulate, map, tables). Plain C++17 on the core: no Qt, so that
+# the process starts fast (simulate's 200,000-row CSV has a 40 ms budget).
+add_executable(stickslip
+  main.cpp
+  arguments.cpp
+  command_map.cpp
+  command_simulate.cpp
+  command_tables.cpp
+  csv_export.cpp
+  json_writer.cpp
+  map_report.cpp
+  model_options.cpp
+  number_format.cpp
+  output_file.cpp
+  text_table.cpp
+  usage.cpp
+)
+# No Qt in this target, so nothing for AUTOMOC/AUTOUIC/AUTORCC to do (qt_standard_project_setup
+# turns them on everywhere).
+set_target_properties(stickslip PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+find_package(Threads REQUIRED)
+target_link_libraries(stickslip PRIVATE stickslip_core Threads::Threads)
+if(TARGET stickslip_warnings)
+  target_link_libraries(stickslip PRIVATE stickslip_warnings)
+endif()
+set(_stickslip_version "${PROJECT_VERSION}")
+if(NOT _stickslip_version)
+  set(_stickslip_version "0.0.0")
+endif()
+target_compile_definitions(stickslip PRIVATE STICKSLIP_VERSION="${_stickslip_version}")
+install(TARGETS stickslip RUNTIME DESTINATION bin)

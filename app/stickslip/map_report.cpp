@@ -1,0 +1,145 @@
+#include "map_report.h"
+
+#include "json_writer.h"
+#include "number_format.h"
+#include "text_table.h"
+
+#include <cmath>
+
+namespace stickslip::cli {
+namespace {
+
+std::string g(double v, int digits = 6) { return significant(v, digits); }
+
+int returnedCount(const MapResult& r) {
+    int n = 0;
+    for (const MapPoint& point : r.points) n += point.returned ? 1 : 0;
+    return n;
+}
+
+}  // namespace
+
+void writeParametersJson(JsonWriter& json, const Parameters& p, const SimulationOptions& o) {
+    json.key("parameters").beginObject();
+    json.field("model", name(p.law))
+        .field("control", name(p.control))
+        .field("formulation", name(p.formulation))
+        .field("integrator", name(resolveIntegrator(p, o.integrator)))
+        .field("step", o.step)
+        .field("m", p.m)
+        .field("fs", p.Fs)
+        .field("fk", p.Fk)
+        .field("b", p.b)
+        .field("v0", p.v0)
+        .field("kp", p.Kp)
+        .field("ki", p.Ki)
+        .field("kd", p.Kd)
+        .field("alpha", p.alpha);
+    json.endObject();
+}
+
+void writeMapResultJson(JsonWriter& json, const MapResult& result) {
+    json.key("points").beginArray();
+    for (const MapPoint& point : result.points) {
+        json.beginObject(true).field("x", point.x);
+        if (point.returned) json.field("next", point.next);
+        else json.key("next").null().field("returned", false);
+        json.endObject();
+    }
+    json.endArray();
+
+    const QuadraticFit& fit = result.fit;
+    const auto ifFit = [&](double v) { return fit.valid ? std::optional<double>(v) : std::nullopt; };
+    json.key("fit").beginObject(true);
+    json.field("a0", ifFit(fit.a0))
+        .field("a1", ifFit(fit.a1))
+        .field("a2", ifFit(fit.a2))
+        .field("max_residual", ifFit(fit.maxResidual));
+    json.endObject();
+
+    const FitFixedPoint& ffp = result.fitFixed;
+    const auto ifFound = [&](double v) { return ffp.found ? std::optional<double>(v) : std::nullopt; };
+    json.key("fit_fixed_point").beginObject(true);
+    json.field("x", ifFound(ffp.x)).field("epsilon", ifFound(ffp.epsilon));
+    json.endObject();
+
+    json.key("fixed_points").beginArray();
+    for (const FixedPoint& fp : result.fixedPoints) {
+        json.beginObject(true).field("x", fp.x).field("slope", fp.slope).field("stable", fp.stable);
+        json.endObject();
+    }
+    json.endArray();
+}
+
+std::string modelSummary(const Parameters& p, const SimulationOptions& o) {
+    std::string text = std::string(title(p.law)) + ", " +
+                       (p.control == Control::PID ? "PID" : "PD") + " control, " +
+                       std::string(title(p.formulation));
+    if (p.formulation == Formulation::KarnoppBand) text += " (α = " + g(p.alpha) + " m/s)";
+    const Integrator integrator = resolveIntegrator(p, o.integrator);
+    text += ", " + std::string(title(integrator));
+    text += integrator == Integrator::RK4 ? ", h = " : ", samples every ";
+    text += g(o.step) + " s";
+    return text;
+}
+
+std::string fixedPointsSummary(const std::vector<FixedPoint>& fixedPoints, int digits) {
+    if (fixedPoints.empty()) return "none found";
+    std::string text;
+    for (const FixedPoint& fp : fixedPoints) {
+        if (!text.empty()) text += "; ";
+        text += g(fp.x, digits) + " (slope " + g(fp.slope, 3) + ", " +
+                (fp.stable ? "stable" : "unstable") + ")";
+    }
+    return text;
+}
+
+std::string mapReportText(const MapResult& r) {
+    const Parameters& p = r.parameters;
+    std::string out = "Iteration map x_i → x_{i+1}: " + modelSummary(p, r.options.simulation) + "\n";
+    out += "  m = " + g(p.m) + " kg, F_s = " + g(p.Fs) + " N, F_k = " + g(p.Fk) + " N, b = " +
+           g(p.b) + " N·s/m, v_0 = " + g(p.v0) + " m/s, K_p = " + g(p.Kp) + " N/m, K_i = " +
+           g(p.Ki) + " N/(m·s), K_d = " + g(p.Kd) + " N·s/m\n";
+    out += "  " + std::to_string(r.points.size()) + " points x_i in [" + g(r.options.from) + ", " +
+           g(r.options.to) + "] m, " + std::to_string(returnedCount(r)) + " returned to S1\n\n";
+
+    TextTable points({"x_i (m)", "x_{i+1} (m)", "x_{i+1} − x_i (m)", "fit residual (m)"});
+    for (const MapPoint& point : r.points) {
+        if (!point.returned) {
+            points.addRow({g(point.x), "no return", "", ""});
+            continue;
+        }
+        points.addRow({g(point.x), g(point.next), g(point.next - point.x, 4),
+                       r.fit.valid ? g(point.next - r.fit(point.x), 3) : ""});
+    }
+    out += points.render();
+
+    out += "\nQuadratic fit x_{i+1} = a0 + a1·x_i + a2·x_i²\n";
+    if (r.fit.valid) {
+        out += "  a0 = " + g(r.fit.a0, 4) + " m, a1 = " + g(r.fit.a1, 4) + ", a2 = " +
+               g(r.fit.a2, 4) + " 1/m, largest |residual| = " + g(r.fit.maxResidual, 3) + " m\n";
+    } else {
+        out += "  not available (fewer than three points returned)\n";
+    }
+    out += "\nFixed point of the fit (iterated to 1e-9, ε from the residual band)\n";
+    if (r.fitFixed.found) {
+        out += "  x = " + g(r.fitFixed.x, 4) + " ± " + g(r.fitFixed.epsilon, 3) + " m\n";
+    } else {
+        out += "  none found\n";
+    }
+
+    out += "\nFixed points of the map (roots of map(x) − x; |slope| < 1 is a stable limit cycle)\n";
+    if (r.fixedPoints.empty()) {
+        out += "  none in the range\n";
+    } else {
+        TextTable fixed({"x (m)", "slope", "stability"},
+                        {TextTable::Align::Right, TextTable::Align::Right, TextTable::Align::Left});
+        for (const FixedPoint& fp : r.fixedPoints)
+            fixed.addRow({g(fp.x), g(fp.slope, 4), fp.stable ? "stable" : "unstable"});
+        out += fixed.render();
+    }
+    if (r.cancelled) out += "\n(cancelled before the end)\n";
+    return out;
+}
+
+}  // namespace stickslip::cli

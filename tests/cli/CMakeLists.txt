@@ -1,0 +1,23 @@
+# Tests of the stickslip command line. tst_cli runs the real executable through QProcess;
+# tst_cli_number_format checks the fast CSV number formatting against printf.
+add_executable(tst_cli tst_cli.cpp cli_tolerances.h)
+target_link_libraries(tst_cli PRIVATE Qt6::Core Qt6::Test stickslip_core)
+target_compile_definitions(tst_cli PRIVATE STICKSLIP_EXE="$<TARGET_FILE:stickslip>")
+add_dependencies(tst_cli stickslip)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_cli PRIVATE stickslip_warnings)
+endif()
+add_test(NAME cli COMMAND tst_cli)
+# `tables` recomputes 18 iteration maps.
+set_tests_properties(cli PROPERTIES TIMEOUT 900 LABELS cli)
+
+add_executable(tst_cli_number_format tst_cli_number_format.cpp
+  ${PROJECT_SOURCE_DIR}/app/stickslip/number_format.cpp
+  ${PROJECT_SOURCE_DIR}/app/stickslip/arguments.cpp)
+target_include_directories(tst_cli_number_format PRIVATE ${PROJECT_SOURCE_DIR}/app/stickslip)
+target_link_libraries(tst_cli_number_format PRIVATE Qt6::Core Qt6::Test stickslip_core)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_cli_number_format PRIVATE stickslip_warnings)
+endif()
+add_test(NAME cli_number_format COMMAND tst_cli_number_format)
+set_tests_properties(cli_number_format PROPERTIES LABELS cli)
