@@ -30,11 +30,11 @@ const std::vector<Preset>& presets() {
         }
         Preset fig4;
         fig4.name = "fig4-pd";
-        fig4.description = "Fig. 4: PD control (Kd = 1), trajectories spiral clockwise into E_PD";
+        fig4.description = "Fig. 4: PD control (Kd = 0.5), the trajectory spirals clockwise into E_PD";
         fig4.parameters.control = Control::PD;
-        fig4.parameters.Kd = 1.0;
-        fig4.initialState = State(0.0, 1.0, 0.0);
-        fig4.simulation.tEnd = 10.0;
+        fig4.parameters.Kd = 0.5;
+        fig4.initialState = State(0.0, 3.0, 0.0);
+        fig4.simulation.tEnd = 15.0;
         v.push_back(fig4);
         Preset fig6;
         fig6.name = "fig6-pid";

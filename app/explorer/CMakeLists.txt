@@ -1,0 +1,18 @@
+# stickslip-explorer: the window, or one view rendered headless (--export).
+add_executable(stickslip-explorer
+  main.cpp
+  explorer_options.cpp
+  explorer_options.h
+  ${PROJECT_SOURCE_DIR}/resources/stickslip-explorer.qrc
+)
+set_target_properties(stickslip-explorer PROPERTIES AUTORCC ON AUTOMOC ON)
+target_include_directories(stickslip-explorer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stickslip-explorer PRIVATE stickslip_ui)
+if(TARGET stickslip_warnings)
+  target_link_libraries(stickslip-explorer PRIVATE stickslip_warnings)
+endif()
+install(TARGETS stickslip-explorer RUNTIME DESTINATION bin)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/stickslip-explorer.desktop
+        DESTINATION share/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/stickslip-explorer.svg
+        DESTINATION share/icons/hicolor/scalable/apps)

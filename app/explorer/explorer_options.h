@@ -1,0 +1,50 @@
+// The command line of stickslip-explorer: parsed with QCommandLineParser before any QApplication
+// exists (so that headless runs can pick the offscreen platform first), values checked through
+// core's parse*() and validate().
+//
+//   stickslip-explorer [--preset NAME] [model options]                      the window
+//   stickslip-explorer --export FILE --view NAME [--preset NAME] [--size WxH] [--dpi N]
+//                      [model options]                                      one view, headless
+//   stickslip-explorer --list-presets | --list-views
+//
+// Model options, exactly as the stickslip command line: --model coulomb|stiction|exponential
+// --control pid|pd --formulation karnopp|ideal --integrator auto|rk4|dopri5|exact --step H --m
+// --fs --fk --b --v0 --kp --ki --kd --alpha, plus --ic Y,X,V and --t-end T. --preset is applied
+// first, then the explicit options.
+#pragma once
+
+#include "core/parameters.h"
+#include "core/presets.h"
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace stickslip::explorer {
+
+struct ExplorerOptions {
+    enum class Mode { Window, Export, ListPresets, ListViews, Help, Version };
+    Mode mode = Mode::Window;
+
+    QString preset;  // empty: Table 2 ("table2")
+    Parameters parameters;
+    SimulationOptions simulation;
+    State initialState = State(0.0, 0.2, 0.0);
+
+    QString exportFile;
+    QString view;
+    QSize size = QSize(1600, 1000);
+    int dpi = 96;
+
+    QString screenshot;          // hidden: grab the window after the first scene, then quit
+    bool platformGiven = false;  // -platform NAME on the command line
+    QString helpText;
+};
+
+// Parses argv (argv[0] included). On bad input returns nullopt with *error set to one line without
+// the program name ("unknown --model 'foo' (expected ...)").
+std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments, QString* error);
+
+}  // namespace stickslip::explorer

@@ -1,0 +1,30 @@
+# UI tests: the model, worker, panels and window (tst_explorer), the stickslip-explorer executable
+# (tst_explorer_cli), and a benchmark that is built but not run by ctest (bench_redraw).
+add_executable(tst_explorer tst_explorer.cpp)
+target_link_libraries(tst_explorer PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_explorer PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_explorer COMMAND tst_explorer)
+set_tests_properties(tst_explorer PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 600)
+
+if(TARGET stickslip-explorer)
+  add_executable(tst_explorer_cli tst_explorer_cli.cpp)
+  target_link_libraries(tst_explorer_cli PRIVATE stickslip_ui Qt6::Test)
+  if(TARGET stickslip_warnings)
+    target_link_libraries(tst_explorer_cli PRIVATE stickslip_warnings)
+  endif()
+  add_dependencies(tst_explorer_cli stickslip-explorer)
+  add_test(NAME tst_explorer_cli COMMAND tst_explorer_cli $<TARGET_FILE:stickslip-explorer>)
+  set_tests_properties(tst_explorer_cli PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+    LABELS "ui;cli"
+    TIMEOUT 600)
+endif()
+
+# Not in ctest: timings depend on the machine. Run bin/bench_redraw (offscreen or under xvfb).
+add_executable(bench_redraw bench_redraw.cpp)
+target_link_libraries(bench_redraw PRIVATE stickslip_ui Qt6::Test)

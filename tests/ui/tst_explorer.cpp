@@ -1,0 +1,570 @@
+// The explorer's model, worker, panels and window, under QT_QPA_PLATFORM=offscreen.
+#include "ui/analysispanel.h"
+#include "ui/computeworker.h"
+#include "ui/explorermodel.h"
+#include "ui/exportdialog.h"
+#include "ui/mainwindow.h"
+#include "ui/parameterpanel.h"
+#include "ui/view.h"
+#include "ui/views/plotview.h"
+
+#include "core/presets.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_series_data.h>
+
+#include <QClipboard>
+#include <QComboBox>
+#include <QGuiApplication>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QImage>
+#include <QJsonDocument>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardItemModel>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace stickslip;
+using namespace stickslip::ui;
+
+Q_DECLARE_METATYPE(stickslip::State)
+
+namespace {
+
+constexpr int computeTimeoutMs = 30000;
+
+// Waits until the model has delivered the complete result of its newest request.
+bool waitIdle(ExplorerModel& m, int timeoutMs = computeTimeoutMs) {
+    QElapsedTimer clock;
+    clock.start();
+    // A change may sit in the merge timer: let it fire first.
+    QCoreApplication::processEvents();
+    while ((m.busy() || !m.scene() || m.scene()->generation != m.requestedGeneration()) &&
+           clock.elapsed() < timeoutMs)
+        QTest::qWait(5);
+    return !m.busy() && m.scene() && m.scene()->generation == m.requestedGeneration();
+}
+
+// A fingerprint of every curve a plot view draws (sample count and sums).
+double curveSignature(View* view) {
+    auto* pv = qobject_cast<PlotView*>(view);
+    if (!pv) return std::nan("");
+    double sum = 0.0;
+    for (QwtPlotItem* item : pv->plot()->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+        auto* curve = static_cast<QwtPlotCurve*>(item);
+        const size_t n = curve->dataSize();
+        sum += double(n);
+        for (size_t i = 0; i < n; i += 7) {
+            const QPointF p = curve->sample(i);
+            sum += p.x() * 1.7 + p.y() * 0.3;
+        }
+    }
+    return sum;
+}
+
+bool sameState(const State& a, const State& b) { return (a - b).norm() == 0.0; }
+
+}  // namespace
+
+class TstExplorer : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() {
+        qRegisterMetaType<stickslip::ui::ScenePtr>("stickslip::ui::ScenePtr");
+        qRegisterMetaType<stickslip::State>("stickslip::State");
+    }
+
+    void modelStartsWithTable2() {
+        ExplorerModel m;
+        QSignalSpy spy(&m, &ExplorerModel::sceneChanged);
+        QVERIFY(waitIdle(m));
+        QVERIFY(spy.count() >= 1);
+        QCOMPARE(m.presetName(), QStringLiteral("table2"));
+        const ScenePtr s = m.scene();
+        QVERIFY(s->main.size() > 1000);
+        QCOMPARE(s->parameters.Ki, 100.0);
+        QCOMPARE(s->linear.eigenvalues.size(), std::size_t(3));
+        QVERIFY(!m.stopReasonText().isEmpty());
+        QVERIFY(!s->map);  // no view asked for it
+    }
+
+    void burstOfChangesIsOneRequest() {
+        ExplorerModel m;
+        QVERIFY(waitIdle(m));
+        const unsigned long before = m.requestedGeneration();
+        for (int i = 0; i < 20; ++i) QVERIFY(m.setValue(QStringLiteral("Ki"), 50.0 + i));
+        QVERIFY(waitIdle(m));
+        QCOMPARE(m.requestedGeneration(), before + 1);
+        QCOMPARE(m.scene()->parameters.Ki, 69.0);
+    }
+
+    void sliderChangesParameterAndCurve() {
+        ExplorerModel m;
+        ParameterPanel panel(&m);
+        View* view = createView(QStringLiteral("phase-xv"));
+        QVERIFY(view);
+        connect(&m, &ExplorerModel::sceneChanged, view, &View::setScene);
+        QVERIFY(waitIdle(m));
+        const ScenePtr before = m.scene();
+        const double signatureBefore = curveSignature(view);
+        QVERIFY(std::isfinite(signatureBefore));
+
+        QSlider* slider = panel.slider(QStringLiteral("Ki"));
+        QVERIFY(slider);
+        QDoubleSpinBox* spin = panel.spinBox(QStringLiteral("Ki"));
+        slider->setValue(slider->value() - 200);  // K_i from 100 to about 40 (0..300 in 1000 steps)
+        QCOMPARE(m.parameters().Ki, spin->value());
+        QVERIFY(std::abs(m.parameters().Ki - 40.0) < 0.5);
+
+        QSignalSpy spy(&m, &ExplorerModel::sceneChanged);
+        QVERIFY(spy.wait(computeTimeoutMs));
+        QVERIFY(waitIdle(m));
+        const ScenePtr after = m.scene();
+        QVERIFY(after->generation > before->generation);
+        QCOMPARE(after->parameters.Ki, spin->value());
+        QVERIFY(after->main.x != before->main.x);
+        QVERIFY(curveSignature(view) != signatureBefore);
+
+        // The keyboard moves the real slider too.
+        slider->setFocus();
+        QTest::keyClick(slider, Qt::Key_PageUp);
+        QVERIFY(m.parameters().Ki > 40.0);
+        delete view;
+    }
+
+    void spinBoxDrivesSliderAndModel() {
+        ExplorerModel m;
+        ParameterPanel panel(&m);
+        QVERIFY(waitIdle(m));
+        QDoubleSpinBox* spin = panel.spinBox(QStringLiteral("alpha"));
+        QSlider* slider = panel.slider(QStringLiteral("alpha"));
+        const int position = slider->value();
+        spin->setValue(1e-5);  // logarithmic slider: two decades down from 1e-3
+        QCOMPARE(m.parameters().alpha, 1e-5);
+        QVERIFY(slider->value() < position);
+        // 1e-6..1e-1 is five decades over 1000 steps: 1e-5 is at 200.
+        QCOMPARE(slider->value(), 200);
+        slider->setValue(800);  // 1e-2
+        QVERIFY(std::abs(m.parameters().alpha - 1e-2) < 1e-12);
+        QVERIFY(std::abs(spin->value() - 1e-2) < 1e-12);
+    }
+
+    void programmaticChangesDoNotEcho() {
+        ExplorerModel m;
+        ParameterPanel panel(&m);
+        QVERIFY(waitIdle(m));
+        const unsigned long before = m.requestedGeneration();
+        QVERIFY(m.applyPreset(QStringLiteral("table4-b2")));
+        QCOMPARE(panel.spinBox(QStringLiteral("b"))->value(), 2.0);
+        // A programmatic setter shows in the panel too, without a second request.
+        QVERIFY(m.setValue(QStringLiteral("Kd"), 12.5));
+        QCOMPARE(panel.spinBox(QStringLiteral("Kd"))->value(), 12.5);
+        QCOMPARE(panel.slider(QStringLiteral("Kd"))->value(), 125);
+        QVERIFY(m.setValue(QStringLiteral("Kd"), 10.0));
+        QVERIFY(waitIdle(m));
+        // One request for the preset; the panel's updates were not sent back as changes.
+        QCOMPARE(m.requestedGeneration(), before + 1);
+        QVERIFY(m.scene()->paperCase);
+        QCOMPARE(QString::fromStdString(m.scene()->paperCase->id), QStringLiteral("table4-b2"));
+        // Changing a parameter leaves the paper case behind.
+        QVERIFY(m.setValue(QStringLiteral("b"), 1.5));
+        QVERIFY(waitIdle(m));
+        QVERIFY(!m.scene()->paperCase);
+        QVERIFY(m.presetModified());
+    }
+
+    void rejectedValueKeepsLastGoodScene() {
+        ExplorerModel m;
+        ParameterPanel panel(&m);
+        QVERIFY(waitIdle(m));
+        const ScenePtr good = m.scene();
+        QSignalSpy rejected(&m, &ExplorerModel::rejected);
+
+        panel.spinBox(QStringLiteral("Fk"))->setValue(6.0);  // above F_s = 4
+        QCOMPARE(rejected.count(), 1);
+        QCOMPARE(rejected.first().at(0).toString(), QStringLiteral("Fk"));
+        QCOMPARE(m.parameters().Fk, 2.0);
+        QLabel* error = panel.errorLabel(QStringLiteral("Fk"));
+        QVERIFY(error);
+        QVERIFY(!error->isHidden());
+        QVERIFY(error->text().contains(QStringLiteral("Fk")));
+        // The control keeps the user's value; the scene stays the last good one.
+        QCOMPARE(panel.spinBox(QStringLiteral("Fk"))->value(), 6.0);
+        QTest::qWait(200);
+        QCOMPARE(m.scene(), good);
+        QCOMPARE(m.scene()->generation, good->generation);
+
+        // Raising F_s makes the combination valid: both values apply, the message goes.
+        panel.spinBox(QStringLiteral("Fs"))->setValue(8.0);
+        QVERIFY(error->isHidden());
+        QCOMPARE(m.parameters().Fk, 6.0);
+        QCOMPARE(m.parameters().Fs, 8.0);
+        QVERIFY(waitIdle(m));
+        QVERIFY(m.scene()->generation > good->generation);
+
+        // Direct setters refuse too.
+        QVERIFY(!m.setValue(QStringLiteral("m"), -1.0));
+        QVERIFY(!m.setValue(QStringLiteral("tEnd"), 0.0));
+        QCOMPARE(m.parameters().m, 1.0);
+    }
+
+    void controlsThatDoNotApplyAreDisabled() {
+        ExplorerModel m;
+        ParameterPanel panel(&m);
+        QVERIFY(waitIdle(m));
+        auto select = [](QComboBox* combo, int data) {
+            combo->setCurrentIndex(combo->findData(data));
+        };
+        auto itemEnabled = [](QComboBox* combo, Integrator i) {
+            auto* model = qobject_cast<QStandardItemModel*>(combo->model());
+            return model->item(combo->findData(int(i)))->isEnabled();
+        };
+        // Table 2: stiction, PID, Karnopp band.
+        QVERIFY(panel.spinBox(QStringLiteral("Fk"))->isEnabled());
+        QVERIFY(!panel.spinBox(QStringLiteral("v0"))->isEnabled());
+        QVERIFY(panel.spinBox(QStringLiteral("alpha"))->isEnabled());
+
+        select(panel.lawCombo(), int(SlipLaw::Coulomb));
+        QCOMPARE(m.parameters().law, SlipLaw::Coulomb);
+        QVERIFY(!panel.spinBox(QStringLiteral("Fk"))->isEnabled());
+        QVERIFY(!panel.slider(QStringLiteral("Fk"))->isEnabled());
+
+        select(panel.lawCombo(), int(SlipLaw::Exponential));
+        QVERIFY(panel.spinBox(QStringLiteral("v0"))->isEnabled());
+        QVERIFY(!itemEnabled(panel.integratorCombo(), Integrator::Exact));
+
+        select(panel.controlCombo(), int(Control::PD));
+        QCOMPARE(m.parameters().control, Control::PD);
+        QVERIFY(!panel.spinBox(QStringLiteral("Ki"))->isEnabled());
+        QVERIFY(!panel.spinBox(QStringLiteral("y0"))->isEnabled());
+
+        select(panel.formulationCombo(), int(Formulation::Ideal));
+        QCOMPARE(m.parameters().formulation, Formulation::Ideal);
+        QVERIFY(!panel.spinBox(QStringLiteral("alpha"))->isEnabled());
+        QVERIFY(!itemEnabled(panel.integratorCombo(), Integrator::RK4));
+
+        // Choosing RK4, then the ideal formulation falls back to automatic instead of failing.
+        select(panel.formulationCombo(), int(Formulation::KarnoppBand));
+        select(panel.integratorCombo(), int(Integrator::RK4));
+        QCOMPARE(m.simulation().integrator, Integrator::RK4);
+        select(panel.formulationCombo(), int(Formulation::Ideal));
+        QCOMPARE(m.simulation().integrator, Integrator::Automatic);
+        QCOMPARE(m.parameters().formulation, Formulation::Ideal);
+
+        // The step combo sets the step.
+        QComboBox* step = panel.stepCombo();
+        step->setCurrentIndex(step->findData(5e-4));
+        QCOMPARE(m.simulation().step, 5e-4);
+        QVERIFY(waitIdle(m));
+    }
+
+    void staleWorkIsCancelled() {
+        ExplorerModel m;
+        QVERIFY(waitIdle(m));
+        // A heavy scene, so that a request is still running when the next one arrives.
+        QVERIFY(m.setValue(QStringLiteral("step"), 1e-5));  // 2 million RK4 steps
+        QVERIFY(m.setValue(QStringLiteral("tEnd"), 20.0));
+        QVERIFY(waitIdle(m, 120000));
+        const unsigned long startedBefore = m.worker().startedCount();
+        const unsigned long deliveredBefore = m.worker().deliveredCount();
+        const unsigned long cancelledBefore = m.worker().cancelledCount();
+        const unsigned long generationBefore = m.requestedGeneration();
+
+        std::vector<ScenePtr> delivered;
+        connect(&m, &ExplorerModel::sceneChanged, this,
+                [&delivered](const ScenePtr& s) { delivered.push_back(s); });
+        for (int i = 0; i < 20; ++i) {
+            QVERIFY(m.setValue(QStringLiteral("Ki"), 60.0 + i));
+            QTest::qWait(1);  // let the merge timer fire: 20 separate requests
+        }
+        QVERIFY(m.requestedGeneration() - generationBefore >= 10);
+        QVERIFY(waitIdle(m, 120000));
+
+        QVERIFY(!delivered.empty());
+        for (const ScenePtr& s : delivered) {
+            QCOMPARE(s->generation, m.requestedGeneration());
+            QCOMPARE(s->parameters.Ki, 79.0);
+        }
+        QCOMPARE(m.scene()->parameters.Ki, 79.0);
+        // Work in flight was cancelled, and fewer scenes were computed than requested.
+        QVERIFY(m.worker().cancelledCount() > cancelledBefore);
+        QVERIFY(m.worker().startedCount() - startedBefore <= 20);
+        // Only the newest ran to the end (a request finishing in the millisecond before the next
+        // one arrives would be a second, which 2 million steps rule out in practice).
+        QVERIFY(m.worker().deliveredCount() - deliveredBefore <= 2);
+    }
+
+    void mapOnlyWhenWanted() {
+        ExplorerModel m;
+        QVERIFY(waitIdle(m));
+        QVERIFY(!m.scene()->map);
+        m.setMapWanted(true);
+        QVERIFY(waitIdle(m));
+        QVERIFY(m.scene()->map);
+        QCOMPARE(int(m.scene()->map->points.size()), 36);
+        QVERIFY(!m.scene()->map->fixedPoints.empty());
+        // A click reuses the map (same parameters) and adds one trajectory.
+        const MapResult* map = &*m.scene()->map;
+        m.launch(State(0.0, 0.1, 0.0));
+        QVERIFY(waitIdle(m));
+        QCOMPARE(m.scene()->launched.size(), std::size_t(1));
+        QCOMPARE(m.scene()->map->fit.a0, map->fit.a0);
+        // PD has no map: nothing is computed, nothing fails.
+        QVERIFY(m.setControl(Control::PD));
+        QVERIFY(waitIdle(m));
+        QVERIFY(!m.scene()->map);
+    }
+
+    void computeNowIsSynchronous() {
+        ExplorerModel m;
+        m.setMapWanted(true);
+        const ScenePtr s = m.computeNow();
+        QVERIFY(s);
+        QCOMPARE(m.scene(), s);
+        QVERIFY(s->map);
+        QVERIFY(!m.busy());
+    }
+
+    void sessionRoundTrip() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("session.json"));
+        ExplorerModel a;
+        QVERIFY(a.applyPreset(QStringLiteral("table5-b1-v0.10")));
+        QVERIFY(a.setValue(QStringLiteral("Kp"), 12.5));
+        QVERIFY(a.setValue(QStringLiteral("tEnd"), 30.0));
+        QVERIFY(a.setIntegrator(Integrator::DormandPrince));
+        QVERIFY(a.setInitialState(State(0.01, -0.3, 0.2)));
+        QVERIFY(a.setCobwebStart(0.25));
+        a.launch(State(0.0, 0.1, 0.0));
+        a.launch(State(-0.02, 0.4, -0.1));
+        QString error;
+        QVERIFY2(a.saveSession(file, &error), qPrintable(error));
+
+        ExplorerModel b;
+        QVERIFY(waitIdle(b));
+        QSignalSpy stateSpy(&b, &ExplorerModel::stateChanged);
+        QVERIFY2(b.loadSession(file, &error), qPrintable(error));
+        QCOMPARE(stateSpy.count(), 1);
+        QVERIFY(sameParameters(a.parameters(), b.parameters()));
+        QVERIFY(sameSimulation(a.simulation(), b.simulation()));
+        QVERIFY(sameState(a.initialState(), b.initialState()));
+        QCOMPARE(b.launchedStarts().size(), std::size_t(2));
+        QVERIFY(sameState(b.launchedStarts()[1], State(-0.02, 0.4, -0.1)));
+        QCOMPARE(b.cobwebStart(), 0.25);
+        QCOMPARE(b.presetName(), QStringLiteral("table5-b1-v0.10"));
+        QVERIFY(b.presetModified());
+        QVERIFY(waitIdle(b));
+        QCOMPARE(b.scene()->launched.size(), std::size_t(2));
+        QCOMPARE(b.scene()->parameters.Kp, 12.5);
+    }
+
+    void badSessionRejected_data() {
+        QTest::addColumn<QByteArray>("content");
+        QTest::newRow("not json") << QByteArray("this is not a session {");
+        QTest::newRow("array") << QByteArray("[1, 2, 3]");
+        QTest::newRow("wrong format") << QByteArray(R"({"format": "something else", "version": 1})");
+        QTest::newRow("wrong version")
+            << QByteArray(R"({"format": "stickslip-explorer session", "version": 99, "parameters": {}})");
+        QTest::newRow("Fk above Fs") << QByteArray(
+            R"({"format": "stickslip-explorer session", "version": 1, "parameters": {"Fs": 4, "Fk": 9}})");
+        QTest::newRow("unknown law") << QByteArray(
+            R"({"format": "stickslip-explorer session", "version": 1, "parameters": {"law": "magic"}})");
+        QTest::newRow("number as text") << QByteArray(
+            R"({"format": "stickslip-explorer session", "version": 1, "parameters": {"m": "heavy"}})");
+        QTest::newRow("unknown key") << QByteArray(
+            R"({"format": "stickslip-explorer session", "version": 1, "parameters": {"mass": 2}})");
+        QTest::newRow("bad launched") << QByteArray(
+            R"({"format": "stickslip-explorer session", "version": 1, "parameters": {}, "launched": [[1, 2]]})");
+        QTest::newRow("bad step") << QByteArray(
+            R"({"format": "stickslip-explorer session", "version": 1, "parameters": {}, "simulation": {"step": -1}})");
+        QTest::newRow("exact for exponential") << QByteArray(
+            R"({"format": "stickslip-explorer session", "version": 1, "parameters": {"law": "exponential"}, "simulation": {"integrator": "exact"}})");
+        QTest::newRow("missing file") << QByteArray();
+    }
+
+    void badSessionRejected() {
+        QFETCH(QByteArray, content);
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("bad.json"));
+        if (!content.isNull()) {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(content);
+        }
+        ExplorerModel m;
+        QVERIFY(m.setValue(QStringLiteral("Kd"), 12.0));
+        m.launch(State(0.0, 0.15, 0.0));
+        QVERIFY(waitIdle(m));
+        const ScenePtr before = m.scene();
+        const Parameters p = m.parameters();
+
+        QString error;
+        QVERIFY(!m.loadSession(file, &error));
+        QVERIFY(!error.isEmpty());
+        QVERIFY(!error.contains(QLatin1Char('\n')));
+        QVERIFY(sameParameters(p, m.parameters()));
+        QCOMPARE(m.launchedStarts().size(), std::size_t(1));
+        QTest::qWait(50);
+        QCOMPARE(m.scene(), before);
+    }
+
+    void analysisPanelShowsTheNumbers() {
+        ExplorerModel m;
+        m.setMapWanted(true);
+        AnalysisPanel panel;
+        panel.setScene(m.computeNow());
+        const QString text = panel.text();
+        QVERIFY2(text.contains(QStringLiteral("eigenvalues")), qPrintable(text));
+        QVERIFY(text.contains(QStringLiteral("marginal")));          // K_d K_p = m K_i at Table 2
+        QVERIFY(text.contains(QStringLiteral("[\u22120.4, 0.4] m")));  // x_L, x_H = ∓F_s/K_p
+        QVERIFY(text.contains(QStringLiteral("[\u22120.04, 0.04]")));  // y_L, y_H = ∓F_s/K_i
+        QVERIFY(text.contains(QStringLiteral("end time")));
+        QVERIFY(text.contains(QStringLiteral("stable limit cycle")));
+        QCOMPARE(formatEigenvalue({-1.5, 2.0}), QStringLiteral("\u22121.5 + 2i"));
+    }
+
+    void windowHasEveryViewInADock() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QCOMPARE(w.views().size(), viewNames().size());
+        for (const QString& name : viewNames()) {
+            QVERIFY2(w.view(name), qPrintable(name));
+            QVERIFY(w.dock(name));
+            QCOMPARE(w.dock(name)->widget(), w.view(name));
+        }
+        QVERIFY(w.width() <= 1920 && w.height() <= 1080);
+        QVERIFY(waitIdle(m));
+        // The iteration-map view is visible by default, so the scene carries the map.
+        QVERIFY(m.mapWanted());
+        QVERIFY(m.scene()->map);
+
+        // Show one view alone and back.
+        w.maximiseView(QStringLiteral("iteration-map"));
+        QCOMPARE(w.maximisedView(), QStringLiteral("iteration-map"));
+        QVERIFY(w.dock(QStringLiteral("phase-xv"))->isHidden());
+        QVERIFY(!w.dock(QStringLiteral("iteration-map"))->isHidden());
+        QVERIFY(!w.dock(QStringLiteral("parameters"))->isHidden());
+        w.maximiseView(QString());
+        QVERIFY(w.maximisedView().isEmpty());
+        QVERIFY(!w.dock(QStringLiteral("phase-xv"))->isHidden());
+
+        // Hiding the map view stops computing the map.
+        w.dock(QStringLiteral("iteration-map"))->hide();
+        QVERIFY(!m.mapWanted());
+    }
+
+    void clickInPhasePlaneLaunches() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitIdle(m));
+        auto* view = qobject_cast<PlotView*>(w.view(QStringLiteral("phase-xv")));
+        QVERIFY(view);
+        QSignalSpy launched(&m, &ExplorerModel::launchedCountChanged);
+        QWidget* canvas = view->plot()->canvas();
+        const QPoint at = canvas->rect().center() + QPoint(canvas->width() / 5, canvas->height() / 6);
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, at);
+        QTRY_COMPARE(m.launchedStarts().size(), std::size_t(1));
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, at - QPoint(canvas->width() / 3, 0));
+        QTRY_COMPARE(m.launchedStarts().size(), std::size_t(2));
+        QVERIFY(launched.count() >= 2);
+        QVERIFY(waitIdle(m));
+        QCOMPARE(m.scene()->launched.size(), std::size_t(2));
+        // The clicked x lies right of the centre of the picture, the second one left of the first.
+        QVERIFY(m.launchedStarts()[1][1] < m.launchedStarts()[0][1]);
+
+        w.action(QStringLiteral("action_clearLaunched"))->trigger();
+        QVERIFY(m.launchedStarts().empty());
+        QVERIFY(waitIdle(m));
+        QVERIFY(m.scene()->launched.empty());
+    }
+
+    void windowExportsAndLoadsSessions() {
+        QTemporaryDir dir;
+        ExplorerModel m;
+        MainWindow w(&m);
+        QVERIFY(waitIdle(m));
+        QString error;
+        const QString png = dir.filePath(QStringLiteral("xv.png"));
+        QVERIFY2(w.exportViewTo(QStringLiteral("phase-xv"), png, QSize(640, 400), 96, &error),
+                 qPrintable(error));
+        QCOMPARE(QImage(png).size(), QSize(640, 400));
+        QVERIFY(!w.exportViewTo(QStringLiteral("no-such-view"), png, QSize(640, 400), 96, &error));
+
+        const QString session = dir.filePath(QStringLiteral("s.json"));
+        QVERIFY(m.setValue(QStringLiteral("Ki"), 80.0));
+        QVERIFY(w.saveSessionTo(session, &error));
+        QVERIFY(m.setValue(QStringLiteral("Ki"), 30.0));
+        QVERIFY(w.loadSessionFrom(session, &error));
+        QCOMPARE(m.parameters().Ki, 80.0);
+        QCOMPARE(w.parameterPanel()->spinBox(QStringLiteral("Ki"))->value(), 80.0);
+        QVERIFY(!w.loadSessionFrom(dir.filePath(QStringLiteral("missing.json")), &error));
+        QCOMPARE(m.parameters().Ki, 80.0);
+    }
+
+    void viewMenuAndClipboard() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitIdle(m));
+        QVERIFY(m.mapWanted());
+        // The View menu's toggle hides the map view; the map is no longer computed.
+        QAction* toggle = w.dock(QStringLiteral("iteration-map"))->toggleViewAction();
+        toggle->trigger();
+        QVERIFY(w.dock(QStringLiteral("iteration-map"))->isHidden());
+        QVERIFY(!m.mapWanted());
+        toggle->trigger();
+        QVERIFY(m.mapWanted());
+
+        w.copyViewToClipboard(QStringLiteral("phase-xv"));
+        const QImage copied = QGuiApplication::clipboard()->image();
+        QVERIFY(!copied.isNull());
+        QVERIFY(copied.width() >= 1200);
+    }
+
+    void exportDialogRefusesUnsupportedFiles() {
+        ExportDialog dialog(viewNames(), viewNames(), QStringLiteral("time"));
+        QCOMPARE(dialog.viewName(), QStringLiteral("time"));
+        dialog.setFileName(QStringLiteral("/tmp/figure.gif"));
+        dialog.accept();
+        QCOMPARE(dialog.result(), int(QDialog::Rejected));
+        dialog.setFileName(QStringLiteral("/tmp/figure.svg"));
+        dialog.setSizePx(QSize(1024, 768));
+        dialog.setDpi(200);
+        dialog.accept();
+        QCOMPARE(dialog.result(), int(QDialog::Accepted));
+        QCOMPARE(dialog.sizePx(), QSize(1024, 768));
+        QCOMPARE(dialog.dpi(), 200);
+    }
+
+    void presetComboAppliesPreset() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        QComboBox* combo = w.presetCombo();
+        const int i = combo->findData(QStringLiteral("fig4-pd"));
+        QVERIFY(i >= 0);
+        combo->setCurrentIndex(i);
+        emit combo->activated(i);
+        QCOMPARE(m.presetName(), QStringLiteral("fig4-pd"));
+        QCOMPARE(m.parameters().control, Control::PD);
+        QVERIFY(!w.parameterPanel()->spinBox(QStringLiteral("Ki"))->isEnabled());
+        QVERIFY(waitIdle(m));
+        QCOMPARE(m.scene()->parameters.control, Control::PD);
+        QVERIFY(w.windowTitle().contains(QStringLiteral("fig4-pd")));
+    }
+};
+
+QTEST_MAIN(TstExplorer)
+#include "tst_explorer.moc"

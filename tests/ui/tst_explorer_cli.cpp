@@ -1,0 +1,245 @@
+// The stickslip-explorer executable through QProcess: headless export, the lists, bad input, and
+// the message without a display. The executable's path is the first argument (ctest passes
+// $<TARGET_FILE:stickslip-explorer>).
+#include "ui/view.h"
+
+#include "core/presets.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+QString explorerPath;
+
+struct Run {
+    int exitCode = -1;
+    QProcess::ExitStatus status = QProcess::CrashExit;
+    QByteArray out, err;
+};
+
+Run run(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(explorerPath, args);
+    Run r;
+    if (!p.waitForStarted(10000)) return r;
+    p.closeWriteChannel();
+    if (!p.waitForFinished(120000)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.exitCode = p.exitCode();
+    r.status = p.exitStatus();
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QStringList lines(const QByteArray& text) {
+    return QString::fromLocal8Bit(text).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+}
+
+}  // namespace
+
+class TstExplorerCli : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() {
+        QVERIFY2(QFileInfo(explorerPath).isExecutable(),
+                 qPrintable(QStringLiteral("not an executable: '%1'").arg(explorerPath)));
+    }
+
+    void listViews() {
+        const Run r = run({QStringLiteral("--list-views")});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(lines(r.out), stickslip::ui::viewNames());
+        QVERIFY(r.err.isEmpty());
+    }
+
+    void listPresets() {
+        const Run r = run({QStringLiteral("--list-presets")});
+        QCOMPARE(r.exitCode, 0);
+        QStringList expected;
+        for (const stickslip::Preset& p : stickslip::presets()) expected << QString::fromStdString(p.name);
+        QCOMPARE(lines(r.out), expected);
+    }
+
+    void exportPngOfRequestedSize_data() {
+        QTest::addColumn<QString>("view");
+        QTest::addColumn<QStringList>("extra");
+        for (const QString& v : stickslip::ui::viewNames()) QTest::newRow(qPrintable(v)) << v << QStringList();
+        QTest::newRow("iteration-map table4-b2")
+            << QStringLiteral("iteration-map") << QStringList{QStringLiteral("--preset"), QStringLiteral("table4-b2")};
+        QTest::newRow("phase-xv PD ideal")
+            << QStringLiteral("phase-xv")
+            << QStringList{QStringLiteral("--control"), QStringLiteral("pd"), QStringLiteral("--formulation"),
+                           QStringLiteral("ideal"), QStringLiteral("--ic"), QStringLiteral("-0.1,0.5,0"),
+                           QStringLiteral("--t-end"), QStringLiteral("8")};
+    }
+
+    void exportPngOfRequestedSize() {
+        QFETCH(QString, view);
+        QFETCH(QStringList, extra);
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("out.png"));
+        const Run r = run(QStringList{QStringLiteral("--export"), file, QStringLiteral("--view"), view,
+                                      QStringLiteral("--size"), QStringLiteral("900x560")} + extra);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QImage image(file);
+        QVERIFY(!image.isNull());
+        QCOMPARE(image.size(), QSize(900, 560));
+        // Not a blank picture.
+        const QRgb corner = image.pixel(0, 0);
+        int differing = 0;
+        for (int y = 0; y < image.height(); y += 8)
+            for (int x = 0; x < image.width(); x += 8) differing += image.pixel(x, y) != corner;
+        QVERIFY(differing > 100);
+    }
+
+    void exportSvgAndPdf() {
+        QTemporaryDir dir;
+        const QString svg = dir.filePath(QStringLiteral("map.svg"));
+        Run r = run({QStringLiteral("--export"), svg, QStringLiteral("--view"), QStringLiteral("iteration-map"),
+                     QStringLiteral("--preset"), QStringLiteral("table5-b0-v0.05"), QStringLiteral("--dpi"),
+                     QStringLiteral("150")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QFile s(svg);
+        QVERIFY(s.open(QIODevice::ReadOnly));
+        const QByteArray svgText = s.readAll();
+        QVERIFY(svgText.contains("<svg"));
+        QVERIFY(svgText.contains("</svg>"));
+
+        const QString pdf = dir.filePath(QStringLiteral("3d.PDF"));  // suffix case does not matter
+        r = run({QStringLiteral("--export"), pdf, QStringLiteral("--view"), QStringLiteral("phase-3d"),
+                 QStringLiteral("--size"), QStringLiteral("1200x900"), QStringLiteral("--model"),
+                 QStringLiteral("exponential"), QStringLiteral("--v0"), QStringLiteral("0.05")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QFile p(pdf);
+        QVERIFY(p.open(QIODevice::ReadOnly));
+        const QByteArray pdfText = p.readAll();
+        QVERIFY(pdfText.startsWith("%PDF-"));
+        QVERIFY(pdfText.contains("%%EOF"));
+    }
+
+    void badInput_data() {
+        QTest::addColumn<QStringList>("args");
+        const QString out = QStringLiteral("@OUT@");
+        auto exportTo = [&](const QString& file, const QStringList& more) {
+            return QStringList{QStringLiteral("--export"), file} + more;
+        };
+        const QStringList view{QStringLiteral("--view"), QStringLiteral("phase-xv")};
+        QTest::newRow("unknown option") << exportTo(out, view + QStringList{QStringLiteral("--frobnicate")});
+        QTest::newRow("unknown view") << exportTo(out, {QStringLiteral("--view"), QStringLiteral("nope")});
+        QTest::newRow("missing view") << exportTo(out, {});
+        QTest::newRow("missing value") << QStringList{QStringLiteral("--export")};
+        QTest::newRow("bad suffix") << exportTo(QStringLiteral("@DIR@/out.gif"), view);
+        QTest::newRow("no suffix") << exportTo(QStringLiteral("@DIR@/out"), view);
+        QTest::newRow("missing directory") << exportTo(QStringLiteral("@DIR@/no/such/dir/out.png"), view);
+        QTest::newRow("bad size") << exportTo(out, view + QStringList{QStringLiteral("--size"), QStringLiteral("80x")});
+        QTest::newRow("zero size") << exportTo(out, view + QStringList{QStringLiteral("--size"), QStringLiteral("0x100")});
+        QTest::newRow("huge size") << exportTo(out, view + QStringList{QStringLiteral("--size"), QStringLiteral("99999x99999")});
+        QTest::newRow("bad dpi") << exportTo(out, view + QStringList{QStringLiteral("--dpi"), QStringLiteral("ten")});
+        QTest::newRow("dpi zero") << exportTo(out, view + QStringList{QStringLiteral("--dpi"), QStringLiteral("0")});
+        QTest::newRow("unknown preset") << exportTo(out, view + QStringList{QStringLiteral("--preset"), QStringLiteral("table9")});
+        QTest::newRow("unknown model") << exportTo(out, view + QStringList{QStringLiteral("--model"), QStringLiteral("sticky")});
+        QTest::newRow("unknown control") << exportTo(out, view + QStringList{QStringLiteral("--control"), QStringLiteral("p")});
+        QTest::newRow("unknown formulation") << exportTo(out, view + QStringList{QStringLiteral("--formulation"), QStringLiteral("band")});
+        QTest::newRow("unknown integrator") << exportTo(out, view + QStringList{QStringLiteral("--integrator"), QStringLiteral("euler")});
+        QTest::newRow("Fk above Fs") << exportTo(out, view + QStringList{QStringLiteral("--fk"), QStringLiteral("5")});
+        QTest::newRow("negative mass") << exportTo(out, view + QStringList{QStringLiteral("--m"), QStringLiteral("-1")});
+        QTest::newRow("number with junk") << exportTo(out, view + QStringList{QStringLiteral("--kp"), QStringLiteral("10x")});
+        QTest::newRow("infinite gain") << exportTo(out, view + QStringList{QStringLiteral("--ki"), QStringLiteral("inf")});
+        QTest::newRow("alpha zero") << exportTo(out, view + QStringList{QStringLiteral("--alpha"), QStringLiteral("0")});
+        QTest::newRow("exact for exponential")
+            << exportTo(out, view + QStringList{QStringLiteral("--model"), QStringLiteral("exponential"),
+                                                QStringLiteral("--integrator"), QStringLiteral("exact")});
+        QTest::newRow("rk4 for ideal")
+            << exportTo(out, view + QStringList{QStringLiteral("--formulation"), QStringLiteral("ideal"),
+                                                QStringLiteral("--integrator"), QStringLiteral("rk4")});
+        QTest::newRow("negative step") << exportTo(out, view + QStringList{QStringLiteral("--step"), QStringLiteral("-0.001")});
+        QTest::newRow("t-end zero") << exportTo(out, view + QStringList{QStringLiteral("--t-end"), QStringLiteral("0")});
+        QTest::newRow("ic two numbers") << exportTo(out, view + QStringList{QStringLiteral("--ic"), QStringLiteral("0,0.2")});
+        QTest::newRow("ic not numbers") << exportTo(out, view + QStringList{QStringLiteral("--ic"), QStringLiteral("a,b,c")});
+        QTest::newRow("option twice") << exportTo(out, view + QStringList{QStringLiteral("--kp"), QStringLiteral("1"),
+                                                                          QStringLiteral("--kp"), QStringLiteral("2")});
+        QTest::newRow("positional argument") << exportTo(out, view + QStringList{QStringLiteral("extra")});
+        QTest::newRow("size without export") << QStringList{QStringLiteral("--size"), QStringLiteral("800x600"),
+                                                            QStringLiteral("--platform"), QStringLiteral("offscreen")};
+        QTest::newRow("bad model in window mode") << QStringList{QStringLiteral("--model"), QStringLiteral("x")};
+    }
+
+    void badInput() {
+        QFETCH(QStringList, args);
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("out.png"));
+        for (QString& a : args) {
+            a.replace(QStringLiteral("@OUT@"), out);
+            a.replace(QStringLiteral("@DIR@"), dir.path());
+        }
+        const Run r = run(args);
+        QCOMPARE(r.status, QProcess::NormalExit);
+        QCOMPARE(r.exitCode, 2);
+        const QStringList err = lines(r.err);
+        QVERIFY2(err.size() == 1, r.err.constData());
+        QVERIFY2(err.first().startsWith(QStringLiteral("stickslip-explorer: ")), r.err.constData());
+        QVERIFY(r.out.isEmpty());
+        // Nothing written: the directory holds no file at all.
+        QVERIFY(QDir(dir.path()).entryList(QDir::Files | QDir::NoDotAndDotDot).isEmpty());
+    }
+
+    void noDisplay() {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove(QStringLiteral("DISPLAY"));
+        env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+        env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+        const Run r = run({}, env);
+        QCOMPARE(r.status, QProcess::NormalExit);
+        QCOMPARE(r.exitCode, 2);
+        const QStringList err = lines(r.err);
+        QVERIFY2(err.size() == 1, r.err.constData());
+        QVERIFY(err.first().startsWith(QStringLiteral("stickslip-explorer: no display")));
+        QVERIFY(err.first().contains(QStringLiteral("--export")));
+        // Export still works in the same environment.
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("x.png"));
+        const Run e = run({QStringLiteral("--export"), file, QStringLiteral("--view"), QStringLiteral("time")}, env);
+        QVERIFY2(e.exitCode == 0, e.err.constData());
+        QVERIFY(QFileInfo::exists(file));
+        QVERIFY2(e.err.isEmpty(), e.err.constData());
+    }
+
+    void helpAndVersion() {
+        Run r = run({QStringLiteral("--help")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("--export"));
+        QVERIFY(r.out.contains("--list-views"));
+        r = run({QStringLiteral("--version")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.startsWith("stickslip-explorer "));
+    }
+};
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    // The first argument not starting with '-' is the executable under test; the rest go to QtTest.
+    std::vector<char*> rest{argv[0]};
+    for (int i = 1; i < argc; ++i) {
+        if (explorerPath.isEmpty() && argv[i][0] != '-') explorerPath = QString::fromLocal8Bit(argv[i]);
+        else rest.push_back(argv[i]);
+    }
+#ifdef STICKSLIP_EXPLORER_PATH
+    if (explorerPath.isEmpty()) explorerPath = QStringLiteral(STICKSLIP_EXPLORER_PATH);
+#endif
+    TstExplorerCli test;
+    return QTest::qExec(&test, int(rest.size()), rest.data());
+}
+
+#include "tst_explorer_cli.moc"

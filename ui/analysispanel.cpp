@@ -1,0 +1,284 @@
+#include "ui/analysispanel.h"
+
+#include "ui/computeworker.h"
+#include "ui/style.h"
+
+#include "core/friction.h"
+#include "core/geometry.h"
+
+#include <QGroupBox>
+#include <QLabel>
+#include <QScrollArea>
+#include <QTextDocument>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip::ui {
+
+namespace {
+
+QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
+
+const QString minus = QStringLiteral("\u2212");
+
+QString stabilityColour(Stability s) {
+    switch (s) {
+    case Stability::Stable: return QStringLiteral("#007A4D");
+    case Stability::Marginal: return QStringLiteral("#B36B00");
+    case Stability::Unstable: return QStringLiteral("#C00000");
+    }
+    return QStringLiteral("#000000");
+}
+
+QString row(const QString& name, const QString& value) {
+    return QStringLiteral("<tr><td style='padding-right:10px'>%1</td><td>%2</td></tr>")
+        .arg(name, value);
+}
+
+QString eigenvalueList(const LinearAnalysis& analysis) {
+    // Round-off (1e-15 beside 3.16) is shown as the 0 it is.
+    LinearAnalysis a = analysis;
+    double scale = 0.0;
+    for (const auto& l : a.eigenvalues) scale = std::max(scale, std::abs(l));
+    for (auto& l : a.eigenvalues) {
+        const double re = std::abs(l.real()) < 1e-9 * scale ? 0.0 : l.real();
+        const double im = std::abs(l.imag()) < 1e-9 * scale ? 0.0 : l.imag();
+        l = {re, im};
+    }
+    QStringList parts;
+    for (std::size_t i = 0; i < a.eigenvalues.size(); ++i) {
+        const auto& l = a.eigenvalues[i];
+        // Conjugate pairs once, as a ± bi.
+        if (l.imag() < 0 && i > 0 && std::abs(std::conj(a.eigenvalues[i - 1]) - l) <
+                                         1e-9 * (1.0 + std::abs(l)))
+            continue;
+        if (l.imag() > 0 && i + 1 < a.eigenvalues.size() &&
+            std::abs(std::conj(a.eigenvalues[i + 1]) - l) < 1e-9 * (1.0 + std::abs(l))) {
+            parts << formatNumber(l.real()) + QStringLiteral(" \u00B1 ") +
+                         formatNumber(std::abs(l.imag())) + QStringLiteral("i");
+            continue;
+        }
+        parts << formatEigenvalue(l);
+    }
+    return parts.join(QStringLiteral(", &nbsp;"));
+}
+
+QString verdict(const LinearAnalysis& a) {
+    return QStringLiteral("<span style='color:%1; font-weight:bold'>%2</span>")
+        .arg(stabilityColour(a.stability), qs(a.verdict).toHtmlEscaped());
+}
+
+QString interval(double lo, double hi, const QString& unit) {
+    if (!std::isfinite(lo) || !std::isfinite(hi)) return QStringLiteral("unbounded");
+    return QStringLiteral("[%1, %2] %3").arg(formatNumber(lo), formatNumber(hi), unit);
+}
+
+}  // namespace
+
+QString formatNumber(double value, int significant) {
+    if (!std::isfinite(value)) return value > 0 ? QStringLiteral("\u221E") : minus + QStringLiteral("\u221E");
+    if (value == 0.0) return QStringLiteral("0");
+    QString s = QString::number(value, 'g', significant);
+    s.replace(QLatin1Char('-'), minus);
+    return s;
+}
+
+QString formatEigenvalue(const std::complex<double>& l) {
+    if (std::abs(l.imag()) <= 1e-12 * (1.0 + std::abs(l.real()))) return formatNumber(l.real());
+    return formatNumber(l.real()) + (l.imag() < 0 ? QStringLiteral(" \u2212 ") : QStringLiteral(" + ")) +
+           formatNumber(std::abs(l.imag())) + QStringLiteral("i");
+}
+
+AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("analysisPanel"));
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    outer->addWidget(scroll);
+    auto* content = new QWidget(scroll);
+    scroll->setWidget(content);
+    auto* column = new QVBoxLayout(content);
+    column->setContentsMargins(6, 6, 6, 6);
+
+    auto section = [&](const QString& title, const QString& objectName) {
+        auto* box = new QGroupBox(title, content);
+        auto* l = new QVBoxLayout(box);
+        auto* label = new QLabel(box);
+        label->setObjectName(objectName);
+        label->setTextFormat(Qt::RichText);
+        label->setWordWrap(true);
+        label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+        l->addWidget(label);
+        column->addWidget(box);
+        return label;
+    };
+    linear_ = section(tr("Frictionless loop (eq. 2)"), QStringLiteral("analysis_linear"));
+    geometry_ = section(tr("Sticking and equilibrium"), QStringLiteral("analysis_geometry"));
+    run_ = section(tr("Last run"), QStringLiteral("analysis_run"));
+    map_ = section(tr("Iteration map x\u1D62 \u2192 x\u1D62\u208A\u2081"),
+                   QStringLiteral("analysis_map"));
+    column->addStretch(1);
+    rebuild();
+}
+
+void AnalysisPanel::setScene(const ScenePtr& scene) {
+    scene_ = scene;
+    rebuild();
+}
+
+void AnalysisPanel::setComputeTime(double ms) {
+    computeMs_ = ms;
+    rebuild();
+}
+
+QString AnalysisPanel::text() const {
+    QStringList parts;
+    for (QLabel* l : {linear_, geometry_, run_, map_}) {
+        QTextDocument doc;
+        doc.setHtml(l->text());
+        parts << doc.toPlainText();
+    }
+    return parts.join(QLatin1Char('\n'));
+}
+
+void AnalysisPanel::rebuild() {
+    if (!scene_) {
+        const QString wait = tr("<i>computing\u2026</i>");
+        for (QLabel* l : {linear_, geometry_, run_, map_}) l->setText(wait);
+        return;
+    }
+    const Scene& s = *scene_;
+    const Parameters& p = s.parameters;
+    const bool pid = p.control == Control::PID;
+
+    // --- Linear analysis
+    {
+        QString html = QStringLiteral("<table>");
+        html += row(tr("eigenvalues"), eigenvalueList(s.linear));
+        html += row(tr("verdict"), verdict(s.linear));
+        if (p.b != 0.0) {
+            html += row(tr("with b = %1").arg(formatNumber(p.b)), eigenvalueList(s.linearViscous));
+            html += row(tr("verdict"), verdict(s.linearViscous));
+        }
+        html += QStringLiteral("</table>");
+        if (pid)
+            html += tr("<small>Stable without friction while K<sub>d</sub> K<sub>p</sub> &gt; m "
+                       "K<sub>i</sub>.</small>");
+        linear_->setText(html);
+    }
+
+    // --- Geometry
+    {
+        const Interval ePD = equilibriumSetPD(p);
+        const Interval ePID = equilibriumSetPID(p);
+        const SetUVerdict u = setUVerdict(p);
+        QString html = QStringLiteral("<table>");
+        html += row(tr("x<sub>L</sub>, x<sub>H</sub> (E<sub>PD</sub>)"),
+                    interval(ePD.lo, ePD.hi, QStringLiteral("m")));
+        if (pid)
+            html += row(tr("y<sub>L</sub>, y<sub>H</sub> (E<sub>PID</sub>)"),
+                        interval(ePID.lo, ePID.hi, QStringLiteral("m\u00B7s")));
+        QString uText;
+        if (u.inU) {
+            uText = tr("<b>in U</b>: F<sub>slip</sub> &lt; F<sub>s</sub> near v = 0");
+            if (std::isfinite(u.vStar) && u.vStar > 0)
+                uText += tr(" (up to v* = %1 m/s)").arg(formatNumber(u.vStar));
+            uText += pid ? tr(" \u2014 limit cycles possible") : QString();
+        } else {
+            uText = tr("<b>not in U</b> \u2014 no limit cycle expected");
+        }
+        html += row(tr("set U (eq. 11)"), uText);
+        html += QStringLiteral("</table>");
+        if (!pid)
+            html += tr("<small>PD: every trajectory ends on E<sub>PD</sub> with a bounded "
+                       "steady-state error.</small>");
+        geometry_->setText(html);
+    }
+
+    // --- Last run
+    {
+        const Trajectory& t = s.main;
+        int sticks = 0;
+        for (const Event& e : t.events)
+            if (e.kind == EventKind::Stick) ++sticks;
+        QString html = QStringLiteral("<table>");
+        html += row(tr("stop"), QStringLiteral("<b>%1</b>").arg(
+                                    QString::fromStdString(describeStop(t)).toHtmlEscaped()));
+        html += row(tr("integrator"), QStringLiteral("%1, %2 steps")
+                                          .arg(qs(title(t.integrator)))
+                                          .arg(t.steps));
+        html += row(tr("events"), tr("%1 (%2 %3)")
+                                      .arg(t.events.size())
+                                      .arg(sticks)
+                                      .arg(sticks == 1 ? tr("stick") : tr("sticks")));
+        if (!s.launched.empty())
+            html += row(tr("launched"), tr("%1 trajectories").arg(s.launched.size()));
+        if (computeMs_ >= 0)
+            html += row(tr("compute"), tr("%1 ms").arg(QString::number(computeMs_, 'f', 1)));
+        html += QStringLiteral("</table>");
+        run_->setText(html);
+    }
+
+    // --- Iteration map
+    {
+        QString html;
+        if (!pid) {
+            html = tr("Only under PID control (the map goes from a stick in S1 to the next).");
+        } else if (!s.map) {
+            html = tr("<i>Show the iteration-map view to compute it.</i>");
+        } else {
+            const MapResult& m = *s.map;
+            int returned = 0;
+            for (const MapPoint& pt : m.points)
+                if (pt.returned) ++returned;
+            const bool stale = !sameParameters(m.parameters, p);
+            if (stale) html += tr("<i>updating\u2026 (shown: previous parameters)</i><br>");
+            html += QStringLiteral("<table>");
+            html += row(tr("range"), tr("%1 \u2026 %2 m, %3 of %4 returned")
+                                         .arg(formatNumber(m.options.from), formatNumber(m.options.to))
+                                         .arg(returned)
+                                         .arg(m.points.size()));
+            if (m.fit.valid) {
+                html += row(tr("fit a<sub>0</sub>, a<sub>1</sub>, a<sub>2</sub>"),
+                            QStringLiteral("%1, %2, %3")
+                                .arg(formatNumber(m.fit.a0), formatNumber(m.fit.a1),
+                                     formatNumber(m.fit.a2)));
+                if (m.fitFixed.found)
+                    html += row(tr("fit fixed point"),
+                                QStringLiteral("<b>%1 \u00B1 %2 m</b>")
+                                    .arg(formatNumber(m.fitFixed.x), formatNumber(m.fitFixed.epsilon)));
+                else
+                    html += row(tr("fit fixed point"), tr("none found"));
+            }
+            if (m.fixedPoints.empty()) {
+                html += row(tr("map fixed points"), tr("none in range"));
+            } else {
+                QStringList fps;
+                for (const FixedPoint& f : m.fixedPoints)
+                    fps << tr("x = %1 m, slope %2: <span style='color:%3'>%4</span>")
+                               .arg(formatNumber(f.x, 4), formatNumber(f.slope),
+                                    f.stable ? QStringLiteral("#007A4D") : QStringLiteral("#C00000"),
+                                    f.stable ? tr("stable limit cycle") : tr("unstable"));
+                html += row(tr("map fixed points"), fps.join(QStringLiteral("<br>")));
+            }
+            if (s.paperCase) {
+                const PaperCase& c = *s.paperCase;
+                html += row(QStringLiteral("<span style='color:%1'>%2</span>")
+                                .arg(style::paperValue().name(), tr("paper (Table %1)").arg(c.table)),
+                            QStringLiteral("<span style='color:%1'>a = %2, %3, %4; x = %5 \u00B1 %6 m</span>")
+                                .arg(style::paperValue().name(), formatNumber(c.a0), formatNumber(c.a1),
+                                     formatNumber(c.a2), formatNumber(c.x), formatNumber(c.epsilon)));
+            }
+            html += QStringLiteral("</table>");
+        }
+        map_->setText(html);
+    }
+}
+
+}  // namespace stickslip::ui

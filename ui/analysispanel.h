@@ -1,0 +1,41 @@
+// AnalysisPanel: the numbers beside the plots. The linear analysis of the frictionless loop
+// (eigenvalues of eq. 2, with and without viscous b, the Routh–Hurwitz verdict), the equilibrium
+// sets x_L, x_H (eq. 8) and y_L, y_H (eq. 9), the set-U verdict (eq. 11), the stop reason of the
+// last run and the iteration map's fixed points (with the paper's values for a paper preset).
+#pragma once
+
+#include "ui/scene.h"
+
+#include <QWidget>
+
+class QLabel;
+
+namespace stickslip::ui {
+
+class AnalysisPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit AnalysisPanel(QWidget* parent = nullptr);
+
+    void setScene(const ScenePtr& scene);
+    void setComputeTime(double milliseconds);
+    // The whole text shown, as plain text (tests, clipboard).
+    QString text() const;
+    ScenePtr scene() const { return scene_; }
+
+private:
+    void rebuild();
+
+    ScenePtr scene_;
+    double computeMs_ = -1.0;
+    QLabel* linear_ = nullptr;
+    QLabel* geometry_ = nullptr;
+    QLabel* run_ = nullptr;
+    QLabel* map_ = nullptr;
+};
+
+// Readable forms used by the panel (and its tests).
+QString formatEigenvalue(const std::complex<double>& lambda);
+QString formatNumber(double value, int significant = 3);
+
+}  // namespace stickslip::ui

@@ -1,0 +1,99 @@
+// ComputeWorker: runs core off the GUI thread and hands Scenes back by queued signals.
+//
+// The pattern of Qt's Mandelbrot example (examples/corelib/threads/mandelbrot/renderthread.cpp):
+// one long-lived thread, the newest request copied under a mutex, a std::atomic<bool> cancel flag
+// that core checks inside its loops (CancelToken). A new request cancels the one in flight, and
+// requests that arrive while one runs replace each other, so only the newest is ever started.
+//
+// A request is delivered in up to two steps, both carrying the request's generation:
+//   1. sceneReady(scene, complete = false): main and launched trajectories and the linear analysis,
+//      with the previous iteration map carried over (when the map is wanted and not yet computed
+//      for these parameters), so that the phase planes follow a dragged slider live;
+//   2. sceneReady(scene, complete = true): everything, including the map when wanted.
+// Step 1 is sent only when the map is still to be computed and the previous map took at least
+// partialDeliveryThresholdMs (a fast map is not worth a second redraw of every view). Cancelled work
+// sends nothing.
+#pragma once
+
+#include "ui/scene.h"
+
+#include <QMutex>
+#include <QObject>
+#include <QThread>
+#include <QWaitCondition>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace stickslip::ui {
+
+// Everything a Scene is computed from; a copy of the model's state at the time of the request.
+struct ComputeRequest {
+    Parameters parameters;
+    SimulationOptions simulation;
+    State initialState = State(0.0, 0.2, 0.0);
+    std::vector<State> launchedStarts;
+    double cobwebStart = 0.3;           // m
+    bool wantMap = false;               // compute the iteration map (a visible view needs it)
+    int mapPoints = 0;                  // 0: defaultMapOptions' count (36)
+    int mapThreads = 1;                 // threads for the map's grid (1 or 2 keep the GUI fluid)
+    std::optional<PaperCase> paperCase;
+    unsigned long generation = 0;
+};
+
+// The map options a request implies: defaultMapOptions(p) with the request's integrator, step,
+// point count and threads (falls back to the defaults where that combination is invalid).
+MapOptions mapOptionsFor(const ComputeRequest& request);
+
+// Memberwise equality, used to reuse results that a request shares with the previous one.
+bool sameParameters(const Parameters& a, const Parameters& b);
+bool sameSimulation(const SimulationOptions& a, const SimulationOptions& b);
+bool sameMapOptions(const MapOptions& a, const MapOptions& b);
+
+// Computes a whole Scene in the calling thread (the worker, the headless exporter, tests).
+// `previous` (may be null) is a scene whose results are reused where the inputs are identical.
+// Returns nullptr when cancelled. Throws std::exception on invalid input (the model validates
+// before it asks, so this only guards against programming errors).
+ScenePtr computeScene(const ComputeRequest& request, const CancelToken& cancel = {},
+                      const Scene* previous = nullptr);
+
+class ComputeWorker : public QObject {
+    Q_OBJECT
+public:
+    static constexpr double partialDeliveryThresholdMs = 40.0;
+
+    explicit ComputeWorker(QObject* parent = nullptr);
+    ~ComputeWorker() override;
+
+    // Queue a request; cancels the one in flight and replaces any not yet started.
+    void submit(const ComputeRequest& request);
+    // Cancel everything (in flight and pending); nothing more is delivered until the next submit.
+    void cancelAll();
+
+    // Counters for tests and the status bar.
+    unsigned long startedCount() const { return started_.load(); }
+    unsigned long cancelledCount() const { return cancelled_.load(); }
+    unsigned long deliveredCount() const { return delivered_.load(); }
+
+signals:
+    // Emitted from the worker thread; connections to GUI objects are queued.
+    void sceneReady(const stickslip::ui::ScenePtr& scene, bool complete, double milliseconds);
+    void failed(unsigned long generation, const QString& message);
+
+private:
+    class Thread;
+    void run();  // the worker thread's loop
+
+    QMutex mutex_;
+    QWaitCondition wake_;
+    std::optional<ComputeRequest> pending_;  // guarded by mutex_
+    std::shared_ptr<std::atomic<bool>> inFlightCancel_;  // guarded by mutex_
+    bool quit_ = false;                                  // guarded by mutex_
+    std::unique_ptr<QThread> thread_;
+
+    std::atomic<unsigned long> started_{0}, cancelled_{0}, delivered_{0};
+};
+
+}  // namespace stickslip::ui

@@ -1,0 +1,625 @@
+#include "ui/explorermodel.h"
+
+#include "core/trajectory.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+#include <cmath>
+
+namespace stickslip::ui {
+
+namespace {
+
+constexpr auto sessionFormat = "stickslip-explorer session";
+constexpr int sessionVersion = 1;
+
+QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
+
+bool finite(const State& z) { return z.allFinite(); }
+
+double* parameterField(Parameters& p, const QString& key) {
+    if (key == QLatin1String("m")) return &p.m;
+    if (key == QLatin1String("Fs")) return &p.Fs;
+    if (key == QLatin1String("Fk")) return &p.Fk;
+    if (key == QLatin1String("b")) return &p.b;
+    if (key == QLatin1String("v0")) return &p.v0;
+    if (key == QLatin1String("alpha")) return &p.alpha;
+    if (key == QLatin1String("Kp")) return &p.Kp;
+    if (key == QLatin1String("Ki")) return &p.Ki;
+    if (key == QLatin1String("Kd")) return &p.Kd;
+    return nullptr;
+}
+
+double* simulationField(SimulationOptions& o, const QString& key) {
+    if (key == QLatin1String("tEnd")) return &o.tEnd;
+    if (key == QLatin1String("step")) return &o.step;
+    return nullptr;
+}
+
+int stateIndex(const QString& key) {
+    if (key == QLatin1String("y0")) return 0;
+    if (key == QLatin1String("x0")) return 1;
+    if (key == QLatin1String("vInit")) return 2;
+    return -1;
+}
+
+QJsonArray stateToJson(const State& z) { return QJsonArray{z[0], z[1], z[2]}; }
+
+bool stateFromJson(const QJsonValue& v, State* z, const QString& what, QString* error) {
+    const QJsonArray a = v.toArray();
+    if (!v.isArray() || a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble()) {
+        *error = QStringLiteral("%1 must be an array of three numbers [y, x, v]").arg(what);
+        return false;
+    }
+    *z = State(a[0].toDouble(), a[1].toDouble(), a[2].toDouble());
+    if (!finite(*z)) {
+        *error = QStringLiteral("%1 has a non-finite component").arg(what);
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+QStringList ExplorerModel::valueKeys() {
+    return {QStringLiteral("m"),    QStringLiteral("Fs"),    QStringLiteral("Fk"),
+            QStringLiteral("b"),    QStringLiteral("v0"),    QStringLiteral("alpha"),
+            QStringLiteral("Kp"),   QStringLiteral("Ki"),    QStringLiteral("Kd"),
+            QStringLiteral("tEnd"), QStringLiteral("step"),  QStringLiteral("y0"),
+            QStringLiteral("x0"),   QStringLiteral("vInit"), QStringLiteral("cobweb")};
+}
+
+ExplorerModel::ExplorerModel(QObject* parent) : QObject(parent) {
+    qRegisterMetaType<stickslip::ui::ScenePtr>("stickslip::ui::ScenePtr");
+    qRegisterMetaType<stickslip::State>("stickslip::State");
+    worker_ = new ComputeWorker(this);
+    connect(worker_, &ComputeWorker::sceneReady, this, &ExplorerModel::onSceneReady,
+            Qt::QueuedConnection);
+    connect(worker_, &ComputeWorker::failed, this, &ExplorerModel::onFailed, Qt::QueuedConnection);
+
+    mergeTimer_.setSingleShot(true);
+    mergeTimer_.setInterval(0);
+    connect(&mergeTimer_, &QTimer::timeout, this, &ExplorerModel::submitNow);
+
+    // Two threads for the map's grid would take both cores of a small machine from the GUI.
+    const int cores = QThread::idealThreadCount();
+    mapThreads_ = cores >= 4 ? 2 : 1;
+
+    if (!applyPreset(QStringLiteral("table2"))) scheduleCompute();
+}
+
+ExplorerModel::~ExplorerModel() { worker_->cancelAll(); }
+
+std::optional<PaperCase> ExplorerModel::paperCase() const {
+    if (presetPaperCase_ && sameParameters(presetPaperCase_->parameters(), parameters_))
+        return presetPaperCase_;
+    return std::nullopt;
+}
+
+double ExplorerModel::value(const QString& key) const {
+    Parameters p = parameters_;
+    if (double* f = parameterField(p, key)) return *f;
+    SimulationOptions o = simulation_;
+    if (double* f = simulationField(o, key)) return *f;
+    if (int i = stateIndex(key); i >= 0) return initialState_[i];
+    if (key == QLatin1String("cobweb")) return cobwebStart_;
+    return std::nan("");
+}
+
+bool ExplorerModel::check(const Parameters& p, const SimulationOptions& o,
+                          const QString& changedKey) {
+    std::optional<ValidationError> e = validate(p);
+    if (!e) e = validate(p, o);
+    if (e) {
+        QString parameter = qs(e->parameter);
+        if (parameter.isEmpty()) parameter = changedKey;
+        emit rejected(parameter, qs(e->message));
+        return false;
+    }
+    return true;
+}
+
+void ExplorerModel::markModified() {
+    if (presetModified_ || presetName_.isEmpty()) return;
+    const Preset* preset = findPreset(presetName_.toStdString());
+    if (!preset) return;
+    if (!sameParameters(preset->parameters, parameters_) ||
+        !sameSimulation(preset->simulation, simulation_) || preset->initialState != initialState_) {
+        presetModified_ = true;
+        emit presetChanged(presetName_);
+    }
+}
+
+bool ExplorerModel::setAll(const Parameters& p, const SimulationOptions& o, const State& z0,
+                           const QString& changedKey) {
+    if (!finite(z0)) {
+        emit rejected(changedKey.isEmpty() ? QStringLiteral("x0") : changedKey,
+                      QStringLiteral("the initial state must be finite"));
+        return false;
+    }
+    if (!check(p, o, changedKey)) return false;
+    const bool changed = !sameParameters(p, parameters_) || !sameSimulation(o, simulation_) ||
+                         z0 != initialState_;
+    parameters_ = p;
+    simulation_ = o;
+    initialState_ = z0;
+    emit accepted();
+    if (changed) {
+        markModified();
+        emit stateChanged();  // the panel follows programmatic setters (it ignores its own echo)
+        scheduleCompute();
+    }
+    return true;
+}
+
+bool ExplorerModel::setValue(const QString& key, double v) {
+    Parameters p = parameters_;
+    SimulationOptions o = simulation_;
+    State z = initialState_;
+    if (key == QLatin1String("cobweb")) return setCobwebStart(v);
+    if (double* f = parameterField(p, key)) {
+        *f = v;
+    } else if (double* g = simulationField(o, key)) {
+        *g = v;
+    } else if (int i = stateIndex(key); i >= 0) {
+        z[i] = v;
+    } else {
+        emit rejected(key, QStringLiteral("unknown quantity '%1'").arg(key));
+        return false;
+    }
+    if (!std::isfinite(v)) {
+        emit rejected(key, QStringLiteral("%1 must be a finite number").arg(key));
+        return false;
+    }
+    return setAll(p, o, z, key);
+}
+
+bool ExplorerModel::setParameters(const Parameters& p) {
+    return setAll(p, simulation_, initialState_);
+}
+
+bool ExplorerModel::setSimulation(const SimulationOptions& o) {
+    return setAll(parameters_, o, initialState_);
+}
+
+bool ExplorerModel::setLaw(SlipLaw law) {
+    Parameters p = parameters_;
+    p.law = law;
+    return setAll(p, simulation_, initialState_, QStringLiteral("law"));
+}
+
+bool ExplorerModel::setControl(Control control) {
+    Parameters p = parameters_;
+    p.control = control;
+    return setAll(p, simulation_, initialState_, QStringLiteral("control"));
+}
+
+bool ExplorerModel::setFormulation(Formulation formulation) {
+    Parameters p = parameters_;
+    p.formulation = formulation;
+    return setAll(p, simulation_, initialState_, QStringLiteral("formulation"));
+}
+
+bool ExplorerModel::setIntegrator(Integrator integrator) {
+    SimulationOptions o = simulation_;
+    o.integrator = integrator;
+    return setAll(parameters_, o, initialState_, QStringLiteral("integrator"));
+}
+
+bool ExplorerModel::setStep(double step) { return setValue(QStringLiteral("step"), step); }
+
+bool ExplorerModel::setInitialState(const State& z0) {
+    return setAll(parameters_, simulation_, z0, QStringLiteral("x0"));
+}
+
+bool ExplorerModel::setCobwebStart(double x) {
+    if (!std::isfinite(x) || x <= 0.0 || x > 10.0) {
+        emit rejected(QStringLiteral("cobweb"),
+                      QStringLiteral("cobweb x0 = %1 m must lie in (0, 10] m").arg(x));
+        return false;
+    }
+    emit accepted();
+    if (x != cobwebStart_) {
+        cobwebStart_ = x;
+        emit stateChanged();
+        scheduleCompute();
+    }
+    return true;
+}
+
+void ExplorerModel::launch(const stickslip::State& z0) {
+    if (!finite(z0)) return;
+    launched_.push_back(z0);
+    if (int(launched_.size()) > maxLaunched) launched_.erase(launched_.begin());
+    emit launchedCountChanged(int(launched_.size()));
+    scheduleCompute();
+}
+
+void ExplorerModel::clearLaunched() {
+    if (launched_.empty()) return;
+    launched_.clear();
+    emit launchedCountChanged(0);
+    scheduleCompute();
+}
+
+bool ExplorerModel::applyPreset(const QString& name) {
+    const Preset* preset = findPreset(name.toStdString());
+    if (!preset) return false;
+    if (validate(preset->parameters) || validate(preset->parameters, preset->simulation))
+        return false;
+    parameters_ = preset->parameters;
+    simulation_ = preset->simulation;
+    initialState_ = preset->initialState;
+    const bool hadLaunched = !launched_.empty();
+    launched_.clear();
+    presetName_ = name;
+    presetModified_ = false;
+    presetPaperCase_.reset();
+    if (!preset->paperCase.empty())
+        if (const PaperCase* c = findPaperCase(preset->paperCase)) presetPaperCase_ = *c;
+    emit accepted();
+    emit presetChanged(presetName_);
+    emit stateChanged();
+    if (hadLaunched) emit launchedCountChanged(0);
+    scheduleCompute();
+    return true;
+}
+
+void ExplorerModel::resetToPreset() {
+    if (presetName_.isEmpty() || !applyPreset(presetName_)) {
+        parameters_ = Parameters{};
+        simulation_ = SimulationOptions{};
+        initialState_ = State(0.0, 0.2, 0.0);
+        emit accepted();
+        emit stateChanged();
+        scheduleCompute();
+    }
+}
+
+void ExplorerModel::setMapWanted(bool wanted) {
+    if (wanted == mapWanted_) return;
+    mapWanted_ = wanted;
+    if (wanted && (!scene_ || !scene_->map || !sameParameters(scene_->map->parameters, parameters_)))
+        scheduleCompute();
+}
+
+void ExplorerModel::setMapPoints(int points) {
+    points = points < 3 ? 0 : points;
+    if (points == mapPoints_) return;
+    mapPoints_ = points;
+    if (mapWanted_) scheduleCompute();
+}
+
+void ExplorerModel::setMapThreads(int threads) { mapThreads_ = threads < 1 ? 1 : threads; }
+
+ComputeRequest ExplorerModel::currentRequest() const {
+    ComputeRequest r;
+    r.parameters = parameters_;
+    r.simulation = simulation_;
+    r.initialState = initialState_;
+    r.launchedStarts = launched_;
+    r.cobwebStart = cobwebStart_;
+    r.wantMap = mapWanted_;
+    r.mapPoints = mapPoints_;
+    r.mapThreads = mapThreads_;
+    r.paperCase = paperCase();
+    r.generation = requested_;
+    return r;
+}
+
+void ExplorerModel::scheduleCompute() {
+    if (!mergeTimer_.isActive()) mergeTimer_.start();
+}
+
+void ExplorerModel::flush() {
+    mergeTimer_.stop();
+    submitNow();
+}
+
+void ExplorerModel::submitNow() {
+    ++requested_;
+    worker_->submit(currentRequest());
+    setBusy(true);
+}
+
+ScenePtr ExplorerModel::computeNow() {
+    mergeTimer_.stop();
+    worker_->cancelAll();
+    ++requested_;
+    ScenePtr scene = computeScene(currentRequest(), {}, scene_.get());
+    lastComputeMs_ = 0.0;
+    deliver(scene);
+    completedGeneration_ = requested_;
+    setBusy(false);
+    return scene;
+}
+
+void ExplorerModel::deliver(const ScenePtr& scene) {
+    if (!scene) return;
+    scene_ = scene;
+    const QString reason = QString::fromStdString(describeStop(scene->main));
+    if (reason != stopReason_) {
+        stopReason_ = reason;
+        emit stopReasonChanged(stopReason_);
+    }
+    emit sceneChanged(scene_);
+}
+
+void ExplorerModel::onSceneReady(const ScenePtr& scene, bool complete, double ms) {
+    // The newest request wins: anything older is stale, however complete.
+    if (!scene || scene->generation != requested_) return;
+    if (complete) {
+        lastComputeMs_ = ms;
+        completedGeneration_ = scene->generation;
+    }
+    deliver(scene);
+    if (complete) setBusy(false);
+}
+
+void ExplorerModel::onFailed(unsigned long generation, const QString& message) {
+    if (generation != requested_) return;
+    setBusy(false);
+    emit computeFailed(message);
+}
+
+void ExplorerModel::setBusy(bool busy) {
+    if (busy == busy_) return;
+    busy_ = busy;
+    emit busyChanged(busy_);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sessions
+
+QJsonObject ExplorerModel::toJson() const {
+    const Parameters& p = parameters_;
+    QJsonObject parameters{
+        {QStringLiteral("law"), qs(name(p.law))},
+        {QStringLiteral("control"), qs(name(p.control))},
+        {QStringLiteral("formulation"), qs(name(p.formulation))},
+        {QStringLiteral("m"), p.m},
+        {QStringLiteral("Fs"), p.Fs},
+        {QStringLiteral("Fk"), p.Fk},
+        {QStringLiteral("b"), p.b},
+        {QStringLiteral("v0"), p.v0},
+        {QStringLiteral("alpha"), p.alpha},
+        {QStringLiteral("Kp"), p.Kp},
+        {QStringLiteral("Ki"), p.Ki},
+        {QStringLiteral("Kd"), p.Kd},
+    };
+    QJsonObject simulation{
+        {QStringLiteral("integrator"), qs(name(simulation_.integrator))},
+        {QStringLiteral("step"), simulation_.step},
+        {QStringLiteral("tEnd"), simulation_.tEnd},
+    };
+    QJsonArray launched;
+    for (const State& z : launched_) launched.append(stateToJson(z));
+    return QJsonObject{
+        {QStringLiteral("format"), QLatin1String(sessionFormat)},
+        {QStringLiteral("version"), sessionVersion},
+        {QStringLiteral("preset"), presetName_},
+        {QStringLiteral("parameters"), parameters},
+        {QStringLiteral("simulation"), simulation},
+        {QStringLiteral("initialState"), stateToJson(initialState_)},
+        {QStringLiteral("launched"), launched},
+        {QStringLiteral("cobweb"), cobwebStart_},
+    };
+}
+
+bool ExplorerModel::fromJson(const QJsonObject& json, QString* error) {
+    QString dummy;
+    if (!error) error = &dummy;
+    if (json.value(QStringLiteral("format")).toString() != QLatin1String(sessionFormat)) {
+        *error = QStringLiteral("not a stickslip-explorer session (no \"format\": \"%1\")")
+                     .arg(QLatin1String(sessionFormat));
+        return false;
+    }
+    if (json.value(QStringLiteral("version")).toInt(-1) != sessionVersion) {
+        *error = QStringLiteral("unsupported session version (expected %1)").arg(sessionVersion);
+        return false;
+    }
+
+    // Start from Table 2 defaults: every field present must be valid, absent ones take defaults.
+    Parameters p;
+    SimulationOptions o;
+    const QJsonValue pv = json.value(QStringLiteral("parameters"));
+    if (!pv.isObject()) {
+        *error = QStringLiteral("\"parameters\" must be an object");
+        return false;
+    }
+    const QJsonObject pj = pv.toObject();
+    for (auto it = pj.begin(); it != pj.end(); ++it) {
+        const QString key = it.key();
+        const QJsonValue v = it.value();
+        if (key == QLatin1String("law") || key == QLatin1String("control") ||
+            key == QLatin1String("formulation")) {
+            const std::string s = v.toString().toStdString();
+            bool ok = v.isString();
+            if (ok && key == QLatin1String("law")) {
+                auto law = parseSlipLaw(s);
+                ok = bool(law);
+                if (ok) p.law = *law;
+            } else if (ok && key == QLatin1String("control")) {
+                auto c = parseControl(s);
+                ok = bool(c);
+                if (ok) p.control = *c;
+            } else if (ok) {
+                auto f = parseFormulation(s);
+                ok = bool(f);
+                if (ok) p.formulation = *f;
+            }
+            if (!ok) {
+                *error = QStringLiteral("parameters.%1: unknown value %2")
+                             .arg(key, QString::fromUtf8(QJsonDocument(QJsonArray{v}).toJson(
+                                           QJsonDocument::Compact)));
+                return false;
+            }
+            continue;
+        }
+        double* f = parameterField(p, key);
+        if (!f) {
+            *error = QStringLiteral("parameters: unknown key \"%1\"").arg(key);
+            return false;
+        }
+        if (!v.isDouble() || !std::isfinite(v.toDouble())) {
+            *error = QStringLiteral("parameters.%1 must be a finite number").arg(key);
+            return false;
+        }
+        *f = v.toDouble();
+    }
+
+    if (json.contains(QStringLiteral("simulation"))) {
+        const QJsonValue sv = json.value(QStringLiteral("simulation"));
+        if (!sv.isObject()) {
+            *error = QStringLiteral("\"simulation\" must be an object");
+            return false;
+        }
+        const QJsonObject sj = sv.toObject();
+        for (auto it = sj.begin(); it != sj.end(); ++it) {
+            const QString key = it.key();
+            const QJsonValue v = it.value();
+            if (key == QLatin1String("integrator")) {
+                auto i = parseIntegrator(v.toString().toStdString());
+                if (!v.isString() || !i) {
+                    *error = QStringLiteral("simulation.integrator: unknown value");
+                    return false;
+                }
+                o.integrator = *i;
+                continue;
+            }
+            double* f = simulationField(o, key);
+            if (!f) {
+                *error = QStringLiteral("simulation: unknown key \"%1\"").arg(key);
+                return false;
+            }
+            if (!v.isDouble() || !std::isfinite(v.toDouble())) {
+                *error = QStringLiteral("simulation.%1 must be a finite number").arg(key);
+                return false;
+            }
+            *f = v.toDouble();
+        }
+    }
+
+    if (auto e = validate(p); e) {
+        *error = QStringLiteral("invalid parameters: %1").arg(qs(e->message));
+        return false;
+    }
+    if (auto e = validate(p, o); e) {
+        *error = QStringLiteral("invalid simulation options: %1").arg(qs(e->message));
+        return false;
+    }
+
+    State z0(0.0, 0.2, 0.0);
+    if (json.contains(QStringLiteral("initialState")) &&
+        !stateFromJson(json.value(QStringLiteral("initialState")), &z0,
+                       QStringLiteral("initialState"), error))
+        return false;
+
+    std::vector<State> launched;
+    if (json.contains(QStringLiteral("launched"))) {
+        const QJsonValue lv = json.value(QStringLiteral("launched"));
+        if (!lv.isArray()) {
+            *error = QStringLiteral("\"launched\" must be an array of states");
+            return false;
+        }
+        const QJsonArray la = lv.toArray();
+        if (la.size() > maxLaunched) {
+            *error = QStringLiteral("too many launched states (%1, at most %2)")
+                         .arg(la.size())
+                         .arg(maxLaunched);
+            return false;
+        }
+        for (int i = 0; i < la.size(); ++i) {
+            State z;
+            if (!stateFromJson(la[i], &z, QStringLiteral("launched[%1]").arg(i), error))
+                return false;
+            launched.push_back(z);
+        }
+    }
+
+    double cobweb = 0.3;
+    if (json.contains(QStringLiteral("cobweb"))) {
+        const QJsonValue cv = json.value(QStringLiteral("cobweb"));
+        cobweb = cv.toDouble(std::nan(""));
+        if (!cv.isDouble() || !std::isfinite(cobweb) || cobweb <= 0.0 || cobweb > 10.0) {
+            *error = QStringLiteral("cobweb must be a number in (0, 10] m");
+            return false;
+        }
+    }
+
+    QString preset = json.value(QStringLiteral("preset")).toString();
+    if (!preset.isEmpty() && !findPreset(preset.toStdString())) preset.clear();
+
+    // Everything checked: apply.
+    parameters_ = p;
+    simulation_ = o;
+    initialState_ = z0;
+    launched_ = std::move(launched);
+    cobwebStart_ = cobweb;
+    presetName_ = preset;
+    presetPaperCase_.reset();
+    presetModified_ = false;
+    if (const Preset* pr = preset.isEmpty() ? nullptr : findPreset(preset.toStdString())) {
+        if (!pr->paperCase.empty())
+            if (const PaperCase* c = findPaperCase(pr->paperCase)) presetPaperCase_ = *c;
+        presetModified_ = !sameParameters(pr->parameters, p) ||
+                          !sameSimulation(pr->simulation, o) || pr->initialState != z0;
+    }
+    emit accepted();
+    emit presetChanged(presetName_);
+    emit stateChanged();
+    emit launchedCountChanged(int(launched_.size()));
+    scheduleCompute();
+    return true;
+}
+
+bool ExplorerModel::saveSession(const QString& fileName, QString* error) const {
+    QSaveFile file(fileName);
+    if (!file.open(QIODevice::WriteOnly)) {
+        if (error) *error = QStringLiteral("cannot write %1: %2").arg(fileName, file.errorString());
+        return false;
+    }
+    file.write(QJsonDocument(toJson()).toJson(QJsonDocument::Indented));
+    if (!file.commit()) {
+        if (error) *error = QStringLiteral("cannot write %1: %2").arg(fileName, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool ExplorerModel::loadSession(const QString& fileName, QString* error) {
+    QString dummy;
+    if (!error) error = &dummy;
+    QFile file(fileName);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("cannot read %1: %2").arg(fileName, file.errorString());
+        return false;
+    }
+    if (file.size() > 4 * 1024 * 1024) {
+        *error = QStringLiteral("%1 is too large to be a session file").arg(fileName);
+        return false;
+    }
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
+    if (parseError.error != QJsonParseError::NoError) {
+        *error = QStringLiteral("%1 is not valid JSON: %2 at offset %3")
+                     .arg(fileName, parseError.errorString())
+                     .arg(parseError.offset);
+        return false;
+    }
+    if (!doc.isObject()) {
+        *error = QStringLiteral("%1: a session is a JSON object").arg(fileName);
+        return false;
+    }
+    QString why;
+    if (!fromJson(doc.object(), &why)) {
+        *error = QStringLiteral("%1: %2").arg(fileName, why);
+        return false;
+    }
+    return true;
+}
+
+}  // namespace stickslip::ui

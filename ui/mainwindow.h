@@ -1,0 +1,124 @@
+// MainWindow: every view of viewNames() in a QDockWidget (rearrangeable, floatable, and each can be
+// shown alone: double-click its title bar, the View ▸ Maximise menu or Ctrl+M for the current
+// view), the parameter panel on the left, the analysis panel on the right, a toolbar (preset,
+// reset zoom, clear launched trajectories, export, copy, save/load session), the mode legend and
+// a status bar (busy indicator, last compute time, stop reason). The default layout fits a
+// 1920x1080 projector.
+//
+// The window never computes: it forwards the model's scenes to the visible views and the views'
+// launch requests to the model. Views hidden behind others get the newest scene when shown.
+#pragma once
+
+#include "ui/scene.h"
+
+#include <QHash>
+#include <QMainWindow>
+#include <QPointer>
+#include <QSize>
+
+class QAction;
+class QComboBox;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QTimer;
+
+namespace stickslip::ui {
+
+class AnalysisPanel;
+class ExplorerModel;
+class ParameterPanel;
+class View;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    // Uses `model` when given (not owned), otherwise creates its own.
+    explicit MainWindow(ExplorerModel* model = nullptr, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    ExplorerModel* model() const { return model_; }
+    ParameterPanel* parameterPanel() const { return panel_; }
+    AnalysisPanel* analysisPanel() const { return analysis_; }
+    QList<View*> views() const { return views_; }
+    View* view(const QString& name) const;
+    QDockWidget* dock(const QString& name) const;  // view docks by view name; "parameters", "analysis"
+    QComboBox* presetCombo() const { return presetCombo_; }
+    QAction* action(const QString& objectName) const;
+
+    // The view that export and copy act on: the last one clicked (phase-xv at first).
+    View* currentView() const;
+    void setCurrentView(View* view);
+
+    // Shows the named view alone (with the parameter panel); calling it again, or for another
+    // name while maximised, restores/switches. Empty name restores.
+    void maximiseView(const QString& name);
+    QString maximisedView() const { return maximised_; }
+    void restoreDefaultLayout();
+
+    // Toolbar actions without dialogs (tests and scripting use these).
+    bool exportViewTo(const QString& viewName, const QString& fileName, QSize sizePx, int dpi,
+                      QString* error);
+    void copyViewToClipboard(const QString& viewName = {});
+    bool saveSessionTo(const QString& fileName, QString* error);
+    // On failure the current session stays and, when `interactive`, a message box says why.
+    bool loadSessionFrom(const QString& fileName, QString* error, bool interactive = false);
+
+    // Whether the view is on screen: its dock shown and, in a tab group, the current tab.
+    bool isViewShown(const QString& name) const;
+
+    // Number of scenes pushed to views (benchmark, tests).
+    unsigned long scenesShown() const { return scenesShown_; }
+
+signals:
+    // All visible views have been given the scene (after their setScene returned).
+    void sceneShown(const stickslip::ui::ScenePtr& scene);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+
+private:
+    void buildDocks();
+    void buildActions();
+    void buildToolBar();
+    void buildStatusBar();
+    void applyDefaultLayout();
+    void applyDefaultSizes();
+    void showScene(const ScenePtr& scene);
+    void pushScene(View* view);
+    void updateMapWanted();
+    void updateTitle();
+    void updatePresetCombo();
+    void onRejected(const QString& parameter, const QString& message);
+    void exportInteractive();
+    void saveInteractive();
+    void loadInteractive();
+    void showHelp();
+
+    ExplorerModel* model_ = nullptr;
+    ParameterPanel* panel_ = nullptr;
+    AnalysisPanel* analysis_ = nullptr;
+    QList<View*> views_;
+    QHash<QString, QDockWidget*> docks_;
+    QHash<View*, bool> dockVisible_;
+    QHash<View*, quintptr> shownGeneration_;  // identity of the scene each view last got
+    QPointer<View> current_;
+    QString maximised_;
+    QByteArray stateBeforeMaximise_;
+    QByteArray defaultState_;
+
+    QComboBox* presetCombo_ = nullptr;
+    QLabel* busyLabel_ = nullptr;
+    QLabel* timeLabel_ = nullptr;
+    QLabel* stopLabel_ = nullptr;
+    QLabel* currentLabel_ = nullptr;
+    QTimer* busyDelay_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QMenu* maximiseMenu_ = nullptr;
+    unsigned long scenesShown_ = 0;
+    bool shownOnce_ = false;
+    QString lastDirectory_;
+};
+
+}  // namespace stickslip::ui

@@ -1,0 +1,99 @@
+// ParameterPanel: every parameter of the model as a slider bound two ways to a spin box with units,
+// and combo boxes for the discrete choices. Bound to the ExplorerModel both ways with a guard flag
+// so that a programmatic update does not echo back (LabPlot's BaseDock pattern).
+//
+// Values the spin boxes cannot hold cannot be typed (ranges, validators). A combination core
+// rejects (F_k > F_s, ...) is shown in red next to the control core names; the panel keeps showing
+// what the user chose, the model keeps the last good scene, and the next accepted change clears
+// the message.
+#pragma once
+
+#include "core/parameters.h"
+
+#include <QHash>
+#include <QString>
+#include <QWidget>
+
+#include <functional>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QGridLayout;
+class QLabel;
+class QPushButton;
+class QSlider;
+
+namespace stickslip::ui {
+
+class ExplorerModel;
+
+class ParameterPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ParameterPanel(ExplorerModel* model, QWidget* parent = nullptr);
+
+    // The widgets of one quantity (keys of ExplorerModel::valueKeys()); null for unknown keys.
+    QSlider* slider(const QString& key) const;
+    QDoubleSpinBox* spinBox(const QString& key) const;
+    QLabel* errorLabel(const QString& key) const;  // red text beside the control; hidden if none
+    QComboBox* lawCombo() const { return law_; }
+    QComboBox* controlCombo() const { return control_; }
+    QComboBox* formulationCombo() const { return formulation_; }
+    QComboBox* integratorCombo() const { return integrator_; }
+    QComboBox* stepCombo() const { return step_; }
+    // The message shown for a rejection that names no control of the panel.
+    QLabel* generalErrorLabel() const { return generalError_; }
+
+    // Re-read everything from the model (guarded: emits nothing to the model).
+    void syncFromModel();
+
+private:
+    struct Quantity {
+        QString key;
+        double min = 0.0, max = 1.0;
+        bool logarithmic = false;
+        QSlider* slider = nullptr;
+        QDoubleSpinBox* spin = nullptr;
+        QLabel* label = nullptr;
+        QLabel* error = nullptr;
+    };
+
+    void addQuantity(QGridLayout* grid, const QString& key, const QString& labelHtml,
+                     const QString& tooltip, double min, double max, int decimals, double step,
+                     const QString& unit, bool logarithmic = false);
+    QLabel* addCombo(QGridLayout* grid, QComboBox* combo, const QString& labelHtml,
+                  const QString& tooltip, const QString& errorKey);
+    int sliderPosition(const Quantity& q, double value) const;
+    double sliderValue(const Quantity& q, int position) const;
+    void setQuantityShown(Quantity& q, double value);  // guarded
+
+    // A control changed by the user: store the exact value, submit the whole candidate.
+    void userChangedValue(const QString& key, double value);
+    void userChangedChoice(const QString& errorKey);
+    void submit(const QString& changedKey);
+    void updateApplicability();
+    void showRejection(const QString& parameter, const QString& message);
+    void clearRejections();
+
+    ExplorerModel* model_;
+    bool updating_ = false;  // the guard: true while the panel writes its own widgets
+
+    // Exact values behind the controls (spin boxes round to their decimals).
+    Parameters parameters_;
+    SimulationOptions simulation_;
+    State initialState_ = State(0.0, 0.2, 0.0);
+    double cobweb_ = 0.3;
+
+    QHash<QString, Quantity> quantities_;
+    QHash<QString, QLabel*> comboErrors_;
+    QComboBox* law_ = nullptr;
+    QComboBox* control_ = nullptr;
+    QComboBox* formulation_ = nullptr;
+    QComboBox* integrator_ = nullptr;
+    QComboBox* step_ = nullptr;
+    QLabel* stepLabel_ = nullptr;
+    QLabel* generalError_ = nullptr;
+    QLabel* integratorNote_ = nullptr;
+};
+
+}  // namespace stickslip::ui
