@@ -1,0 +1,14 @@
+# The Qwt views (ui/views) and export (ui/export): rendering, export formats and failures, and
+# click-to-launch, offscreen.
+add_executable(tst_views tst_views.cpp viewscenes.h)
+target_link_libraries(tst_views PRIVATE stickslip_ui Qt6::Test Qt6::Svg)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_views PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_views COMMAND tst_views)
+set_tests_properties(tst_views PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 300)
+
+# Not a test: exports every view of the PD and PID scenes to PNG for looking at them by eye
+# (views_gallery <output dir> [width height]).
+add_executable(views_gallery views_gallery.cpp viewscenes.h)
+target_link_libraries(views_gallery PRIVATE stickslip_ui)

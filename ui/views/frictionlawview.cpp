@@ -1,0 +1,211 @@
+#include "ui/views/frictionlawview.h"
+
+#include "ui/style.h"
+#include "ui/views/plotitems.h"
+
+#include "core/friction.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_text.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip::ui {
+
+namespace {
+enum TextBoxId { Verdict = 1 };
+
+QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
+
+// "c0 + c1 v" with the numbers of the parameters, dropping a zero viscous term.
+QString linearPart(double c0, double b) {
+    QString s = PlotView::num(c0);
+    if (b != 0.0) s += QStringLiteral(" + %1 v").arg(PlotView::num(b));
+    return s;
+}
+
+QString lawFormula(const Parameters& p) {
+    using V = PlotView;
+    switch (p.law) {
+    case SlipLaw::Coulomb:
+        return QStringLiteral("F<sub>slip</sub>(v) = F<sub>s</sub> + b v = %1").arg(linearPart(p.Fs, p.b));
+    case SlipLaw::Stiction:
+        return QStringLiteral("F<sub>slip</sub>(v) = F<sub>k</sub> + b v = %1").arg(linearPart(p.Fk, p.b));
+    case SlipLaw::Exponential:
+        return QStringLiteral("F<sub>slip</sub>(v) = F<sub>k</sub> + (F<sub>s</sub> − F<sub>k</sub>) "
+                              "e<sup>−v/v<sub>0</sub></sup> + b v, v<sub>0</sub> = %1 m/s")
+            .arg(V::num(p.v0));
+    }
+    return {};
+}
+
+QwtPlotMarker* makeVLine(QwtPlot* plot) {
+    auto* m = new QwtPlotMarker();
+    m->setLineStyle(QwtPlotMarker::VLine);
+    m->setLinePen(QPen(QColor(0x66, 0x66, 0x66), 1.5, Qt::DotLine));
+    m->setLabelAlignment(Qt::AlignTop | Qt::AlignRight);
+    m->setLabelOrientation(Qt::Horizontal);
+    m->setZ(9);
+    m->attach(plot);
+    return m;
+}
+}  // namespace
+
+FrictionLawView::FrictionLawView(QWidget* parent) : PlotView(parent) {
+    setAxisTitles(QStringLiteral("v (m/s)"), QStringLiteral("F (N)"));
+
+    addModeLegend(plot());
+
+    alpha_ = new VerticalBandsItem();
+    QColor fill(0x80, 0x80, 0x80, 70);
+    alpha_->setBrush(fill);
+    alpha_->setBorderPen(QPen(QColor(0x80, 0x80, 0x80), 1.0));
+    alpha_->setMinPixelWidth(8.0);
+    alpha_->setItemAttribute(QwtPlotItem::Legend, true);
+    alpha_->attach(plot());
+
+    QPen levelPen(style::staticLevel(), 2.0, Qt::DashLine);
+    staticUp_ = new InfiniteLineItem();
+    staticUp_->setPen(levelPen);
+    staticUp_->setTitle(QwtText(QStringLiteral("±F<sub>s</sub>: static friction level"),
+                                QwtText::RichText));
+    staticUp_->setItemAttribute(QwtPlotItem::Legend, true);
+    staticUp_->attach(plot());
+    staticDown_ = new InfiniteLineItem();
+    staticDown_->setPen(levelPen);
+    staticDown_->attach(plot());
+
+    QPen stickPen(style::modeColor(Mode::Stick), style::equilibriumPenWidth + 1.0);
+    stickPen.setCapStyle(Qt::FlatCap);
+    stick_ = addCurve(plot(), QString(), stickPen, 15);
+
+    // The two branches in the colours of the modes they belong to (slip+ is v > 0).
+    positive_ = addCurve(plot(), QString(), QPen(style::modeColor(Mode::SlipPositive), 3.0), 20);
+    negative_ = addCurve(plot(), QString(), QPen(style::modeColor(Mode::SlipNegative), 3.0), 20);
+
+    stickLabel_ = new QwtPlotMarker();
+    stickLabel_->setLineStyle(QwtPlotMarker::NoLine);
+    stickLabel_->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    stickLabel_->setSpacing(10);
+    stickLabel_->setZ(36);
+    stickLabel_->attach(plot());
+
+    vStarPos_ = makeVLine(plot());
+    vStarNeg_ = makeVLine(plot());
+
+    setTrackerFormat([](QPointF p) {
+        return QStringLiteral("v = %1 m/s, F = %2 N").arg(num(p.x()), num(p.y()));
+    });
+}
+
+double FrictionLawView::velocityRange(const Scene& scene) {
+    const Parameters& p = scene.parameters;
+    double vMax = 0.0;
+    for (double v : scene.main.v)
+        if (std::isfinite(v)) vMax = std::max(vMax, std::abs(v));
+    double V = std::max(0.5, 1.15 * vMax);
+    if (p.law == SlipLaw::Exponential) V = std::max(V, 5.0 * p.v0);
+    const SetUVerdict u = setUVerdict(p);
+    if (u.inU && std::isfinite(u.vStar) && u.vStar > 0.0 && u.vStar < 4.0 * V)
+        V = std::max(V, 1.3 * u.vStar);
+    return std::min(V, 1e3);
+}
+
+QString FrictionLawView::plotTitle(const Scene& scene) const {
+    return QStringLiteral("Friction law — %1").arg(qs(title(scene.parameters.law)));
+}
+
+void FrictionLawView::updateItems(const Scene& scene) {
+    const Parameters& p = scene.parameters;
+    const double V = velocityRange(scene);
+
+    QVector<QPointF> pos, neg;
+    pos.reserve(samplesPerBranch + 1);
+    neg.reserve(samplesPerBranch + 1);
+    double fMax = p.Fs;
+    for (int i = 0; i <= samplesPerBranch; ++i) {
+        const double v = V * double(i) / samplesPerBranch;
+        const double f = slipForcePositive(p, v);  // v = 0: the limit v -> 0+
+        pos.append(QPointF(v, f));
+        neg.append(QPointF(-v, -f));
+        if (std::isfinite(f)) fMax = std::max(fMax, std::abs(f));
+    }
+    positive_->setSamples(pos);
+    negative_->setSamples(neg);
+
+    setPoints(stick_, {QPointF(0.0, -p.Fs), QPointF(0.0, p.Fs)});
+    {
+        QwtText t(QStringLiteral("stuck: F<sub>d</sub> = F<sub>stick</sub>, any value in "
+                                 "[−F<sub>s</sub>, F<sub>s</sub>] (eq. 4)"),
+                  QwtText::RichText);
+        QFont f = font();
+        f.setPointSize(style::axisLabelPointSize);
+        t.setFont(f);
+        t.setColor(style::modeColor(Mode::Stick).darker(130));
+        QColor bg(Qt::white);
+        bg.setAlpha(200);
+        t.setBackgroundBrush(bg);
+        stickLabel_->setLabel(t);
+        stickLabel_->setValue(0.0, -0.45 * p.Fs);
+    }
+    staticUp_->setLine(QPointF(0.0, p.Fs), QPointF(1.0, 0.0));
+    staticDown_->setLine(QPointF(0.0, -p.Fs), QPointF(1.0, 0.0));
+
+    const bool band = p.formulation == Formulation::KarnoppBand;
+    alpha_->setIntervals({{-p.alpha, p.alpha}});
+    alpha_->setTitle(QwtText(
+        QStringLiteral("Karnopp band |v| ≤ α, α = %1 m/s (drawn wider)").arg(num(p.alpha)),
+        QwtText::RichText));
+    setItemShown(alpha_, band);
+
+    const SetUVerdict u = setUVerdict(p);
+    const bool dissipative = isDissipative(p, std::max(V, 10.0));
+    const bool showVStar = u.inU && std::isfinite(u.vStar) && u.vStar > 0.0 && u.vStar <= V;
+    vStarPos_->setVisible(showVStar);
+    vStarNeg_->setVisible(showVStar);
+    if (showVStar) {
+        QwtText label(QStringLiteral("v* = %1 m/s").arg(num(u.vStar)), QwtText::RichText);
+        QFont f = font();
+        f.setPointSize(style::axisLabelPointSize);
+        label.setFont(f);
+        vStarPos_->setValue(u.vStar, 0.0);
+        vStarPos_->setLabel(label);
+        vStarPos_->setLabelAlignment(Qt::AlignBottom | Qt::AlignLeft);
+        QwtText labelNeg(QStringLiteral("−v*"), QwtText::RichText);
+        labelNeg.setFont(f);
+        vStarNeg_->setValue(-u.vStar, 0.0);
+        vStarNeg_->setLabel(labelNeg);
+        vStarNeg_->setLabelAlignment(Qt::AlignBottom | Qt::AlignRight);
+    }
+
+    QString verdict = lawFormula(p) + QStringLiteral(" &nbsp;(v &gt; 0; odd in v)<br>");
+    if (u.inU) {
+        verdict += (std::isfinite(u.vStar)
+                        ? QStringLiteral("<b>in U</b> (eq. 11): F<sub>slip</sub> &lt; F<sub>s</sub> "
+                                         "on (0, v*) with v* = %1 m/s<br>")
+                              .arg(num(u.vStar))
+                        : QStringLiteral("<b>in U</b> (eq. 11): F<sub>slip</sub> &lt; F<sub>s</sub> "
+                                         "for every v &gt; 0 (v* = ∞)<br>")) +
+                   QStringLiteral("&nbsp;&nbsp;→ the law drops below the static level: it "
+                                  "promotes limit cycles under PID");
+    } else {
+        verdict += QStringLiteral("<b>not in U</b> (eq. 11): F<sub>slip</sub> ≥ F<sub>s</sub> just "
+                                 "above v = 0<br>"
+                                 "&nbsp;&nbsp;→ no drop from the static level: no limit cycle "
+                                 "expected under PID");
+    }
+    verdict += QStringLiteral("<br><b>%1</b> (eq. 6): v·F<sub>slip</sub>(v) %2 0 for all v")
+                   .arg(dissipative ? QStringLiteral("dissipative") : QStringLiteral("not dissipative"),
+                        dissipative ? QStringLiteral("≥") : QStringLiteral("&lt; somewhere, not ≥"));
+    setTextBox(Verdict, Qt::AlignTop | Qt::AlignLeft, verdict);
+
+    // Room above the static level for the verdict box (top left, where no curve runs).
+    bounds_ = QRectF(QPointF(-1.04 * V, -1.2 * fMax), QPointF(1.04 * V, 1.85 * fMax));
+}
+
+QRectF FrictionLawView::dataBounds() const { return bounds_; }
+
+}  // namespace stickslip::ui

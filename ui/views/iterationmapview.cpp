@@ -1,0 +1,376 @@
+#include "ui/views/iterationmapview.h"
+
+#include "ui/style.h"
+#include "ui/views/plotitems.h"
+
+#include "core/iteration_map.h"
+
+#include <qwt_interval_symbol.h>
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_samples.h>
+#include <qwt_text.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip::ui {
+
+namespace {
+enum TextBoxId { Numbers = 1 };
+
+constexpr int fitSamples = 200;
+const QColor cobwebColor(0x33, 0x33, 0x33);
+
+QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
+
+// Piecewise-linear interpolation of the returned points, sorted by x_i.
+struct Interpolant {
+    std::vector<QPointF> pts;
+    explicit Interpolant(const MapResult& map) {
+        for (const MapPoint& p : map.points)
+            if (p.returned && std::isfinite(p.next)) pts.emplace_back(p.x, p.next);
+        std::sort(pts.begin(), pts.end(), [](QPointF a, QPointF b) { return a.x() < b.x(); });
+    }
+    bool covers(double x) const {
+        return pts.size() >= 2 && x >= pts.front().x() && x <= pts.back().x();
+    }
+    double operator()(double x) const {
+        auto it = std::lower_bound(pts.begin(), pts.end(), x,
+                                   [](QPointF p, double v) { return p.x() < v; });
+        if (it == pts.begin()) return pts.front().y();
+        if (it == pts.end()) return pts.back().y();
+        const QPointF b = *it, a = *(it - 1);
+        const double w = b.x() > a.x() ? (x - a.x()) / (b.x() - a.x()) : 0.0;
+        return a.y() + w * (b.y() - a.y());
+    }
+};
+
+QString pm(double x, double eps) {
+    return QStringLiteral("%1 ± %2").arg(PlotView::num(x), PlotView::num(eps, 2));
+}
+}  // namespace
+
+IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
+    setAxisTitles(QStringLiteral("x<sub>i</sub> (m): stuck position in S<sub>1</sub>"),
+                  QStringLiteral("x<sub>i+1</sub> (m): next stuck position in S<sub>1</sub>"));
+
+    diagonal_ = new InfiniteLineItem();
+    diagonal_->setPen(QPen(style::diagonal(), 1.5));
+    diagonal_->setLine(QPointF(0, 0), QPointF(1, 1));
+    diagonal_->setTitle(QwtText(QStringLiteral("x<sub>i+1</sub> = x<sub>i</sub>"), QwtText::RichText));
+    diagonal_->setItemAttribute(QwtPlotItem::Legend, true);
+    diagonal_->attach(plot());
+
+    QColor band = style::fitCurve();
+    band.setAlpha(60);
+    residualBand_ = new QwtPlotIntervalCurve();
+    residualBand_->setStyle(QwtPlotIntervalCurve::Tube);
+    residualBand_->setBrush(band);
+    residualBand_->setPen(QPen(Qt::NoPen));
+    residualBand_->setItemAttribute(QwtPlotItem::AutoScale, false);
+    residualBand_->setZ(6);
+    residualBand_->setLegendIconSize(QSize(28, 14));
+    residualBand_->attach(plot());
+
+    fit_ = addCurve(plot(), QString(), QPen(style::fitCurve(), 2.5), 12);
+    fit_->setTitle(QwtText(QStringLiteral("fit a<sub>0</sub> + a<sub>1</sub>x<sub>i</sub> + "
+                                          "a<sub>2</sub>x<sub>i</sub><sup>2</sup>"),
+                           QwtText::RichText));
+    fit_->setItemAttribute(QwtPlotItem::Legend, true);
+
+    QPen paperPen(style::paperValue(), 2.0, Qt::DashLine);
+    paperFit_ = addCurve(plot(), QStringLiteral("paper's fit"), paperPen, 11);
+
+    QPen webPen(cobwebColor, 1.3);
+    cobweb_ = addCurve(plot(), QStringLiteral("cobweb"), webPen, 14);
+    cobwebStart_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 15);
+    cobwebStart_->setStyle(QwtPlotCurve::NoCurve);
+    cobwebStart_->setSymbol(makeSymbol(QwtSymbol::Rect, cobwebColor, cobwebColor, 7));
+
+    points_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 20);
+    points_->setStyle(QwtPlotCurve::NoCurve);
+    // Each point is a pair of stick entries in S1: drawn like the stick-entry markers of the
+    // phase planes (blue and green mean slip+ and slip- in every view).
+    points_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, 9, 1.0));
+    points_->setTitle(QwtText(QStringLiteral("computed (x<sub>i</sub>, x<sub>i+1</sub>): "
+                                             "successive stick entries in S<sub>1</sub>"),
+                              QwtText::RichText));
+    points_->setItemAttribute(QwtPlotItem::Legend, true);
+
+    fitFixedBar_ = new QwtPlotIntervalCurve();
+    fitFixedBar_->setOrientation(Qt::Horizontal);
+    fitFixedBar_->setStyle(QwtPlotIntervalCurve::NoCurve);
+    auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
+    bar->setWidth(16);
+    bar->setPen(QPen(style::fitCurve().darker(140), 2.5));
+    fitFixedBar_->setSymbol(bar);
+    fitFixedBar_->setItemAttribute(QwtPlotItem::AutoScale, false);
+    fitFixedBar_->setZ(24);
+    fitFixedBar_->attach(plot());
+
+    fitFixed_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 27);
+    fitFixed_->setStyle(QwtPlotCurve::NoCurve);
+    // Small enough to show inside a map fixed point's circle when the two agree.
+    fitFixed_->setSymbol(makeSymbol(QwtSymbol::Diamond, style::fitCurve(), Qt::white, 10, 1.2));
+    fitFixed_->setTitle(QwtText(QStringLiteral("fit's fixed point x ± ε"), QwtText::RichText));
+    fitFixed_->setItemAttribute(QwtPlotItem::Legend, true);
+
+    stable_ = addCurve(plot(), QStringLiteral("map fixed point, stable (|slope| < 1)"),
+                       QPen(Qt::NoPen), 26);
+    stable_->setStyle(QwtPlotCurve::NoCurve);
+    stable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::black, Qt::black, 16));
+    unstable_ = addCurve(plot(), QStringLiteral("map fixed point, unstable"), QPen(Qt::NoPen), 26);
+    unstable_->setStyle(QwtPlotCurve::NoCurve);
+    unstable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::white, Qt::black, 16, 2.5));
+
+    fixedLabel_ = new QwtPlotMarker();
+    fixedLabel_->setLineStyle(QwtPlotMarker::NoLine);
+    fixedLabel_->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
+    fixedLabel_->setSpacing(12);
+    fixedLabel_->setZ(40);
+    fixedLabel_->attach(plot());
+
+    setTrackerFormat([](QPointF p) {
+        return QStringLiteral("x<sub>i</sub> = %1 m, x<sub>i+1</sub> = %2 m")
+            .arg(num(p.x()), num(p.y()));
+    });
+}
+
+QString IterationMapView::plotTitle(const Scene& scene) const {
+    return QStringLiteral("Iteration map x<sub>i</sub> → x<sub>i+1</sub> — %1")
+        .arg(qs(title(scene.parameters.law)));
+}
+
+std::vector<QPointF> IterationMapView::cobweb(const MapResult& map, double x0, bool* usedPoints) {
+    const Interpolant interp(map);
+    const bool onPoints = interp.covers(x0);
+    if (usedPoints) *usedPoints = onPoints;
+    std::vector<QPointF> path;
+    if (!onPoints && !map.fit.valid) return path;
+    const double range = std::max(map.options.to - map.options.from, 1e-9);
+    double x = x0;
+    path.emplace_back(x, x);
+    for (int k = 0; k < cobwebMaxSteps; ++k) {
+        if (onPoints && !interp.covers(x)) break;
+        const double next = onPoints ? interp(x) : map.fit(x);
+        if (!std::isfinite(next)) break;
+        path.emplace_back(x, next);
+        path.emplace_back(next, next);
+        if (std::abs(next - x) < cobwebTolerance * range) break;
+        x = next;
+    }
+    return path;
+}
+
+void IterationMapView::showMapItems(bool on) {
+    for (QwtPlotItem* item : std::initializer_list<QwtPlotItem*>{
+             residualBand_, fit_, paperFit_, points_, cobweb_, cobwebStart_, fitFixedBar_,
+             fitFixed_, stable_, unstable_, fixedLabel_})
+        setItemShown(item, on);
+}
+
+void IterationMapView::updateItems(const Scene& scene) {
+    const Parameters& p = scene.parameters;
+    const bool pid = p.control == Control::PID;
+    const MapResult* map = scene.map ? &*scene.map : nullptr;
+
+    // Without points: the square over the default range from 0.
+    const double upper = map ? map->options.to : defaultMapOptions(p).to;
+    bounds_ = QRectF(QPointF(0.0, 0.0), QPointF(upper, upper));
+
+    if (!pid || !map || map->cancelled || map->points.empty()) {
+        showMapItems(false);
+        setTextBox(Numbers, Qt::AlignTop | Qt::AlignLeft, QString());
+        if (!pid)
+            setMessage(QStringLiteral("No map under PD control<br><small>(the iteration map "
+                                      "x<sub>i</sub> → x<sub>i+1</sub> needs the integral term: "
+                                      "switch to PID)</small>"));
+        else if (!map || map->cancelled)
+            setMessage(QStringLiteral("computing the iteration map…"));
+        else
+            setMessage(QStringLiteral("the iteration map has no points"));
+        return;
+    }
+    setMessage(QString());
+
+    // Points.
+    std::vector<QPointF> pts;
+    int lost = 0;
+    double lo = map->options.from, hi = map->options.to;
+    for (const MapPoint& mp : map->points) {
+        if (mp.returned && std::isfinite(mp.next)) {
+            pts.emplace_back(mp.x, mp.next);
+            lo = std::min({lo, mp.x, mp.next});
+            hi = std::max({hi, mp.x, mp.next});
+        } else {
+            ++lost;
+        }
+    }
+    setPoints(points_, pts);
+    setItemShown(points_, !pts.empty());
+
+    // Fit and its residual band over the fitted range.
+    const QuadraticFit& fit = map->fit;
+    const double a = map->options.from, b = map->options.to;
+    if (fit.valid) {
+        QVector<QPointF> curve;
+        QVector<QwtIntervalSample> tube;
+        for (int i = 0; i <= fitSamples; ++i) {
+            const double s = a + (b - a) * i / fitSamples;
+            curve.append(QPointF(s, fit(s)));
+            tube.append(QwtIntervalSample(s, fit(s) - fit.maxResidual, fit(s) + fit.maxResidual));
+        }
+        fit_->setSamples(curve);
+        residualBand_->setSamples(tube);
+        residualBand_->setTitle(QwtText(
+            QStringLiteral("fit ± max residual (%1 m)").arg(num(fit.maxResidual, 2)),
+            QwtText::RichText));
+    }
+    setItemShown(fit_, fit.valid);
+    setItemShown(residualBand_, fit.valid);
+
+    // The paper's fit, dashed, over the same range.
+    const std::optional<PaperCase>& paper = scene.paperCase;
+    if (paper) {
+        QVector<QPointF> curve;
+        for (int i = 0; i <= fitSamples; ++i) {
+            const double s = a + (b - a) * i / fitSamples;
+            curve.append(QPointF(s, paper->a0 + s * (paper->a1 + s * paper->a2)));
+        }
+        paperFit_->setSamples(curve);
+        paperFit_->setTitle(QwtText(QStringLiteral("paper's fit (Table %1)").arg(paper->table),
+                                    QwtText::RichText));
+    }
+    setItemShown(paperFit_, paper.has_value());
+
+    // Fit fixed point with its error bar.
+    const FitFixedPoint& ff = map->fitFixed;
+    if (ff.found) {
+        setPoints(fitFixed_, {QPointF(ff.x, ff.x)});
+        fitFixedBar_->setSamples(
+            QVector<QwtIntervalSample>{QwtIntervalSample(ff.x, ff.x - ff.epsilon, ff.x + ff.epsilon)});
+    }
+    setItemShown(fitFixed_, ff.found);
+    setItemShown(fitFixedBar_, false);
+    fitFixedBar_->setVisible(ff.found);
+
+    // The map's own fixed points.
+    std::vector<QPointF> st, un;
+    for (const FixedPoint& fp : map->fixedPoints) (fp.stable ? st : un).emplace_back(fp.x, fp.x);
+    setPoints(stable_, st);
+    setPoints(unstable_, un);
+    setItemShown(stable_, !st.empty());
+    setItemShown(unstable_, !un.empty());
+
+    // Label the limit cycle on the plot itself: the first stable fixed point, else the fit's.
+    {
+        const FixedPoint* shown = nullptr;
+        for (const FixedPoint& fp : map->fixedPoints)
+            if (fp.stable && !shown) shown = &fp;
+        QString text;
+        double at = 0.0;
+        if (shown) {
+            text = QStringLiteral("limit cycle: x* = %1 m<br>slope %2 → stable")
+                       .arg(num(shown->x), num(shown->slope, 2));
+            at = shown->x;
+        } else if (ff.found) {
+            text = QStringLiteral("fit's fixed point x = %1 m").arg(pm(ff.x, ff.epsilon));
+            at = ff.x;
+        }
+        fixedLabel_->setVisible(!text.isEmpty());
+        if (!text.isEmpty()) {
+            QwtText t(text, QwtText::RichText);
+            QFont f = font();
+            f.setPointSize(style::axisLabelPointSize);
+            f.setBold(true);
+            t.setFont(f);
+            QColor bg(Qt::white);
+            bg.setAlpha(220);
+            t.setBackgroundBrush(bg);
+            fixedLabel_->setLabel(t);
+            fixedLabel_->setValue(at, at);
+        }
+    }
+
+    // Cobweb.
+    bool onPoints = false;
+    const std::vector<QPointF> web = cobweb(*map, scene.cobwebStart, &onPoints);
+    setPoints(cobweb_, web);
+    if (!web.empty()) setPoints(cobwebStart_, {web.front()});
+    cobweb_->setTitle(QwtText(
+        QStringLiteral("cobweb from x<sub>0</sub> = %1 m (%2)")
+            .arg(num(scene.cobwebStart),
+                 onPoints ? QStringLiteral("iterating the interpolated points")
+                          : QStringLiteral("iterating the fit")),
+        QwtText::RichText));
+    setItemShown(cobweb_, !web.empty());
+    cobwebStart_->setVisible(!web.empty());
+    for (const QPointF& q : web) {
+        lo = std::min({lo, q.x(), q.y()});
+        hi = std::max({hi, q.x(), q.y()});
+    }
+    for (const FixedPoint& fp : map->fixedPoints) {
+        lo = std::min(lo, fp.x);
+        hi = std::max(hi, fp.x);
+    }
+    if (ff.found && std::isfinite(ff.x) && ff.x > lo - (hi - lo) && ff.x < hi + (hi - lo)) {
+        lo = std::min(lo, ff.x - ff.epsilon);
+        hi = std::max(hi, ff.x + ff.epsilon);
+    }
+    // The same range on both axes, so the diagonal is the diagonal.
+    bounds_ = QRectF(QPointF(lo, lo), QPointF(hi, hi));
+
+    // The numbers, beside the paper's.
+    const QString th = QStringLiteral("<th align=\"left\">%1&nbsp;&nbsp;</th>");
+    const QString td = QStringLiteral("<td>%1&nbsp;&nbsp;</td>");
+    QString html = QStringLiteral("<table cellspacing=\"0\" cellpadding=\"1\"><tr><th></th>") +
+                   th.arg(QStringLiteral("computed"));
+    if (paper)
+        html += th.arg(QStringLiteral("paper (Table %1, b = %2%3)")
+                           .arg(paper->table)
+                           .arg(num(paper->b))
+                           .arg(paper->law == SlipLaw::Exponential
+                                    ? QStringLiteral(", v<sub>0</sub> = %1").arg(num(paper->v0))
+                                    : QString()));
+    html += QStringLiteral("</tr>");
+    auto row = [&](const QString& name, const QString& computed, const QString& paperValue) {
+        html += QStringLiteral("<tr><td>%1&nbsp;&nbsp;</td>").arg(name) + td.arg(computed);
+        if (paper) html += td.arg(paperValue);
+        html += QStringLiteral("</tr>");
+    };
+    row(QStringLiteral("a<sub>0</sub>"), fit.valid ? num(fit.a0) : QStringLiteral("–"),
+        paper ? num(paper->a0) : QString());
+    row(QStringLiteral("a<sub>1</sub>"), fit.valid ? num(fit.a1) : QStringLiteral("–"),
+        paper ? num(paper->a1) : QString());
+    row(QStringLiteral("a<sub>2</sub>"), fit.valid ? num(fit.a2) : QStringLiteral("–"),
+        paper ? num(paper->a2) : QString());
+    row(QStringLiteral("x ± ε (m)"), ff.found ? pm(ff.x, ff.epsilon) : QStringLiteral("none"),
+        paper ? pm(paper->x, paper->epsilon) : QString());
+    html += QStringLiteral("</table>");
+
+    if (map->fixedPoints.empty()) {
+        html += QStringLiteral("map fixed points: none in [%1, %2] m").arg(num(a), num(b));
+    } else {
+        QStringList fps;
+        for (const FixedPoint& fp : map->fixedPoints)
+            fps << QStringLiteral("x* = %1 m, slope %2 (%3)")
+                       .arg(num(fp.x, 4), num(fp.slope, 2),
+                            fp.stable ? QStringLiteral("stable limit cycle")
+                                      : QStringLiteral("unstable"));
+        html += QStringLiteral("map fixed point%1: ").arg(fps.size() > 1 ? QStringLiteral("s") : QString()) +
+                fps.join(QStringLiteral("<br>&nbsp;&nbsp;&nbsp;&nbsp;"));
+    }
+    html += QStringLiteral("<br><small>%1 points, x<sub>i</sub> ∈ [%2, %3] m%4</small>")
+                .arg(map->points.size())
+                .arg(num(a), num(b),
+                     lost ? QStringLiteral("; %1 did not return to S<sub>1</sub>").arg(lost)
+                          : QString());
+    setTextBox(Numbers, Qt::AlignTop | Qt::AlignLeft, html);
+}
+
+QRectF IterationMapView::dataBounds() const { return bounds_; }
+
+}  // namespace stickslip::ui

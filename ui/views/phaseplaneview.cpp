@@ -1,0 +1,159 @@
+#include "ui/views/phaseplaneview.h"
+
+#include "ui/style.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_symbol.h>
+
+#include <algorithm>
+
+namespace stickslip::ui {
+
+PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* parent)
+    : PlotView(parent), horizontal_(horizontal), vertical_(vertical) {
+    setAxisTitles(axisTitle(horizontal), axisTitle(vertical));
+
+    addModeLegend(plot());
+
+    main_ = new ModeTrajectoryItem(QStringLiteral("trajectory"));
+    main_->setPenWidth(style::trajectoryPenWidth + 0.5);
+    main_->attach(plot());
+
+    stickEntries_ = addCurve(plot(), QStringLiteral("stick entry"), QPen(Qt::NoPen), 30);
+    stickEntries_->setStyle(QwtPlotCurve::NoCurve);
+
+    mainStart_ = addCurve(plot(), QStringLiteral("start"), QPen(Qt::NoPen), 32);
+    mainStart_->setStyle(QwtPlotCurve::NoCurve);
+    mainStart_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::black, Qt::white, 12, 2.0));
+
+    launchedStarts_ = addCurve(plot(), QStringLiteral("launched start"), QPen(Qt::NoPen), 31);
+    launchedStarts_->setStyle(QwtPlotCurve::NoCurve);
+    launchedStarts_->setSymbol(
+        makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), Qt::black, 10, 1.5));
+
+    setTrackerFormat([this](QPointF p) {
+        return QStringLiteral("%1 = %2 %3, %4 = %5 %6<br><i>click to launch</i>")
+            .arg(symbol(horizontal_), num(p.x()), unit(horizontal_), symbol(vertical_),
+                 num(p.y()), unit(vertical_));
+    });
+    enableClickLaunch([this](QPointF p) { return stateAt(p); });
+}
+
+QString PhasePlaneView::symbol(Quantity q) {
+    switch (q) {
+    case Quantity::Y: return QStringLiteral("y");
+    case Quantity::X: return QStringLiteral("x");
+    case Quantity::V: return QStringLiteral("v");
+    case Quantity::T: return QStringLiteral("t");
+    case Quantity::Friction: return QStringLiteral("F<sub>d</sub>");
+    case Quantity::Control: return QStringLiteral("u");
+    }
+    return {};
+}
+
+QString PhasePlaneView::unit(Quantity q) {
+    switch (q) {
+    case Quantity::Y: return QStringLiteral("m·s");
+    case Quantity::X: return QStringLiteral("m");
+    case Quantity::V: return QStringLiteral("m/s");
+    case Quantity::T: return QStringLiteral("s");
+    case Quantity::Friction:
+    case Quantity::Control: return QStringLiteral("N");
+    }
+    return {};
+}
+
+QString PhasePlaneView::axisTitle(Quantity q) {
+    if (q == Quantity::Y) return QStringLiteral("y = ∫x dt (m·s)");
+    return QStringLiteral("%1 (%2)").arg(symbol(q), unit(q));
+}
+
+State PhasePlaneView::stateAt(QPointF p) const {
+    State z = scene() ? scene()->initialState : State(0.0, 0.0, 0.0);
+    const int h = stateIndex(horizontal_), v = stateIndex(vertical_);
+    if (h >= 0) z[h] = p.x();
+    if (v >= 0) z[v] = p.y();
+    return z;
+}
+
+QPointF PhasePlaneView::project(const State& z) const {
+    return QPointF(z[stateIndex(horizontal_)], z[stateIndex(vertical_)]);
+}
+
+void PhasePlaneView::updateItems(const Scene& scene) {
+    const ScenePtr& keep = this->scene();
+    main_->setTrajectory(keep, &scene.main, horizontal_, vertical_);
+
+    // One item per launched trajectory, reused across scenes.
+    while (launched_.size() < scene.launched.size()) {
+        auto* item = new ModeTrajectoryItem(QStringLiteral("launched"));
+        item->setPenWidth(style::trajectoryPenWidth - 0.5);
+        item->setZ(19);
+        item->attach(plot());
+        launched_.push_back(item);
+    }
+    for (size_t i = 0; i < launched_.size(); ++i) {
+        if (i < scene.launched.size()) {
+            launched_[i]->setTrajectory(keep, &scene.launched[i], horizontal_, vertical_);
+            launched_[i]->show();
+        } else {
+            launched_[i]->hide();
+        }
+    }
+
+    setPoints(mainStart_, {project(scene.initialState)});
+    std::vector<QPointF> starts;
+    starts.reserve(scene.launchedStarts.size());
+    for (const State& z : scene.launchedStarts) starts.push_back(project(z));
+    setPoints(launchedStarts_, starts);
+    setItemShown(launchedStarts_, !starts.empty());
+
+    const int markerSize = stickMarkerSize();
+    std::vector<QPointF> sticks;
+    if (markerSize > 0) {
+        auto collect = [&](const Trajectory& t) {
+            for (const Event& e : t.events)
+                if (e.kind == EventKind::Stick) sticks.push_back(project(e.z));
+        };
+        collect(scene.main);
+        for (const Trajectory& t : scene.launched) collect(t);
+        stickEntries_->setSymbol(
+            makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, markerSize, 1.2));
+    }
+    setPoints(stickEntries_, sticks);
+    setItemShown(stickEntries_, !sticks.empty());
+
+    updateDecorations(scene);
+}
+
+QRectF PhasePlaneView::dataBounds() const {
+    QRectF r;
+    bool any = false;
+    auto add = [&](const QRectF& b) {
+        if (!(b.width() >= 0.0 && b.height() >= 0.0)) return;
+        if (!any) {
+            r = b;
+            any = true;
+        } else {
+            // QRectF::united ignores null (zero-size) rectangles; unite the corners by hand.
+            r = QRectF(QPointF(std::min(r.left(), b.left()), std::min(r.top(), b.top())),
+                       QPointF(std::max(r.right(), b.right()), std::max(r.bottom(), b.bottom())));
+        }
+    };
+    if (main_->dataSize() > 0) add(main_->dataRect());
+    for (auto* item : launched_)
+        if (item->isVisible() && item->dataSize() > 0) add(item->dataRect());
+    if (scene()) {
+        const QPointF s = project(scene()->initialState);
+        add(QRectF(s, s));
+        for (const State& z : scene()->launchedStarts) {
+            const QPointF p = project(z);
+            add(QRectF(p, p));
+        }
+    }
+    if (auto d = decorationBounds()) add(*d);
+    return any ? r : QRectF();
+}
+
+}  // namespace stickslip::ui

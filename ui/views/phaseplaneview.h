@@ -1,0 +1,56 @@
+// PhasePlaneView: a projection of the phase space (y, x, v) onto two of its coordinates, shared by
+// the (x, v), (y, x) and (y, v) views. It draws the main and the launched trajectories coloured by
+// mode (one ModeTrajectoryItem each, reading the Trajectory arrays in place), their start points,
+// the stick entries of Trajectory::events, the mode legend, and turns on click-to-launch: a click
+// at (a, b) asks for a trajectory from the initial state with these two coordinates replaced.
+// Subclasses add the paper's sets for their plane.
+#pragma once
+
+#include "ui/views/plotitems.h"
+#include "ui/views/plotview.h"
+
+#include <optional>
+#include <vector>
+
+class QwtPlotCurve;
+
+namespace stickslip::ui {
+
+class PhasePlaneView : public PlotView {
+    Q_OBJECT
+public:
+    PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* parent = nullptr);
+
+    Quantity horizontal() const { return horizontal_; }
+    Quantity vertical() const { return vertical_; }
+    // The initial state a click at plot coordinates `p` launches from (with `scene`'s initial state
+    // supplying the coordinate not shown).
+    State stateAt(QPointF p) const;
+
+    // Symbol, name and unit of a phase coordinate: ("x", "m"), ("v", "m/s"), ("y", "m·s").
+    static QString symbol(Quantity q);
+    static QString unit(Quantity q);
+    static QString axisTitle(Quantity q);
+
+protected:
+    void updateItems(const Scene& scene) final;
+    QRectF dataBounds() const override;
+    // The paper's sets of this plane (equilibria, band, notes).
+    virtual void updateDecorations(const Scene& scene) = 0;
+    // Extra region autoscaling should include (e.g. E_PD).
+    virtual std::optional<QRectF> decorationBounds() const { return std::nullopt; }
+    // Size of the stick-entry markers in pixels (0 hides them).
+    virtual int stickMarkerSize() const { return 7; }
+
+    QPointF project(const State& z) const;
+
+private:
+    Quantity horizontal_, vertical_;
+    ModeTrajectoryItem* main_ = nullptr;
+    std::vector<ModeTrajectoryItem*> launched_;
+    QwtPlotCurve* mainStart_ = nullptr;
+    QwtPlotCurve* launchedStarts_ = nullptr;
+    QwtPlotCurve* stickEntries_ = nullptr;
+};
+
+}  // namespace stickslip::ui

@@ -1,0 +1,91 @@
+#include "ui/views/phasexvview.h"
+
+#include "ui/style.h"
+
+#include "core/geometry.h"
+#include "core/simulation.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_symbol.h>
+#include <qwt_text.h>
+
+#include <QCheckBox>
+#include <QHBoxLayout>
+
+#include <cmath>
+
+namespace stickslip::ui {
+
+PhaseXVView::PhaseXVView(QWidget* parent) : PhasePlaneView(Quantity::X, Quantity::V, parent) {
+    QPen eqPen(style::equilibriumSet(), style::equilibriumPenWidth);
+    eqPen.setCapStyle(Qt::FlatCap);
+    equilibriumPD_ = addCurve(plot(), QString(), eqPen, 10);
+    equilibriumPD_->setTitle(QwtText(
+        QStringLiteral("E<sub>PD</sub>: v = 0, |x| ≤ F<sub>s</sub>/K<sub>p</sub>"), QwtText::RichText));
+    equilibriumPD_->setItemAttribute(QwtPlotItem::Legend, true);
+
+    equilibriumPID_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 33);
+    equilibriumPID_->setStyle(QwtPlotCurve::NoCurve);
+    equilibriumPID_->setSymbol(
+        makeSymbol(QwtSymbol::Diamond, style::equilibriumSet(), Qt::white, 14, 1.5));
+    equilibriumPID_->setTitle(
+        QwtText(QStringLiteral("E<sub>PID</sub> seen in (x, v): x = 0, v = 0"), QwtText::RichText));
+    equilibriumPID_->setItemAttribute(QwtPlotItem::Legend, true);
+
+    field_ = new DirectionFieldItem(QStringLiteral("direction of motion"));
+    field_->attach(plot());
+    setItemShown(field_, false);
+
+    fieldToggle_ = new QCheckBox(QStringLiteral("Direction field"), this);
+    fieldToggle_->setObjectName(QStringLiteral("directionFieldToggle"));
+    fieldToggle_->setToolTip(QStringLiteral(
+        "Arrows of the vector field (x', v') of eq. (2) with Karnopp friction: the direction in "
+        "which a state moves (all arrows of one length). Under PID the field depends on y too; "
+        "the arrows show the slice at the initial y."));
+    controlRow()->addWidget(fieldToggle_);
+    controlRow()->addStretch(1);
+    connect(fieldToggle_, &QCheckBox::toggled, this, [this](bool on) {
+        setItemShown(field_, on);
+        plot()->replot();
+    });
+}
+
+bool PhaseXVView::directionFieldVisible() const { return fieldToggle_->isChecked(); }
+
+void PhaseXVView::setDirectionFieldVisible(bool on) { fieldToggle_->setChecked(on); }
+
+QString PhaseXVView::plotTitle(const Scene& scene) const {
+    return scene.parameters.control == Control::PD
+               ? QStringLiteral("Phase plane (x, v) — PD control: every trajectory ends on E<sub>PD</sub>")
+               : QStringLiteral("Phase plane (x, v) — PID control (projection of (y, x, v))");
+}
+
+void PhaseXVView::updateDecorations(const Scene& scene) {
+    const Parameters& p = scene.parameters;
+    const bool pd = p.control == Control::PD;
+    bounds_.reset();
+    if (pd) {
+        const Interval e = equilibriumSetPD(p);
+        if (std::isfinite(e.lo) && std::isfinite(e.hi)) {
+            setPoints(equilibriumPD_, {QPointF(e.lo, 0.0), QPointF(e.hi, 0.0)});
+            bounds_ = QRectF(QPointF(e.lo, 0.0), QPointF(e.hi, 0.0));
+        }
+    }
+    setItemShown(equilibriumPD_, pd && bounds_.has_value());
+    setPoints(equilibriumPID_, {QPointF(0.0, 0.0)});
+    setItemShown(equilibriumPID_, !pd);
+
+    const double y0 = scene.initialState[0];
+    field_->setField([p, y0](double x, double v) {
+        const State d = karnoppDerivative(p, State(y0, x, v));
+        return QPointF(d[1], d[2]);
+    });
+    field_->setTitle(pd ? QStringLiteral("direction of motion")
+                        : QStringLiteral("direction of motion at y = %1 m·s").arg(num(y0)));
+    setItemShown(field_, fieldToggle_->isChecked());
+}
+
+std::optional<QRectF> PhaseXVView::decorationBounds() const { return bounds_; }
+
+}  // namespace stickslip::ui

@@ -1,0 +1,213 @@
+// Plot items shared by the Qwt views: trajectory adapters (no copies of the Trajectory arrays), the
+// mode-coloured trajectory, the sticking band S of eq. (10), translucent vertical bands (stick
+// intervals, the Karnopp band |v| <= alpha), infinite straight lines, a direction field, and small
+// factories for legend swatches, segments and marker sets.
+#pragma once
+
+#include "ui/scene.h"
+
+#include <qwt_plot_curve.h>
+#include <qwt_plot_item.h>
+#include <qwt_plot_seriesitem.h>
+#include <qwt_series_data.h>
+#include <qwt_series_store.h>
+#include <qwt_symbol.h>
+
+#include <QPen>
+#include <QPointF>
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+class QwtPlot;
+class QPolygonF;
+
+namespace stickslip::ui {
+
+// The quantities a Trajectory stores per sample.
+enum class Quantity { T, Y, X, V, Friction, Control };
+const std::vector<double>& column(const Trajectory& t, Quantity q);
+// Index of a phase-space quantity in State (y, x, v): 0, 1, 2; -1 for the others.
+int stateIndex(Quantity q);
+
+// Rtti values of the items below (Qwt reserves values >= Rtti_PlotUserItem for applications).
+enum ItemRtti {
+    RttiModeTrajectory = QwtPlotItem::Rtti_PlotUserItem + 1,
+    RttiStickingBand,
+    RttiVerticalBands,
+    RttiInfiniteLine,
+    RttiDirectionField,
+    RttiModeRibbon,
+};
+
+// (a, b) samples of one Trajectory, two of its arrays side by side. Holds the Scene so the arrays
+// stay alive as long as a curve uses them.
+class TrajectorySeries : public QwtSeriesData<QPointF> {
+public:
+    TrajectorySeries(ScenePtr keepAlive, const Trajectory* trajectory, Quantity horizontal,
+                     Quantity vertical);
+    size_t size() const override;
+    QPointF sample(size_t i) const override;
+    QRectF boundingRect() const override;
+
+    const Trajectory& trajectory() const { return *trajectory_; }
+
+private:
+    ScenePtr keepAlive_;
+    const Trajectory* trajectory_;
+    const std::vector<double>* a_;
+    const std::vector<double>* b_;
+};
+
+// Maps samples [from, to] of a series to device coordinates without rounding them to whole pixels
+// (rounded vertices make antialiased lines look stepped), dropping vertices closer than minStepPx
+// (Manhattan) to the last kept one; the last vertex is always kept.
+QPolygonF mapPolyline(const QwtSeriesData<QPointF>& series, const QwtScaleMap& xMap,
+                      const QwtScaleMap& yMap, int from, int to, double minStepPx = 0.6);
+
+// A QwtPlotCurve whose lines are drawn with mapPolyline (smooth at any resolution, small SVG/PDF).
+class SmoothCurve : public QwtPlotCurve {
+public:
+    using QwtPlotCurve::QwtPlotCurve;
+
+protected:
+    void drawLines(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                   const QRectF& canvasRect, int from, int to) const override;
+};
+
+// A trajectory drawn as runs of equal Mode, each run in style::modeColor (the last sample of a run
+// is the first of the next, so the polyline is unbroken). One item per trajectory however many
+// runs it has; it has no legend entry of its own (see addModeLegend()).
+class ModeTrajectoryItem : public QwtPlotSeriesItem, public QwtSeriesStore<QPointF> {
+public:
+    explicit ModeTrajectoryItem(const QString& title = {});
+    int rtti() const override { return RttiModeTrajectory; }
+
+    void setTrajectory(ScenePtr keepAlive, const Trajectory* trajectory, Quantity horizontal,
+                       Quantity vertical);
+    void setPenWidth(double width) { penWidth_ = width; }
+
+    void drawSeries(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                    const QRectF& canvasRect, int from, int to) const override;
+    QRectF boundingRect() const override;
+
+private:
+    const std::vector<Mode>* modes_ = nullptr;
+    double penWidth_ = 2.0;
+};
+
+// The sticking band S of eq. (10) in the (y, x) plane (horizontal axis y, vertical axis x):
+// y_L <= y + r x <= y_H with r = K_p / K_i, filled with style::stickingBandFill and bordered by its
+// two lines. Infinite: drawn over whatever part of the plane is visible; not autoscaled.
+class StickingBandItem : public QwtPlotItem {
+public:
+    StickingBandItem();
+    int rtti() const override { return RttiStickingBand; }
+    void setBand(double r, double yL, double yH);
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override;
+    QwtGraphic legendIcon(int index, const QSizeF& size) const override;
+
+private:
+    double r_ = 0.1, yL_ = -0.04, yH_ = 0.04;
+};
+
+// Translucent vertical bands over intervals of the horizontal axis (stick intervals in time, the
+// Karnopp band |v| <= alpha), each at least minPixelWidth wide so that a tiny interval stays
+// visible. One item for any number of intervals.
+class VerticalBandsItem : public QwtPlotItem {
+public:
+    explicit VerticalBandsItem(const QString& title = {});
+    int rtti() const override { return RttiVerticalBands; }
+    void setIntervals(std::vector<std::pair<double, double>> intervals);
+    void setBrush(const QBrush& brush) { brush_ = brush; }
+    void setBorderPen(const QPen& pen) { pen_ = pen; }
+    void setMinPixelWidth(double w) { minPixelWidth_ = w; }
+    const std::vector<std::pair<double, double>>& intervals() const { return intervals_; }
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override;
+    QwtGraphic legendIcon(int index, const QSizeF& size) const override;
+
+private:
+    std::vector<std::pair<double, double>> intervals_;
+    QBrush brush_;
+    QPen pen_ = QPen(Qt::NoPen);
+    double minPixelWidth_ = 0.0;
+};
+
+// The straight line through `point` with direction `direction`, across the whole canvas.
+class InfiniteLineItem : public QwtPlotItem {
+public:
+    explicit InfiniteLineItem(const QString& title = {});
+    int rtti() const override { return RttiInfiniteLine; }
+    void setLine(QPointF point, QPointF direction);
+    void setPen(const QPen& pen) { pen_ = pen; }
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override;
+    QwtGraphic legendIcon(int index, const QSizeF& size) const override;
+
+private:
+    QPointF point_{0, 0}, direction_{1, 1};
+    QPen pen_;
+};
+
+// Arrows of a planar vector field (a, b) -> (a', b') on a regular grid over the visible region,
+// recomputed at every draw (so zooming refines it), all of one length in pixels: they show the
+// direction of motion, not its speed.
+class DirectionFieldItem : public QwtPlotItem {
+public:
+    using Field = std::function<QPointF(double a, double b)>;
+    explicit DirectionFieldItem(const QString& title = {});
+    int rtti() const override { return RttiDirectionField; }
+    void setField(Field field) { field_ = std::move(field); }
+    void setColor(const QColor& c) { color_ = c; }
+    // Grid spacing in pixels.
+    void setSpacing(double px) { spacing_ = px; }
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override;
+    QwtGraphic legendIcon(int index, const QSizeF& size) const override;
+
+private:
+    Field field_;
+    QColor color_ = QColor(0xA8, 0xA8, 0xA8);
+    double spacing_ = 48.0;
+};
+
+// A ribbon along the bottom of the canvas coloured by the Mode of a trajectory over the horizontal
+// axis, which must be time: a timeline of stick, slip+ and slip- runs.
+class ModeRibbonItem : public QwtPlotItem {
+public:
+    ModeRibbonItem();
+    int rtti() const override { return RttiModeRibbon; }
+    void setTrajectory(ScenePtr keepAlive, const Trajectory* trajectory);
+    void setHeight(double px) { height_ = px; }
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override;
+
+private:
+    ScenePtr keepAlive_;
+    const Trajectory* trajectory_ = nullptr;
+    double height_ = 10.0;
+};
+
+// Runs of equal Mode in a trajectory: (first sample, one past the last sample, mode).
+struct ModeRun {
+    size_t begin = 0, end = 0;
+    Mode mode = Mode::Stick;
+};
+std::vector<ModeRun> modeRuns(const Trajectory& t);
+
+// Three legend-only curves, one per Mode (stick, slip+, slip-) in style colours: the one mode
+// legend every view shows. Returns them so a view can hide them.
+std::vector<QwtPlotCurve*> addModeLegend(QwtPlot* plot);
+
+// A curve of the given points (small sets: segments, markers, cobwebs) attached to `plot`.
+QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const QPen& pen, double z);
+QwtSymbol* makeSymbol(QwtSymbol::Style style, const QColor& fill, const QColor& outline,
+                      int sizePx, double outlineWidth = 1.5);
+void setPoints(QwtPlotCurve* curve, const std::vector<QPointF>& points);
+// Shows or hides an item together with its legend entry.
+void setItemShown(QwtPlotItem* item, bool shown);
+
+}  // namespace stickslip::ui

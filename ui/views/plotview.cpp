@@ -1,0 +1,453 @@
+#include "ui/views/plotview.h"
+
+#include "ui/export.h"
+#include "ui/style.h"
+
+#include "core/parameters.h"
+
+#include <qwt_event_pattern.h>
+#include <qwt_legend.h>
+#include <qwt_picker_machine.h>
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_grid.h>
+#include <qwt_plot_magnifier.h>
+#include <qwt_plot_panner.h>
+#include <qwt_plot_picker.h>
+#include <qwt_plot_textlabel.h>
+#include <qwt_plot_zoomer.h>
+#include <qwt_scale_draw.h>
+#include <qwt_scale_widget.h>
+#include <qwt_text.h>
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QMouseEvent>
+#include <QPen>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <limits>
+
+namespace stickslip::ui {
+
+namespace {
+
+QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
+
+QFont pointFont(const QFont& base, int pointSize, bool bold = false) {
+    QFont f = base;
+    f.setPointSize(pointSize);
+    f.setBold(bold);
+    return f;
+}
+
+// A left click without a drag: Begin/Append/End on release when the pointer stayed within
+// PlotView::clickTolerancePx of the press; any larger move cancels it (that drag is the zoomer's).
+class ClickMachine : public QwtPickerMachine {
+public:
+    ClickMachine() : QwtPickerMachine(PointSelection) {}
+    QList<Command> transition(const QwtEventPattern& pattern, const QEvent* e) override {
+        QList<Command> commands;
+        switch (e->type()) {
+        case QEvent::MouseButtonPress: {
+            const auto* me = static_cast<const QMouseEvent*>(e);
+            if (pattern.mouseMatch(QwtEventPattern::MouseSelect1, me)) {
+                press_ = me->position().toPoint();
+                setState(1);
+            } else {
+                setState(0);
+            }
+            break;
+        }
+        case QEvent::MouseMove: {
+            const auto* me = static_cast<const QMouseEvent*>(e);
+            if (state() == 1 &&
+                (me->position().toPoint() - press_).manhattanLength() > PlotView::clickTolerancePx)
+                setState(0);
+            break;
+        }
+        case QEvent::MouseButtonRelease: {
+            const auto* me = static_cast<const QMouseEvent*>(e);
+            if (state() == 1 && me->button() == Qt::LeftButton &&
+                (me->position().toPoint() - press_).manhattanLength() <= PlotView::clickTolerancePx)
+                commands << Begin << Append << End;
+            setState(0);
+            break;
+        }
+        default: break;
+        }
+        return commands;
+    }
+
+private:
+    QPoint press_;
+};
+
+// The tracker: plot coordinates next to the cursor, in the view's words and units.
+class CoordinateTracker : public QwtPlotPicker {
+public:
+    CoordinateTracker(QWidget* canvas)
+        : QwtPlotPicker(QwtAxis::XBottom, QwtAxis::YLeft, QwtPicker::NoRubberBand,
+                        QwtPicker::AlwaysOn, canvas) {
+        setStateMachine(new QwtPickerTrackerMachine());
+    }
+    std::function<QString(QPointF)> format;
+
+protected:
+    QwtText trackerTextF(const QPointF& pos) const override {
+        QwtText text(format ? format(pos)
+                            : QStringLiteral("%1, %2").arg(PlotView::num(pos.x()),
+                                                           PlotView::num(pos.y())),
+                     QwtText::RichText);
+        QColor bg(Qt::white);
+        bg.setAlpha(220);
+        text.setBackgroundBrush(bg);
+        text.setColor(QColor(0x22, 0x22, 0x22));
+        return text;
+    }
+};
+
+// Tick labels as in the rest of the explorer: a true minus sign, no exponent noise.
+class NumberScaleDraw : public QwtScaleDraw {
+public:
+    QwtText label(double value) const override {
+        if (qFuzzyCompare(value + 1.0, 1.0)) value = 0.0;
+        return QwtText(PlotView::num(value, 6));
+    }
+};
+
+QRectF withMargin(QRectF r, double margin) {
+    // Degenerate extents get a small window of their own.
+    auto widen = [](double& lo, double& hi) {
+        if (!(hi > lo)) {
+            const double c = 0.5 * (lo + hi);
+            const double half = std::max(std::abs(c) * 0.1, 1e-3);
+            lo = c - half;
+            hi = c + half;
+        }
+    };
+    double x0 = r.left(), x1 = r.right(), y0 = r.top(), y1 = r.bottom();
+    widen(x0, x1);
+    widen(y0, y1);
+    const double mx = (x1 - x0) * margin, my = (y1 - y0) * margin;
+    return QRectF(QPointF(x0 - mx, y0 - my), QPointF(x1 + mx, y1 + my));
+}
+
+bool finiteRect(const QRectF& r) {
+    return std::isfinite(r.left()) && std::isfinite(r.right()) && std::isfinite(r.top()) &&
+           std::isfinite(r.bottom()) && r.width() >= 0 && r.height() >= 0;
+}
+
+}  // namespace
+
+PlotView::PlotView(QWidget* parent) : View(parent) {
+    layout_ = new QVBoxLayout(this);
+    layout_->setContentsMargins(0, 0, 0, 0);
+    layout_->setSpacing(2);
+
+    plot_ = new QwtPlot(this);
+    plot_->setAutoReplot(false);
+    QPalette pal = plot_->palette();
+    pal.setColor(QPalette::Window, Qt::white);
+    pal.setColor(QPalette::Base, Qt::white);
+    plot_->setPalette(pal);
+    plot_->setAutoFillBackground(true);
+    plot_->setContentsMargins(8, 8, 12, 4);
+    layout_->addWidget(plot_, 1);
+
+    auto* canvas = new QwtPlotCanvas();
+    canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
+    canvas->setLineWidth(1);
+    canvas->setPalette(QColor(Qt::white));
+    canvas->setFocusPolicy(Qt::StrongFocus);
+    plot_->setCanvas(canvas);
+    plot_->setCanvasBackground(Qt::white);
+
+    const QFont base = font();
+    for (QwtAxisId axis : {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::YRight}) {
+        plot_->setAxisFont(axis, pointFont(base, style::axisLabelPointSize));
+        plot_->axisWidget(axis)->setMargin(2);
+        plot_->setAxisScaleDraw(axis, new NumberScaleDraw());
+    }
+    plot_->setAxisVisible(QwtAxis::YRight, false);
+
+    grid_ = new QwtPlotGrid();
+    grid_->setMajorPen(QPen(QColor(0xDD, 0xDD, 0xDD), 1.0, Qt::SolidLine));
+    grid_->enableXMin(false);
+    grid_->enableYMin(false);
+    grid_->setZ(0);
+    grid_->attach(plot_);
+
+    legend_ = new QwtLegend();
+    legend_->setFont(pointFont(base, style::axisLabelPointSize));
+    plot_->insertLegend(legend_, QwtPlot::BottomLegend);
+
+    // Navigation. The zoomer takes left drags; right and middle releases must not zoom out
+    // (those buttons pan), so its other mouse patterns are switched off.
+    zoomer_ = new QwtPlotZoomer(QwtAxis::XBottom, QwtAxis::YLeft, canvas, false);
+    zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
+    zoomer_->setRubberBandPen(QPen(QColor(0x33, 0x33, 0x33), 1.0, Qt::DashLine));
+    for (auto code : {QwtEventPattern::MouseSelect2, QwtEventPattern::MouseSelect3,
+                      QwtEventPattern::MouseSelect6})
+        zoomer_->setMousePattern(code, Qt::NoButton);
+    zoomer_->setKeyPattern(QwtEventPattern::KeyHome, Qt::Key_Escape);
+    connect(zoomer_, &QwtPlotZoomer::zoomed, this, [this](const QRectF&) {
+        if (!autoscaling_) userNavigated_ = zoomer_->zoomRectIndex() > 0;
+    });
+
+    panner_ = new QwtPlotPanner(canvas);
+    panner_->setMouseButton(Qt::RightButton);
+    pannerMiddle_ = new QwtPlotPanner(canvas);
+    pannerMiddle_->setMouseButton(Qt::MiddleButton);
+    for (auto* p : {panner_, pannerMiddle_})
+        connect(p, &QwtPanner::panned, this, [this](int, int) { userNavigated_ = true; });
+
+    magnifier_ = new QwtPlotMagnifier(canvas);
+    magnifier_->setMouseButton(Qt::NoButton);  // wheel only; right drags pan
+    magnifier_->setWheelFactor(0.87);
+    canvas->installEventFilter(this);
+
+    tracker_ = new CoordinateTracker(canvas);
+    tracker_->setTrackerFont(pointFont(base, style::axisLabelPointSize));
+
+    message_ = new QwtPlotTextLabel();
+    message_->setZ(100);
+    message_->attach(plot_);
+    message_->hide();
+
+    updateToolTip();
+}
+
+PlotView::~PlotView() = default;
+
+void PlotView::setScene(const ScenePtr& scene) {
+    scene_ = scene;
+    if (!scene_) {
+        setMessage(QStringLiteral("no data"));
+        plot_->replot();
+        return;
+    }
+    QwtText title(plotTitle(*scene_), QwtText::RichText);
+    title.setFont(pointFont(font(), style::titlePointSize, true));
+    plot_->setTitle(title);
+
+    QString footerText = parameterSummary(*scene_);
+    QwtText footer(footerText, QwtText::RichText);
+    footer.setFont(pointFont(font(), style::axisLabelPointSize - 1));
+    footer.setColor(QColor(0x44, 0x44, 0x44));
+    footer.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+    plot_->setFooter(footer);
+
+    updateItems(*scene_);
+    if (!userNavigated_) autoscale();
+    plot_->replot();
+}
+
+void PlotView::resetZoom() {
+    userNavigated_ = false;
+    autoscale();
+    plot_->replot();
+}
+
+void PlotView::autoscale() {
+    autoscaling_ = true;
+    QRectF r = scene_ ? dataBounds() : QRectF();
+    if (finiteRect(r) && !r.isNull()) {
+        if (!boundsIncludeMargin()) r = withMargin(r, autoscaleMargin);
+        else r = withMargin(r, 0.0);
+        plot_->setAxisScale(QwtAxis::XBottom, r.left(), r.right());
+        plot_->setAxisScale(QwtAxis::YLeft, r.top(), r.bottom());
+    }
+    if (plot_->isAxisVisible(QwtAxis::YRight)) {
+        if (auto right = rightAxisBounds()) {
+            QRectF rr(QPointF(0, right->first), QPointF(1, right->second));
+            rr = withMargin(rr, boundsIncludeMargin() ? 0.0 : autoscaleMargin);
+            plot_->setAxisScale(QwtAxis::YRight, rr.top(), rr.bottom());
+        }
+    }
+    plot_->updateAxes();
+    zoomer_->setZoomBase(false);
+    if (zoomerRight_) zoomerRight_->setZoomBase(false);
+    autoscaling_ = false;
+}
+
+bool PlotView::exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const {
+    return exportView(*this, fileName, sizePx, dpi, error);
+}
+
+QImage PlotView::renderImage(QSize sizePx) const { return renderViewImage(*this, sizePx); }
+
+void PlotView::setAxisTitles(const QString& bottom, const QString& left) {
+    const QFont f = pointFont(font(), style::axisTitlePointSize);
+    QwtText b(bottom, QwtText::RichText), l(left, QwtText::RichText);
+    b.setFont(f);
+    l.setFont(f);
+    plot_->setAxisTitle(QwtAxis::XBottom, b);
+    plot_->setAxisTitle(QwtAxis::YLeft, l);
+}
+
+void PlotView::enableRightAxis(const QString& title) {
+    plot_->setAxisVisible(QwtAxis::YRight, true);
+    QwtText t(title, QwtText::RichText);
+    t.setFont(pointFont(font(), style::axisTitlePointSize));
+    plot_->setAxisTitle(QwtAxis::YRight, t);
+    if (!zoomerRight_) {
+        // A second zoomer for the right axis: it sees the same mouse and key events as the
+        // first one, so both axes zoom to the same rectangle.
+        zoomerRight_ = new QwtPlotZoomer(QwtAxis::XBottom, QwtAxis::YRight, plot_->canvas(), false);
+        zoomerRight_->setRubberBand(QwtPicker::NoRubberBand);
+        zoomerRight_->setTrackerMode(QwtPicker::AlwaysOff);
+        for (auto code : {QwtEventPattern::MouseSelect2, QwtEventPattern::MouseSelect3,
+                          QwtEventPattern::MouseSelect6})
+            zoomerRight_->setMousePattern(code, Qt::NoButton);
+        zoomerRight_->setKeyPattern(QwtEventPattern::KeyHome, Qt::Key_Escape);
+    }
+}
+
+void PlotView::setMessage(const QString& text) {
+    if (text.isEmpty()) {
+        message_->hide();
+        return;
+    }
+    QwtText t(QStringLiteral("<table cellpadding=\"8\" cellspacing=\"0\"><tr><td align=\"center\">") +
+                  text + QStringLiteral("</td></tr></table>"),
+              QwtText::RichText);
+    t.setFont(pointFont(font(), style::titlePointSize + 3));
+    t.setColor(QColor(0x33, 0x33, 0x33));
+    t.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+    QColor bg(Qt::white);
+    bg.setAlpha(235);
+    t.setBackgroundBrush(bg);
+    t.setBorderPen(QPen(QColor(0x99, 0x99, 0x99), 1.0));
+    t.setBorderRadius(6);
+    message_->setText(t);
+    message_->show();
+}
+
+void PlotView::setTextBox(int id, Qt::Alignment alignment, const QString& richText) {
+    QwtPlotTextLabel* label = nullptr;
+    for (auto& [key, existing] : textBoxes_)
+        if (key == id) label = existing;
+    if (!label) {
+        label = new QwtPlotTextLabel();
+        label->setZ(90);
+        label->setMargin(10);
+        label->attach(plot_);
+        textBoxes_.emplace_back(id, label);
+    }
+    if (richText.isEmpty()) {
+        label->hide();
+        return;
+    }
+    // The box is placed by `alignment`; its text is always left-aligned, with some padding.
+    QwtText t(QStringLiteral("<div align=\"left\"><table cellpadding=\"4\" cellspacing=\"0\"><tr><td>") +
+                  richText + QStringLiteral("</td></tr></table></div>"),
+              QwtText::RichText);
+    t.setFont(pointFont(font(), style::axisLabelPointSize));
+    t.setColor(QColor(0x22, 0x22, 0x22));
+    t.setRenderFlags(int(alignment));
+    QColor bg(Qt::white);
+    bg.setAlpha(235);
+    t.setBackgroundBrush(bg);
+    t.setBorderPen(QPen(QColor(0xAA, 0xAA, 0xAA), 1.0));
+    t.setBorderRadius(4);
+    label->setText(t);
+    label->show();
+}
+
+void PlotView::setTrackerFormat(std::function<QString(QPointF)> format) {
+    static_cast<CoordinateTracker*>(tracker_)->format = std::move(format);
+}
+
+void PlotView::enableClickLaunch(std::function<State(QPointF)> toState) {
+    clickToState_ = std::move(toState);
+    if (!clickPicker_) {
+        clickPicker_ = new QwtPlotPicker(QwtAxis::XBottom, QwtAxis::YLeft, QwtPicker::NoRubberBand,
+                                         QwtPicker::AlwaysOff, plot_->canvas());
+        clickPicker_->setStateMachine(new ClickMachine());
+        connect(clickPicker_, qOverload<const QPointF&>(&QwtPlotPicker::selected), this,
+                [this](const QPointF& p) {
+                    if (clickToState_) emit launchRequested(clickToState_(p));
+                });
+    }
+    updateToolTip();
+}
+
+QHBoxLayout* PlotView::controlRow() {
+    if (!controlRow_) {
+        controlRow_ = new QHBoxLayout();
+        controlRow_->setContentsMargins(6, 2, 6, 0);
+        layout_->insertLayout(0, controlRow_);
+    }
+    return controlRow_;
+}
+
+bool PlotView::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == plot_->canvas() && event->type() == QEvent::Wheel) userNavigated_ = true;
+    return View::eventFilter(watched, event);
+}
+
+void PlotView::updateToolTip() {
+    QString tip;
+    if (clickToState_)
+        tip += QStringLiteral("<b>Click</b>: launch a trajectory from this point "
+                              "(the coordinate not shown is taken from the initial state)<br>");
+    tip += QStringLiteral("<b>Drag</b>: zoom to a rectangle &nbsp; <b>Wheel</b>: zoom<br>"
+                          "<b>Right or middle drag</b>: pan &nbsp; <b>Esc</b>: whole picture, "
+                          "<b>&minus;</b>/<b>+</b>: zoom history");
+    plot_->canvas()->setToolTip(tip);
+}
+
+QString PlotView::num(double value, int digits) {
+    if (std::isnan(value)) return QStringLiteral("–");
+    if (std::isinf(value)) return value > 0 ? QStringLiteral("∞") : QStringLiteral("\u2212∞");
+    if (value == 0.0) return QStringLiteral("0");
+    QString s = QString::number(value, 'g', digits);
+    // 1e-05 -> 1×10⁻⁵ reads better on a projector than C's exponent notation.
+    const int e = s.indexOf(QLatin1Char('e'));
+    if (e >= 0) {
+        const QString mantissa = s.left(e);
+        int exponent = s.mid(e + 1).toInt();
+        static const QString superscripts = QStringLiteral("⁰¹²³⁴⁵⁶⁷⁸⁹");
+        QString sup;
+        for (QChar c : QString::number(std::abs(exponent))) sup += superscripts[c.digitValue()];
+        if (exponent < 0) sup.prepend(QChar(0x207B));
+        s = (mantissa == QLatin1String("1") ? QString() : mantissa + QChar(0x00D7)) +
+            QStringLiteral("10") + sup;
+    }
+    s.replace(QLatin1Char('-'), QChar(0x2212));
+    return s;
+}
+
+QString PlotView::parameterSummary(const Scene& scene) {
+    const Parameters& p = scene.parameters;
+    QStringList law;
+    law << QStringLiteral("F<sub>s</sub> = %1 N").arg(num(p.Fs));
+    if (p.law != SlipLaw::Coulomb) law << QStringLiteral("F<sub>k</sub> = %1 N").arg(num(p.Fk));
+    law << QStringLiteral("b = %1 N·s/m").arg(num(p.b));
+    if (p.law == SlipLaw::Exponential)
+        law << QStringLiteral("v<sub>0</sub> = %1 m/s").arg(num(p.v0));
+
+    QStringList gains;
+    gains << QStringLiteral("K<sub>p</sub> = %1").arg(num(p.Kp));
+    if (p.control == Control::PID) gains << QStringLiteral("K<sub>i</sub> = %1").arg(num(p.Ki));
+    gains << QStringLiteral("K<sub>d</sub> = %1").arg(num(p.Kd));
+
+    QString formulation = p.formulation == Formulation::KarnoppBand
+                              ? QStringLiteral("Karnopp band α = %1 m/s").arg(num(p.alpha))
+                              : QStringLiteral("ideal stick-slip (α → 0)");
+    const QString sep = QStringLiteral(" &nbsp;·&nbsp; ");
+    QString s = qs(title(p.law)) + QStringLiteral(": ") + law.join(QStringLiteral(", ")) + sep +
+                (p.control == Control::PID ? QStringLiteral("PID: ") : QStringLiteral("PD: ")) +
+                gains.join(QStringLiteral(", ")) + sep + QStringLiteral("m = %1 kg").arg(num(p.m)) +
+                sep + formulation;
+    const Trajectory& t = scene.main;
+    if (t.stopReason == StopReason::Diverged || t.stopReason == StopReason::EventLimit ||
+        t.stopReason == StopReason::Cancelled)
+        s += QStringLiteral("<br><span style=\"color:#B00000\">%1</span>")
+                 .arg(QString::fromStdString(describeStop(t)).toHtmlEscaped());
+    return s;
+}
+
+}  // namespace stickslip::ui

@@ -1,0 +1,114 @@
+#include "ui/views/stickingplaneview.h"
+
+#include "ui/style.h"
+
+#include "core/geometry.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_text.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip::ui {
+
+namespace {
+enum TextBoxId { PdNote = 1 };
+
+QwtPlotMarker* makeLabel(QwtPlot* plot) {
+    auto* m = new QwtPlotMarker();
+    m->setLineStyle(QwtPlotMarker::NoLine);
+    m->setLabelAlignment(Qt::AlignCenter);
+    m->setZ(35);
+    m->attach(plot);
+    return m;
+}
+}  // namespace
+
+StickingPlaneView::StickingPlaneView(QWidget* parent)
+    : PhasePlaneView(Quantity::Y, Quantity::X, parent) {
+    band_ = new StickingBandItem();
+    band_->setTitle(QwtText(QStringLiteral("sticking band S: |y + (K<sub>p</sub>/K<sub>i</sub>) x| "
+                                           "≤ F<sub>s</sub>/K<sub>i</sub>"),
+                            QwtText::RichText));
+    band_->attach(plot());
+
+    QPen eqPen(style::equilibriumSet(), style::equilibriumPenWidth);
+    eqPen.setCapStyle(Qt::FlatCap);
+    equilibriumPID_ = addCurve(plot(), QString(), eqPen, 25);
+    equilibriumPID_->setTitle(QwtText(
+        QStringLiteral("E<sub>PID</sub>: x = 0, y<sub>L</sub> ≤ y ≤ y<sub>H</sub>"), QwtText::RichText));
+    equilibriumPID_->setItemAttribute(QwtPlotItem::Legend, true);
+
+    labelS1_ = makeLabel(plot());
+    labelS2_ = makeLabel(plot());
+}
+
+QString StickingPlaneView::plotTitle(const Scene& scene) const {
+    return scene.parameters.control == Control::PID
+               ? QStringLiteral("Sticking plane (y, x) — stuck states slide along y until they "
+                                "reach the border of S")
+               : QStringLiteral("Plane (y, x) — PD control: no sticking band");
+}
+
+void StickingPlaneView::updateDecorations(const Scene& scene) {
+    const Parameters& p = scene.parameters;
+    const bool pid = p.control == Control::PID && p.Ki > 0.0;
+    bounds_.reset();
+
+    setItemShown(band_, pid);
+    setItemShown(equilibriumPID_, pid);
+    labelS1_->setVisible(pid);
+    labelS2_->setVisible(pid);
+    if (!pid) {
+        setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight,
+                   QStringLiteral(
+                       "<b>The sticking band S is a PID notion.</b><br>"
+                       "Under PD control (no integral term, K<sub>i</sub> = 0) y = ∫x dt is only<br>"
+                       "recorded: it does not act on the motion. The mass sticks for good<br>"
+                       "as soon as it stops with |x| ≤ F<sub>s</sub>/K<sub>p</sub> (the set E<sub>PD</sub>, "
+                       "see the (x, v) view).<br>Switch to PID to see S, S<sub>1</sub>, S<sub>2</sub> "
+                       "and E<sub>PID</sub>."));
+        return;
+    }
+    setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight, QString());
+
+    const Interval e = equilibriumSetPID(p);
+    const double r = p.Kp / p.Ki;
+    band_->setBand(r, e.lo, e.hi);
+    setPoints(equilibriumPID_, {QPointF(e.lo, 0.0), QPointF(e.hi, 0.0)});
+
+    // The half-band labels sit on the band's centre line at a height the trajectory reaches.
+    double xMax = 0.0;
+    for (double x : scene.main.x)
+        if (std::isfinite(x)) xMax = std::max(xMax, std::abs(x));
+    if (!(xMax > 0.0)) xMax = std::max(std::abs(scene.initialState[1]), 0.5 * p.Fs / p.Kp);
+    // Beyond the trajectory's reach, so the labels do not sit on the orbits.
+    const double xl = 1.12 * xMax;
+
+    QFont f = font();
+    f.setPointSize(style::axisTitlePointSize);
+    f.setBold(true);
+    const QColor ink(0x6B, 0x60, 0x00);
+    QwtText s1(QStringLiteral("S<sub>1</sub> (x &gt; 0): stuck, y grows →"), QwtText::RichText);
+    QwtText s2(QStringLiteral("← S<sub>2</sub> (x &lt; 0): stuck, y falls"), QwtText::RichText);
+    for (QwtText* t : {&s1, &s2}) {
+        t->setFont(f);
+        t->setColor(ink);
+        QColor bg(Qt::white);
+        bg.setAlpha(225);
+        t->setBackgroundBrush(bg);
+    }
+    labelS1_->setLabel(s1);
+    labelS1_->setValue(-r * xl, xl);
+    labelS2_->setLabel(s2);
+    labelS2_->setValue(r * xl, -xl);
+    bounds_ = QRectF(QPointF(std::min(e.lo, -r * xl), -1.04 * xl),
+                     QPointF(std::max(e.hi, r * xl), 1.04 * xl));
+}
+
+std::optional<QRectF> StickingPlaneView::decorationBounds() const { return bounds_; }
+
+}  // namespace stickslip::ui

@@ -1,0 +1,111 @@
+#include "ui/views/timeseriesview.h"
+
+#include "ui/style.h"
+#include "ui/views/plotitems.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_text.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip::ui {
+
+namespace {
+// Colours of the two kinematic curves: black and Okabe–Ito reddish purple, apart from the mode
+// colours (which appear as the ribbon and the stick shading).
+const QColor positionColor(0x00, 0x00, 0x00);
+const QColor velocityColor(0xCC, 0x79, 0xA7);
+
+// Symmetric half-range: the largest |value| plus a margin.
+double symmetricExtent(std::initializer_list<const std::vector<double>*> columns) {
+    double m = 0.0;
+    for (const auto* c : columns)
+        for (double s : *c)
+            if (std::isfinite(s)) m = std::max(m, std::abs(s));
+    return m > 0.0 ? m * 1.08 : 1.0;
+}
+
+QwtPlotCurve* makeCurve(QwtPlot* plot, const QString& title, const QPen& pen, QwtAxisId yAxis,
+                        double z) {
+    auto* c = addCurve(plot, QString(), pen, z);
+    c->setTitle(QwtText(title, QwtText::RichText));
+    c->setItemAttribute(QwtPlotItem::Legend, true);
+    c->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, false);
+    c->setYAxis(yAxis);
+    return c;
+}
+}  // namespace
+
+TimeSeriesView::TimeSeriesView(QWidget* parent) : PlotView(parent) {
+    setAxisTitles(QStringLiteral("t (s)"), QStringLiteral("x (m), v (m/s)"));
+    enableRightAxis(QStringLiteral("F (N): friction F<sub>d</sub>, control u"));
+
+    addModeLegend(plot());
+
+    QColor fill = style::modeColor(Mode::Stick);
+    fill.setAlpha(40);
+    stick_ = new VerticalBandsItem(QStringLiteral("stuck (shaded)"));
+    stick_->setBrush(fill);
+    stick_->attach(plot());
+
+    ribbon_ = new ModeRibbonItem();
+    ribbon_->attach(plot());
+
+    x_ = makeCurve(plot(), QStringLiteral("x (m)"),
+                   QPen(positionColor, style::trajectoryPenWidth + 0.5), QwtAxis::YLeft, 22);
+    v_ = makeCurve(plot(), QStringLiteral("v (m/s)"),
+                   QPen(velocityColor, style::trajectoryPenWidth + 0.5), QwtAxis::YLeft, 21);
+    control_ = makeCurve(plot(), QStringLiteral("control force u (N)"),
+                         QPen(style::controlForce(), style::trajectoryPenWidth), QwtAxis::YRight, 18);
+    QPen fd(style::frictionForce(), style::trajectoryPenWidth, Qt::DashLine);
+    fd.setDashPattern({4.0, 2.5});
+    friction_ = makeCurve(plot(), QStringLiteral("friction F<sub>d</sub> (N)"), fd,
+                          QwtAxis::YRight, 19);
+
+    setTrackerFormat([this](QPointF p) {
+        const double f = plot()->invTransform(
+            QwtAxis::YRight, plot()->transform(QwtAxis::YLeft, p.y()));
+        return QStringLiteral("t = %1 s<br>x, v: %2 &nbsp; F: %3 N")
+            .arg(num(p.x()), num(p.y()), num(f));
+    });
+}
+
+QString TimeSeriesView::plotTitle(const Scene& scene) const {
+    return scene.parameters.control == Control::PID
+               ? QStringLiteral("Time series — position, velocity and forces (PID control)")
+               : QStringLiteral("Time series — position, velocity and forces (PD control)");
+}
+
+void TimeSeriesView::updateItems(const Scene& scene) {
+    const ScenePtr& keep = this->scene();
+    const Trajectory& t = scene.main;
+    x_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::X));
+    v_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::V));
+    friction_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::Friction));
+    control_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::Control));
+    ribbon_->setTrajectory(keep, &t);
+
+    std::vector<std::pair<double, double>> stuck;
+    for (const ModeRun& run : modeRuns(t))
+        if (run.mode == Mode::Stick)
+            stuck.emplace_back(t.t[run.begin], t.t[std::min(run.end, t.size() - 1)]);
+    stick_->setIntervals(std::move(stuck));
+
+    const double t0 = t.size() ? t.t.front() : 0.0;
+    double t1 = t.size() ? t.t.back() : scene.simulation.tEnd;
+    if (!(t1 > t0)) t1 = t0 + std::max(scene.simulation.tEnd, 1e-3);
+    const double left = symmetricExtent({&t.x, &t.v});
+    bounds_ = QRectF(QPointF(t0, -left), QPointF(t1, left));
+    const double right = symmetricExtent({&t.friction, &t.u});
+    rightBounds_ = {-right, right};
+}
+
+QRectF TimeSeriesView::dataBounds() const { return bounds_; }
+
+std::optional<std::pair<double, double>> TimeSeriesView::rightAxisBounds() const {
+    return rightBounds_;
+}
+
+}  // namespace stickslip::ui
