@@ -133,8 +133,9 @@ void AnalysisPanel::setScene(const ScenePtr& scene) {
 }
 
 void AnalysisPanel::setComputeTime(double ms) {
+    if (ms == computeMs_) return;
     computeMs_ = ms;
-    rebuild();
+    if (scene_) rebuildRun();  // only the section that shows it
 }
 
 QString AnalysisPanel::text() const {
@@ -201,7 +202,14 @@ void AnalysisPanel::rebuild() {
         geometry_->setText(html);
     }
 
-    // --- Last run
+    rebuildRun();
+
+    // --- Iteration map
+    rebuildMap();
+}
+
+void AnalysisPanel::rebuildRun() {
+    const Scene& s = *scene_;
     {
         const Trajectory& t = s.main;
         int sticks = 0;
@@ -224,8 +232,12 @@ void AnalysisPanel::rebuild() {
         html += QStringLiteral("</table>");
         run_->setText(html);
     }
+}
 
-    // --- Iteration map
+void AnalysisPanel::rebuildMap() {
+    const Scene& s = *scene_;
+    const Parameters& p = s.parameters;
+    const bool pid = p.control == Control::PID;
     {
         QString html;
         if (!pid) {

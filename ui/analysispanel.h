@@ -25,6 +25,8 @@ public:
 
 private:
     void rebuild();
+    void rebuildRun();  // the "Last run" section (also on a new compute time)
+    void rebuildMap();
 
     ScenePtr scene_;
     double computeMs_ = -1.0;

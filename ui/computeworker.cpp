@@ -172,8 +172,6 @@ void ComputeWorker::run() {
     // The last scene this thread delivered complete: its results are reused where a request
     // shares inputs with it (a click that launches one more trajectory recomputes only that one).
     ScenePtr last;
-    // How long the last map took (unknown at first: assume slow).
-    double lastMapMs = 1e9;
     for (;;) {
         ComputeRequest request;
         std::shared_ptr<std::atomic<bool>> cancelFlag;
@@ -194,19 +192,16 @@ void ComputeWorker::run() {
             auto scene = std::make_shared<Scene>();
             bool ok = computeTrajectories(request, cancel, last.get(), *scene);
             const bool mapToCompute = ok && mapApplies(request) && !reusableMap(request, last.get());
-            // Only a slow map is worth a first delivery without it: every delivery redraws
-            // every visible view, which costs more than a map of a few milliseconds.
-            if (mapToCompute && lastMapMs >= partialDeliveryThresholdMs) {
-                // The map takes longest: show the trajectories first, with the previous map
-                // (views can tell it is old: its parameters differ from the scene's).
+            if (mapToCompute) {
+                // The map takes longest: the trajectories go first, with the previous map
+                // (views can tell it is old: its parameters differ from the scene's), and the
+                // GUI thread draws them while this thread computes the map.
                 auto partial = std::make_shared<Scene>(*scene);
                 if (last && last->map) partial->map = last->map;
                 if (!cancel.cancelled())
                     emit sceneReady(partial, false, double(clock.nsecsElapsed()) / 1e6);
             }
-            const qint64 mapStart = clock.nsecsElapsed();
             if (ok) ok = computeMap(request, cancel, last.get(), *scene);
-            if (ok && mapToCompute) lastMapMs = double(clock.nsecsElapsed() - mapStart) / 1e6;
             if (ok && !cancel.cancelled()) {
                 last = scene;
                 ++delivered_;

@@ -7,12 +7,14 @@
 //
 // A request is delivered in up to two steps, both carrying the request's generation:
 //   1. sceneReady(scene, complete = false): main and launched trajectories and the linear analysis,
-//      with the previous iteration map carried over (when the map is wanted and not yet computed
-//      for these parameters), so that the phase planes follow a dragged slider live;
+//      with the previous iteration map carried over, so that the phase planes follow a dragged
+//      slider live: the trajectories take a fraction of the map's time (Table 2: 0.6 ms against
+//      4 ms), and the GUI thread draws them while this thread computes the map;
 //   2. sceneReady(scene, complete = true): everything, including the map when wanted.
-// Step 1 is sent only when the map is still to be computed and the previous map took at least
-// partialDeliveryThresholdMs (a fast map is not worth a second redraw of every view). Cancelled work
-// sends nothing.
+// Step 1 is sent whenever the map is still to be computed for these parameters. The window gives
+// it to the views that do not show the map; those that do (and the analysis panel) wait for step 2
+// unless the map is slow (slowMapMs), and a view that got step 1 is not redrawn for step 2.
+// Cancelled work sends nothing.
 #pragma once
 
 #include "ui/scene.h"
@@ -62,7 +64,9 @@ ScenePtr computeScene(const ComputeRequest& request, const CancelToken& cancel =
 class ComputeWorker : public QObject {
     Q_OBJECT
 public:
-    static constexpr double partialDeliveryThresholdMs = 40.0;
+    // A computation at least this long is slow: the window then also shows the partial scene in
+    // the views of the map (the previous map, marked as such) and the analysis panel.
+    static constexpr double slowMapMs = 40.0;
 
     explicit ComputeWorker(QObject* parent = nullptr);
     ~ComputeWorker() override;

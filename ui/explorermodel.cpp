@@ -2,6 +2,8 @@
 
 #include "core/trajectory.h"
 
+#include <QCoreApplication>
+#include <QEvent>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -79,10 +81,6 @@ ExplorerModel::ExplorerModel(QObject* parent) : QObject(parent) {
     connect(worker_, &ComputeWorker::sceneReady, this, &ExplorerModel::onSceneReady,
             Qt::QueuedConnection);
     connect(worker_, &ComputeWorker::failed, this, &ExplorerModel::onFailed, Qt::QueuedConnection);
-
-    mergeTimer_.setSingleShot(true);
-    mergeTimer_.setInterval(0);
-    connect(&mergeTimer_, &QTimer::timeout, this, &ExplorerModel::submitNow);
 
     // Two threads for the map's grid would take both cores of a small machine from the GUI.
     const int cores = QThread::idealThreadCount();
@@ -310,12 +308,32 @@ ComputeRequest ExplorerModel::currentRequest() const {
     return r;
 }
 
+namespace {
+const QEvent::Type mergedSubmitEvent = QEvent::Type(QEvent::registerEventType());
+}
+
 void ExplorerModel::scheduleCompute() {
-    if (!mergeTimer_.isActive()) mergeTimer_.start();
+    // One posted event merges every change of this pass of the event loop into one request. It
+    // is posted with high priority: it goes out before the paint and layout events already
+    // waiting (the previous scene's), so that the worker computes while the GUI thread paints.
+    if (submitPosted_) return;
+    submitPosted_ = true;
+    QCoreApplication::postEvent(this, new QEvent(mergedSubmitEvent), Qt::HighEventPriority);
+}
+
+bool ExplorerModel::event(QEvent* e) {
+    if (e->type() == mergedSubmitEvent) {
+        if (submitPosted_) {  // not flushed or computed meanwhile
+            submitPosted_ = false;
+            submitNow();
+        }
+        return true;
+    }
+    return QObject::event(e);
 }
 
 void ExplorerModel::flush() {
-    mergeTimer_.stop();
+    submitPosted_ = false;
     submitNow();
 }
 
@@ -326,11 +344,12 @@ void ExplorerModel::submitNow() {
 }
 
 ScenePtr ExplorerModel::computeNow() {
-    mergeTimer_.stop();
+    submitPosted_ = false;
     worker_->cancelAll();
     ++requested_;
     ScenePtr scene = computeScene(currentRequest(), {}, scene_.get());
     lastComputeMs_ = 0.0;
+    sceneComplete_ = true;
     deliver(scene);
     completedGeneration_ = requested_;
     setBusy(false);
@@ -355,6 +374,7 @@ void ExplorerModel::onSceneReady(const ScenePtr& scene, bool complete, double ms
         lastComputeMs_ = ms;
         completedGeneration_ = scene->generation;
     }
+    sceneComplete_ = complete;
     deliver(scene);
     if (complete) setBusy(false);
 }

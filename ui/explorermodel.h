@@ -2,8 +2,8 @@
 // step/worldmodel.h). It holds the current parameters, simulation options, initial state, the
 // click-launched initial states, the cobweb start and the active preset; every setter validates
 // with core validate() and refuses what core would reject (emitting `rejected`, keeping the last
-// good scene). Accepted changes are merged by a zero-delay single-shot timer into one request to
-// the ComputeWorker; the newest request's result is emitted as `sceneChanged`, stale ones are
+// good scene). Accepted changes are merged by one posted event (high priority: ahead of pending
+// paints) into one request to the ComputeWorker; the newest request's result is emitted as `sceneChanged`, stale ones are
 // dropped.
 #pragma once
 
@@ -94,6 +94,9 @@ public:
     // The last good scene (never null after construction's first compute has been delivered or
     // computeNow() was called).
     ScenePtr scene() const { return scene_; }
+    // Whether scene() is complete: false for the trajectories-first delivery of a request whose
+    // map is still being computed (ComputeWorker).
+    bool sceneComplete() const { return sceneComplete_; }
     bool busy() const { return busy_; }
     QString stopReasonText() const { return stopReason_; }
     double lastComputeMilliseconds() const { return lastComputeMs_; }
@@ -104,7 +107,7 @@ public:
     // Computes synchronously in the calling thread, makes it the current scene and emits
     // sceneChanged (headless export, tests). Pending asynchronous work is cancelled.
     ScenePtr computeNow();
-    // Ask for a compute now instead of after the merge timer (normally not needed).
+    // Ask for a compute now instead of after the merging event (normally not needed).
     void flush();
 
     const ComputeWorker& worker() const { return *worker_; }
@@ -122,6 +125,9 @@ signals:
     void stopReasonChanged(const QString& text);
     void computeFailed(const QString& message);
     void launchedCountChanged(int count);
+
+protected:
+    bool event(QEvent* event) override;
 
 private:
     void scheduleCompute();
@@ -147,10 +153,11 @@ private:
     int mapThreads_ = 1;
 
     ComputeWorker* worker_ = nullptr;
-    QTimer mergeTimer_;
+    bool submitPosted_ = false;  // a merged request is on its way (see scheduleCompute)
     unsigned long requested_ = 0;         // generation of the newest request
     unsigned long completedGeneration_ = 0;
     ScenePtr scene_;
+    bool sceneComplete_ = true;
     bool busy_ = false;
     QString stopReason_;
     double lastComputeMs_ = 0.0;

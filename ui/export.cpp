@@ -1,6 +1,7 @@
 #include "ui/export.h"
 
 #include "ui/view.h"
+#include "ui/views/plotview.h"
 
 #if __has_include("ui/views/phase3dview.h")
 #include "ui/views/phase3dview.h"
@@ -65,6 +66,9 @@ PaintFunction paintFunctionFor(const View& view) {
         };
     }
 #endif
+    if (const auto* pv = qobject_cast<const PlotView*>(&view)) {
+        return [pv](QPainter* painter, const QRectF& target, int) { pv->renderPlot(painter, target); };
+    }
     if (auto* plot = view.findChild<QwtPlot*>()) {
         return [plot](QPainter* painter, const QRectF& target, int) {
             QwtPlotRenderer renderer;

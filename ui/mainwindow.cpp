@@ -1,6 +1,7 @@
 #include "ui/mainwindow.h"
 
 #include "ui/analysispanel.h"
+#include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/export.h"
 #include "ui/exportdialog.h"
@@ -34,8 +35,10 @@
 #include <QTextBrowser>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QVBoxLayout>
 
+#include <functional>
 #include <tuple>
 
 namespace stickslip::ui {
@@ -44,24 +47,88 @@ namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
-// The colour key every view shares (style.h), for the toolbar.
+// The colour key every view shares (style.h), for the toolbar: two compact rows, the modes of
+// motion above, the geometry below.
 QString legendHtml() {
     auto swatch = [](const QColor& c, const QString& text, const QString& glyph) {
-        return QStringLiteral("<span style='color:%1; font-size:16pt'>%2</span>&nbsp;%3")
+        return QStringLiteral("<td style='padding-right:10px'><span style='color:%1'>%2</span>"
+                              "&nbsp;%3</td>")
             .arg(c.name(), glyph, text.toHtmlEscaped());
     };
     const QString square = QStringLiteral("\u25A0");
     const QString line = QStringLiteral("\u2501");
-    QStringList parts{
-        swatch(style::modeColor(Mode::Stick), style::modeLabel(Mode::Stick), square),
-        swatch(style::modeColor(Mode::SlipPositive), style::modeLabel(Mode::SlipPositive), square),
-        swatch(style::modeColor(Mode::SlipNegative), style::modeLabel(Mode::SlipNegative), square),
-        swatch(style::stickingBandBorder(), QObject::tr("sticking band S"), square),
-        swatch(style::equilibriumSet(), QObject::tr("equilibrium set E"), line),
-        swatch(style::launchedAccent(), QObject::tr("launched"), line),
-    };
-    return parts.join(QStringLiteral("&nbsp;&nbsp;&nbsp;"));
+    return QStringLiteral("<table cellspacing='0' cellpadding='0'><tr>") +
+           swatch(style::modeColor(Mode::Stick), style::modeLabel(Mode::Stick), square) +
+           swatch(style::modeColor(Mode::SlipPositive), style::modeLabel(Mode::SlipPositive), square) +
+           swatch(style::modeColor(Mode::SlipNegative), style::modeLabel(Mode::SlipNegative), square) +
+           QStringLiteral("</tr><tr>") +
+           swatch(style::stickingBandBorder(), QObject::tr("sticking band S"), square) +
+           swatch(style::equilibriumSet(), QObject::tr("equilibrium set E"), line) +
+           swatch(style::launchedAccent(), QObject::tr("launched"), line) +
+           QStringLiteral("</tr></table>");
 }
+
+// A dock's title bar: the title in bold, tinted while its view is the current one (the one
+// export and copy act on), and buttons to show the view alone, float it or hide it. Mouse events
+// it does not use go on to the QDockWidget, which drags and docks as usual.
+class DockTitleBar : public QWidget {
+public:
+    DockTitleBar(QDockWidget* dock, const std::function<void()>& showAlone) : QWidget(dock) {
+        setObjectName(QStringLiteral("titlebar_") + dock->objectName());
+        setAutoFillBackground(true);
+        auto* row = new QHBoxLayout(this);
+        row->setContentsMargins(8, 2, 2, 2);
+        row->setSpacing(2);
+        title_ = new QLabel(dock->windowTitle(), this);
+        title_->setObjectName(QStringLiteral("title"));
+        QFont f = title_->font();
+        f.setBold(true);
+        title_->setFont(f);
+        title_->setTextFormat(Qt::PlainText);
+        title_->setMinimumWidth(40);
+        row->addWidget(title_, 1);
+        auto button = [this, row](QStyle::StandardPixmap icon, const QString& tip,
+                                  const QString& name) {
+            auto* b = new QToolButton(this);
+            b->setObjectName(name);
+            b->setIcon(style()->standardIcon(icon, nullptr, this));
+            b->setToolTip(tip);
+            b->setAutoRaise(true);
+            b->setFocusPolicy(Qt::NoFocus);
+            b->setIconSize(QSize(14, 14));
+            row->addWidget(b);
+            return b;
+        };
+        if (showAlone) {
+            QToolButton* alone = button(QStyle::SP_TitleBarMaxButton,
+                                        QObject::tr("Show this view alone; again to go back "
+                                                    "(Ctrl+M, or double-click the title)"),
+                                        QStringLiteral("button_alone"));
+            connect(alone, &QToolButton::clicked, this, showAlone);
+        }
+        QToolButton* floating = button(QStyle::SP_TitleBarNormalButton,
+                                       QObject::tr("Float this panel in its own window, or dock it again"),
+                                       QStringLiteral("button_float"));
+        connect(floating, &QToolButton::clicked, dock, [dock] { dock->setFloating(!dock->isFloating()); });
+        QToolButton* close = button(QStyle::SP_TitleBarCloseButton,
+                                    QObject::tr("Hide this panel (the View menu shows it again)"),
+                                    QStringLiteral("button_close"));
+        connect(close, &QToolButton::clicked, dock, &QDockWidget::close);
+        connect(dock, &QWidget::windowTitleChanged, title_, &QLabel::setText);
+        setCurrent(false);
+    }
+
+    void setCurrent(bool current) {
+        QPalette p = palette();
+        p.setColor(QPalette::Window, current ? QColor(0xCC, 0xE0, 0xF2) : QColor(0xE6, 0xE6, 0xE6));
+        setPalette(p);
+        title_->setToolTip(current ? QObject::tr("The current view: Export and Copy act on it")
+                                   : QObject::tr("Click into the view to make it the current one"));
+    }
+
+private:
+    QLabel* title_ = nullptr;
+};
 
 const char* builtinHelp =
     "<h2>Stick-slip explorer</h2>"
@@ -81,7 +148,8 @@ const char* builtinHelp =
     "</ol>"
     "<p><b>Mouse</b>: click in a phase plane to launch a trajectory from there; drag a rectangle "
     "to zoom, wheel to zoom, right-drag to pan, Esc to reset. Double-click a view's title bar (or "
-    "Ctrl+M) to show it alone.</p>";
+    "Ctrl+M) to show it alone; F5 gives the presentation layout (phase plane and iteration map "
+    "large).</p>";
 
 }  // namespace
 
@@ -116,8 +184,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
             if (!busyDelay_->isActive()) busyDelay_->start();
         } else {
             busyDelay_->stop();
-            busyLabel_->setText(tr("\u25CF ready"));
-            busyLabel_->setStyleSheet(QStringLiteral("color: #007A4D;"));
+            setBusyShown(false);
             timeLabel_->setText(
                 tr("last compute %1 ms").arg(QString::number(model_->lastComputeMilliseconds(), 'f', 1)));
             analysis_->setComputeTime(model_->lastComputeMilliseconds());
@@ -140,31 +207,50 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+    // Left to QWidget, the docks would be deleted after this object's members (QWidget deletes
+    // its children last) and report their hiding to lambdas that read docks_ and dockVisible_,
+    // freed by then (heap corruption, seen as malloc_consolidate aborts). So: nothing of this
+    // window hears the docks, the views or the model any more, and the docks (with the views and
+    // panels in them) go now, while every member is still alive.
+    tearingDown_ = true;
     qApp->removeEventFilter(this);
-    // The docks outlive this object's members (QWidget deletes its children last) and report
-    // their hiding: nothing may reach the lambdas that use those members.
-    for (QDockWidget* d : std::as_const(docks_)) disconnect(d, nullptr, this, nullptr);
-    disconnect(model_, nullptr, this, nullptr);
+    if (model_) disconnect(model_, nullptr, this, nullptr);
+    const QList<QDockWidget*> docks = docks_.values();
+    for (QDockWidget* d : docks) {
+        d->removeEventFilter(this);
+        disconnect(d, nullptr, this, nullptr);
+        if (QWidget* content = d->widget()) disconnect(content, nullptr, this, nullptr);
+    }
+    docks_.clear();
+    views_.clear();
+    dockVisible_.clear();
+    shown_.clear();
+    current_.clear();
+    qDeleteAll(docks);
 }
 
 void MainWindow::buildDocks() {
-    auto makeDock = [this](const QString& key, const QString& title, QWidget* content) {
+    auto makeDock = [this](const QString& key, const QString& title, QWidget* content,
+                           bool isView) {
         auto* dock = new QDockWidget(title, this);
         dock->setObjectName(QStringLiteral("dock_") + key);
         dock->setWidget(content);
         dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
                           QDockWidget::DockWidgetFloatable);
+        std::function<void()> alone;
+        if (isView) alone = [this, key] { maximiseView(maximised_ == key ? QString() : key); };
+        dock->setTitleBarWidget(new DockTitleBar(dock, alone));
         dock->installEventFilter(this);
         docks_.insert(key, dock);
         return dock;
     };
 
     panel_ = new ParameterPanel(model_, this);
-    panel_->setMinimumWidth(360);
-    makeDock(QStringLiteral("parameters"), tr("Parameters"), panel_);
+    // The panel is as wide as its controls need (its own minimum size hint); nothing less.
+    makeDock(QStringLiteral("parameters"), tr("Parameters"), panel_, false);
     analysis_ = new AnalysisPanel(this);
-    analysis_->setMinimumSize(300, 200);
-    makeDock(QStringLiteral("analysis"), tr("Analysis"), analysis_);
+    analysis_->setMinimumSize(260, 200);
+    makeDock(QStringLiteral("analysis"), tr("Analysis"), analysis_, false);
 
     for (const QString& name : viewNames()) {
         View* v = createView(name, this);
@@ -175,14 +261,19 @@ void MainWindow::buildDocks() {
         v->setMinimumSize(260, 200);
         views_ << v;
         dockVisible_.insert(v, true);
-        QDockWidget* dock = makeDock(name, v->viewTitle(), v);
-        dock->setToolTip(tr("Double-click the title bar to show this view alone"));
+        makeDock(name, v->viewTitle(), v, true);
         connect(v, &View::launchRequested, model_, &ExplorerModel::launch);
-        connect(dock, &QDockWidget::visibilityChanged, this, [this, v](bool visible) {
-            dockVisible_[v] = visible;
-            if (visible) pushScene(v);
-            updateMapWanted();
-        });
+        // `this` as context: disconnected (and the docks deleted) in ~MainWindow before any
+        // member goes; the guard covers anything that still gets through.
+        connect(docks_.value(name), &QDockWidget::visibilityChanged, this,
+                [this, view = QPointer<View>(v)](bool visible) {
+                    if (tearingDown_ || !view) return;
+                    auto it = dockVisible_.find(view.data());
+                    if (it == dockVisible_.end()) return;
+                    *it = visible;
+                    if (visible) pushScene(view);
+                    updateMapWanted();
+                });
     }
 }
 
@@ -191,47 +282,46 @@ void MainWindow::applyDefaultLayout() {
         d->setFloating(false);
         d->show();
     }
-    QDockWidget* params = docks_.value(QStringLiteral("parameters"));
-    QDockWidget* analysis = docks_.value(QStringLiteral("analysis"));
-    addDockWidget(Qt::LeftDockWidgetArea, params);
-    addDockWidget(Qt::LeftDockWidgetArea, analysis);
-
-    // Parameters | two columns of views | the 3-D view above the analysis. The views a lesson uses
-    // most are in front; the others share their tab group.
+    // Parameters | phase plane (x, v) over the time series | iteration map over the sticking
+    // plane | a narrow analysis column. The two pictures a lesson is about, the phase plane and
+    // the iteration map, get the most room; the other views share tab groups below them.
     auto d = [this](const char* name) { return docks_.value(QLatin1String(name)); };
+    QDockWidget* params = d("parameters");
+    QDockWidget* analysis = d("analysis");
     QDockWidget* xv = d("phase-xv");
-    QDockWidget* stick = d("sticking-plane");
-    QDockWidget* p3d = d("phase-3d");
-    QDockWidget* time = d("time");
     QDockWidget* map = d("iteration-map");
+    QDockWidget* time = d("time");
     QDockWidget* law = d("friction-law");
+    QDockWidget* stick = d("sticking-plane");
     QDockWidget* yv = d("phase-yv");
+    QDockWidget* p3d = d("phase-3d");
+
+    addDockWidget(Qt::LeftDockWidgetArea, params);
     QDockWidget* previous = params;
-    for (QDockWidget* dock : {xv, stick, p3d}) {
+    for (QDockWidget* dock : {xv, map, analysis}) {
         if (!dock) continue;
         addDockWidget(Qt::LeftDockWidgetArea, dock);
         splitDockWidget(previous, dock, Qt::Horizontal);
         previous = dock;
     }
-    const std::pair<QDockWidget*, QDockWidget*> below[] = {{xv, time}, {stick, map}, {p3d, analysis}};
+    const std::pair<QDockWidget*, QDockWidget*> below[] = {{xv, time}, {map, stick}};
     for (auto [upper, lower] : below) {
         if (!upper || !lower) continue;
         addDockWidget(Qt::LeftDockWidgetArea, lower);
         splitDockWidget(upper, lower, Qt::Vertical);
     }
-    if (stick && yv) tabifyDockWidget(stick, yv);
     if (time && law) tabifyDockWidget(time, law);
-    if (stick) stick->raise();
-    if (time) time->raise();
-    // A view not placed above (a new one) joins the phase-xv tab group.
+    if (stick && yv) tabifyDockWidget(stick, yv);
+    if (stick && p3d) tabifyDockWidget(stick, p3d);
+    // A view not placed above (a new one) joins the time series' tab group.
     for (View* v : std::as_const(views_)) {
         QDockWidget* dock = docks_.value(v->viewName());
-        if (!dock || dock == xv || dock == stick || dock == p3d || dock == time || dock == map ||
-            dock == law || dock == yv)
+        if (!dock || dock == xv || dock == map || dock == time || dock == law || dock == stick ||
+            dock == yv || dock == p3d)
             continue;
-        if (xv) tabifyDockWidget(xv, dock);
+        if (time) tabifyDockWidget(time, dock);
+        else addDockWidget(Qt::LeftDockWidgetArea, dock);
     }
-    if (xv) xv->raise();
     for (QDockWidget* dock : std::as_const(docks_)) dock->show();
     if (stick) stick->raise();
     if (time) time->raise();
@@ -239,32 +329,45 @@ void MainWindow::applyDefaultLayout() {
 }
 
 void MainWindow::applyDefaultSizes() {
-    // For 1920 px: the panel 400, two columns of views, the right column (3-D view above the
-    // analysis) 420; heights split evenly. Only effective once the window has its size.
+    // For 1920 px: the panel about 380, the analysis 330, the two view columns share the rest
+    // (about 600 px each); the upper row (phase plane, iteration map) takes 60 % of the height.
+    // Only effective once the window has its size.
     auto d = [this](const char* name) { return docks_.value(QLatin1String(name)); };
+    auto placed = [](QDockWidget* dock) { return dock && !dock->isHidden() && !dock->isFloating(); };
+    const int w = width() > 0 ? width() : 1920;
+    QDockWidget* params = d("parameters");
+    QDockWidget* analysis = d("analysis");
+    const int side = placed(params) ? std::max(params->minimumSizeHint().width(), 380) : 0;
+    const int right = placed(analysis) ? std::max(analysis->minimumSizeHint().width(), 330) : 0;
     QList<QDockWidget*> row;
     QList<int> widths;
-    const int w = width() > 0 ? width() : 1920;
-    const int side = 400, right = 420;
-    const int column = std::max(300, (w - side - right) / 2);
-    for (auto [name, width] : {std::pair{"parameters", side}, std::pair{"phase-xv", column},
-                               std::pair{"sticking-plane", column}, std::pair{"phase-3d", right}}) {
-        if (QDockWidget* dock = d(name); dock && !dock->isHidden() && !dock->isFloating()) {
-            row << dock;
-            widths << width;
-        }
+    QList<QDockWidget*> columns;
+    for (QDockWidget* dock : {d("phase-xv"), d("iteration-map")})
+        if (placed(dock)) columns << dock;
+    const int column = columns.isEmpty()
+                           ? 0
+                           : std::max(300, (w - side - right - 12) / int(columns.size()));
+    if (side > 0) {
+        row << params;
+        widths << side;
+    }
+    for (QDockWidget* dock : columns) {
+        row << dock;
+        widths << column;
+    }
+    if (right > 0) {
+        row << analysis;
+        widths << right;
     }
     resizeDocks(row, widths, Qt::Horizontal);
     const int h = std::max(400, height() - 120);
-    const std::tuple<const char*, const char*, double> columns[] = {
-        {"phase-xv", "time", 0.5}, {"sticking-plane", "iteration-map", 0.5},
-        // The analysis needs more height than the 3-D view needs.
-        {"phase-3d", "analysis", 0.4}};
-    for (auto [upper, lower, share] : columns) {
+    const int top = int(h * 0.6);
+    const std::pair<const char*, const char*> stacks[] = {{"phase-xv", "time"},
+                                                          {"iteration-map", "sticking-plane"}};
+    for (auto [upper, lower] : stacks) {
         QDockWidget* a = d(upper);
         QDockWidget* b = d(lower);
-        const int top = int(h * share);
-        if (a && b && !a->isHidden() && !b->isHidden()) resizeDocks({a, b}, {top, h - top}, Qt::Vertical);
+        if (placed(a) && placed(b)) resizeDocks({a, b}, {top, h - top}, Qt::Vertical);
     }
 }
 
@@ -282,8 +385,14 @@ void MainWindow::showEvent(QShowEvent* event) {
 
 void MainWindow::restoreDefaultLayout() {
     maximised_.clear();
+    presentation_ = false;
     for (QAction* a : maximiseMenu_->actions()) a->setChecked(false);
+    if (QAction* a = action(QStringLiteral("action_presentation"))) {
+        const QSignalBlocker block(a);
+        a->setChecked(false);
+    }
     applyDefaultLayout();
+    updateMapWanted();
 }
 
 QAction* MainWindow::action(const QString& objectName) const {
@@ -292,62 +401,97 @@ QAction* MainWindow::action(const QString& objectName) const {
 
 void MainWindow::buildActions() {
     QStyle* st = style();
+    // Every action has a shortcut where it makes sense, and a tooltip that says what it does and
+    // names the shortcut (Qt shows tooltips of toolbar buttons, not of menu items; the status tip
+    // shows the same text in the status bar while a menu item is hovered).
     auto make = [this](const QString& name, const QString& text, const QKeySequence& key,
-                       const QIcon& icon = {}) {
+                       const QIcon& icon = {}, const QString& tip = {}) {
         auto* a = new QAction(icon, text, this);
         a->setObjectName(name);
         if (!key.isEmpty()) a->setShortcut(key);
+        QString tooltip = tip;
+        if (tooltip.isEmpty()) {
+            tooltip = text;
+            tooltip.remove(QLatin1Char('&'));
+            tooltip.remove(QChar(0x2026));
+        }
+        a->setStatusTip(tooltip);
+        if (!key.isEmpty())
+            tooltip += QStringLiteral(" (%1)").arg(key.toString(QKeySequence::NativeText));
+        a->setToolTip(tooltip);
+        a->setShortcutContext(Qt::WindowShortcut);
+        addAction(a);  // shortcuts work while the menu bar is hidden (full screen) too
         return a;
     };
 
-    QAction* save = make(QStringLiteral("action_save"), tr("&Save session\u2026"), QKeySequence::Save,
-                         st->standardIcon(QStyle::SP_DialogSaveButton));
+    QAction* save = make(QStringLiteral("action_save"), tr("&Save session\u2026"), QKeySequence(Qt::CTRL | Qt::Key_S),
+                         st->standardIcon(QStyle::SP_DialogSaveButton),
+                         tr("Save parameters, initial state and launched trajectories to a file"));
     connect(save, &QAction::triggered, this, &MainWindow::saveInteractive);
-    QAction* load = make(QStringLiteral("action_load"), tr("&Load session\u2026"), QKeySequence::Open,
-                         st->standardIcon(QStyle::SP_DialogOpenButton));
+    QAction* load = make(QStringLiteral("action_load"), tr("&Load session\u2026"), QKeySequence(Qt::CTRL | Qt::Key_O),
+                         st->standardIcon(QStyle::SP_DialogOpenButton),
+                         tr("Load a saved session"));
     connect(load, &QAction::triggered, this, &MainWindow::loadInteractive);
     QAction* exportAct = make(QStringLiteral("action_export"), tr("&Export view\u2026"),
                               QKeySequence(Qt::CTRL | Qt::Key_E),
-                              st->standardIcon(QStyle::SP_DriveFDIcon));
+                              st->standardIcon(QStyle::SP_DriveFDIcon),
+                              tr("Export the current view as PNG, SVG or PDF"));
     connect(exportAct, &QAction::triggered, this, &MainWindow::exportInteractive);
     QAction* copy = make(QStringLiteral("action_copy"), tr("&Copy view"),
                          QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C),
-                         st->standardIcon(QStyle::SP_FileDialogContentsView));
+                         st->standardIcon(QStyle::SP_FileDialogContentsView),
+                         tr("Copy the current view to the clipboard as a picture"));
     connect(copy, &QAction::triggered, this, [this] { copyViewToClipboard(); });
-    QAction* quit = make(QStringLiteral("action_quit"), tr("&Quit"), QKeySequence::Quit);
+    QAction* quit = make(QStringLiteral("action_quit"), tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), {},
+                         tr("Close the explorer"));
     connect(quit, &QAction::triggered, this, &QWidget::close);
 
     QAction* resetZoom = make(QStringLiteral("action_resetZoom"), tr("&Reset zoom"),
                               QKeySequence(Qt::CTRL | Qt::Key_0),
-                              st->standardIcon(QStyle::SP_BrowserReload));
-    resetZoom->setToolTip(tr("Show the whole picture in every view (Ctrl+0)"));
+                              st->standardIcon(QStyle::SP_BrowserReload),
+                              tr("Show the whole picture in every view"));
     connect(resetZoom, &QAction::triggered, this, [this] {
         for (View* v : std::as_const(views_)) v->resetZoom();
     });
     QAction* clear = make(QStringLiteral("action_clearLaunched"), tr("C&lear launched"),
                           QKeySequence(Qt::CTRL | Qt::Key_L),
-                          st->standardIcon(QStyle::SP_DialogResetButton));
-    clear->setToolTip(tr("Remove the trajectories launched by clicking (Ctrl+L)"));
+                          st->standardIcon(QStyle::SP_DialogResetButton),
+                          tr("Remove the trajectories launched by clicking into a phase plane"));
     connect(clear, &QAction::triggered, model_, &ExplorerModel::clearLaunched);
+    QAction* resetPreset = make(QStringLiteral("action_resetPreset"), tr("Reset to &preset"),
+                                QKeySequence(Qt::CTRL | Qt::Key_R), {},
+                                tr("Back to every value of the chosen preset"));
+    connect(resetPreset, &QAction::triggered, model_, &ExplorerModel::resetToPreset);
 
     QAction* maximise = make(QStringLiteral("action_maximise"), tr("&Maximise current view"),
-                             QKeySequence(Qt::CTRL | Qt::Key_M));
-    maximise->setToolTip(tr("Show the current view alone; again to go back (Ctrl+M)"));
+                             QKeySequence(Qt::CTRL | Qt::Key_M), {},
+                             tr("Show the current view alone; again to go back"));
     connect(maximise, &QAction::triggered, this, [this] {
         View* v = currentView();
         maximiseView(maximised_.isEmpty() && v ? v->viewName() : QString());
     });
-    QAction* resetLayout = make(QStringLiteral("action_resetLayout"), tr("Reset &layout"), {});
+    QAction* presentation = make(QStringLiteral("action_presentation"), tr("&Presentation layout"),
+                                 QKeySequence(Qt::Key_F5),
+                                 st->standardIcon(QStyle::SP_DesktopIcon),
+                                 tr("For a projector: the phase plane (x, v) and the iteration map "
+                                    "side by side, large, beside the parameters; again to go back"));
+    presentation->setCheckable(true);
+    connect(presentation, &QAction::triggered, this, [this](bool on) { setPresentationLayout(on); });
+    QAction* resetLayout = make(QStringLiteral("action_resetLayout"), tr("Reset &layout"),
+                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), {},
+                                tr("Put every panel and view back where it started"));
     connect(resetLayout, &QAction::triggered, this, &MainWindow::restoreDefaultLayout);
     QAction* fullScreen = make(QStringLiteral("action_fullScreen"), tr("&Full screen"),
-                               QKeySequence::FullScreen);
+                               QKeySequence(Qt::Key_F11), {},
+                               tr("Use the whole screen; again to go back"));
     fullScreen->setCheckable(true);
     connect(fullScreen, &QAction::toggled, this, [this](bool on) {
         if (on) showFullScreen();
         else showNormal();
     });
     QAction* help = make(QStringLiteral("action_help"), tr("&What to try\u2026"),
-                         QKeySequence::HelpContents);
+                         QKeySequence(Qt::Key_F1), st->standardIcon(QStyle::SP_DialogHelpButton),
+                         tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -360,19 +504,35 @@ void MainWindow::buildActions() {
     file->addAction(quit);
 
     QMenu* presetMenu = menuBar()->addMenu(tr("&Presets"));
+    presetMenu->setToolTipsVisible(true);
+    auto* presetGroup = new QActionGroup(this);
+    presetGroup->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
     for (const Preset& p : presets()) {
         const QString name = qs(p.name);
         QAction* a = presetMenu->addAction(QStringLiteral("%1 \u2014 %2").arg(name, qs(p.description)));
         a->setObjectName(QStringLiteral("preset_") + name);
+        a->setCheckable(true);
+        a->setActionGroup(presetGroup);
+        presetActions_ << a;
+        a->setStatusTip(tr("Apply preset \"%1\" (--preset %1)").arg(name));
         connect(a, &QAction::triggered, this, [this, name] { model_->applyPreset(name); });
     }
+    presetMenu->addSeparator();
+    QAction* next = make(QStringLiteral("action_nextPreset"), tr("&Next preset"),
+                         QKeySequence(Qt::CTRL | Qt::Key_PageDown), {},
+                         tr("Step to the next preset of the list"));
+    connect(next, &QAction::triggered, this, [this] { stepPreset(+1); });
+    QAction* previousPreset = make(QStringLiteral("action_previousPreset"), tr("P&revious preset"),
+                                   QKeySequence(Qt::CTRL | Qt::Key_PageUp), {},
+                                   tr("Step to the previous preset of the list"));
+    connect(previousPreset, &QAction::triggered, this, [this] { stepPreset(-1); });
+    presetMenu->addAction(next);
+    presetMenu->addAction(previousPreset);
+    presetMenu->addAction(resetPreset);
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
-    for (const QString& key : {QStringLiteral("parameters"), QStringLiteral("analysis")})
-        if (QDockWidget* d = docks_.value(key)) viewMenu_->addAction(d->toggleViewAction());
-    viewMenu_->addSeparator();
-    for (View* v : std::as_const(views_)) viewMenu_->addAction(docks_.value(v->viewName())->toggleViewAction());
-    viewMenu_->addSeparator();
+    viewMenu_->addAction(presentation);
+    viewMenu_->addAction(maximise);
     maximiseMenu_ = viewMenu_->addMenu(tr("Show &alone"));
     for (View* v : std::as_const(views_)) {
         const QString name = v->viewName();
@@ -381,15 +541,34 @@ void MainWindow::buildActions() {
         a->setCheckable(true);
         connect(a, &QAction::triggered, this, [this, name] { maximiseView(maximised_ == name ? QString() : name); });
     }
-    viewMenu_->addAction(maximise);
     viewMenu_->addAction(resetLayout);
     viewMenu_->addAction(fullScreen);
     viewMenu_->addSeparator();
     viewMenu_->addAction(resetZoom);
     viewMenu_->addAction(clear);
+    viewMenu_->addSeparator();
+    QMenu* panels = viewMenu_->addMenu(tr("&Panels and views"));
+    for (const QString& key : {QStringLiteral("parameters"), QStringLiteral("analysis")})
+        if (QDockWidget* d = docks_.value(key)) panels->addAction(d->toggleViewAction());
+    panels->addSeparator();
+    for (View* v : std::as_const(views_)) panels->addAction(docks_.value(v->viewName())->toggleViewAction());
 
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(help);
+}
+
+void MainWindow::stepPreset(int direction) {
+    const std::vector<Preset>& all = presets();
+    if (all.empty()) return;
+    int index = -1;
+    for (std::size_t i = 0; i < all.size(); ++i)
+        if (qs(all[i].name) == model_->presetName()) index = int(i);
+    const int n = int(all.size());
+    index = index < 0 ? (direction > 0 ? 0 : n - 1) : ((index + direction) % n + n) % n;
+    model_->applyPreset(qs(all[std::size_t(index)].name));
+    statusBar()->showMessage(tr("Preset %1: %2").arg(qs(all[std::size_t(index)].name),
+                                                      qs(all[std::size_t(index)].description)),
+                             5000);
 }
 
 void MainWindow::buildToolBar() {
@@ -409,7 +588,9 @@ void MainWindow::buildToolBar() {
         presetCombo_->setItemData(presetCombo_->count() - 1,
                                   tr("preset \"%1\" (--preset %1)").arg(qs(p.name)), Qt::ToolTipRole);
     }
-    presetCombo_->setToolTip(tr("Choose a starting point: the paper's cases and figures"));
+    presetCombo_->setToolTip(tr("Choose a starting point: the paper's cases and figures "
+                                "(Ctrl+PgDown / Ctrl+PgUp step through them)"));
+    presetLabel->setBuddy(presetCombo_);
     bar->addWidget(presetCombo_);
     connect(presetCombo_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
         model_->applyPreset(presetCombo_->itemData(index).toString());
@@ -421,35 +602,53 @@ void MainWindow::buildToolBar() {
     bar->addAction(action(QStringLiteral("action_export")));
     bar->addAction(action(QStringLiteral("action_copy")));
     bar->addSeparator();
-    bar->addAction(action(QStringLiteral("action_load")));
-    bar->addAction(action(QStringLiteral("action_save")));
+    bar->addAction(action(QStringLiteral("action_presentation")));
+    bar->addAction(action(QStringLiteral("action_help")));
 
-
-    // The colour key sits in the menu bar's free space, always in view.
-    auto* legend = new QLabel(legendHtml(), menuBar());
+    // The colour key every view shares, at the toolbar's right end: always in view, out of the
+    // menu bar (where it read as a menu).
+    auto* spacer = new QWidget(bar);
+    spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    bar->addWidget(spacer);
+    auto* legend = new QLabel(legendHtml(), bar);
     legend->setObjectName(QStringLiteral("modeLegend"));
     legend->setTextFormat(Qt::RichText);
-    legend->setContentsMargins(0, 0, 10, 0);
+    legend->setContentsMargins(6, 0, 10, 0);
+    QFont small = legend->font();
+    small.setPointSizeF(small.pointSizeF() * 0.9);
+    legend->setFont(small);
     legend->setToolTip(tr("Colours mean the same in every view"));
-    menuBar()->setCornerWidget(legend, Qt::TopRightCorner);
+    bar->addWidget(legend);
 }
 
 void MainWindow::buildStatusBar() {
     QStatusBar* bar = statusBar();
-    busyLabel_ = new QLabel(tr("\u25CF ready"), bar);
-    busyLabel_->setObjectName(QStringLiteral("status_busy"));
-    busyLabel_->setMinimumWidth(130);
-    busyLabel_->setStyleSheet(QStringLiteral("color: #007A4D;"));
-    timeLabel_ = new QLabel(bar);
-    timeLabel_->setObjectName(QStringLiteral("status_time"));
-    timeLabel_->setMinimumWidth(170);
+    // The stop reason is a normal widget: a temporary message ("Not applied: ...", "Exported to
+    // ...") covers it for a few seconds. The permanent ones stay at the right.
     stopLabel_ = new QLabel(bar);
     stopLabel_->setObjectName(QStringLiteral("status_stop"));
+    stopLabel_->setToolTip(tr("Why the main trajectory's simulation stopped"));
+    bar->addWidget(stopLabel_, 1);
     currentLabel_ = new QLabel(bar);
     currentLabel_->setObjectName(QStringLiteral("status_current"));
-    bar->addPermanentWidget(stopLabel_, 1);
+    currentLabel_->setToolTip(tr("Export and Copy act on this view: click into another to change it"));
+    timeLabel_ = new QLabel(bar);
+    timeLabel_->setObjectName(QStringLiteral("status_time"));
+    timeLabel_->setToolTip(tr("How long the last complete computation took (trajectories and map)"));
+    busyLabel_ = new QLabel(bar);
+    busyLabel_->setObjectName(QStringLiteral("status_busy"));
+    busyLabel_->setMinimumWidth(120);
+    setBusyShown(false);
+    auto separator = [bar] {
+        auto* line = new QFrame(bar);
+        line->setFrameShape(QFrame::VLine);
+        line->setFrameShadow(QFrame::Sunken);
+        return line;
+    };
     bar->addPermanentWidget(currentLabel_);
+    bar->addPermanentWidget(separator());
     bar->addPermanentWidget(timeLabel_);
+    bar->addPermanentWidget(separator());
     bar->addPermanentWidget(busyLabel_);
 
     // Only computations longer than this show "computing…", so that a dragged slider does not
@@ -458,10 +657,20 @@ void MainWindow::buildStatusBar() {
     busyDelay_->setSingleShot(true);
     busyDelay_->setInterval(150);
     connect(busyDelay_, &QTimer::timeout, this, [this] {
-        if (!model_->busy()) return;
-        busyLabel_->setText(tr("\u25CC computing\u2026"));
-        busyLabel_->setStyleSheet(QStringLiteral("color: #B36B00; font-weight: bold;"));
+        if (model_->busy()) setBusyShown(true);
     });
+}
+
+void MainWindow::setBusyShown(bool busy) {
+    // A palette, not a style sheet: this runs after every computation, and a style sheet would
+    // re-polish the label each time.
+    QPalette p = busyLabel_->palette();
+    p.setColor(QPalette::WindowText, busy ? QColor(0xB3, 0x6B, 0x00) : QColor(0x00, 0x7A, 0x4D));
+    busyLabel_->setPalette(p);
+    QFont f = busyLabel_->font();
+    f.setBold(busy);
+    busyLabel_->setFont(f);
+    busyLabel_->setText(busy ? tr("\u25CC computing\u2026") : tr("\u25CF ready"));
 }
 
 View* MainWindow::view(const QString& name) const {
@@ -485,11 +694,16 @@ View* MainWindow::currentView() const {
 
 void MainWindow::setCurrentView(View* v) {
     if (!v || current_ == v) return;
-    if (current_)
-        if (QDockWidget* d = docks_.value(current_->viewName())) d->setWindowTitle(current_->viewTitle());
+    auto mark = [this](View* view, bool current) {
+        QDockWidget* d = view ? docks_.value(view->viewName()) : nullptr;
+        if (!d) return;
+        // The tab of a tab group shows the marker, the title bar its tint.
+        d->setWindowTitle(current ? QStringLiteral("\u25B8 ") + view->viewTitle() : view->viewTitle());
+        if (auto* bar = dynamic_cast<DockTitleBar*>(d->titleBarWidget())) bar->setCurrent(current);
+    };
+    mark(current_, false);
     current_ = v;
-    if (QDockWidget* d = docks_.value(v->viewName()))
-        d->setWindowTitle(QStringLiteral("\u25B8 ") + v->viewTitle());
+    mark(v, true);
     currentLabel_->setText(tr("current view: %1").arg(v->viewTitle()));
 }
 
@@ -535,24 +749,115 @@ void MainWindow::maximiseView(const QString& name) {
     updateMapWanted();
 }
 
+void MainWindow::setPresentationLayout(bool on) {
+    QAction* toggle = action(QStringLiteral("action_presentation"));
+    auto check = [toggle](bool checked) {
+        if (!toggle) return;
+        const QSignalBlocker block(toggle);
+        toggle->setChecked(checked);
+    };
+    if (on == presentation_) {
+        check(on);
+        return;
+    }
+    QDockWidget* params = docks_.value(QStringLiteral("parameters"));
+    QDockWidget* xv = docks_.value(QStringLiteral("phase-xv"));
+    QDockWidget* map = docks_.value(QStringLiteral("iteration-map"));
+    // Animated docks would still be moving when the sizes are set, and keep theirs.
+    const bool animated = isAnimated();
+    setAnimated(false);
+    if (on) {
+        // From the layout the user had (not from a view shown alone).
+        if (!maximised_.isEmpty()) {
+            maximised_.clear();
+            restoreState(stateBeforeMaximise_);
+        }
+        stateBeforePresentation_ = saveState();
+        presentation_ = true;
+        for (QDockWidget* d : std::as_const(docks_))
+            if (d != params && d != xv && d != map) d->hide();
+        // Parameters | phase plane | iteration map, each out of its tab group.
+        QDockWidget* previous = params;
+        if (params) {
+            params->setFloating(false);
+            params->show();
+            addDockWidget(Qt::LeftDockWidgetArea, params);
+        }
+        for (QDockWidget* d : {xv, map}) {
+            if (!d) continue;
+            d->setFloating(false);
+            addDockWidget(Qt::LeftDockWidgetArea, d);
+            if (previous) splitDockWidget(previous, d, Qt::Horizontal);
+            d->show();
+            d->raise();
+            previous = d;
+        }
+        QTimer::singleShot(0, this, [this, params, xv, map, animated] {
+            setAnimated(animated);
+            if (!presentation_) return;
+            // The panel as narrow as its controls allow: the room goes to the two views.
+            const int side = params ? params->minimumSizeHint().width() : 0;
+            const int rest = std::max(600, width() - side - 12);
+            QList<QDockWidget*> row;
+            QList<int> widths;
+            if (params) {
+                row << params;
+                widths << side;
+            }
+            for (QDockWidget* d : {xv, map}) {
+                if (!d) continue;
+                row << d;
+                widths << rest / ((xv && map) ? 2 : 1);
+            }
+            resizeDocks(row, widths, Qt::Horizontal);
+        });
+        if (xv)
+            if (View* v = view(QStringLiteral("phase-xv"))) setCurrentView(v);
+    } else {
+        presentation_ = false;
+        maximised_.clear();
+        restoreState(stateBeforePresentation_);
+        setAnimated(animated);
+    }
+    for (QAction* a : maximiseMenu_->actions())
+        a->setChecked(a->objectName() == QStringLiteral("maximise_") + maximised_);
+    check(on);
+    updateMapWanted();
+}
+
 void MainWindow::showScene(const ScenePtr& scene) {
     if (!scene) return;
     const bool windowShown = isVisible();
     for (View* v : std::as_const(views_))
         if (!windowShown || dockVisible_.value(v, true)) pushScene(v);
-    analysis_->setScene(scene);
+    // The panel's numbers follow the complete scene (its map section needs the map), or the
+    // partial one when the map is slow to come.
+    if (model_->sceneComplete() || model_->lastComputeMilliseconds() >= ComputeWorker::slowMapMs)
+        analysis_->setScene(scene);
     ++scenesShown_;
     emit sceneShown(scene);
 }
 
-void MainWindow::pushScene(View* v) {
+void MainWindow::pushScene(View* v, bool force) {
     const ScenePtr scene = model_->scene();
     if (!scene) return;
-    auto it = shownGeneration_.find(v);
-    // Track by scene identity: a partial and a complete scene share a generation.
-    const auto id = reinterpret_cast<quintptr>(scene.get()) ^ scene->generation;
-    if (it != shownGeneration_.end() && *it == id) return;
-    shownGeneration_[v] = id;
+    const bool complete = model_->sceneComplete();
+    Shown& shown = shown_[v];
+    if (shown.scene == scene) return;
+    if (!force && shown.scene) {
+        if (!v->needsMap()) {
+            // A complete scene differs from the partial one of its request only in the map: a
+            // view without the map already shows it.
+            if (complete && !shown.complete && shown.scene->generation == scene->generation) {
+                shown.complete = true;
+                return;
+            }
+        } else if (!complete && model_->lastComputeMilliseconds() < ComputeWorker::slowMapMs) {
+            return;  // the new map is moments away: one redraw, with it
+        }
+    }
+    shown.scene = scene;
+    shown.complete = complete;
     v->setScene(scene);
 }
 
@@ -576,6 +881,8 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::updatePresetCombo() {
+    for (QAction* a : presetActions_)
+        a->setChecked(a->objectName() == QStringLiteral("preset_") + model_->presetName());
     const QSignalBlocker block(presetCombo_);
     const int i = presetCombo_->findData(model_->presetName());
     presetCombo_->setCurrentIndex(i);
@@ -604,14 +911,14 @@ bool MainWindow::exportViewTo(const QString& viewName, const QString& fileName, 
         if (error) *error = tr("unknown view '%1'").arg(viewName);
         return false;
     }
-    pushScene(v);  // a hidden view may hold an older scene
+    pushScene(v, true);  // a hidden view may hold an older scene
     return exportView(*v, fileName, sizePx, dpi, error);
 }
 
 void MainWindow::copyViewToClipboard(const QString& viewName) {
     View* v = viewName.isEmpty() ? currentView() : view(viewName);
     if (!v) return;
-    pushScene(v);
+    pushScene(v, true);
     QSize size = v->size();
     if (size.width() < 1200 && size.width() > 0) size = size * (1200.0 / size.width());
     if (size.isEmpty()) size = QSize(1200, 900);
@@ -706,6 +1013,7 @@ void MainWindow::showHelp() {
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (tearingDown_) return QMainWindow::eventFilter(watched, event);
     if (event->type() == QEvent::MouseButtonDblClick) {
         if (auto* d = qobject_cast<QDockWidget*>(watched); d && d->widget()) {
             auto* me = static_cast<QMouseEvent*>(event);

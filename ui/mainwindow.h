@@ -1,9 +1,11 @@
 // MainWindow: every view of viewNames() in a QDockWidget (rearrangeable, floatable, and each can be
-// shown alone: double-click its title bar, the View ▸ Maximise menu or Ctrl+M for the current
-// view), the parameter panel on the left, the analysis panel on the right, a toolbar (preset,
-// reset zoom, clear launched trajectories, export, copy, save/load session), the mode legend and
-// a status bar (busy indicator, last compute time, stop reason). The default layout fits a
-// 1920x1080 projector.
+// shown alone: the button in its title bar, a double-click on the title, the View ▸ Show alone
+// menu or Ctrl+M for the current view), the parameter panel on the left, a narrow analysis panel
+// on the right, a toolbar (preset, reset zoom, clear launched trajectories, export, copy,
+// presentation layout, help, the colour key) and a status bar (stop reason and messages, current
+// view, last compute time, busy indicator). The default layout fits a 1920x1080 projector and
+// gives the phase plane (x, v) and the iteration map the most room; View ▸ Presentation layout
+// (F5) shows those two alone, large.
 //
 // The window never computes: it forwards the model's scenes to the visible views and the views'
 // launch requests to the model. Views hidden behind others get the newest scene when shown.
@@ -55,6 +57,11 @@ public:
     void maximiseView(const QString& name);
     QString maximisedView() const { return maximised_; }
     void restoreDefaultLayout();
+    // For a projector: only the parameters, the phase plane (x, v) and the iteration map, the two
+    // views side by side and large (View ▸ Presentation layout, F5). Off restores the layout from
+    // before.
+    void setPresentationLayout(bool on);
+    bool presentationLayout() const { return presentation_; }
 
     // Toolbar actions without dialogs (tests and scripting use these).
     bool exportViewTo(const QString& viewName, const QString& fileName, QSize sizePx, int dpi,
@@ -86,7 +93,9 @@ private:
     void applyDefaultLayout();
     void applyDefaultSizes();
     void showScene(const ScenePtr& scene);
-    void pushScene(View* view);
+    // Gives the model's scene to the view unless it already shows it (or, for a partial scene,
+    // nothing it draws would change); `force`: whenever it is a different scene (export, copy).
+    void pushScene(View* view, bool force = false);
     void updateMapWanted();
     void updateTitle();
     void updatePresetCombo();
@@ -95,6 +104,8 @@ private:
     void saveInteractive();
     void loadInteractive();
     void showHelp();
+    void stepPreset(int direction);  // Presets ▸ Next / Previous
+    void setBusyShown(bool busy);    // the status bar's "computing…" / "ready"
 
     ExplorerModel* model_ = nullptr;
     ParameterPanel* panel_ = nullptr;
@@ -102,10 +113,17 @@ private:
     QList<View*> views_;
     QHash<QString, QDockWidget*> docks_;
     QHash<View*, bool> dockVisible_;
-    QHash<View*, quintptr> shownGeneration_;  // identity of the scene each view last got
+    struct Shown {
+        ScenePtr scene;         // the scene the view last got
+        bool complete = false;  // whether what it shows is that request's complete result
+    };
+    QHash<View*, Shown> shown_;
     QPointer<View> current_;
     QString maximised_;
     QByteArray stateBeforeMaximise_;
+    bool presentation_ = false;
+    QByteArray stateBeforePresentation_;
+    QList<QAction*> presetActions_;
     QByteArray defaultState_;
 
     QComboBox* presetCombo_ = nullptr;
@@ -118,6 +136,7 @@ private:
     QMenu* maximiseMenu_ = nullptr;
     unsigned long scenesShown_ = 0;
     bool shownOnce_ = false;
+    bool tearingDown_ = false;  // set first thing in ~MainWindow
     QString lastDirectory_;
 };
 

@@ -234,7 +234,7 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
     addQuantity(ic, QStringLiteral("y0"), tr("y(0) = \u222Bx dt"),
                 tr("Initial integral of the position error (PID only)."), -2.0, 2.0, 3, 0.01,
                 QStringLiteral(" m\u00B7s"));
-    addQuantity(ic, QStringLiteral("x0"), tr("x(0)"), tr("Initial position."), -1.0, 1.0, 3,
+    addQuantity(ic, QStringLiteral("x0"), tr("x(0)"), tr("Initial position."), -5.0, 5.0, 3,
                 0.01, QStringLiteral(" m"));
     addQuantity(ic, QStringLiteral("vInit"), tr("v(0)"), tr("Initial velocity."), -3.0, 3.0, 3,
                 0.01, QStringLiteral(" m/s"));
@@ -411,7 +411,14 @@ QLabel* ParameterPanel::errorLabel(const QString& key) const {
 void ParameterPanel::setQuantityShown(Quantity& q, double value) {
     const QSignalBlocker b1(q.slider);
     const QSignalBlocker b2(q.spin);
-    q.spin->setValue(value);
+    // A value beyond the usual range (a preset's x(0) = 3 m, a session) is shown as it is, not
+    // clamped: the spin box widens to hold it, the slider stays at its end.
+    // (setRange always asks for a new layout of the whole panel: only when the range differs.)
+    if (std::isfinite(value)) {
+        const double lo = std::min(q.min, value), hi = std::max(q.max, value);
+        if (q.spin->minimum() != lo || q.spin->maximum() != hi) q.spin->setRange(lo, hi);
+    }
+    if (q.spin->value() != value) q.spin->setValue(value);
     q.slider->setValue(sliderPosition(q, value));
 }
 

@@ -42,6 +42,7 @@ inline QColor staticLevel() { return QColor(0xD5, 0x5E, 0x00); }           // ±
 constexpr int axisTitlePointSize = 12;
 constexpr int axisLabelPointSize = 11;
 constexpr int titlePointSize = 13;
+constexpr int legendPointSize = 10;
 constexpr double trajectoryPenWidth = 2.0;
 constexpr double equilibriumPenWidth = 4.0;
 

@@ -3,6 +3,8 @@ add_executable(stickslip-explorer
   main.cpp
   explorer_options.cpp
   explorer_options.h
+  display_check.cpp
+  display_check.h
   ${PROJECT_SOURCE_DIR}/resources/stickslip-explorer.qrc
 )
 set_target_properties(stickslip-explorer PROPERTIES AUTORCC ON AUTOMOC ON)

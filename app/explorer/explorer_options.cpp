@@ -143,6 +143,11 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
     const auto icOpt = valueOption(QStringLiteral("ic"), QStringLiteral("Initial state y,x,v (m s, m, m/s)."),
                                    QStringLiteral("Y,X,V"));
     const auto tEndOpt = valueOption(QStringLiteral("t-end"), QStringLiteral("End time (s)."), QStringLiteral("T"));
+    const QCommandLineOption presentationOpt(
+        QStringLiteral("presentation"),
+        QStringLiteral("Open in the presentation layout: the phase plane and the iteration map large "
+                       "(F5 in the window)."));
+    parser.addOption(presentationOpt);
     QCommandLineOption screenshotOpt(QStringLiteral("screenshot"),
                                      QStringLiteral("Grab the window to FILE after the first scene, then quit."),
                                      QStringLiteral("FILE"));
@@ -153,8 +158,11 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
                                    QStringLiteral("NAME"));
     platformOpt.setFlags(QCommandLineOption::HiddenFromHelp);
     parser.addOption(platformOpt);
+    QCommandLineOption displayOpt(QStringLiteral("display"), QString(), QStringLiteral("X"));
+    displayOpt.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOption(displayOpt);
     for (const QString& qtOption : {QStringLiteral("style"), QStringLiteral("geometry"),
-                                    QStringLiteral("display"), QStringLiteral("platformtheme")}) {
+                                    QStringLiteral("platformtheme")}) {
         QCommandLineOption o(qtOption, QString(), QStringLiteral("X"));
         o.setFlags(QCommandLineOption::HiddenFromHelp);
         parser.addOption(o);
@@ -183,6 +191,8 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
                           int(parser.isSet(listViews));
         if (modes > 1) throw Fail{QStringLiteral("--export, --list-presets and --list-views exclude each other")};
         r.platformGiven = parser.isSet(platformOpt);
+        if (r.platformGiven) r.platform = parser.value(platformOpt);
+        if (parser.isSet(displayOpt)) r.display = parser.value(displayOpt);
         if (parser.isSet(listPresets)) {
             r.mode = ExplorerOptions::Mode::ListPresets;
             return r;
@@ -234,8 +244,11 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         if (auto e = validate(r.parameters, r.simulation)) validationFailed(*e);
 
         if (parser.isSet(screenshotOpt)) r.screenshot = parser.value(screenshotOpt);
+        r.presentation = parser.isSet(presentationOpt);
 
         const bool exporting = parser.isSet(exportOpt);
+        if (exporting && r.presentation)
+            throw Fail{QStringLiteral("--presentation only applies to the window, not with --export")};
         for (const auto* o : {&viewOpt, &sizeOpt, &dpiOpt})
             if (!exporting && parser.isSet(*o))
                 throw Fail{QStringLiteral("--%1 only applies with --export").arg(o->names().first())};

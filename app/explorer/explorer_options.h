@@ -2,7 +2,7 @@
 // exists (so that headless runs can pick the offscreen platform first), values checked through
 // core's parse*() and validate().
 //
-//   stickslip-explorer [--preset NAME] [model options]                      the window
+//   stickslip-explorer [--preset NAME] [--presentation] [model options]     the window
 //   stickslip-explorer --export FILE --view NAME [--preset NAME] [--size WxH] [--dpi N]
 //                      [model options]                                      one view, headless
 //   stickslip-explorer --list-presets | --list-views
@@ -38,8 +38,11 @@ struct ExplorerOptions {
     QSize size = QSize(1600, 1000);
     int dpi = 96;
 
+    bool presentation = false;   // --presentation: open in the presentation layout
     QString screenshot;          // hidden: grab the window after the first scene, then quit
     bool platformGiven = false;  // -platform NAME on the command line
+    QString platform;            // its NAME
+    QString display;             // -display NAME (xcb: instead of $DISPLAY)
     QString helpText;
 };
 

@@ -2,6 +2,7 @@
 //
 // Exit status: 0 done; 2 bad input or no display (exactly one line on stderr,
 // "stickslip-explorer: <problem>", and no file written); 1 the export itself failed.
+#include "display_check.h"
 #include "explorer_options.h"
 
 #include "ui/computeworker.h"
@@ -20,7 +21,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#if defined(__unix__)
+#include <unistd.h>
+#endif
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace {
 
@@ -42,6 +48,123 @@ void quietHandler(QtMsgType type, const QMessageLogContext& context, const QStri
         return;
     const QByteArray text = qFormatLogMessage(type, context, message).toLocal8Bit();
     std::fprintf(stderr, "%s\n", text.constData());
+}
+
+QString noDisplayMessage(const QString& detail = {}) {
+    QString text = QStringLiteral("no display available");
+    if (!detail.isEmpty()) text += QStringLiteral(" (%1)").arg(detail);
+    return text + QStringLiteral("; run under a desktop or xvfb-run, or export headless with "
+                                 "--export FILE --view NAME");
+}
+
+// Why the window cannot open, when that can be told before QApplication exists; nullopt when it
+// may open (or only Qt can tell). The X server behind DISPLAY is probed only for the xcb platform.
+std::optional<QString> displayProblem(const stickslip::explorer::ExplorerOptions& o) {
+    using namespace stickslip::explorer;
+    const QString platformEnv = qEnvironmentVariable("QT_QPA_PLATFORM");
+    const bool wayland = envSet("WAYLAND_DISPLAY");
+    if (!o.platformGiven && platformEnv.isEmpty() && !envSet("DISPLAY") && !wayland) return QString();
+    if (!platformWouldBeXcb(o.platform, platformEnv, wayland)) return std::nullopt;
+    const bool option = !o.display.isEmpty();
+    const QString display = option ? o.display : qEnvironmentVariable("DISPLAY");
+    if (display.isEmpty()) return QString();
+    if (probeX11Display(display) == DisplayProbe::NoAnswer)
+        return option ? QStringLiteral("nothing answers on -display %1").arg(display)
+                      : QStringLiteral("nothing answers on DISPLAY=%1").arg(display);
+    return std::nullopt;
+}
+
+// While QApplication opens the platform plugin: Qt's own lines about it (category qt.qpa.*) are
+// held back; if it gives up (qFatal "no Qt platform plugin could be initialized"), one line of ours
+// and exit status 2 instead of Qt's several lines and an abort. Held lines are replayed once the
+// application exists.
+struct HeldMessage {
+    QtMsgType type;
+    QByteArray file, function, category;
+    int line;
+    QString text;
+};
+std::vector<HeldMessage> heldMessages;
+QtMessageHandler previousHandler = nullptr;
+
+void replayHeld() {
+    for (const HeldMessage& m : heldMessages) {
+        const QMessageLogContext context(m.file.isEmpty() ? nullptr : m.file.constData(), m.line,
+                                         m.function.isEmpty() ? nullptr : m.function.constData(),
+                                         m.category.isEmpty() ? nullptr : m.category.constData());
+        previousHandler(m.type, context, m.text);
+    }
+    heldMessages.clear();
+}
+
+// Xlib, under Qt's xcb plugin, writes a refusing server's reason ("Authorization required, but
+// no authorization protocol specified") straight to stderr: while QApplication starts, stderr goes
+// to a temporary file, copied back once the application exists.
+struct StderrCapture {
+    int saved = -1;
+    std::FILE* file = nullptr;
+
+    void start() {
+#if defined(__unix__)
+        std::fflush(stderr);
+        file = std::tmpfile();
+        saved = file ? ::dup(STDERR_FILENO) : -1;
+        if (saved < 0 || ::dup2(::fileno(file), STDERR_FILENO) < 0) stop(false);
+#endif
+    }
+    // Restores stderr; returns what was written meanwhile (copied to stderr when `replay`).
+    QByteArray stop(bool replay) {
+        QByteArray text;
+#if defined(__unix__)
+        std::fflush(stderr);
+        if (saved >= 0) {
+            ::dup2(saved, STDERR_FILENO);
+            ::close(saved);
+            saved = -1;
+        }
+        if (file) {
+            std::rewind(file);
+            char buffer[4096];
+            for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;)
+                text.append(buffer, qsizetype(n));
+            std::fclose(file);
+            file = nullptr;
+        }
+        if (replay && !text.isEmpty()) {
+            std::fwrite(text.constData(), 1, std::size_t(text.size()), stderr);
+            std::fflush(stderr);
+        }
+#else
+        Q_UNUSED(replay);
+#endif
+        return text;
+    }
+};
+StderrCapture startupStderr;
+
+void startupHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+    const QByteArray category(context.category ? context.category : "");
+    if (type == QtFatalMsg && message.contains(QLatin1String("platform plugin"))) {
+        const QString written = QString::fromLocal8Bit(startupStderr.stop(false)).simplified();
+        QString detail;
+        for (const HeldMessage& m : heldMessages)
+            if (m.category == "qt.qpa.xcb") {
+                detail = QStringLiteral("Qt: %1").arg(m.text);
+                break;
+            }
+        if (!written.isEmpty())
+            detail += (detail.isEmpty() ? QString() : QStringLiteral(": ")) + written;
+        fail(noDisplayMessage(detail));
+        std::fflush(stderr);
+        std::_Exit(2);
+    }
+    if (type != QtFatalMsg && category.startsWith("qt.qpa")) {
+        heldMessages.push_back({type, QByteArray(context.file), QByteArray(context.function), category,
+                                context.line, message});
+        return;
+    }
+    replayHeld();
+    previousHandler(type, context, message);
 }
 
 int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
@@ -114,13 +237,19 @@ int main(int argc, char** argv) {
         // Before QApplication exists: no display is needed, whatever the environment says.
         qputenv("QT_QPA_PLATFORM", "offscreen");
         qInstallMessageHandler(quietHandler);
-    } else if (!envSet("DISPLAY") && !envSet("WAYLAND_DISPLAY") && !envSet("QT_QPA_PLATFORM") &&
-               !o.platformGiven) {
-        return fail(QStringLiteral("no display available; run under a desktop or xvfb-run, or "
-                                   "export headless with --export FILE --view NAME"));
+    } else if (const std::optional<QString> problem = displayProblem(o)) {
+        return fail(noDisplayMessage(*problem));
+    } else {
+        previousHandler = qInstallMessageHandler(startupHandler);
+        startupStderr.start();
     }
 
     QApplication app(argc, argv);
+    if (!headless) {
+        startupStderr.stop(true);
+        qInstallMessageHandler(previousHandler);
+        replayHeld();
+    }
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/stickslip/icons/stickslip-explorer.svg")));
 
     if (o.mode == Mode::ListViews) {
@@ -141,6 +270,10 @@ int main(int argc, char** argv) {
     model.setAll(o.parameters, o.simulation, o.initialState);
     ui::MainWindow window(&model);
     window.show();
+    // After the window's first layout pass has sized the docks (queued by its show event), so
+    // that leaving the presentation layout returns to the sized default.
+    if (o.presentation)
+        QTimer::singleShot(0, &window, [&window] { window.setPresentationLayout(true); });
 
     if (!o.screenshot.isEmpty()) {
         // Grab once the first complete scene is drawn (a short settle for the layout), then quit.

@@ -23,6 +23,12 @@
 #include <QImage>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QPointer>
+#include <QSet>
+#include <QStatusBar>
+#include <QToolBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardItemModel>
@@ -44,7 +50,7 @@ constexpr int computeTimeoutMs = 30000;
 bool waitIdle(ExplorerModel& m, int timeoutMs = computeTimeoutMs) {
     QElapsedTimer clock;
     clock.start();
-    // A change may sit in the merge timer: let it fire first.
+    // A change may wait in the merging event: let it go out first.
     QCoreApplication::processEvents();
     while ((m.busy() || !m.scene() || m.scene()->generation != m.requestedGeneration()) &&
            clock.elapsed() < timeoutMs)
@@ -278,28 +284,32 @@ private slots:
         const unsigned long cancelledBefore = m.worker().cancelledCount();
         const unsigned long generationBefore = m.requestedGeneration();
 
-        std::vector<ScenePtr> delivered;
-        connect(&m, &ExplorerModel::sceneChanged, this,
-                [&delivered](const ScenePtr& s) { delivered.push_back(s); });
+        // Each delivered scene with the newest request at the time it arrived.
+        std::vector<std::pair<ScenePtr, unsigned long>> delivered;
+        connect(&m, &ExplorerModel::sceneChanged, this, [&delivered, &m](const ScenePtr& s) {
+            delivered.emplace_back(s, m.requestedGeneration());
+        });
         for (int i = 0; i < 20; ++i) {
             QVERIFY(m.setValue(QStringLiteral("Ki"), 60.0 + i));
-            QTest::qWait(1);  // let the merge timer fire: 20 separate requests
+            QTest::qWait(1);  // let the merging event go out: 20 separate requests
         }
-        QVERIFY(m.requestedGeneration() - generationBefore >= 10);
+        const unsigned long requests = m.requestedGeneration() - generationBefore;
+        QVERIFY(requests >= 10);
         QVERIFY(waitIdle(m, 120000));
 
+        // Nothing stale reaches the views: every scene delivered was the newest request then,
+        // and the last one is the last request.
         QVERIFY(!delivered.empty());
-        for (const ScenePtr& s : delivered) {
-            QCOMPARE(s->generation, m.requestedGeneration());
-            QCOMPARE(s->parameters.Ki, 79.0);
-        }
+        for (const auto& [s, newest] : delivered) QCOMPARE(s->generation, newest);
+        QCOMPARE(delivered.back().first->generation, m.requestedGeneration());
+        QCOMPARE(delivered.back().first->parameters.Ki, 79.0);
         QCOMPARE(m.scene()->parameters.Ki, 79.0);
         // Work in flight was cancelled, and fewer scenes were computed than requested.
         QVERIFY(m.worker().cancelledCount() > cancelledBefore);
         QVERIFY(m.worker().startedCount() - startedBefore <= 20);
-        // Only the newest ran to the end (a request finishing in the millisecond before the next
-        // one arrives would be a second, which 2 million steps rule out in practice).
-        QVERIFY(m.worker().deliveredCount() - deliveredBefore <= 2);
+        // Normally only the newest runs to the end (2 million steps rarely finish between two
+        // requests); a starved GUI thread (valgrind runs one thread at a time) may let a few more.
+        QVERIFY(m.worker().deliveredCount() - deliveredBefore < requests);
     }
 
     void mapOnlyWhenWanted() {
@@ -312,15 +322,54 @@ private slots:
         QCOMPARE(int(m.scene()->map->points.size()), 36);
         QVERIFY(!m.scene()->map->fixedPoints.empty());
         // A click reuses the map (same parameters) and adds one trajectory.
-        const MapResult* map = &*m.scene()->map;
+        const ScenePtr before = m.scene();  // keeps the map alive for the comparison
         m.launch(State(0.0, 0.1, 0.0));
         QVERIFY(waitIdle(m));
         QCOMPARE(m.scene()->launched.size(), std::size_t(1));
-        QCOMPARE(m.scene()->map->fit.a0, map->fit.a0);
+        QCOMPARE(m.scene()->map->fit.a0, before->map->fit.a0);
+        QVERIFY(m.scene()->main.x == before->main.x);  // the main orbit is reused as well
         // PD has no map: nothing is computed, nothing fails.
         QVERIFY(m.setControl(Control::PD));
         QVERIFY(waitIdle(m));
         QVERIFY(!m.scene()->map);
+    }
+
+    // A change that needs a new map delivers the trajectories first (with the previous map,
+    // marked by its parameters), then the complete scene; both of the newest request.
+    void trajectoriesBeforeMap() {
+        ExplorerModel m;
+        m.setMapWanted(true);
+        QVERIFY(waitIdle(m));
+        QVERIFY(m.sceneComplete());
+        struct Delivery {
+            ScenePtr scene;
+            bool complete;
+        };
+        std::vector<Delivery> deliveries;
+        connect(&m, &ExplorerModel::sceneChanged, this,
+                [&](const ScenePtr& s) { deliveries.push_back({s, m.sceneComplete()}); });
+        QVERIFY(m.setValue(QStringLiteral("Ki"), 80.0));
+        QVERIFY(waitIdle(m));
+        QCOMPARE(deliveries.size(), std::size_t(2));
+        const Delivery& first = deliveries[0];
+        const Delivery& second = deliveries[1];
+        QVERIFY(!first.complete);
+        QVERIFY(second.complete);
+        QCOMPARE(first.scene->generation, second.scene->generation);
+        QCOMPARE(first.scene->parameters.Ki, 80.0);
+        QVERIFY(first.scene->main.x == second.scene->main.x);
+        QVERIFY(first.scene->map);  // the previous one
+        QCOMPARE(first.scene->map->parameters.Ki, 100.0);
+        QCOMPARE(second.scene->map->parameters.Ki, 80.0);
+        QVERIFY(m.sceneComplete());
+
+        // Only the initial state changes: the map is reused, one complete delivery.
+        deliveries.clear();
+        QVERIFY(m.setInitialState(State(0.0, 0.3, 0.0)));
+        QVERIFY(waitIdle(m));
+        QCOMPARE(deliveries.size(), std::size_t(1));
+        QVERIFY(deliveries[0].complete);
+        QCOMPARE(deliveries[0].scene->map->parameters.Ki, 80.0);
     }
 
     void computeNowIsSynchronous() {
@@ -461,6 +510,199 @@ private slots:
         // Hiding the map view stops computing the map.
         w.dock(QStringLiteral("iteration-map"))->hide();
         QVERIFY(!m.mapWanted());
+    }
+
+    // ~MainWindow must not let the docks' visibilityChanged (sent while they are hidden during
+    // destruction) reach members already freed: a shown window, in each layout, deleted while
+    // the model lives on (run under valgrind or ASan to see a regression).
+    void windowDestroyedWhileShown() {
+        ExplorerModel m;
+        for (int layout = 0; layout < 3; ++layout) {
+            auto* w = new MainWindow(&m);
+            w->show();
+            QVERIFY(QTest::qWaitForWindowExposed(w));
+            if (layout == 1) w->maximiseView(QStringLiteral("iteration-map"));
+            if (layout == 2) w->setPresentationLayout(true);
+            QVERIFY(waitIdle(m));
+            QPointer<QDockWidget> dock = w->dock(QStringLiteral("phase-xv"));
+            QPointer<View> view = w->view(QStringLiteral("phase-xv"));
+            delete w;
+            QVERIFY(!dock);
+            QVERIFY(!view);
+            // The model is no longer connected to the window: changes compute without it.
+            QVERIFY(m.setValue(QStringLiteral("Ki"), 90.0 + layout));
+            QVERIFY(waitIdle(m));
+        }
+    }
+
+    void presentationLayoutShowsPhasePlaneAndMapLarge() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.resize(1600, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitIdle(m));
+        QAction* toggle = w.action(QStringLiteral("action_presentation"));
+        QVERIFY(toggle);
+        QVERIFY(toggle->isCheckable());
+        QCOMPARE(toggle->shortcut(), QKeySequence(Qt::Key_F5));
+        toggle->trigger();
+        QVERIFY(w.presentationLayout());
+        QVERIFY(toggle->isChecked());
+        for (const QString& name : viewNames()) {
+            const bool wanted = name == QLatin1String("phase-xv") || name == QLatin1String("iteration-map");
+            QCOMPARE(w.dock(name)->isHidden(), !wanted);
+        }
+        QVERIFY(w.dock(QStringLiteral("analysis"))->isHidden());
+        QVERIFY(!w.dock(QStringLiteral("parameters"))->isHidden());
+        QVERIFY(m.mapWanted());
+        // The two views share most of the width.
+        QTRY_VERIFY(w.dock(QStringLiteral("phase-xv"))->width() > w.width() / 3);
+        QTRY_VERIFY(w.dock(QStringLiteral("iteration-map"))->width() > w.width() / 3);
+        QTRY_VERIFY(w.dock(QStringLiteral("phase-xv"))->height() > w.height() * 2 / 3);
+        QVERIFY(w.isViewShown(QStringLiteral("phase-xv")));
+        QVERIFY(w.isViewShown(QStringLiteral("iteration-map")));
+
+        // Again: the layout from before.
+        toggle->trigger();
+        QVERIFY(!w.presentationLayout());
+        QVERIFY(!toggle->isChecked());
+        QVERIFY(!w.dock(QStringLiteral("analysis"))->isHidden());
+        QVERIFY(!w.dock(QStringLiteral("time"))->isHidden());
+        QTRY_VERIFY(w.isViewShown(QStringLiteral("time")));
+
+        // Showing a view alone from the presentation layout and back; reset leaves both.
+        w.setPresentationLayout(true);
+        w.maximiseView(QStringLiteral("phase-xv"));
+        QVERIFY(w.dock(QStringLiteral("iteration-map"))->isHidden());
+        w.maximiseView(QString());
+        QVERIFY(!w.dock(QStringLiteral("iteration-map"))->isHidden());
+        QVERIFY(w.dock(QStringLiteral("time"))->isHidden());
+        w.restoreDefaultLayout();
+        QVERIFY(!w.presentationLayout());
+        QVERIFY(!toggle->isChecked());
+        QVERIFY(!w.dock(QStringLiteral("time"))->isHidden());
+    }
+
+    void defaultLayoutGivesPhasePlaneAndMapMostRoom() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.resize(1920, 1080);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitIdle(m));
+        QDockWidget* xv = w.dock(QStringLiteral("phase-xv"));
+        QDockWidget* map = w.dock(QStringLiteral("iteration-map"));
+        QDockWidget* analysis = w.dock(QStringLiteral("analysis"));
+        QDockWidget* time = w.dock(QStringLiteral("time"));
+        QTRY_VERIFY(xv->width() > analysis->width());
+        QVERIFY(map->width() > analysis->width());
+        QVERIFY(xv->height() > time->height());
+        for (const QString& name : viewNames()) {
+            if (name == QLatin1String("phase-xv") || name == QLatin1String("iteration-map")) continue;
+            QDockWidget* d = w.dock(name);
+            if (!w.isViewShown(name)) continue;  // behind another tab
+            QVERIFY2(d->width() * d->height() <= xv->width() * xv->height(), qPrintable(name));
+        }
+        // The parameter panel is never narrower than its controls.
+        QVERIFY(w.dock(QStringLiteral("parameters"))->width() >=
+                w.parameterPanel()->minimumSizeHint().width());
+    }
+
+    void mainActionsHaveShortcutsAndTooltips() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        const QStringList names{QStringLiteral("action_save"),        QStringLiteral("action_load"),
+                                QStringLiteral("action_export"),      QStringLiteral("action_copy"),
+                                QStringLiteral("action_quit"),        QStringLiteral("action_resetZoom"),
+                                QStringLiteral("action_clearLaunched"), QStringLiteral("action_resetPreset"),
+                                QStringLiteral("action_maximise"),    QStringLiteral("action_presentation"),
+                                QStringLiteral("action_resetLayout"), QStringLiteral("action_fullScreen"),
+                                QStringLiteral("action_help"),        QStringLiteral("action_nextPreset"),
+                                QStringLiteral("action_previousPreset")};
+        QSet<QString> keys;
+        for (const QString& name : names) {
+            QAction* a = w.action(name);
+            QVERIFY2(a, qPrintable(name));
+            QVERIFY2(!a->shortcut().isEmpty(), qPrintable(name));
+            const QString key = a->shortcut().toString(QKeySequence::NativeText);
+            QVERIFY2(!keys.contains(key), qPrintable(name + QStringLiteral(": ") + key));
+            keys.insert(key);
+            // The tooltip says what it does and names the key.
+            QVERIFY2(a->toolTip().contains(key), qPrintable(a->toolTip()));
+            QVERIFY2(a->toolTip().size() > key.size() + 8, qPrintable(a->toolTip()));
+            QVERIFY(!a->statusTip().isEmpty());
+        }
+        QCOMPARE(w.action(QStringLiteral("action_help"))->shortcut(), QKeySequence(Qt::Key_F1));
+        // Help ▸ What to try.
+        QMenu* help = nullptr;
+        for (QAction* a : w.menuBar()->actions())
+            if (a->menu() && a->text().remove(QLatin1Char('&')) == QLatin1String("Help")) help = a->menu();
+        QVERIFY(help);
+        QVERIFY(help->actions().contains(w.action(QStringLiteral("action_help"))));
+        QVERIFY(w.action(QStringLiteral("action_help"))->text().contains(QStringLiteral("What to try")));
+        // The colour key is in the toolbar, not in the menu bar.
+        QVERIFY(!w.menuBar()->cornerWidget(Qt::TopRightCorner));
+        auto* legend = w.findChild<QLabel*>(QStringLiteral("modeLegend"));
+        QVERIFY(legend);
+        QVERIFY(qobject_cast<QToolBar*>(legend->parentWidget()));
+    }
+
+    void presetsStepAndStatusBarShowsMessages() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QCOMPARE(m.presetName(), QStringLiteral("table2"));
+        w.action(QStringLiteral("action_nextPreset"))->trigger();
+        QCOMPARE(m.presetName(), QString::fromStdString(presets()[1].name));
+        QVERIFY(w.action(QStringLiteral("preset_") + m.presetName())->isChecked());
+        w.action(QStringLiteral("action_previousPreset"))->trigger();
+        w.action(QStringLiteral("action_previousPreset"))->trigger();
+        QCOMPARE(m.presetName(), QString::fromStdString(presets().back().name));
+        QVERIFY(w.statusBar()->currentMessage().contains(m.presetName()));
+        // A temporary message is not squeezed out by the stop reason: it covers it.
+        auto* stop = w.findChild<QLabel*>(QStringLiteral("status_stop"));
+        QVERIFY(stop);
+        w.statusBar()->showMessage(QStringLiteral("hello"));
+        QVERIFY(stop->isHidden());
+        w.statusBar()->clearMessage();
+        QVERIFY(!stop->isHidden());
+        // fig4-pd starts at x(0) = 3 m: the panel shows it, not its slider's end.
+        QVERIFY(m.applyPreset(QStringLiteral("fig4-pd")));
+        QCOMPARE(w.parameterPanel()->spinBox(QStringLiteral("x0"))->value(), 3.0);
+        QVERIFY(waitIdle(m));
+    }
+
+    // The trajectories-first delivery redraws the views without the map at once; the map view
+    // is redrawn once, when the new map is there.
+    void windowDrawsTrajectoriesFirst() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitIdle(m));
+        View* xv = w.view(QStringLiteral("phase-xv"));
+        View* map = w.view(QStringLiteral("iteration-map"));
+        const double xvBefore = curveSignature(xv), mapBefore = curveSignature(map);
+        struct Shown {
+            bool complete;
+            double xv, map;
+        };
+        std::vector<Shown> shown;
+        connect(&w, &MainWindow::sceneShown, this, [&] {
+            shown.push_back({m.sceneComplete(), curveSignature(xv), curveSignature(map)});
+        });
+        QVERIFY(m.setValue(QStringLiteral("Ki"), 70.0));
+        QVERIFY(waitIdle(m));
+        QCOMPARE(shown.size(), std::size_t(2));
+        QVERIFY(!shown[0].complete);
+        QVERIFY(shown[0].xv != xvBefore);   // the new orbit at once
+        QCOMPARE(shown[0].map, mapBefore);  // the map view waits
+        QVERIFY(shown[1].complete);
+        QCOMPARE(shown[1].xv, shown[0].xv);
+        QVERIFY(shown[1].map != mapBefore);
+        QCOMPARE(w.analysisPanel()->scene(), m.scene());
     }
 
     void clickInPhasePlaneLaunches() {

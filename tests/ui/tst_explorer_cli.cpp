@@ -5,6 +5,7 @@
 
 #include "core/presets.h"
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -12,6 +13,19 @@
 #include <QProcessEnvironment>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <atomic>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#if defined(__linux__)
+#include <cstddef>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+#endif
 
 namespace {
 
@@ -40,6 +54,15 @@ Run run(const QStringList& args, const QProcessEnvironment& env = QProcessEnviro
     r.out = p.readAllStandardOutput();
     r.err = p.readAllStandardError();
     return r;
+}
+
+// A display number no X server of this machine uses (no socket, no lock file).
+int unusedDisplayNumber() {
+    for (int n = 99; n < 999; ++n)
+        if (!QFileInfo::exists(QStringLiteral("/tmp/.X11-unix/X%1").arg(n)) &&
+            !QFileInfo::exists(QStringLiteral("/tmp/.X%1-lock").arg(n)))
+            return n;
+    return 999;
 }
 
 QStringList lines(const QByteArray& text) {
@@ -174,6 +197,8 @@ private slots:
         QTest::newRow("size without export") << QStringList{QStringLiteral("--size"), QStringLiteral("800x600"),
                                                             QStringLiteral("--platform"), QStringLiteral("offscreen")};
         QTest::newRow("bad model in window mode") << QStringList{QStringLiteral("--model"), QStringLiteral("x")};
+        QTest::newRow("presentation with export")
+            << exportTo(out, view + QStringList{QStringLiteral("--presentation")});
     }
 
     void badInput() {
@@ -195,18 +220,51 @@ private slots:
         QVERIFY(QDir(dir.path()).entryList(QDir::Files | QDir::NoDotAndDotDot).isEmpty());
     }
 
+    // Without a display, or with DISPLAY naming an X server that is not there, one line and exit
+    // status 2 (not Qt's several lines about the xcb plugin and an abort), quickly; export still
+    // works in the same environment.
+    void noDisplay_data() {
+        QTest::addColumn<QStringList>("set");     // NAME=VALUE
+        QTest::addColumn<QStringList>("args");
+        const QString n = QString::number(unusedDisplayNumber());
+        QTest::newRow("no DISPLAY") << QStringList() << QStringList();
+        QTest::newRow("DISPLAY of no server") << QStringList{QStringLiteral("DISPLAY=:") + n} << QStringList();
+        QTest::newRow("DISPLAY of no server, screen")
+            << QStringList{QStringLiteral("DISPLAY=:") + n + QStringLiteral(".0")} << QStringList();
+        QTest::newRow("DISPLAY unix:N of no server")
+            << QStringList{QStringLiteral("DISPLAY=unix:") + n} << QStringList();
+        QTest::newRow("QT_QPA_PLATFORM=xcb, DISPLAY of no server")
+            << QStringList{QStringLiteral("DISPLAY=:") + n, QStringLiteral("QT_QPA_PLATFORM=xcb")}
+            << QStringList();
+        // TCP on the loopback address only: port 6000 + N, where no X server listens.
+        QTest::newRow("DISPLAY over TCP of no server")
+            << QStringList{QStringLiteral("DISPLAY=127.0.0.1:") + n} << QStringList();
+        QTest::newRow("-platform xcb without DISPLAY")
+            << QStringList() << QStringList{QStringLiteral("-platform"), QStringLiteral("xcb")};
+        QTest::newRow("-display of no server")
+            << QStringList() << QStringList{QStringLiteral("-display"), QStringLiteral(":") + n};
+    }
+
     void noDisplay() {
+        QFETCH(QStringList, set);
+        QFETCH(QStringList, args);
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.remove(QStringLiteral("DISPLAY"));
         env.remove(QStringLiteral("WAYLAND_DISPLAY"));
         env.remove(QStringLiteral("QT_QPA_PLATFORM"));
-        const Run r = run({}, env);
+        for (const QString& s : set) env.insert(s.section(QLatin1Char('='), 0, 0), s.section(QLatin1Char('='), 1));
+        QElapsedTimer clock;
+        clock.start();
+        const Run r = run(args, env);
         QCOMPARE(r.status, QProcess::NormalExit);
         QCOMPARE(r.exitCode, 2);
+        QVERIFY2(clock.elapsed() < 10000, qPrintable(QString::number(clock.elapsed())));
         const QStringList err = lines(r.err);
         QVERIFY2(err.size() == 1, r.err.constData());
-        QVERIFY(err.first().startsWith(QStringLiteral("stickslip-explorer: no display")));
+        QVERIFY2(err.first().startsWith(QStringLiteral("stickslip-explorer: no display available")),
+                 r.err.constData());
         QVERIFY(err.first().contains(QStringLiteral("--export")));
+        QVERIFY(r.out.isEmpty());
         // Export still works in the same environment.
         QTemporaryDir dir;
         const QString file = dir.filePath(QStringLiteral("x.png"));
@@ -216,11 +274,62 @@ private slots:
         QVERIFY2(e.err.isEmpty(), e.err.constData());
     }
 
+#if defined(__linux__)
+    // Something answers on the display's socket but is no X server (it closes every connection,
+    // as a server that refuses us would): the cheap probe passes, Qt's xcb plugin then fails,
+    // and still the explorer says so in its one line instead of Qt's several.
+    void displayThatRefuses() {
+        const int n = unusedDisplayNumber();
+        // Linux's abstract socket namespace: nothing is created in /tmp/.X11-unix.
+        const std::string path = "/tmp/.X11-unix/X" + std::to_string(n);
+        const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+        QVERIFY(fd >= 0);
+        sockaddr_un address{};
+        address.sun_family = AF_UNIX;
+        std::memcpy(address.sun_path + 1, path.data(), path.size());
+        const socklen_t length = socklen_t(offsetof(sockaddr_un, sun_path) + 1 + path.size());
+        QVERIFY(::bind(fd, reinterpret_cast<const sockaddr*>(&address), length) == 0);
+        QVERIFY(::listen(fd, 8) == 0);
+        std::atomic<bool> stop{false};
+        std::atomic<int> accepted{0};
+        std::thread refuser([&] {
+            while (!stop) {
+                pollfd p{fd, POLLIN, 0};
+                if (::poll(&p, 1, 50) > 0) {
+                    const int c = ::accept4(fd, nullptr, nullptr, SOCK_CLOEXEC);
+                    if (c >= 0) {
+                        ++accepted;
+                        ::close(c);
+                    }
+                }
+            }
+        });
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+        env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+        env.insert(QStringLiteral("DISPLAY"), QStringLiteral(":%1").arg(n));
+        const Run r = run({}, env);
+        stop = true;
+        refuser.join();
+        ::close(fd);
+        QVERIFY(accepted > 0);  // the probe, and Qt, did connect
+        QCOMPARE(r.status, QProcess::NormalExit);
+        QCOMPARE(r.exitCode, 2);
+        const QStringList err = lines(r.err);
+        QVERIFY2(err.size() == 1, r.err.constData());
+        QVERIFY2(err.first().startsWith(QStringLiteral("stickslip-explorer: no display available")),
+                 r.err.constData());
+        QVERIFY(r.out.isEmpty());
+    }
+#endif
+
     void helpAndVersion() {
         Run r = run({QStringLiteral("--help")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains("--export"));
         QVERIFY(r.out.contains("--list-views"));
+        QVERIFY(r.out.contains("--presentation"));
+        QVERIFY(!r.out.contains("--screenshot"));  // hidden
         r = run({QStringLiteral("--version")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.startsWith("stickslip-explorer "));

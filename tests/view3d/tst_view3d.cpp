@@ -278,8 +278,9 @@ private slots:
         v.show();
         QVERIFY(QTest::qWaitForWindowExposed(&v));
         QSignalSpy spy(&v, &View::launchRequested);
-        // The widget's centre sees the cube's centre, well inside the box.
-        const QPoint c(v.width() / 2 - 100, v.height() / 2 + 40);
+        // The cube is centred under the title, above the legend: the widget's centre sees the v = 0
+        // plane near the cube's centre, well inside the box.
+        const QPoint c(v.width() / 2 - 40, v.height() / 2);
         QTest::mouseClick(&v, Qt::LeftButton, Qt::ShiftModifier, c);
         QCOMPARE(spy.count(), 1);
         const State z = spy.at(0).at(0).value<State>();

@@ -12,3 +12,8 @@ set_tests_properties(tst_views PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen 
 # (views_gallery <output dir> [width height]).
 add_executable(views_gallery views_gallery.cpp viewscenes.h)
 target_link_libraries(views_gallery PRIVATE stickslip_ui)
+
+# Not a test: the paint cost of every view for the Table 2 PID scene at the default dock size
+# (bench_views_paint [runs [width height]]).
+add_executable(bench_views_paint bench_views_paint.cpp)
+target_link_libraries(bench_views_paint PRIVATE stickslip_ui)

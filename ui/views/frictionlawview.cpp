@@ -8,6 +8,7 @@
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
+#include <qwt_scale_map.h>
 #include <qwt_text.h>
 
 #include <algorithm>
@@ -70,8 +71,7 @@ FrictionLawView::FrictionLawView(QWidget* parent) : PlotView(parent) {
     QPen levelPen(style::staticLevel(), 2.0, Qt::DashLine);
     staticUp_ = new InfiniteLineItem();
     staticUp_->setPen(levelPen);
-    staticUp_->setTitle(QwtText(QStringLiteral("±F<sub>s</sub>: static friction level"),
-                                QwtText::RichText));
+    staticUp_->setTitle(QwtText(QStringLiteral("±F<sub>s</sub> (static level)"), QwtText::RichText));
     staticUp_->setItemAttribute(QwtPlotItem::Legend, true);
     staticUp_->attach(plot());
     staticDown_ = new InfiniteLineItem();
@@ -115,7 +115,14 @@ double FrictionLawView::velocityRange(const Scene& scene) {
 }
 
 QString FrictionLawView::plotTitle(const Scene& scene) const {
-    return QStringLiteral("Friction law — %1").arg(qs(title(scene.parameters.law)));
+    return QStringLiteral("Friction law \u00b7 %1").arg(qs(title(scene.parameters.law)));
+}
+
+QString FrictionLawView::plotDetails(const Scene& scene) const {
+    return lawFormula(scene.parameters) +
+           QStringLiteral(" (v &gt; 0; odd in v). Stuck (eq. 4): F<sub>d</sub> = F<sub>stick</sub>, any "
+                          "value in [−F<sub>s</sub>, F<sub>s</sub>]; Karnopp's band drawn a few pixels "
+                          "wide however small α is.");
 }
 
 void FrictionLawView::updateItems(const Scene& scene) {
@@ -138,8 +145,7 @@ void FrictionLawView::updateItems(const Scene& scene) {
 
     setPoints(stick_, {QPointF(0.0, -p.Fs), QPointF(0.0, p.Fs)});
     {
-        QwtText t(QStringLiteral("stuck: F<sub>d</sub> = F<sub>stick</sub>, any value in "
-                                 "[−F<sub>s</sub>, F<sub>s</sub>] (eq. 4)"),
+        QwtText t(QStringLiteral("stuck: any F<sub>d</sub> in [−F<sub>s</sub>, F<sub>s</sub>]"),
                   QwtText::RichText);
         QFont f = font();
         f.setPointSize(style::axisLabelPointSize);
@@ -156,9 +162,8 @@ void FrictionLawView::updateItems(const Scene& scene) {
 
     const bool band = p.formulation == Formulation::KarnoppBand;
     alpha_->setIntervals({{-p.alpha, p.alpha}});
-    alpha_->setTitle(QwtText(
-        QStringLiteral("Karnopp band |v| ≤ α, α = %1 m/s (drawn wider)").arg(num(p.alpha)),
-        QwtText::RichText));
+    alpha_->setTitle(QwtText(QStringLiteral("|v| ≤ α = %1 m/s (drawn wider)").arg(num(p.alpha)),
+                             QwtText::PlainText));
     setItemShown(alpha_, band);
 
     const SetUVerdict u = setUVerdict(p);
@@ -200,7 +205,28 @@ void FrictionLawView::updateItems(const Scene& scene) {
     verdict += QStringLiteral("<br><b>%1</b> (eq. 6): v·F<sub>slip</sub>(v) %2 0 for all v")
                    .arg(dissipative ? QStringLiteral("dissipative") : QStringLiteral("not dissipative"),
                         dissipative ? QStringLiteral("≥") : QStringLiteral("&lt; somewhere, not ≥"));
-    setTextBox(Verdict, Qt::AlignTop | Qt::AlignLeft, verdict);
+    // Shorter versions for small plots, and a test that the box covers no curve.
+    const QString inU = u.inU ? (std::isfinite(u.vStar)
+                                     ? QStringLiteral("<b>in U</b> (eq. 11), v* = %1 m/s").arg(num(u.vStar))
+                                     : QStringLiteral("<b>in U</b> (eq. 11), v* = ∞"))
+                              : QStringLiteral("<b>not in U</b> (eq. 11)");
+    const QString diss = dissipative ? QStringLiteral("<b>dissipative</b> (eq. 6)")
+                                     : QStringLiteral("<b>not dissipative</b> (eq. 6)");
+    const QString compact =
+        inU + (u.inU ? QStringLiteral(": limit cycles under PID") : QStringLiteral(": no limit cycle")) +
+        QStringLiteral("<br>") + diss;
+    const QString minimal = inU + QStringLiteral(" · ") + diss;
+    curvePoints_.clear();
+    for (const QVector<QPointF>* branch : {&pos, &neg})
+        for (int i = 0; i < branch->size(); i += 4) curvePoints_.push_back((*branch)[i]);
+    for (int k = 0; k <= 16; ++k) curvePoints_.emplace_back(0.0, p.Fs * (-1.0 + k / 8.0));
+    setTextBox(Verdict, Qt::AlignTop | Qt::AlignLeft, verdict, {compact, minimal},
+               [this](const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) {
+                   const QRectF r = box.adjusted(-3, -3, 3, 3);
+                   for (const QPointF& q : curvePoints_)
+                       if (r.contains(xMap.transform(q.x()), yMap.transform(q.y()))) return false;
+                   return true;
+               });
 
     // Room above the static level for the verdict box (top left, where no curve runs).
     bounds_ = QRectF(QPointF(-1.04 * V, -1.2 * fMax), QPointF(1.04 * V, 1.85 * fMax));

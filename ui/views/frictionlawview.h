@@ -8,6 +8,8 @@
 
 #include "ui/views/plotview.h"
 
+#include <vector>
+
 class QwtPlotCurve;
 class QwtPlotMarker;
 
@@ -35,6 +37,7 @@ protected:
     QRectF dataBounds() const override;
     bool boundsIncludeMargin() const override { return true; }
     QString plotTitle(const Scene& scene) const override;
+    QString plotDetails(const Scene& scene) const override;
 
 private:
     QwtPlotCurve* positive_ = nullptr;
@@ -47,6 +50,7 @@ private:
     QwtPlotMarker* vStarPos_ = nullptr;
     QwtPlotMarker* vStarNeg_ = nullptr;
     QRectF bounds_;
+    std::vector<QPointF> curvePoints_;  // what the verdict box must not cover
 };
 
 }  // namespace stickslip::ui

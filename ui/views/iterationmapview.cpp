@@ -10,6 +10,7 @@
 #include <qwt_plot_curve.h>
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_plot_marker.h>
+#include <qwt_scale_map.h>
 #include <qwt_samples.h>
 #include <qwt_text.h>
 
@@ -48,6 +49,17 @@ struct Interpolant {
     }
 };
 
+// A marker label drawn only on a canvas large enough for it beside the legend and the numbers
+// (the numbers box names the fixed point too).
+class LargeCanvasMarker : public QwtPlotMarker {
+public:
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override {
+        if (canvasRect.width() < 640 || canvasRect.height() < 400) return;
+        QwtPlotMarker::draw(painter, xMap, yMap, canvasRect);
+    }
+};
+
 QString pm(double x, double eps) {
     return QStringLiteral("%1 ± %2").arg(PlotView::num(x), PlotView::num(eps, 2));
 }
@@ -72,13 +84,11 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     residualBand_->setPen(QPen(Qt::NoPen));
     residualBand_->setItemAttribute(QwtPlotItem::AutoScale, false);
     residualBand_->setZ(6);
-    residualBand_->setLegendIconSize(QSize(28, 14));
+    residualBand_->setLegendIconSize(legendIconSize());
     residualBand_->attach(plot());
 
     fit_ = addCurve(plot(), QString(), QPen(style::fitCurve(), 2.5), 12);
-    fit_->setTitle(QwtText(QStringLiteral("fit a<sub>0</sub> + a<sub>1</sub>x<sub>i</sub> + "
-                                          "a<sub>2</sub>x<sub>i</sub><sup>2</sup>"),
-                           QwtText::RichText));
+    fit_->setTitle(QwtText(QStringLiteral("quadratic fit"), QwtText::PlainText));
     fit_->setItemAttribute(QwtPlotItem::Legend, true);
 
     QPen paperPen(style::paperValue(), 2.0, Qt::DashLine);
@@ -95,8 +105,7 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     // Each point is a pair of stick entries in S1: drawn like the stick-entry markers of the
     // phase planes (blue and green mean slip+ and slip- in every view).
     points_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, 9, 1.0));
-    points_->setTitle(QwtText(QStringLiteral("computed (x<sub>i</sub>, x<sub>i+1</sub>): "
-                                             "successive stick entries in S<sub>1</sub>"),
+    points_->setTitle(QwtText(QStringLiteral("computed (x<sub>i</sub>, x<sub>i+1</sub>)"),
                               QwtText::RichText));
     points_->setItemAttribute(QwtPlotItem::Legend, true);
 
@@ -118,20 +127,23 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     fitFixed_->setTitle(QwtText(QStringLiteral("fit's fixed point x ± ε"), QwtText::RichText));
     fitFixed_->setItemAttribute(QwtPlotItem::Legend, true);
 
-    stable_ = addCurve(plot(), QStringLiteral("map fixed point, stable (|slope| < 1)"),
-                       QPen(Qt::NoPen), 26);
+    stable_ = addCurve(plot(), QStringLiteral("fixed point, stable"), QPen(Qt::NoPen), 26);
     stable_->setStyle(QwtPlotCurve::NoCurve);
     stable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::black, Qt::black, 16));
-    unstable_ = addCurve(plot(), QStringLiteral("map fixed point, unstable"), QPen(Qt::NoPen), 26);
+    unstable_ = addCurve(plot(), QStringLiteral("fixed point, unstable"), QPen(Qt::NoPen), 26);
     unstable_->setStyle(QwtPlotCurve::NoCurve);
     unstable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::white, Qt::black, 16, 2.5));
 
-    fixedLabel_ = new QwtPlotMarker();
+    fixedLabel_ = new LargeCanvasMarker();
     fixedLabel_->setLineStyle(QwtPlotMarker::NoLine);
     fixedLabel_->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
     fixedLabel_->setSpacing(12);
     fixedLabel_->setZ(40);
     fixedLabel_->attach(plot());
+
+    // The legend in the lower right corner, below the diagonal, where no point can be (the map's
+    // points lie near the diagonal); the numbers in the upper left, above it.
+    setCanvasLegend(Qt::AlignBottom | Qt::AlignRight);
 
     setTrackerFormat([](QPointF p) {
         return QStringLiteral("x<sub>i</sub> = %1 m, x<sub>i+1</sub> = %2 m")
@@ -140,8 +152,21 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
 }
 
 QString IterationMapView::plotTitle(const Scene& scene) const {
-    return QStringLiteral("Iteration map x<sub>i</sub> → x<sub>i+1</sub> — %1")
+    return QStringLiteral("Iteration map x<sub>i</sub> → x<sub>i+1</sub> \u00b7 %1")
         .arg(qs(title(scene.parameters.law)));
+}
+
+QString IterationMapView::plotDetails(const Scene& scene) const {
+    if (scene.parameters.control != Control::PID || !scene.map || scene.map->points.empty()) return {};
+    QString s = QStringLiteral("Each point: a stuck position x<sub>i</sub> in S<sub>1</sub> and the next "
+                               "one; the cobweb iterates the %1")
+                    .arg(cobwebOnPoints_ ? QStringLiteral("interpolated points")
+                                         : QStringLiteral("fit"));
+    if (scene.map->fit.valid)
+        s += QStringLiteral("; fit a<sub>0</sub> + a<sub>1</sub>x + a<sub>2</sub>x<sup>2</sup> ± "
+                            "max residual %1 m")
+                 .arg(num(scene.map->fit.maxResidual, 2));
+    return s + QStringLiteral(".");
 }
 
 std::vector<QPointF> IterationMapView::cobweb(const MapResult& map, double x0, bool* usedPoints) {
@@ -185,9 +210,8 @@ void IterationMapView::updateItems(const Scene& scene) {
         showMapItems(false);
         setTextBox(Numbers, Qt::AlignTop | Qt::AlignLeft, QString());
         if (!pid)
-            setMessage(QStringLiteral("No map under PD control<br><small>(the iteration map "
-                                      "x<sub>i</sub> → x<sub>i+1</sub> needs the integral term: "
-                                      "switch to PID)</small>"));
+            setMessage(QStringLiteral("No map under PD control<br><small>The iteration map needs "
+                                      "the integral term:<br>switch to PID.</small>"));
         else if (!map || map->cancelled)
             setMessage(QStringLiteral("computing the iteration map…"));
         else
@@ -225,9 +249,7 @@ void IterationMapView::updateItems(const Scene& scene) {
         }
         fit_->setSamples(curve);
         residualBand_->setSamples(tube);
-        residualBand_->setTitle(QwtText(
-            QStringLiteral("fit ± max residual (%1 m)").arg(num(fit.maxResidual, 2)),
-            QwtText::RichText));
+        residualBand_->setTitle(QwtText(QStringLiteral("fit ± max residual"), QwtText::PlainText));
     }
     setItemShown(fit_, fit.valid);
     setItemShown(residualBand_, fit.valid);
@@ -300,12 +322,9 @@ void IterationMapView::updateItems(const Scene& scene) {
     const std::vector<QPointF> web = cobweb(*map, scene.cobwebStart, &onPoints);
     setPoints(cobweb_, web);
     if (!web.empty()) setPoints(cobwebStart_, {web.front()});
-    cobweb_->setTitle(QwtText(
-        QStringLiteral("cobweb from x<sub>0</sub> = %1 m (%2)")
-            .arg(num(scene.cobwebStart),
-                 onPoints ? QStringLiteral("iterating the interpolated points")
-                          : QStringLiteral("iterating the fit")),
-        QwtText::RichText));
+    cobweb_->setTitle(QwtText(QStringLiteral("cobweb from x<sub>0</sub> = %1 m").arg(num(scene.cobwebStart)),
+                              QwtText::RichText));
+    cobwebOnPoints_ = onPoints;
     setItemShown(cobweb_, !web.empty());
     cobwebStart_->setVisible(!web.empty());
     for (const QPointF& q : web) {
@@ -368,7 +387,32 @@ void IterationMapView::updateItems(const Scene& scene) {
                 .arg(num(a), num(b),
                      lost ? QStringLiteral("; %1 did not return to S<sub>1</sub>").arg(lost)
                           : QString());
-    setTextBox(Numbers, Qt::AlignTop | Qt::AlignLeft, html);
+    // Shorter versions for small plots: the fixed point with the paper's, then the fixed point.
+    QString compact = QStringLiteral("x ± ε = %1 m").arg(ff.found ? pm(ff.x, ff.epsilon) : QStringLiteral("none"));
+    if (paper) compact += QStringLiteral(" (paper %1)").arg(pm(paper->x, paper->epsilon));
+    QString shown;
+    for (const FixedPoint& fp : map->fixedPoints)
+        if (shown.isEmpty() && fp.stable)
+            shown = QStringLiteral("x* = %1 m, slope %2: stable").arg(num(fp.x, 4), num(fp.slope, 2));
+    if (!shown.isEmpty()) compact += QStringLiteral("<br>") + shown;
+    const QString minimal =
+        ff.found ? QStringLiteral("x ± ε = %1 m").arg(pm(ff.x, ff.epsilon)) : QStringLiteral("no fixed point");
+    // The box goes where it covers none of the drawn data.
+    avoid_ = pts;
+    for (const QPointF& q : web) avoid_.push_back(q);
+    if (fit.valid)
+        for (int i = 0; i <= 40; ++i) {
+            const double s = a + (b - a) * i / 40.0;
+            avoid_.emplace_back(s, fit(s));
+        }
+    for (const FixedPoint& fp : map->fixedPoints) avoid_.emplace_back(fp.x, fp.x);
+    setTextBox(Numbers, Qt::AlignTop | Qt::AlignLeft, html, {compact, minimal},
+               [this](const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) {
+                   const QRectF r = box.adjusted(-6, -6, 6, 6);
+                   for (const QPointF& q : avoid_)
+                       if (r.contains(xMap.transform(q.x()), yMap.transform(q.y()))) return false;
+                   return true;
+               });
 }
 
 QRectF IterationMapView::dataBounds() const { return bounds_; }

@@ -43,6 +43,7 @@ protected:
     void updateItems(const Scene& scene) override;
     QRectF dataBounds() const override;
     QString plotTitle(const Scene& scene) const override;
+    QString plotDetails(const Scene& scene) const override;
 
 private:
     void showMapItems(bool on);
@@ -60,6 +61,8 @@ private:
     QwtPlotCurve* unstable_ = nullptr;
     QwtPlotMarker* fixedLabel_ = nullptr;
     QRectF bounds_;
+    std::vector<QPointF> avoid_;   // data the numbers box must not cover
+    bool cobwebOnPoints_ = true;
 };
 
 }  // namespace stickslip::ui

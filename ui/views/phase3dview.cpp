@@ -38,7 +38,6 @@ using Eigen::Vector3d;
 // ---------------------------------------------------------------------------------------------
 namespace look {
 constexpr double referenceDpi = 96.0;
-constexpr double margin = 14.0;
 constexpr double fitRadius = 1.60;          // cube half-widths that fill the cube viewport
 constexpr int depthBins = 4;                // depth cueing: 0 = nearest
 constexpr std::array<double, depthBins> depthWhiten{0.0, 0.12, 0.24, 0.36};
@@ -231,10 +230,10 @@ struct Fonts {
     QFont title, subtitle, axisTitle, tick, legend, band;
     explicit Fonts(double dpi)
         : title(makeFont(style::titlePointSize, dpi, true)),
-          subtitle(makeFont(style::axisLabelPointSize, dpi)),
+          subtitle(makeFont(style::axisLabelPointSize - 1, dpi)),
           axisTitle(makeFont(style::axisTitlePointSize, dpi)),
           tick(makeFont(style::axisLabelPointSize, dpi)),
-          legend(makeFont(style::axisLabelPointSize, dpi)),
+          legend(makeFont(style::legendPointSize, dpi)),
           band(makeFont(style::axisTitlePointSize + 2, dpi, true)) {}
 };
 
@@ -416,12 +415,26 @@ std::unique_ptr<Phase3DView::Geometry> buildGeometry(const Scene& scene) {
     return g;
 }
 
+// The frame around the cube, as the 2-D views (PlotView) lay theirs out: the title centred on
+// top (a warning in red under it), the legend in compact rows centred at the bottom, above it the
+// model in one line when the view is at least PlotView::footerMinHeight high, and the PD note
+// above those on the left.
 struct Layout {
-    QRectF title;       // title and subtitle
-    QRectF cube;        // what the cube is fitted to
-    QRectF legend;      // legend box
-    QRectF note;        // PD note (empty when none)
+    QRectF title;                        // title (and warning) lines
+    QRectF cube;                         // what the cube is fitted to
+    QRectF footer;                       // the model line (empty when not shown)
+    QRectF note;                         // PD note (empty when none)
+    struct Placed {
+        QRectF icon;
+        QPointF labelCentre;
+        std::size_t entry;
+    };
+    std::vector<Placed> legend;          // legend entries, placed
 };
+
+// The footer shows when the view is at least this high and the legend is inset like the plots'
+// (pixels at 96 dpi, as PlotView::footerMinHeight).
+constexpr double footerMinHeight = 560.0;
 
 std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
     std::vector<LegendEntry> e{
@@ -433,14 +446,14 @@ std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
     };
     if (!g) return e;
     if (g->orbits.size() > 1)
-        e.push_back({LegendEntry::Ring, style::launchedAccent(), QStringLiteral("launched start")});
+        e.push_back({LegendEntry::Ring, style::launchedAccent(), QStringLiteral("launched")});
     if (g->pid) {
-        e.push_back({LegendEntry::Swatch, style::stickingBandFill(), QStringLiteral("sticking band S (v = 0)")});
+        e.push_back({LegendEntry::Swatch, style::stickingBandFill(), QStringLiteral("sticking band S")});
         if (g->hasEquilibrium)
-            e.push_back({LegendEntry::ThickLine, style::equilibriumSet(), QStringLiteral("E_{PID}")});
+            e.push_back({LegendEntry::ThickLine, style::equilibriumSet(), QStringLiteral("E_{PID} (x = v = 0)")});
     } else {
         e.push_back({LegendEntry::Swatch, style::stickingBandFill(),
-                     QStringLiteral("E_{PD}: v = 0, |x| \u2264 F_{s}/K_{p}")});
+                     QStringLiteral("E_{PD}: |x| \u2264 F_{s}/K_{p}, v = 0")});
     }
     return e;
 }
@@ -450,43 +463,66 @@ QString pdNote() { return QStringLiteral("PD: the phase space is the (x, v) plan
 Layout computeLayout(const QRectF& rect, double u, const Fonts& f, const Phase3DView::Geometry* g,
                      bool showLegend, QPaintDevice* device) {
     Layout l;
-    const double m = look::margin * u;
+    // The plots' contents margins (8, 8, 12, 4) and spacings.
+    const QRectF inner = rect.adjusted(8 * u, 8 * u, -12 * u, -4 * u);
     const QFontMetricsF ft(f.title, device), fs(f.subtitle, device), fl(f.legend, device);
-    double titleH = ft.height() + fs.height() * (g && !g->warning.isEmpty() ? 2 : 1) + 4 * u;
-    l.title = QRectF(rect.left() + m, rect.top() + m, rect.width() - 2 * m, titleH);
-    QRectF body(rect.left() + m, l.title.bottom() + m, rect.width() - 2 * m,
-                rect.bottom() - m - (l.title.bottom() + m));
-    QRectF area = body;
+    const bool warning = g && !g->warning.isEmpty();
+    l.title = QRectF(inner.left(), inner.top(), inner.width(), ft.height() + (warning ? fs.height() : 0.0));
+    double bottom = inner.bottom();
+
+    // Legend: entries flowed into centred rows, as QwtLegend does below the plots.
+    if (showLegend) {
+        const auto entries = legendEntries(g);
+        const double iconW = 22 * u, iconH = 12 * u, gap = 5 * u, itemGap = 10 * u;
+        const double rowH = std::max(fl.height(), iconH) + 3 * u;
+        std::vector<std::vector<std::pair<std::size_t, double>>> rows(1);
+        double rowW = 0.0;
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            const double w = iconW + gap + measure(entries[i].label, f.legend, device).width();
+            if (!rows.back().empty() && rowW + itemGap + w > inner.width()) {
+                rows.emplace_back();
+                rowW = 0.0;
+            }
+            rowW += (rows.back().empty() ? 0.0 : itemGap) + w;
+            rows.back().emplace_back(i, w);
+        }
+        bottom -= rowH * rows.size();
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            double width = 0.0;
+            for (const auto& [i, w] : rows[r]) width += w;
+            width += itemGap * (rows[r].size() - 1);
+            double x = inner.center().x() - width / 2;
+            const double cy = bottom + (r + 0.5) * rowH;
+            for (const auto& [i, w] : rows[r]) {
+                Layout::Placed p;
+                p.entry = i;
+                p.icon = QRectF(x, cy - iconH / 2, iconW, iconH);
+                const double labelW = w - iconW - gap;
+                p.labelCentre = QPointF(x + iconW + gap + labelW / 2, cy);
+                l.legend.push_back(p);
+                x += w + itemGap;
+            }
+        }
+        bottom -= 2 * u;
+    }
+    if (g && !g->subtitle.isEmpty() && rect.height() / u >= footerMinHeight) {
+        l.footer = QRectF(inner.left(), bottom - fs.height(), inner.width(), fs.height());
+        bottom = l.footer.top() - 2 * u;
+    }
+    QRectF area(inner.left(), l.title.bottom() + 6 * u, inner.width(), bottom - (l.title.bottom() + 6 * u));
     if (g && !g->pid) {
         const QSizeF ns = measure(pdNote(), f.legend, device);
-        l.note = QRectF(body.left(), body.bottom() - ns.height() - 12 * u, ns.width() + 20 * u,
-                        ns.height() + 12 * u);
+        l.note = QRectF(area.left(), area.bottom() - ns.height() - 10 * u, ns.width() + 20 * u,
+                        ns.height() + 10 * u);
         area.setBottom(l.note.top() - 4 * u);
     }
 
-    // Legend: one row per entry.
-    const auto entries = legendEntries(g);
-    double w = 0.0;
-    for (const auto& e : entries) w = std::max(w, measure(e.label, f.legend, device).width());
-    const double rowH = fl.height() * 1.25;
-    const double legendW = w + 48 * u, legendH = rowH * entries.size() + 10 * u;
-
-    // The cube wants a roughly square area; in landscape the spare width holds the legend beside
-    // it, and the two are centred together.
+    // The cube wants a roughly square area, centred.
     const double cubeW = std::min(area.width(), area.height() * 1.2);
-    double left = area.left() + (area.width() - cubeW) / 2;
-    if (showLegend) {
-        if (area.width() >= cubeW + m + legendW) {
-            left = area.left() + (area.width() - (cubeW + m + legendW)) / 2;
-            l.legend = QRectF(left + cubeW + m, area.top(), legendW, legendH);
-        } else {
-            l.legend = QRectF(body.right() - legendW, body.top(), legendW, legendH);  // over the box
-        }
-    }
-    l.cube = QRectF(left, area.top(), cubeW, area.height());
-    // Room for tick labels and axis titles around the cube.
-    const double labelRoom = 3.2 * fl.height();
-    l.cube = l.cube.adjusted(labelRoom, labelRoom * 0.6, -labelRoom, -labelRoom);
+    l.cube = QRectF(area.left() + (area.width() - cubeW) / 2, area.top(), cubeW, area.height());
+    // Room for tick labels and axis titles around the cube (the axis titles below it).
+    const double labelRoom = 3.2 * QFontMetricsF(f.tick, device).height();
+    l.cube = l.cube.adjusted(labelRoom, labelRoom * 0.6, -labelRoom, -1.25 * labelRoom);
     if (l.cube.width() < 10 || l.cube.height() < 10) l.cube = area;
     return l;
 }
@@ -611,8 +647,17 @@ public:
 
     void planeLabels() {
         if (!g_) return;
-        if (equilibriumLabel_)
-            drawLabelBoxed(p_, *equilibriumLabel_, QStringLiteral("E_{PID}"), f_.band, style::equilibriumSet(), u_);
+        if (equilibriumLabel_) {
+            // Not over S1 or S2 (a small view brings them together; the legend names E_PID too).
+            const QString e = QStringLiteral("E_{PID}"), s1 = QStringLiteral("S_{1}"), s2 = QStringLiteral("S_{2}");
+            const QRectF re = centredRect(*equilibriumLabel_, measure(e, f_.band, p_->device()));
+            bool clear = true;
+            if (g_->pid && g_->hasS1)
+                clear = clear && !re.intersects(centredRect(at(g_->s1Centre), measure(s1, f_.band, p_->device())));
+            if (g_->pid && g_->hasS2)
+                clear = clear && !re.intersects(centredRect(at(g_->s2Centre), measure(s2, f_.band, p_->device())));
+            if (clear) drawLabelBoxed(p_, *equilibriumLabel_, e, f_.band, style::equilibriumSet(), u_);
+        }
         if (g_->pid) {
             if (g_->hasS1) drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("S_{1}"), f_.band, look::bandLabel, u_);
             if (g_->hasS2) drawLabelBoxed(p_, at(g_->s2Centre), QStringLiteral("S_{2}"), f_.band, look::bandLabel, u_);
@@ -859,20 +904,18 @@ private:
     std::optional<QPointF> equilibriumLabel_;  // drawn with the other plane labels, over the orbits
 };
 
-void drawLegend(QPainter* p, const QRectF& r, const std::vector<LegendEntry>& entries, const QFont& font,
+// The legend entries as the plots' legends draw them: an icon, then the label, no frame.
+void drawLegend(QPainter* p, const Layout& layout, const std::vector<LegendEntry>& entries, const QFont& font,
                 double u) {
-    p->setPen(QPen(QColor(0xC8, 0xC8, 0xC8), 1.0 * u));
-    p->setBrush(QColor(255, 255, 255, 235));
-    p->drawRoundedRect(r, 4 * u, 4 * u);
-    const QFontMetricsF fm(font, p->device());
-    const double rowH = fm.height() * 1.25;
-    double y = r.top() + 5 * u + rowH / 2;
-    for (const auto& e : entries) {
-        const QPointF a(r.left() + 10 * u, y), b(r.left() + 34 * u, y), c = (a + b) / 2;
+    for (const Layout::Placed& placed : layout.legend) {
+        const LegendEntry& e = entries[placed.entry];
+        const QRectF& icon = placed.icon;
+        const double y = icon.center().y();
+        const QPointF a(icon.left() + 1 * u, y), b(icon.right() - 1 * u, y), c = icon.center();
         switch (e.kind) {
         case LegendEntry::Line: {
-            QPen pen(e.color, style::trajectoryPenWidth * 1.5 * u);
-            pen.setCapStyle(Qt::RoundCap);
+            QPen pen(e.color, 3.0 * u);
+            pen.setCapStyle(Qt::FlatCap);
             p->setPen(pen);
             p->drawLine(a, b);
             break;
@@ -892,19 +935,20 @@ void drawLegend(QPainter* p, const QRectF& r, const std::vector<LegendEntry>& en
         case LegendEntry::Ring:
             p->setBrush(Qt::NoBrush);
             p->setPen(QPen(e.color, 2.0 * u));
-            p->drawEllipse(c, look::startMarkerRadius * u, look::startMarkerRadius * u);
+            p->drawEllipse(c, 0.8 * look::startMarkerRadius * u, 0.8 * look::startMarkerRadius * u);
             break;
         case LegendEntry::Swatch:
-            p->setPen(QPen(style::stickingBandBorder(), 1.2 * u));
+            p->setPen(Qt::NoPen);
             p->setBrush(e.color);
-            p->drawRect(QRectF(a.x(), y - 6 * u, b.x() - a.x(), 12 * u));
+            p->drawRect(icon);
+            p->setPen(QPen(style::stickingBandBorder(), 2.0 * u));
+            p->drawLine(icon.topLeft(), icon.topRight());
+            p->drawLine(icon.bottomLeft(), icon.bottomRight());
             break;
         }
         p->setBrush(Qt::NoBrush);
         p->setPen(look::text);
-        const QSizeF s = measure(e.label, font, p->device());
-        drawLabelCentred(p, QPointF(r.left() + 42 * u + s.width() / 2, y), e.label, font);
-        y += rowH;
+        drawLabelCentred(p, placed.labelCentre, e.label, font);
     }
 }
 
@@ -922,9 +966,13 @@ Phase3DView::Phase3DView(QWidget* parent) : View(parent) {
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
     setCursor(Qt::OpenHandCursor);
-    setToolTip(tr("Drag or arrow keys: rotate \u00b7 wheel or +/\u2212: zoom \u00b7 double-click or Home: "
-                  "reset view \u00b7 P: perspective/orthographic \u00b7 Shift+click: launch a trajectory "
-                  "from that point of the v = 0 plane"));
+    setToolTip(navigationHelp());
+}
+
+QString Phase3DView::navigationHelp() {
+    return tr("Drag or arrow keys: rotate \u00b7 wheel or +/\u2212: zoom \u00b7 double-click or Home: "
+              "reset view \u00b7 P: perspective/orthographic \u00b7 Shift+click: launch a trajectory "
+              "from that point of the v = 0 plane");
 }
 
 Phase3DView::~Phase3DView() = default;
@@ -932,6 +980,11 @@ Phase3DView::~Phase3DView() = default;
 void Phase3DView::setScene(const ScenePtr& scene) {
     scene_ = scene;
     geometry_ = scene ? buildGeometry(*scene) : nullptr;
+    // The model line is the footer of a large view, and the tooltip always.
+    const QString tip = geometry_ && !geometry_->subtitle.isEmpty()
+                            ? geometry_->subtitle + QStringLiteral("\n") + navigationHelp()
+                            : navigationHelp();
+    if (tip != toolTip()) setToolTip(tip);
     update();
 }
 
@@ -981,22 +1034,25 @@ void Phase3DView::render(QPainter* painter, const QRectF& rect, double dpi) cons
     pt.planeLabels();
     pt.axes();
 
-    // Title, subtitle, legend, notes.
+    // Title (and warning), footer, legend, notes: placed as in the 2-D plots.
     painter->setPen(look::text);
     painter->setFont(fonts.title);
     const QFontMetricsF ft(fonts.title, painter->device()), fs(fonts.subtitle, painter->device());
-    painter->drawText(QPointF(layout.title.left(), layout.title.top() + ft.ascent()), viewTitle());
-    if (g) {
+    painter->drawText(QRectF(layout.title.left(), layout.title.top(), layout.title.width(), ft.height()),
+                      Qt::AlignHCenter | Qt::AlignVCenter, viewTitle());
+    if (g && !g->warning.isEmpty()) {
+        painter->setFont(fonts.subtitle);
+        painter->setPen(look::warning);
+        painter->drawText(QRectF(layout.title.left(), layout.title.top() + ft.height(), layout.title.width(),
+                                 fs.height()),
+                          Qt::AlignHCenter | Qt::AlignVCenter, g->warning);
+    }
+    if (g && !layout.footer.isEmpty()) {
         painter->setFont(fonts.subtitle);
         painter->setPen(look::subtleText);
-        const double y1 = layout.title.top() + ft.height() + 2 * u + fs.ascent();
-        painter->drawText(QPointF(layout.title.left(), y1), g->subtitle);
-        if (!g->warning.isEmpty()) {
-            painter->setPen(look::warning);
-            painter->drawText(QPointF(layout.title.left(), y1 + fs.height()), g->warning);
-        }
+        painter->drawText(layout.footer, Qt::AlignHCenter | Qt::AlignVCenter, g->subtitle);
     }
-    if (legendVisible_) drawLegend(painter, layout.legend, legendEntries(g), fonts.legend, u);
+    if (legendVisible_) drawLegend(painter, layout, legendEntries(g), fonts.legend, u);
     if (!layout.note.isEmpty()) {
         painter->setPen(QPen(look::noteBorder, 1.0 * u));
         painter->setBrush(look::noteFill);

@@ -78,7 +78,7 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
 
 private:
-
+    static QString navigationHelp();
     void launchAt(const QPointF& devicePos);
 
     ScenePtr scene_;

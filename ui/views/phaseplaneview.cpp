@@ -4,6 +4,7 @@
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_scale_map.h>
 #include <qwt_symbol.h>
 
 #include <algorithm>
@@ -27,7 +28,7 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
     mainStart_->setStyle(QwtPlotCurve::NoCurve);
     mainStart_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::black, Qt::white, 12, 2.0));
 
-    launchedStarts_ = addCurve(plot(), QStringLiteral("launched start"), QPen(Qt::NoPen), 31);
+    launchedStarts_ = addCurve(plot(), QStringLiteral("launched"), QPen(Qt::NoPen), 31);
     launchedStarts_->setStyle(QwtPlotCurve::NoCurve);
     launchedStarts_->setSymbol(
         makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), Qt::black, 10, 1.5));
@@ -77,6 +78,25 @@ State PhasePlaneView::stateAt(QPointF p) const {
     return z;
 }
 
+bool PhasePlaneView::boxAvoidsTrajectories(const QRectF& box, const QwtScaleMap& xMap,
+                                           const QwtScaleMap& yMap) const {
+    if (!scene()) return true;
+    const QRectF r = box.adjusted(-4, -4, 4, 4);
+    auto clear = [&](const Trajectory& t) {
+        const std::vector<double>& a = column(t, horizontal_);
+        const std::vector<double>& b = column(t, vertical_);
+        const size_t n = std::min(a.size(), b.size());
+        const size_t step = std::max<size_t>(1, n / 4000);
+        for (size_t i = 0; i < n; i += step)
+            if (r.contains(xMap.transform(a[i]), yMap.transform(b[i]))) return false;
+        return true;
+    };
+    if (!clear(scene()->main)) return false;
+    for (const Trajectory& t : scene()->launched)
+        if (!clear(t)) return false;
+    return true;
+}
+
 QPointF PhasePlaneView::project(const State& z) const {
     return QPointF(z[stateIndex(horizontal_)], z[stateIndex(vertical_)]);
 }
@@ -118,8 +138,10 @@ void PhasePlaneView::updateItems(const Scene& scene) {
         };
         collect(scene.main);
         for (const Trajectory& t : scene.launched) collect(t);
-        stickEntries_->setSymbol(
-            makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, markerSize, 1.2));
+        // Set once: a new symbol is a legend change (a relayout) at every scene.
+        if (!stickEntries_->symbol() || stickEntries_->symbol()->size().width() != markerSize)
+            stickEntries_->setSymbol(
+                makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, markerSize, 1.2));
     }
     setPoints(stickEntries_, sticks);
     setItemShown(stickEntries_, !sticks.empty());

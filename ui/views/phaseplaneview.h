@@ -43,6 +43,9 @@ protected:
     virtual int stickMarkerSize() const { return 7; }
 
     QPointF project(const State& z) const;
+    // Whether a box (canvas coordinates) covers none of the trajectories' samples (a test for
+    // setTextBox: a note must not hide the orbits).
+    bool boxAvoidsTrajectories(const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) const;
 
 private:
     Quantity horizontal_, vertical_;

@@ -22,7 +22,7 @@ PhaseXVView::PhaseXVView(QWidget* parent) : PhasePlaneView(Quantity::X, Quantity
     eqPen.setCapStyle(Qt::FlatCap);
     equilibriumPD_ = addCurve(plot(), QString(), eqPen, 10);
     equilibriumPD_->setTitle(QwtText(
-        QStringLiteral("E<sub>PD</sub>: v = 0, |x| ≤ F<sub>s</sub>/K<sub>p</sub>"), QwtText::RichText));
+        QStringLiteral("E<sub>PD</sub>: |x| ≤ F<sub>s</sub>/K<sub>p</sub>, v = 0"), QwtText::RichText));
     equilibriumPD_->setItemAttribute(QwtPlotItem::Legend, true);
 
     equilibriumPID_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 33);
@@ -30,10 +30,10 @@ PhaseXVView::PhaseXVView(QWidget* parent) : PhasePlaneView(Quantity::X, Quantity
     equilibriumPID_->setSymbol(
         makeSymbol(QwtSymbol::Diamond, style::equilibriumSet(), Qt::white, 14, 1.5));
     equilibriumPID_->setTitle(
-        QwtText(QStringLiteral("E<sub>PID</sub> seen in (x, v): x = 0, v = 0"), QwtText::RichText));
+        QwtText(QStringLiteral("E<sub>PID</sub> (x = v = 0)"), QwtText::RichText));
     equilibriumPID_->setItemAttribute(QwtPlotItem::Legend, true);
 
-    field_ = new DirectionFieldItem(QStringLiteral("direction of motion"));
+    field_ = new DirectionFieldItem(QStringLiteral("direction field"));
     field_->attach(plot());
     setItemShown(field_, false);
 
@@ -56,9 +56,20 @@ bool PhaseXVView::directionFieldVisible() const { return fieldToggle_->isChecked
 void PhaseXVView::setDirectionFieldVisible(bool on) { fieldToggle_->setChecked(on); }
 
 QString PhaseXVView::plotTitle(const Scene& scene) const {
-    return scene.parameters.control == Control::PD
-               ? QStringLiteral("Phase plane (x, v) — PD control: every trajectory ends on E<sub>PD</sub>")
-               : QStringLiteral("Phase plane (x, v) — PID control (projection of (y, x, v))");
+    return scene.parameters.control == Control::PD ? QStringLiteral("Phase plane (x, v) \u00b7 PD")
+                                                   : QStringLiteral("Phase plane (x, v) \u00b7 PID");
+}
+
+QString PhaseXVView::plotDetails(const Scene& scene) const {
+    QString s = scene.parameters.control == Control::PD
+                    ? QStringLiteral("Under PD control (x, v) is the whole phase space: every "
+                                     "trajectory ends on E<sub>PD</sub> = {v = 0, |x| ≤ "
+                                     "F<sub>s</sub>/K<sub>p</sub>}.")
+                    : QStringLiteral("Projection of the PID phase space (y, x, v); E<sub>PID</sub> "
+                                     "is seen as the origin.");
+    if (fieldToggle_->isChecked() && scene.parameters.control == Control::PID)
+        s += QStringLiteral(" Arrows: direction of motion at y = %1 m·s.").arg(num(scene.initialState[0]));
+    return s;
 }
 
 void PhaseXVView::updateDecorations(const Scene& scene) {
@@ -81,8 +92,7 @@ void PhaseXVView::updateDecorations(const Scene& scene) {
         const State d = karnoppDerivative(p, State(y0, x, v));
         return QPointF(d[1], d[2]);
     });
-    field_->setTitle(pd ? QStringLiteral("direction of motion")
-                        : QStringLiteral("direction of motion at y = %1 m·s").arg(num(y0)));
+    (void)y0;  // the slice's y is named in the footer (plotDetails)
     setItemShown(field_, fieldToggle_->isChecked());
 }
 

@@ -18,16 +18,20 @@ PhaseYVView::PhaseYVView(QWidget* parent) : PhasePlaneView(Quantity::Y, Quantity
     QPen eqPen(style::equilibriumSet(), style::equilibriumPenWidth);
     eqPen.setCapStyle(Qt::FlatCap);
     equilibriumPID_ = addCurve(plot(), QString(), eqPen, 25);
-    equilibriumPID_->setTitle(QwtText(
-        QStringLiteral("E<sub>PID</sub> seen in (y, v): v = 0, y<sub>L</sub> ≤ y ≤ y<sub>H</sub>"),
-        QwtText::RichText));
+    equilibriumPID_->setTitle(QwtText(QStringLiteral("E<sub>PID</sub> (v = 0)"), QwtText::RichText));
     equilibriumPID_->setItemAttribute(QwtPlotItem::Legend, true);
 }
 
 QString PhaseYVView::plotTitle(const Scene& scene) const {
+    return scene.parameters.control == Control::PID ? QStringLiteral("Phase plane (y, v) \u00b7 PID")
+                                                    : QStringLiteral("Phase plane (y, v) \u00b7 PD");
+}
+
+QString PhaseYVView::plotDetails(const Scene& scene) const {
     return scene.parameters.control == Control::PID
-               ? QStringLiteral("Phase plane (y, v) — PID control (projection of (y, x, v))")
-               : QStringLiteral("Phase plane (y, v) — PD control");
+               ? QStringLiteral("Projection of the PID phase space (y, x, v); E<sub>PID</sub>: v = 0, "
+                                "y<sub>L</sub> ≤ y ≤ y<sub>H</sub>.")
+               : QStringLiteral("Under PD control y = ∫x dt is only recorded.");
 }
 
 void PhaseYVView::updateDecorations(const Scene& scene) {
@@ -43,7 +47,13 @@ void PhaseYVView::updateDecorations(const Scene& scene) {
     } else {
         setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight,
                    QStringLiteral("Under PD control y = ∫x dt is only recorded:<br>"
-                                  "it does not act on the motion (K<sub>i</sub> = 0)."));
+                                  "it does not act on the motion (K<sub>i</sub> = 0)."),
+                   {QStringLiteral("PD: y does not act on the motion")},
+                   [this](const QRectF& box, const QwtScaleMap& x, const QwtScaleMap& y) {
+                       return boxAvoidsTrajectories(box, x, y);
+                   },
+                   {Qt::AlignTop | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight,
+                    Qt::AlignBottom | Qt::AlignLeft});
     }
 }
 

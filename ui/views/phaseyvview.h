@@ -19,6 +19,7 @@ protected:
     void updateDecorations(const Scene& scene) override;
     std::optional<QRectF> decorationBounds() const override;
     QString plotTitle(const Scene& scene) const override;
+    QString plotDetails(const Scene& scene) const override;
 
 private:
     QwtPlotCurve* equilibriumPID_ = nullptr;

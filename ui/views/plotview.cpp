@@ -2,6 +2,7 @@
 
 #include "ui/export.h"
 #include "ui/style.h"
+#include "ui/views/plotitems.h"
 
 #include "core/parameters.h"
 
@@ -14,15 +15,18 @@
 #include <qwt_plot_magnifier.h>
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
+#include <qwt_plot_renderer.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_draw.h>
 #include <qwt_scale_widget.h>
 #include <qwt_text.h>
+#include <qwt_text_label.h>
 
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QPen>
 #include <QVBoxLayout>
 
@@ -179,9 +183,10 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     grid_->setZ(0);
     grid_->attach(plot_);
 
-    legend_ = new QwtLegend();
-    legend_->setFont(pointFont(base, style::axisLabelPointSize));
+    legend_ = new CompactLegend();
+    legend_->setFont(pointFont(base, style::legendPointSize));
     plot_->insertLegend(legend_, QwtPlot::BottomLegend);
+    plot_->installEventFilter(this);  // resizes: footer shown or not
 
     // Navigation. The zoomer takes left drags; right and middle releases must not zoom out
     // (those buttons pan), so its other mouse patterns are switched off.
@@ -228,20 +233,74 @@ void PlotView::setScene(const ScenePtr& scene) {
         plot_->replot();
         return;
     }
-    QwtText title(plotTitle(*scene_), QwtText::RichText);
-    title.setFont(pointFont(font(), style::titlePointSize, true));
-    plot_->setTitle(title);
-
-    QString footerText = parameterSummary(*scene_);
-    QwtText footer(footerText, QwtText::RichText);
-    footer.setFont(pointFont(font(), style::axisLabelPointSize - 1));
-    footer.setColor(QColor(0x44, 0x44, 0x44));
-    footer.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
-    plot_->setFooter(footer);
+    // Texts are set only when they change: each new rich text costs a layout or two.
+    const QString title = plotTitle(*scene_);
+    if (title != titleText_) {
+        titleText_ = title;
+        QwtText t(title, QwtText::AutoText);
+        t.setFont(pointFont(font(), style::titlePointSize, true));
+        plot_->setTitle(t);
+    }
+    const QString details = plotDetails(*scene_), parameters = parameterSummary(*scene_);
+    if (details != detailsText_ || parameters != parametersText_) {
+        detailsText_ = details;
+        parametersText_ = parameters;
+        setFooter(footer_);
+        plot_->titleLabel()->setToolTip(footerText());
+    }
 
     updateItems(*scene_);
     if (!userNavigated_) autoscale();
     plot_->replot();
+}
+
+QString PlotView::footerText() const {
+    if (detailsText_.isEmpty()) return parametersText_;
+    return detailsText_ + QStringLiteral("<br>") + parametersText_;
+}
+
+PlotView::Footer PlotView::footerFor(QSizeF plotSize) {
+    if (plotSize.height() < footerMinHeight) return Footer::None;
+    return plotSize.width() >= footerDetailsMinWidth ? Footer::Full : Footer::Parameters;
+}
+
+void PlotView::setFooter(Footer which) const {
+    footer_ = which;
+    const QString text = which == Footer::Full ? footerText()
+                         : which == Footer::Parameters ? parametersText_
+                                                       : QString();
+    if (text.isEmpty()) {
+        if (!plot_->footer().isEmpty()) plot_->setFooter(QwtText());
+        return;
+    }
+    QwtText footer(text, QwtText::RichText);
+    footer.setFont(pointFont(font(), style::axisLabelPointSize - 1));
+    footer.setColor(QColor(0x44, 0x44, 0x44));
+    footer.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+    if (plot_->footer() != footer) plot_->setFooter(footer);
+}
+
+void PlotView::updateFooterForSize() {
+    const Footer which = footerFor(QSizeF(plot_->size()));
+    if (which != footer_) setFooter(which);
+}
+
+void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
+    // QwtPlotRenderer lays the plot out in the target's size scaled to the plot's resolution.
+    const double scale = painter->device() && plot_->logicalDpiY() > 0
+                             ? double(painter->device()->logicalDpiY()) / plot_->logicalDpiY()
+                             : 1.0;
+    const Footer footer = footerFor(target.size() / scale);
+    const Footer widgetFooter = footer_;
+    if (footer != widgetFooter) setFooter(footer);
+    QwtPlotRenderer renderer;
+    // The plot's own (white) background is kept: with it the renderer also keeps the plot's
+    // contents margins.
+    renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+    renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
+    renderer.setLayoutFlag(QwtPlotRenderer::FrameWithScales, true);
+    renderer.render(plot_, painter, target);
+    if (footer != widgetFooter) setFooter(widgetFooter);
 }
 
 void PlotView::resetZoom() {
@@ -278,9 +337,21 @@ bool PlotView::exportTo(const QString& fileName, QSize sizePx, int dpi, QString*
 
 QImage PlotView::renderImage(QSize sizePx) const { return renderViewImage(*this, sizePx); }
 
+void PlotView::setCanvasLegend(Qt::Alignment alignment) {
+    if (canvasLegend_) return;
+    plot_->insertLegend(nullptr);  // deletes the legend below the canvas
+    legend_ = nullptr;
+    auto* item = new CanvasLegendItem(pointFont(font(), style::legendPointSize), alignment);
+    item->attach(plot_);
+    canvasLegend_ = item;
+    // Items attached before the legend item announce themselves again.
+    plot_->updateLegend();
+}
+
 void PlotView::setAxisTitles(const QString& bottom, const QString& left) {
     const QFont f = pointFont(font(), style::axisTitlePointSize);
-    QwtText b(bottom, QwtText::RichText), l(left, QwtText::RichText);
+    // Plain text where there is no markup: the plain-text engine is much cheaper than rich text.
+    QwtText b(bottom, QwtText::AutoText), l(left, QwtText::AutoText);
     b.setFont(f);
     l.setFont(f);
     plot_->setAxisTitle(QwtAxis::XBottom, b);
@@ -289,7 +360,7 @@ void PlotView::setAxisTitles(const QString& bottom, const QString& left) {
 
 void PlotView::enableRightAxis(const QString& title) {
     plot_->setAxisVisible(QwtAxis::YRight, true);
-    QwtText t(title, QwtText::RichText);
+    QwtText t(title, QwtText::AutoText);
     t.setFont(pointFont(font(), style::axisTitlePointSize));
     plot_->setAxisTitle(QwtAxis::YRight, t);
     if (!zoomerRight_) {
@@ -325,35 +396,44 @@ void PlotView::setMessage(const QString& text) {
     message_->show();
 }
 
-void PlotView::setTextBox(int id, Qt::Alignment alignment, const QString& richText) {
-    QwtPlotTextLabel* label = nullptr;
+void PlotView::setTextBox(int id, Qt::Alignment alignment, const QString& richText,
+                          const QStringList& shorter,
+                          std::function<bool(const QRectF&, const QwtScaleMap&, const QwtScaleMap&)> test,
+                          const QList<Qt::Alignment>& otherCorners) {
+    AdaptiveTextBox* box = nullptr;
     for (auto& [key, existing] : textBoxes_)
-        if (key == id) label = existing;
-    if (!label) {
-        label = new QwtPlotTextLabel();
-        label->setZ(90);
-        label->setMargin(10);
-        label->attach(plot_);
-        textBoxes_.emplace_back(id, label);
+        if (key == id) box = existing;
+    if (!box) {
+        box = new AdaptiveTextBox();
+        box->setZ(90);
+        box->setMargin(10);
+        box->attach(plot_);
+        textBoxes_.emplace_back(id, box);
     }
     if (richText.isEmpty()) {
-        label->hide();
+        box->hide();
         return;
     }
     // The box is placed by `alignment`; its text is always left-aligned, with some padding.
-    QwtText t(QStringLiteral("<div align=\"left\"><table cellpadding=\"4\" cellspacing=\"0\"><tr><td>") +
-                  richText + QStringLiteral("</td></tr></table></div>"),
-              QwtText::RichText);
-    t.setFont(pointFont(font(), style::axisLabelPointSize));
-    t.setColor(QColor(0x22, 0x22, 0x22));
-    t.setRenderFlags(int(alignment));
-    QColor bg(Qt::white);
-    bg.setAlpha(235);
-    t.setBackgroundBrush(bg);
-    t.setBorderPen(QPen(QColor(0xAA, 0xAA, 0xAA), 1.0));
-    t.setBorderRadius(4);
-    label->setText(t);
-    label->show();
+    QList<QwtText> variants;
+    for (const QString& text : QStringList{richText} + shorter) {
+        QwtText t(QStringLiteral("<div align=\"left\"><table cellpadding=\"3\" cellspacing=\"0\"><tr><td>") +
+                      text + QStringLiteral("</td></tr></table></div>"),
+                  QwtText::RichText);
+        t.setFont(pointFont(font(), style::axisLabelPointSize));
+        t.setColor(QColor(0x22, 0x22, 0x22));
+        t.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
+        QColor bg(Qt::white);
+        bg.setAlpha(225);
+        t.setBackgroundBrush(bg);
+        t.setBorderPen(QPen(QColor(0xAA, 0xAA, 0xAA), 1.0));
+        t.setBorderRadius(4);
+        variants << t;
+    }
+    box->setVariants(variants, alignment);
+    box->setTest(std::move(test));
+    box->setAlternativeAlignments(otherCorners);
+    box->show();
 }
 
 void PlotView::setTrackerFormat(std::function<QString(QPointF)> format) {
@@ -385,6 +465,7 @@ QHBoxLayout* PlotView::controlRow() {
 
 bool PlotView::eventFilter(QObject* watched, QEvent* event) {
     if (watched == plot_->canvas() && event->type() == QEvent::Wheel) userNavigated_ = true;
+    if (watched == plot_ && event->type() == QEvent::Resize) updateFooterForSize();
     return View::eventFilter(watched, event);
 }
 

@@ -1,7 +1,10 @@
 // PlotView: what every Qwt view of the explorer shares.
 //
-// - A QwtPlot with a white canvas, a light grid, projector-sized fonts (style.h), a title, a
-//   footer with the parameters in the paper's symbols, and a legend below the canvas.
+// - A QwtPlot with a white canvas, a light grid, projector-sized fonts (style.h), a short
+//   one-line title, and a compact legend: one or two rows below the canvas, or (setCanvasLegend)
+//   a translucent box in a corner of the canvas that the view keeps free of data. The view's
+//   details and the parameters in the paper's symbols form a footer when the plot is at least
+//   footerMinHeight high (a large window or export), and the title's tooltip otherwise.
 // - Navigation: left-drag zooms to the dragged rectangle (QwtPlotZoomer; a rectangle of a few
 //   pixels is not a zoom), the wheel zooms about the cursor (QwtPlotMagnifier), a right- or
 //   middle-button drag pans (QwtPlotPanner), Esc goes back to the whole picture, - and + step
@@ -10,7 +13,8 @@
 //   clickTolerancePx) emits launchRequested with the clicked point; the coordinate the plane does
 //   not show is taken from the Scene's initial state. A drag is a zoom, never a launch.
 // - setScene() stores the Scene, lets the subclass update its items (no physics), autoscales unless
-//   the user has zoomed or panned, and replots once (autoReplot is off).
+//   the user has zoomed or panned, and replots once (autoReplot is off); texts that did not change
+//   are not set again (a rich-text layout costs about a millisecond).
 // - exportTo()/renderImage() go through ui/export.h, like every other export.
 #pragma once
 
@@ -26,16 +30,21 @@
 
 class QwtPlot;
 class QwtPlotGrid;
+class QwtPlotItem;
 class QwtPlotPanner;
 class QwtPlotMagnifier;
 class QwtPlotPicker;
 class QwtPlotTextLabel;
 class QwtPlotZoomer;
+class QwtScaleMap;
 class QwtLegend;
 class QHBoxLayout;
+class QPainter;
 class QVBoxLayout;
 
 namespace stickslip::ui {
+
+class AdaptiveTextBox;
 
 class PlotView : public View {
     Q_OBJECT
@@ -44,6 +53,12 @@ public:
     static constexpr int clickTolerancePx = 4;
     // Autoscale margin on each side, as a fraction of the data extent.
     static constexpr double autoscaleMargin = 0.06;
+    // The footer (the parameters, and the view's details when the plot is at least
+    // footerDetailsMinWidth wide) is shown when the plot is at least footerMinHeight high, in
+    // pixels at 96 dpi: an export of 800 x 600 shows the parameters, 1600 x 1000 both, a 550 x 400
+    // dock neither (they are the title's tooltip there).
+    static constexpr int footerMinHeight = 560;
+    static constexpr int footerDetailsMinWidth = 1000;
 
     explicit PlotView(QWidget* parent = nullptr);
     ~PlotView() override;
@@ -53,11 +68,20 @@ public:
     bool exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const override;
     QImage renderImage(QSize sizePx) const override;
     QSize sizeHint() const override { return QSize(800, 600); }
+    // Renders the plot into `target` of the painter's device (the export path): the footer and the
+    // legend are laid out for the target's size, as the widget would be at that size.
+    void renderPlot(QPainter* painter, const QRectF& target) const;
 
     QwtPlot* plot() const { return plot_; }
     const ScenePtr& scene() const { return scene_; }
     // True once the user zoomed, panned or wheeled away from the autoscaled picture.
     bool userNavigated() const { return userNavigated_; }
+    // What the footer shows at the plot's current size.
+    enum class Footer { None, Parameters, Full };
+    Footer footer() const { return footer_; }
+    static Footer footerFor(QSizeF plotSize);
+    // The details and the parameters (the title's tooltip; the footer when shown).
+    QString footerText() const;
 
     // Number formatting used in labels: `digits` significant digits, no trailing zeros,
     // "∞" for infinity, a true minus sign.
@@ -75,16 +99,25 @@ protected:
     virtual std::optional<std::pair<double, double>> rightAxisBounds() const { return {}; }
     // Whether dataBounds() already includes its margin (then none is added).
     virtual bool boundsIncludeMargin() const { return false; }
-    // The plot title; viewTitle() unless a view says more.
+    // The plot title, one short line; viewTitle() unless a view says more.
     virtual QString plotTitle(const Scene&) const { return viewTitle(); }
+    // What the title leaves out (rich text, may be empty): the first line of the footer.
+    virtual QString plotDetails(const Scene&) const { return {}; }
 
     void setAxisTitles(const QString& bottom, const QString& left);
+    // Moves the legend from below the canvas into its corner at `alignment`, as a translucent box
+    // (for views that keep that corner free of data).
+    void setCanvasLegend(Qt::Alignment alignment);
     void enableRightAxis(const QString& title);
     // A centred message over the canvas ("computing…"); empty hides it.
     void setMessage(const QString& text);
     // A boxed rich-text label inside the canvas, placed at `alignment` (its text is always
-    // left-aligned); one per id, created on first use. Empty text hides it.
-    void setTextBox(int id, Qt::Alignment alignment, const QString& richText);
+    // left-aligned); one per id, created on first use. Empty text hides it. Shorter variants are
+    // shown when the text does not fit the canvas or fails `test` (AdaptiveTextBox).
+    void setTextBox(int id, Qt::Alignment alignment, const QString& richText,
+                    const QStringList& shorter = {},
+                    std::function<bool(const QRectF&, const QwtScaleMap&, const QwtScaleMap&)> test = {},
+                    const QList<Qt::Alignment>& otherCorners = {});
     // Coordinates of the tracker (shown next to the cursor), e.g. "x = 0.12 m, v = 0.3 m/s".
     void setTrackerFormat(std::function<QString(QPointF)> format);
     // Turns on click-to-launch: `toState` maps the clicked plot coordinates to an initial state.
@@ -99,6 +132,8 @@ protected:
 private:
     void autoscale();
     void updateToolTip();
+    void setFooter(Footer footer) const;
+    void updateFooterForSize();
 
     ScenePtr scene_;
     QVBoxLayout* layout_ = nullptr;
@@ -106,6 +141,9 @@ private:
     QwtPlot* plot_ = nullptr;
     QwtPlotGrid* grid_ = nullptr;
     QwtLegend* legend_ = nullptr;
+    QwtPlotItem* canvasLegend_ = nullptr;
+    QString titleText_, detailsText_, parametersText_;
+    mutable Footer footer_ = Footer::Full;  // as the plot's footer is now (exports switch it briefly)
     QwtPlotZoomer* zoomer_ = nullptr;
     QwtPlotZoomer* zoomerRight_ = nullptr;
     QwtPlotPanner* panner_ = nullptr;
@@ -114,7 +152,7 @@ private:
     QwtPlotPicker* tracker_ = nullptr;
     QwtPlotPicker* clickPicker_ = nullptr;
     QwtPlotTextLabel* message_ = nullptr;
-    std::vector<std::pair<int, QwtPlotTextLabel*>> textBoxes_;
+    std::vector<std::pair<int, AdaptiveTextBox*>> textBoxes_;
     std::function<State(QPointF)> clickToState_;
     bool userNavigated_ = false;
     bool autoscaling_ = false;

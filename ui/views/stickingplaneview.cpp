@@ -30,16 +30,13 @@ QwtPlotMarker* makeLabel(QwtPlot* plot) {
 StickingPlaneView::StickingPlaneView(QWidget* parent)
     : PhasePlaneView(Quantity::Y, Quantity::X, parent) {
     band_ = new StickingBandItem();
-    band_->setTitle(QwtText(QStringLiteral("sticking band S: |y + (K<sub>p</sub>/K<sub>i</sub>) x| "
-                                           "≤ F<sub>s</sub>/K<sub>i</sub>"),
-                            QwtText::RichText));
+    band_->setTitle(QwtText(QStringLiteral("sticking band S"), QwtText::PlainText));
     band_->attach(plot());
 
     QPen eqPen(style::equilibriumSet(), style::equilibriumPenWidth);
     eqPen.setCapStyle(Qt::FlatCap);
     equilibriumPID_ = addCurve(plot(), QString(), eqPen, 25);
-    equilibriumPID_->setTitle(QwtText(
-        QStringLiteral("E<sub>PID</sub>: x = 0, y<sub>L</sub> ≤ y ≤ y<sub>H</sub>"), QwtText::RichText));
+    equilibriumPID_->setTitle(QwtText(QStringLiteral("E<sub>PID</sub> (x = 0)"), QwtText::RichText));
     equilibriumPID_->setItemAttribute(QwtPlotItem::Legend, true);
 
     labelS1_ = makeLabel(plot());
@@ -48,9 +45,16 @@ StickingPlaneView::StickingPlaneView(QWidget* parent)
 
 QString StickingPlaneView::plotTitle(const Scene& scene) const {
     return scene.parameters.control == Control::PID
-               ? QStringLiteral("Sticking plane (y, x) — stuck states slide along y until they "
-                                "reach the border of S")
-               : QStringLiteral("Plane (y, x) — PD control: no sticking band");
+               ? QStringLiteral("Sticking plane (y, x) \u00b7 PID")
+               : QStringLiteral("Plane (y, x) \u00b7 PD: no sticking band");
+}
+
+QString StickingPlaneView::plotDetails(const Scene& scene) const {
+    return scene.parameters.control == Control::PID
+               ? QStringLiteral("S = {|y + (K<sub>p</sub>/K<sub>i</sub>) x| ≤ F<sub>s</sub>/K<sub>i</sub>}"
+                                " (eq. 10): stuck states slide along y until they reach its border; "
+                                "E<sub>PID</sub>: x = 0, y<sub>L</sub> ≤ y ≤ y<sub>H</sub>.")
+               : QStringLiteral("The sticking band S is a PID notion (K<sub>i</sub> = 0 under PD).");
 }
 
 void StickingPlaneView::updateDecorations(const Scene& scene) {
@@ -70,7 +74,16 @@ void StickingPlaneView::updateDecorations(const Scene& scene) {
                        "recorded: it does not act on the motion. The mass sticks for good<br>"
                        "as soon as it stops with |x| ≤ F<sub>s</sub>/K<sub>p</sub> (the set E<sub>PD</sub>, "
                        "see the (x, v) view).<br>Switch to PID to see S, S<sub>1</sub>, S<sub>2</sub> "
-                       "and E<sub>PID</sub>."));
+                       "and E<sub>PID</sub>."),
+                   {QStringLiteral("<b>No sticking band under PD</b> (K<sub>i</sub> = 0):<br>"
+                                   "y does not act on the motion. Switch to PID<br>"
+                                   "to see S, S<sub>1</sub>, S<sub>2</sub> and E<sub>PID</sub>."),
+                    QStringLiteral("<b>PD: no sticking band</b>")},
+                   [this](const QRectF& box, const QwtScaleMap& x, const QwtScaleMap& y) {
+                       return boxAvoidsTrajectories(box, x, y);
+                   },
+                   {Qt::AlignTop | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight,
+                    Qt::AlignBottom | Qt::AlignLeft});
         return;
     }
     setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight, QString());

@@ -27,6 +27,7 @@ protected:
     std::optional<QRectF> decorationBounds() const override;
     int stickMarkerSize() const override { return 10; }
     QString plotTitle(const Scene& scene) const override;
+    QString plotDetails(const Scene& scene) const override;
 
 private:
     StickingBandItem* band_ = nullptr;

@@ -29,7 +29,8 @@ double symmetricExtent(std::initializer_list<const std::vector<double>*> columns
 
 QwtPlotCurve* makeCurve(QwtPlot* plot, const QString& title, const QPen& pen, QwtAxisId yAxis,
                         double z) {
-    auto* c = addCurve(plot, QString(), pen, z);
+    auto* c = static_cast<SmoothCurve*>(addCurve(plot, QString(), pen, z));
+    c->setColumnDecimation(true);  // functions of time: min/max per pixel column
     c->setTitle(QwtText(title, QwtText::RichText));
     c->setItemAttribute(QwtPlotItem::Legend, true);
     c->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, false);
@@ -57,7 +58,7 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : PlotView(parent) {
                    QPen(positionColor, style::trajectoryPenWidth + 0.5), QwtAxis::YLeft, 22);
     v_ = makeCurve(plot(), QStringLiteral("v (m/s)"),
                    QPen(velocityColor, style::trajectoryPenWidth + 0.5), QwtAxis::YLeft, 21);
-    control_ = makeCurve(plot(), QStringLiteral("control force u (N)"),
+    control_ = makeCurve(plot(), QStringLiteral("control u (N)"),
                          QPen(style::controlForce(), style::trajectoryPenWidth), QwtAxis::YRight, 18);
     QPen fd(style::frictionForce(), style::trajectoryPenWidth, Qt::DashLine);
     fd.setDashPattern({4.0, 2.5});
@@ -73,9 +74,13 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : PlotView(parent) {
 }
 
 QString TimeSeriesView::plotTitle(const Scene& scene) const {
-    return scene.parameters.control == Control::PID
-               ? QStringLiteral("Time series — position, velocity and forces (PID control)")
-               : QStringLiteral("Time series — position, velocity and forces (PD control)");
+    return scene.parameters.control == Control::PID ? QStringLiteral("Time series \u00b7 PID")
+                                                    : QStringLiteral("Time series \u00b7 PD");
+}
+
+QString TimeSeriesView::plotDetails(const Scene&) const {
+    return QStringLiteral("Position and velocity (left axis), friction and control force (right "
+                          "axis); stick intervals shaded, the mode along the bottom.");
 }
 
 void TimeSeriesView::updateItems(const Scene& scene) {

@@ -27,6 +27,7 @@ protected:
     std::optional<std::pair<double, double>> rightAxisBounds() const override;
     bool boundsIncludeMargin() const override { return true; }
     QString plotTitle(const Scene& scene) const override;
+    QString plotDetails(const Scene& scene) const override;
 
 private:
     QwtPlotCurve* x_ = nullptr;
