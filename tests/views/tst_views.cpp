@@ -1,24 +1,33 @@
 // The Qwt views and the export function, offscreen: every view renders something for a PD and a
 // PID scene, exports valid PNG/SVG/PDF files of the requested size, refuses bad suffixes and
 // unwritable paths without leaving files, and the phase planes launch on a click but not on a drag.
+// The fast painting: screen-space decimation stays within its tolerance and keeps the ends and
+// extremes, PolylineRaster paints what QPainter paints, a scene costs one paint per view. The
+// layout: at a dock's size the canvas keeps most of the view and boxes of text shrink to fit.
 #include "tests/views/viewscenes.h"
 
 #include "ui/export.h"
+#include "ui/style.h"
 #include "ui/view.h"
 #include "ui/views/iterationmapview.h"
 #include "ui/views/phaseplaneview.h"
+#include "ui/views/plotitems.h"
+#include "ui/views/polylineraster.h"
 
 #include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
 #include <qwt_scale_div.h>
 
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QPainter>
 #include <QSet>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -40,6 +49,44 @@ struct Thresholds {
     static constexpr double clickPixels = 1.5;
     // A drag of this many pixels is a zoom, not a click.
     static constexpr int dragPixels = 120;
+    // Decimation: every input point within this of the decimated polyline (device pixels;
+    // radius + deviation of plotitems.h, plus rounding).
+    static constexpr double decimationSlackPx = 0.5 + 0.15 + 1e-6;
+    // PolylineRaster against QPainter on the same polyline: total ink within this fraction, and
+    // the mean absolute difference per inked pixel below this (of 255).
+    static constexpr double inkRatioTolerance = 0.02;
+    static constexpr double meanPixelDifference = 12.0;
+    // A dock's size, and the share of its height the canvas must keep there.
+    static constexpr QSize dockSize{550, 400};
+    static constexpr double minCanvasHeightShare = 0.6;
+};
+
+double distanceToSegment(QPointF p, QPointF a, QPointF b) {
+    const QPointF d = b - a;
+    const double l2 = d.x() * d.x() + d.y() * d.y();
+    double t = l2 > 0 ? ((p.x() - a.x()) * d.x() + (p.y() - a.y()) * d.y()) / l2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    const QPointF q = a + t * d - p;
+    return std::hypot(q.x(), q.y());
+}
+
+double distanceToPolyline(QPointF p, const QPolygonF& poly) {
+    double best = 1e300;
+    for (int k = 0; k + 1 < poly.size(); ++k) best = std::min(best, distanceToSegment(p, poly[k], poly[k + 1]));
+    if (poly.size() == 1) best = std::hypot(p.x() - poly[0].x(), p.y() - poly[0].y());
+    return best;
+}
+
+// Counts paint events of a widget.
+class PaintCounter : public QObject {
+public:
+    int paints = 0;
+
+protected:
+    bool eventFilter(QObject*, QEvent* e) override {
+        if (e->type() == QEvent::Paint) ++paints;
+        return false;
+    }
 };
 
 struct ImageStats {
@@ -314,6 +361,161 @@ private slots:
         QCOMPARE(plot->axisScaleDiv(QwtAxis::XBottom).range(), widthAfter);
         view->resetZoom();
         QCOMPARE(plot->axisScaleDiv(QwtAxis::XBottom).range(), widthBefore);
+    }
+
+    void decimationKeepsEndsExtremesAndTolerance() {
+        // A noisy spiral sampled far finer than a pixel, with a sharp spike.
+        std::vector<QPointF> pts;
+        for (int i = 0; i <= 20000; ++i) {
+            const double t = i * 1e-3;
+            const double r = 80 + 3 * t + 0.05 * std::sin(997.0 * t);
+            pts.emplace_back(200 + r * std::cos(t), 200 + r * std::sin(t));
+        }
+        pts[10000] += QPointF(0, -6);  // the tip of a turn
+        auto sample = [&](int i, double* x, double* y) {
+            *x = pts[size_t(i)].x();
+            *y = pts[size_t(i)].y();
+            return true;
+        };
+        auto identity = [](double x, double y) { return QPointF(x, y); };
+        QPolygonF out;
+        decimatePolyline(sample, 0, int(pts.size()) - 1, identity, decimationRadiusPx,
+                         decimationDeviationPx, &out);
+        QVERIFY2(out.size() < int(pts.size()) / 4, qPrintable(QString::number(out.size())));
+        QCOMPARE(out.first(), pts.front());
+        QCOMPARE(out.last(), pts.back());
+        QVERIFY(out.contains(pts[10000]));
+        for (size_t i = 0; i < pts.size(); i += 3)
+            QVERIFY2(distanceToPolyline(pts[i], out) <= Thresholds::decimationSlackPx,
+                     qPrintable(QStringLiteral("sample %1 is %2 px off").arg(i).arg(distanceToPolyline(pts[i], out))));
+
+        // Columns: a fast oscillation keeps its envelope, at most four points per pixel column.
+        std::vector<QPointF> wave;
+        for (int i = 0; i <= 20000; ++i) wave.emplace_back(i * 0.02, 100 + 40 * std::sin(i * 0.37));
+        auto sampleWave = [&](int i, double* x, double* y) {
+            *x = wave[size_t(i)].x();
+            *y = wave[size_t(i)].y();
+            return true;
+        };
+        QPolygonF cols;
+        decimateColumns(sampleWave, 0, int(wave.size()) - 1, identity, decimationRadiusPx,
+                        decimationDeviationPx, &cols);
+        QVERIFY(cols.size() <= 4 * 401);
+        QCOMPARE(cols.first(), wave.front());
+        QCOMPARE(cols.last(), wave.back());
+        double lo = 1e9, hi = -1e9;
+        for (const QPointF& p : cols) lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
+        QVERIFY(lo < 60.01 && hi > 139.99);
+    }
+
+    void rasterPolylineMatchesQPainter() {
+        QPolygonF spiral;
+        for (int i = 0; i <= 3000; ++i) {
+            const double t = i * 6 * M_PI / 3000;
+            spiral << QPointF(150 + (50 + 8 * t) * std::cos(t), 150 + (50 + 8 * t) * std::sin(t));
+        }
+        QImage a(300, 300, QImage::Format_RGB32), b(300, 300, QImage::Format_RGB32);
+        a.fill(Qt::white);
+        b.fill(Qt::white);
+        const QColor c = style::modeColor(Mode::SlipPositive);
+        {
+            QPainter p(&a);
+            p.setRenderHint(QPainter::Antialiasing);
+            p.setPen(QPen(c, 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+            p.drawPolyline(spiral);
+        }
+        {
+            QPainter p(&b);
+            p.setRenderHint(QPainter::Antialiasing);
+            QVERIFY(PolylineRaster::usable(&p));
+            RasterLayer layer;
+            PolylineRaster r(&p, QRectF(0, 0, 300, 300), &layer);
+            r.stroke(spiral, c, 2.5);
+            r.finish(RasterLayer::Key());
+        }
+        double inkA = 0, inkB = 0, diff = 0;
+        int inked = 0;
+        for (int y = 0; y < 300; ++y)
+            for (int x = 0; x < 300; ++x) {
+                const int ga = 255 - qGray(a.pixel(x, y)), gb = 255 - qGray(b.pixel(x, y));
+                inkA += ga;
+                inkB += gb;
+                if (ga || gb) {
+                    ++inked;
+                    diff += std::abs(ga - gb);
+                }
+            }
+        QVERIFY2(std::abs(inkB / inkA - 1.0) < Thresholds::inkRatioTolerance,
+                 qPrintable(QStringLiteral("ink %1 vs %2").arg(inkB).arg(inkA)));
+        QVERIFY2(diff / inked < Thresholds::meanPixelDifference, qPrintable(QString::number(diff / inked)));
+        // A vector device is not for it.
+        QImage mono(10, 10, QImage::Format_RGB32);
+        QPainter plain(&mono);
+        QVERIFY(!PolylineRaster::usable(&plain));  // no antialiasing
+    }
+
+    void oneSceneOnePaint_data() {
+        QTest::addColumn<QString>("name");
+        for (const QString& name : viewNames())
+            if (name != QLatin1String("phase-3d")) QTest::newRow(qPrintable(name)) << name;
+    }
+
+    void oneSceneOnePaint() {
+        QFETCH(QString, name);
+        std::unique_ptr<View> view(createView(name));
+        view->resize(Thresholds::dockSize);
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view.get()));
+        view->setScene(pd_);
+        QCoreApplication::processEvents();
+        QwtPlot* plot = view->findChild<QwtPlot*>();
+        PaintCounter counter;
+        plot->canvas()->installEventFilter(&counter);
+        for (const ScenePtr& s : {pid_, pd_, pid_}) {
+            counter.paints = 0;
+            view->setScene(s);
+            QCoreApplication::processEvents();
+            QCOMPARE(counter.paints, 1);
+        }
+    }
+
+    void dockSizeLeavesTheCanvasMostOfTheView_data() {
+        QTest::addColumn<QString>("name");
+        for (const QString& name : viewNames())
+            if (name != QLatin1String("phase-3d")) QTest::newRow(qPrintable(name)) << name;
+    }
+
+    void dockSizeLeavesTheCanvasMostOfTheView() {
+        QFETCH(QString, name);
+        std::unique_ptr<View> view(createView(name));
+        view->resize(Thresholds::dockSize);
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view.get()));
+        view->setScene(pid_);
+        QCoreApplication::processEvents();
+        auto* pv = qobject_cast<PlotView*>(view.get());
+        QVERIFY(pv);
+        QCOMPARE(pv->footer(), PlotView::Footer::None);
+        QVERIFY(!pv->footerText().isEmpty());  // the title's tooltip instead
+        const double share = double(pv->plot()->canvas()->height()) / view->height();
+        QVERIFY2(share >= Thresholds::minCanvasHeightShare, qPrintable(QString::number(share)));
+        // A large export shows the footer.
+        QCOMPARE(PlotView::footerFor(QSizeF(1600, 1000)), PlotView::Footer::Full);
+        QCOMPARE(PlotView::footerFor(QSizeF(800, 600)), PlotView::Footer::Parameters);
+    }
+
+    void mapNumbersShrinkToStayOffTheData() {
+        IterationMapView view;
+        view.setScene(pid_);
+        AdaptiveTextBox* box = nullptr;
+        for (QwtPlotItem* item : view.plot()->itemList(RttiAdaptiveTextBox))
+            if (item->isVisible()) box = static_cast<AdaptiveTextBox*>(item);
+        QVERIFY(box);
+        QVERIFY(box->variants().size() >= 2);
+        (void)view.renderImage(QSize(1600, 1000));
+        QCOMPARE(box->lastVariant(), 0);  // the whole table
+        (void)view.renderImage(QSize(560, 420));
+        QVERIFY(box->lastVariant() > 0);  // a shorter one
     }
 
     void cobwebConvergesToTheStableFixedPoint() {
