@@ -6,9 +6,8 @@
 #include "core/friction.h"
 #include "core/geometry.h"
 
-#include <QGroupBox>
-#include <QLabel>
-#include <QScrollArea>
+#include <QScrollBar>
+#include <QTextBrowser>
 #include <QTextDocument>
 #include <QVBoxLayout>
 
@@ -95,35 +94,20 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("analysisPanel"));
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    outer->addWidget(scroll);
-    auto* content = new QWidget(scroll);
-    scroll->setWidget(content);
-    auto* column = new QVBoxLayout(content);
-    column->setContentsMargins(6, 6, 6, 6);
-
-    auto section = [&](const QString& title, const QString& objectName) {
-        auto* box = new QGroupBox(title, content);
-        auto* l = new QVBoxLayout(box);
-        auto* label = new QLabel(box);
-        label->setObjectName(objectName);
-        label->setTextFormat(Qt::RichText);
-        label->setWordWrap(true);
-        label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-        l->addWidget(label);
-        column->addWidget(box);
-        return label;
-    };
-    linear_ = section(tr("Frictionless loop (eq. 2)"), QStringLiteral("analysis_linear"));
-    geometry_ = section(tr("Sticking and equilibrium"), QStringLiteral("analysis_geometry"));
-    run_ = section(tr("Last run"), QStringLiteral("analysis_run"));
-    map_ = section(tr("Iteration map x\u1D62 \u2192 x\u1D62\u208A\u2081"),
-                   QStringLiteral("analysis_map"));
-    column->addStretch(1);
+    // One document for all sections: it is laid out once per update. (Four word-wrapped rich-text
+    // labels in group boxes were laid out a dozen times per update by the nested layouts' size
+    // questions, and cost more than any plot.)
+    view_ = new QTextBrowser(this);
+    view_->setObjectName(QStringLiteral("analysis_text"));
+    view_->setFrameShape(QFrame::NoFrame);
+    view_->setOpenLinks(false);
+    view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    view_->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
+    QPalette palette = view_->palette();
+    palette.setColor(QPalette::Base, palette.color(QPalette::Window));
+    view_->setPalette(palette);
+    view_->document()->setDocumentMargin(8);
+    outer->addWidget(view_);
     rebuild();
 }
 
@@ -135,23 +119,46 @@ void AnalysisPanel::setScene(const ScenePtr& scene) {
 void AnalysisPanel::setComputeTime(double ms) {
     if (ms == computeMs_) return;
     computeMs_ = ms;
-    if (scene_) rebuildRun();  // only the section that shows it
+    if (!scene_) return;
+    rebuildRun();  // only the section that shows it
+    publish();
 }
 
 QString AnalysisPanel::text() const {
     QStringList parts;
-    for (QLabel* l : {linear_, geometry_, run_, map_}) {
+    for (const QString* html : {&linear_, &geometry_, &run_, &map_}) {
         QTextDocument doc;
-        doc.setHtml(l->text());
+        doc.setHtml(*html);
         parts << doc.toPlainText();
     }
     return parts.join(QLatin1Char('\n'));
 }
 
+QString AnalysisPanel::html() const { return published_; }
+
+void AnalysisPanel::publish() {
+    auto section = [](const QString& title, const QString& body) {
+        return QStringLiteral("<p style='margin-top:12px; margin-bottom:3px'><b>%1</b></p>"
+                              "<div style='margin-left:8px'>%2</div>")
+            .arg(title, body);
+    };
+    const QString html =
+        section(tr("Frictionless loop (eq. 2)"), linear_) +
+        section(tr("Sticking and equilibrium"), geometry_) + section(tr("Last run"), run_) +
+        section(tr("Iteration map x\u1D62 \u2192 x\u1D62\u208A\u2081"), map_);
+    if (html == published_) return;
+    published_ = html;
+    QScrollBar* bar = view_->verticalScrollBar();
+    const int position = bar->value();
+    view_->setHtml(html);
+    bar->setValue(position);  // an update does not scroll the panel back to the top
+}
+
 void AnalysisPanel::rebuild() {
     if (!scene_) {
         const QString wait = tr("<i>computing\u2026</i>");
-        for (QLabel* l : {linear_, geometry_, run_, map_}) l->setText(wait);
+        linear_ = geometry_ = run_ = map_ = wait;
+        publish();
         return;
     }
     const Scene& s = *scene_;
@@ -171,7 +178,7 @@ void AnalysisPanel::rebuild() {
         if (pid)
             html += tr("<small>Stable without friction while K<sub>d</sub> K<sub>p</sub> &gt; m "
                        "K<sub>i</sub>.</small>");
-        linear_->setText(html);
+        linear_ = html;
     }
 
     // --- Geometry
@@ -199,13 +206,14 @@ void AnalysisPanel::rebuild() {
         if (!pid)
             html += tr("<small>PD: every trajectory ends on E<sub>PD</sub> with a bounded "
                        "steady-state error.</small>");
-        geometry_->setText(html);
+        geometry_ = html;
     }
 
     rebuildRun();
 
     // --- Iteration map
     rebuildMap();
+    publish();
 }
 
 void AnalysisPanel::rebuildRun() {
@@ -230,7 +238,7 @@ void AnalysisPanel::rebuildRun() {
         if (computeMs_ >= 0)
             html += row(tr("compute"), tr("%1 ms").arg(QString::number(computeMs_, 'f', 1)));
         html += QStringLiteral("</table>");
-        run_->setText(html);
+        run_ = html;
     }
 }
 
@@ -289,7 +297,7 @@ void AnalysisPanel::rebuildMap() {
             }
             html += QStringLiteral("</table>");
         }
-        map_->setText(html);
+        map_ = html;
     }
 }
 

@@ -8,7 +8,7 @@
 
 #include <QWidget>
 
-class QLabel;
+class QTextBrowser;
 
 namespace stickslip::ui {
 
@@ -21,19 +21,20 @@ public:
     void setComputeTime(double milliseconds);
     // The whole text shown, as plain text (tests, clipboard).
     QString text() const;
+    QString html() const;  // the document shown
     ScenePtr scene() const { return scene_; }
 
 private:
     void rebuild();
     void rebuildRun();  // the "Last run" section (also on a new compute time)
     void rebuildMap();
+    void publish();     // the sections into the one document, when it changed
 
     ScenePtr scene_;
     double computeMs_ = -1.0;
-    QLabel* linear_ = nullptr;
-    QLabel* geometry_ = nullptr;
-    QLabel* run_ = nullptr;
-    QLabel* map_ = nullptr;
+    QString linear_, geometry_, run_, map_;  // the sections' HTML
+    QString published_;
+    QTextBrowser* view_ = nullptr;
 };
 
 // Readable forms used by the panel (and its tests).
