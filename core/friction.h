@@ -9,17 +9,59 @@
 
 namespace stickslip {
 
-// F_d^(+)(v) for v >= 0: the slip law on the positive side, continued to v = 0 (its limit v -> 0+).
+// The slip laws F_d^(+)(v) of eq. (7), one function object per law (model-notes table), each
+// with `positive(v)`: the law's v >= 0 branch,
 //   Coulomb:     F_s + b v
 //   Stiction:    F_k + b v
 //   Exponential: F_k + (F_s - F_k) exp(-v / v_0) + b v
-inline double slipForcePositive(const Parameters& p, double v) {
-    switch (p.law) {
-    case SlipLaw::Coulomb: return p.Fs + p.b * v;
-    case SlipLaw::Stiction: return p.Fk + p.b * v;
-    case SlipLaw::Exponential: return p.Fk + (p.Fs - p.Fk) * std::exp(-v / p.v0) + p.b * v;
+// continued to v = 0 by its limit v -> 0+. The negative side is -positive(-v) (the laws are odd).
+//
+// For v < 0, positive(v) is the C1-linear continuation of the branch, F(0) + F'(0+) v. An
+// integrator stage that overshoots v = 0 (the adaptive engine's, within a slip mode) then sees a
+// finite force with the right slope instead of the exponential's exp(+|v|/v_0), which overflows
+// for small v_0. The Coulomb and stiction branches are linear already, so their continuation is
+// the same formula. The values at v >= 0 are the law itself.
+//
+// Integrators take a law as a template parameter so that their inner loop is compiled once per
+// law with the law inlined; withSlipLaw() picks the function object for p.law.
+struct CoulombLaw {
+    double Fs, b;  // N, N·s/m
+    explicit CoulombLaw(const Parameters& p) : Fs(p.Fs), b(p.b) {}
+    double positive(double v) const { return Fs + b * v; }
+};
+
+struct StictionLaw {
+    double Fk, b;  // N, N·s/m
+    explicit StictionLaw(const Parameters& p) : Fk(p.Fk), b(p.b) {}
+    double positive(double v) const { return Fk + b * v; }
+};
+
+struct ExponentialLaw {
+    double Fk, dF, invV0, b;  // N, N (F_s - F_k), s/m (1/v_0), N·s/m
+    explicit ExponentialLaw(const Parameters& p)
+        : Fk(p.Fk), dF(p.Fs - p.Fk), invV0(1.0 / p.v0), b(p.b) {}
+    // The branch for v >= 0 with e = exp(-v / v_0) already known (integrators that reuse it).
+    double positiveWithExp(double v, double e) const { return (Fk + b * v) + dF * e; }
+    double positive(double v) const {
+        if (v < 0) return (Fk + dF) + (b - dF * invV0) * v;  // F(0) + F'(0+) v
+        return positiveWithExp(v, std::exp(-v * invV0));
     }
-    return 0.0;
+};
+
+// Calls f with the function object of p.law and returns its result.
+template <class F>
+decltype(auto) withSlipLaw(const Parameters& p, F&& f) {
+    switch (p.law) {
+    case SlipLaw::Coulomb: return f(CoulombLaw(p));
+    case SlipLaw::Stiction: return f(StictionLaw(p));
+    case SlipLaw::Exponential: break;
+    }
+    return f(ExponentialLaw(p));
+}
+
+// F_d^(+)(v) of the law p.law: the v >= 0 branch, continued C1-linearly for v < 0 (see above).
+inline double slipForcePositive(const Parameters& p, double v) {
+    return withSlipLaw(p, [v](const auto& law) { return law.positive(v); });
 }
 
 // F_slip(v), eq. (7) with eps = 0: odd in v, the side chosen by the sign of v; 0 at v = 0.

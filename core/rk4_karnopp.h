@@ -10,6 +10,9 @@ namespace stickslip::detail {
 //   stick     — the first step with |v| <= alpha and |u| <= F_s,
 //   breakfree — the first step after a stick that leaves it,
 //   reversal  — v changes sign without a stick since the previous sign change.
+//
+// The exponential law's exp(-|v|/v_0) at a stage is the previous stage's times a short series of
+// the increment: F_d then differs from slipForcePositive() by a few 1e-15 relative.
 Trajectory simulateKarnoppRK4(const Parameters& p, const State& z0, const SimulationOptions& o,
                               const CancelToken& cancel, const EventObserver& observer,
                               const SampleSink& sink);
