@@ -115,6 +115,11 @@ inline Mode modeOf(const Loop& c, double v, double u) {
     return u > 0 ? Mode::SlipPositive : Mode::SlipNegative;
 }
 
+// The direction of motion of a mode: +1, -1, or 0 while stuck.
+inline int directionOf(Mode m) {
+    return m == Mode::SlipPositive ? 1 : (m == Mode::SlipNegative ? -1 : 0);
+}
+
 template <class Law>
 Trajectory run(const Parameters& p, const Law& law, const State& z0, const SimulationOptions& o,
                const CancelToken& cancel, const EventObserver& observer, const SampleSink& sink) {
@@ -137,8 +142,8 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
     if (store) tr.append(0.0, z0, f, u, mode);
     if (stream) sink(0.0, z0, f, u, mode);
 
-    int sign = v > 0 ? 1 : (v < 0 ? -1 : 0);
-    bool stuckSinceSign = mode == Mode::Stick;
+    int sign = v > 0 ? 1 : (v < 0 ? -1 : 0);  // sign of v at the last sample where v != 0
+    int dir = directionOf(mode);              // direction of the current motion phase
     auto emit = [&](double t, EventKind kind) {
         tr.events.push_back({t, kind, State(y, x, v)});
         if (observer && !observer(tr.events.back())) {
@@ -185,17 +190,19 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
         }
         bool go = true;
         if (next == Mode::Stick && mode != Mode::Stick) {
-            stuckSinceSign = true;
+            dir = 0;
             go = emit(t, EventKind::Stick);
         } else if (next != Mode::Stick && mode == Mode::Stick) {
+            dir = directionOf(next);
             go = emit(t, EventKind::BreakFree);
         }
         const int s = v > 0 ? 1 : (v < 0 ? -1 : 0);
-        if (go && s != 0 && s != sign) {
-            if (sign != 0 && !stuckSinceSign && next != Mode::Stick)
-                go = emit(t, EventKind::Reversal);
+        if (s != 0 && s != sign) {
+            if (go && next != Mode::Stick) {
+                if (dir == -s) go = emit(t, EventKind::Reversal);
+                dir = s;
+            }
             sign = s;
-            stuckSinceSign = next == Mode::Stick;
         }
         mode = next;
         if (!go) break;

@@ -26,6 +26,17 @@ constexpr double closedForm = 1e-9;
 // The ideal Coulomb map is linear through the origin: its intercept is rounding noise.
 constexpr double idealCoulombIntercept = 1e-9;
 
+// RK4 on the Karnopp band: events are decided at step boundaries. A run at a fine step resolves
+// the crossing; the coarse run's stick comes at most rk4StickLateSteps steps after it (a stage
+// that straddles the band edge feels the band's force early), give or take rk4EventDrift (s), at
+// the same x to rk4StickX (m); a reversal lies within the step that ends at its event.
+constexpr int rk4StickLateSteps = 2;
+constexpr double rk4EventDrift = 2e-4;
+constexpr double rk4StickX = 2e-3;
+// The exponential law in the RK4 loop (a series of the stage increments) against slipForce(),
+// relative.
+constexpr double rk4SlipLaw = 1e-13;
+
 }  // namespace tolerance
 
 // Fails with "<what>: got G, expected E ± T" when |got - expected| > tol.

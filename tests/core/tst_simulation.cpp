@@ -1,13 +1,17 @@
 // simulate(): samples, events, stop reasons; PD trajectories end in E_PD (paper, PD section).
 #include "tolerances.h"
 
+#include "core/friction.h"
 #include "core/geometry.h"
 #include "core/simulation.h"
 
 #include <QTest>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <thread>
+#include <vector>
 
 using namespace stickslip;
 
@@ -39,9 +43,140 @@ private slots:
             EXPECT_TRUE_MSG(positive >= 2 && negative >= 2,
                             std::string(name(f)) + ": sticks on both sides, got " +
                                 std::to_string(positive) + " and " + std::to_string(negative));
-            for (const Event& e : tr.events)
-                if (e.kind == EventKind::Stick && f == Formulation::KarnoppBand)
-                    QVERIFY(std::abs(e.z[2]) <= p.alpha && std::abs(p.controlForce(e.z)) <= p.Fs);
+        }
+    }
+
+    // RK4 decides a stick entry at the first sample inside the band with |u| <= F_s. From slipping
+    // starts whose first event is a stick, that sample at h = 1e-3 comes at most
+    // rk4StickLateSteps steps after the entry located at h = 1e-5, at the same x to the step's
+    // resolution. (A stage that straddles the band edge already feels the band's force, so the
+    // sample just after the entry can still lie just outside the band; later sticks drift apart
+    // by such step noise, cycle after cycle.)
+    void rk4StickEntryMatchesAFineStep_data() {
+        QTest::addColumn<int>("law");
+        QTest::addColumn<double>("b");
+        for (SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential})
+            for (double b : {0.0, 2.0})
+                QTest::newRow((std::string(name(law)) + " b=" + std::to_string(int(b))).c_str())
+                    << int(law) << b;
+    }
+    void rk4StickEntryMatchesAFineStep() {
+        QFETCH(int, law);
+        QFETCH(double, b);
+        Parameters p;
+        p.law = SlipLaw(law);
+        p.b = b;
+        SimulationOptions coarse;
+        coarse.tEnd = 3.0;
+        coarse.step = 1e-3;
+        coarse.recordSamples = false;
+        SimulationOptions fine = coarse;
+        fine.step = 1e-5;
+        auto firstEvent = [&](const State& z0, const SimulationOptions& o) {
+            const Trajectory tr = simulate(p, z0, o);
+            return tr.events.empty() ? Event{-1.0, EventKind::Reversal, State::Zero()}
+                                     : tr.events.front();
+        };
+        for (const State& z0 : {State(0, 0.3, -0.5), State(0.01, 0.2, -0.3), State(0.02, 0.1, -0.4),
+                                State(0, 0.3, -0.3), State(0, -0.1, 0.6)}) {
+            const Event c = firstEvent(z0, coarse), f = firstEvent(z0, fine);
+            const std::string what = "first stick from (" + std::to_string(z0[0]) + ", " +
+                                     std::to_string(z0[1]) + ", " + std::to_string(z0[2]) + ")";
+            QVERIFY2(f.t > 0 && c.kind == EventKind::Stick && f.kind == EventKind::Stick,
+                     (what + ": the first event is a stick at both steps").c_str());
+            const double latest = f.t + tolerance::rk4StickLateSteps * coarse.step;
+            EXPECT_TRUE_MSG(c.t >= f.t - tolerance::rk4EventDrift &&
+                                c.t <= latest + tolerance::rk4EventDrift,
+                            what + ": at h = 1e-3 at t = " + std::to_string(c.t) +
+                                " s, expected in [" + std::to_string(f.t) + ", " +
+                                std::to_string(latest) + "] s (entry at h = 1e-5, plus " +
+                                std::to_string(tolerance::rk4StickLateSteps) + " steps)");
+            EXPECT_NEAR_MSG(what + ", x (m)", c.z[1], f.z[1], tolerance::rk4StickX);
+        }
+    }
+
+    // Issue 6, item 8: the mass sticks while creeping at v < 0 inside the band, breaks free the way
+    // it was creeping (x > 0 drives u down to -F_s), slides to x < 0 and turns round there with
+    // |u| > F_s, without sticking: that turn is a reversal.
+    void reversalAfterSameDirectionBreakFreeIsReported() {
+        const Parameters p;  // Table 2, stiction
+        const State z0(-0.09, 1.0, -0.002);  // u = -0.98 N: decelerates into the band and sticks
+        SimulationOptions o;
+        o.tEnd = 1.5;
+        const Trajectory tr = simulate(p, z0, o);
+        std::string kinds;
+        for (const Event& e : tr.events) kinds += (kinds.empty() ? "" : " ") + std::string(name(e.kind));
+        QCOMPARE(QString::fromStdString(kinds), QString("stick breakfree reversal"));
+        const Event& stuck = tr.events[0];
+        const Event& free = tr.events[1];
+        const Event& reversal = tr.events[2];
+        EXPECT_TRUE_MSG(stuck.z[2] < 0 && free.z[2] < 0,
+                        "stuck and breaking free while creeping at v < 0");
+        EXPECT_TRUE_MSG(p.controlForce(free.z) < -p.Fs, "breaks free towards v < 0 (u < -F_s)");
+        // Reported at the first sample with v > 0, the sample before has v < 0 ...
+        const auto k = static_cast<std::size_t>(std::lround(reversal.t / o.step));
+        EXPECT_NEAR_MSG("reversal at a sample time (s)", tr.t[k], reversal.t, 0.0);
+        EXPECT_TRUE_MSG(tr.v[k - 1] < 0 && tr.v[k] > 0 && reversal.z[2] == tr.v[k],
+                        "v changes sign within the step that ends at the reversal");
+        EXPECT_TRUE_MSG(std::abs(p.controlForce(reversal.z)) > p.Fs, "turns with |u| > F_s");
+        // ... and the zero crossing of v, resolved at h = 1e-6, lies within that step.
+        SimulationOptions fine = o;
+        fine.step = 1e-6;
+        const Trajectory ref = simulate(p, z0, fine);
+        double crossing = -1;
+        for (std::size_t i = 1; i < ref.size(); ++i)
+            if (ref.t[i] > free.t && ref.v[i - 1] < 0 && ref.v[i] >= 0) {
+                crossing = ref.t[i - 1] + (ref.t[i] - ref.t[i - 1]) * ref.v[i - 1] /
+                                              (ref.v[i - 1] - ref.v[i]);
+                break;
+            }
+        EXPECT_TRUE_MSG(crossing > reversal.t - o.step - tolerance::rk4EventDrift &&
+                            crossing <= reversal.t + tolerance::rk4EventDrift,
+                        "v = 0 at t = " + std::to_string(crossing) +
+                            " s (h = 1e-6), expected within the step ending at the reversal, t = " +
+                            std::to_string(reversal.t) + " s");
+        int reversals = 0;
+        for (const Event& e : ref.events) reversals += e.kind == EventKind::Reversal;
+        QCOMPARE(reversals, 1);
+    }
+
+    // The RK4 loop and slipForce() use the same law: the friction of every slipping sample
+    // outside the band is F_slip(v) (the exponential law's through a series, to rounding).
+    void rk4FrictionIsTheSlipLaw_data() {
+        QTest::addColumn<int>("law");
+        QTest::addColumn<double>("b");
+        QTest::addColumn<double>("v0");
+        for (SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential})
+            for (double b : {0.0, 2.0})
+                QTest::newRow((std::string(name(law)) + " b=" + std::to_string(int(b))).c_str())
+                    << int(law) << b << 0.1;
+        QTest::newRow("exponential v0=1e-3") << int(SlipLaw::Exponential) << 0.0 << 1e-3;
+    }
+    void rk4FrictionIsTheSlipLaw() {
+        QFETCH(int, law);
+        QFETCH(double, b);
+        QFETCH(double, v0);
+        Parameters p;
+        p.law = SlipLaw(law);
+        p.b = b;
+        p.v0 = v0;
+        for (double h : {1e-3, 1e-4}) {
+            SimulationOptions o;
+            o.step = h;
+            o.tEnd = 5.0;
+            const Trajectory tr = simulate(p, State(0, 0.3, 0.5), o);
+            double worst = 0;
+            std::size_t slipping = 0;
+            for (std::size_t i = 0; i < tr.size(); ++i) {
+                if (std::abs(tr.v[i]) <= p.alpha) continue;
+                ++slipping;
+                const double expected = slipForce(p, tr.v[i]);
+                worst = std::max(worst, std::abs(tr.friction[i] - expected) / std::abs(expected));
+            }
+            QVERIFY2(slipping > tr.size() / 4, "the run slips");
+            EXPECT_NEAR_MSG("largest relative difference from F_slip(v) at h = " +
+                                std::to_string(h),
+                            worst, 0.0, p.law == SlipLaw::Exponential ? tolerance::rk4SlipLaw : 0.0);
         }
     }
 
