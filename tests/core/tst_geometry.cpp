@@ -5,6 +5,7 @@
 #include "core/friction.h"
 #include "core/geometry.h"
 #include "core/linear_analysis.h"
+#include "core/simulation.h"
 
 #include <QTest>
 
@@ -87,9 +88,87 @@ private slots:
         QCOMPARE(classify(p, State(-0.02, -0.3, 0.0)), Region::P); // P1
         QCOMPARE(classify(p, State(0.0, 0.0, 0.1)), Region::P);
         QCOMPARE(classify(p, State(0.0, 0.0, -0.1)), Region::N);
-        EXPECT_NEAR_MSG("t_sf from S1 (s)", breakFreeTime(p, State(0.0, 0.2, 0.0)),
-                        (0.04 - 0.02) / 0.2, 1e-15);
         QVERIFY(std::isinf(breakFreeTime(p, State(0.01, 0.0, 0.0))));
+    }
+
+    // t_sf against the engines: the ideal stick phase ends (BreakFree) at t_sf, where |u| = F_s;
+    // RK4 on the Karnopp band, started at v = 0 (held exactly while stuck), breaks free in the
+    // step that contains t_sf. Neither reads breakFreeTime() to decide when.
+    void breakFreeTimeEndsTheSimulatedStick_data() {
+        QTest::addColumn<double>("y0");
+        QTest::addColumn<double>("x0");
+        QTest::newRow("S1, low in the band") << -0.05 << 0.2;
+        QTest::newRow("S1, near its edge") << 0.035 << 0.03;
+        QTest::newRow("S2, high in the band") << 0.05 << -0.25;
+        QTest::newRow("S2, centre line") << 0.01 << -0.1;
+    }
+    void breakFreeTimeEndsTheSimulatedStick() {
+        QFETCH(double, y0);
+        QFETCH(double, x0);
+        Parameters p;
+        const State z0(y0, x0, 0.0);
+        QCOMPARE(classify(p, z0), x0 > 0 ? Region::S1 : Region::S2);
+        const double tsf = breakFreeTime(p, z0);
+        QVERIFY2(tsf > 0 && tsf < 2.0, "breaks free within the run");
+
+        p.formulation = Formulation::Ideal;
+        SimulationOptions o;
+        o.tEnd = tsf + 0.1;
+        const Trajectory ideal = simulate(p, z0, o);
+        QVERIFY2(!ideal.events.empty(), "the ideal run breaks free");
+        const Event& e = ideal.events.front();
+        QCOMPARE(QString::fromStdString(std::string(name(e.kind))), QString("breakfree"));
+        EXPECT_NEAR_MSG("ideal break-free time (s)", e.t, tsf, tolerance::closedForm);
+        EXPECT_NEAR_MSG("|u| at the ideal break-free (N)", std::abs(p.controlForce(e.z)), p.Fs,
+                        tolerance::closedForm * p.Ki * std::abs(x0));
+        EXPECT_NEAR_MSG("y at the ideal break-free (m s)", e.z[0], y0 + x0 * tsf,
+                        tolerance::closedForm);
+
+        p.formulation = Formulation::KarnoppBand;
+        o.integrator = Integrator::RK4;
+        o.step = 1e-5;
+        const Trajectory rk4 = simulate(p, z0, o);
+        QVERIFY2(!rk4.events.empty(), "the RK4 run breaks free");
+        const Event& r = rk4.events.front();
+        QCOMPARE(QString::fromStdString(std::string(name(r.kind))), QString("breakfree"));
+        EXPECT_TRUE_MSG(r.t - o.step < tsf + tolerance::closedForm &&
+                            tsf <= r.t + tolerance::closedForm,
+                        "RK4 (h = 1e-5) breaks free at t = " + std::to_string(r.t) +
+                            " s, expected the step that contains t_sf = " + std::to_string(tsf) +
+                            " s");
+    }
+
+    // Eq. (7) continued past v = 0: positive(v) for v < 0 is F(0) + F'(0+) v, finite however small
+    // v_0 is, and meets the law's branch with its value and slope at 0.
+    void slipLawContinuesLinearlyBelowZero_data() {
+        QTest::addColumn<int>("law");
+        QTest::addColumn<double>("v0");
+        QTest::newRow("coulomb") << int(SlipLaw::Coulomb) << 0.1;
+        QTest::newRow("stiction") << int(SlipLaw::Stiction) << 0.1;
+        QTest::newRow("exponential v0=0.1") << int(SlipLaw::Exponential) << 0.1;
+        QTest::newRow("exponential v0=1e-5") << int(SlipLaw::Exponential) << 1e-5;
+    }
+    void slipLawContinuesLinearlyBelowZero() {
+        QFETCH(int, law);
+        QFETCH(double, v0);
+        Parameters p;
+        p.law = SlipLaw(law);
+        p.b = 1.5;
+        p.v0 = v0;
+        const double F0 = slipForcePositive(p, 0.0);
+        const double eps = 1e-6 * v0;  // one-sided difference: F'(0+) to ~1e-6 relative
+        const double slope = (slipForcePositive(p, eps) - F0) / eps;
+        const double expectedSlope =
+            p.law == SlipLaw::Exponential ? p.b - (p.Fs - p.Fk) / p.v0 : p.b;
+        EXPECT_NEAR_MSG("F'(0+) (N s/m)", slope, expectedSlope, 1e-5 * std::abs(expectedSlope));
+        for (double v : {-1e-3, -0.5, -10.0, -1e3}) {
+            const double F = slipForcePositive(p, v);
+            EXPECT_TRUE_MSG(std::isfinite(F), "F(" + std::to_string(v) + ") is finite");
+            EXPECT_NEAR_MSG("F(" + std::to_string(v) + ") on the tangent at 0 (N)", F,
+                            F0 + expectedSlope * v, 1e-12 * (std::abs(F0) + std::abs(expectedSlope * v)));
+        }
+        // The odd extension is unchanged: slipForce(-v) = -F(v) for v > 0.
+        EXPECT_NEAR_MSG("F_slip(-0.2) (N)", slipForce(p, -0.2), -slipForcePositive(p, 0.2), 0);
     }
 
     void routhHurwitz_data() {
