@@ -33,16 +33,43 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 list(PREPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
+# ---- options -------------------------------------------------------------------
+# STICKSLIP_GUI=OFF builds the core, the command line and their tests only (no ui/, no
+# stickslip-explorer, no GUI tests): no Qt Widgets and no Qwt needed.
+option(STICKSLIP_GUI "Build the explorer, its views and their tests (Qt Widgets, Qwt)" ON)
+# Warnings are errors for the project's own targets (those linking stickslip_warnings below);
+# Qt, Qwt and Eigen headers come in as SYSTEM includes of their imported targets.
+option(STICKSLIP_WERROR "Treat compiler warnings as errors in the project's own code" OFF)
+# AddressSanitizer + UndefinedBehaviorSanitizer for everything built here; the first undefined
+# behaviour ends the process (no recovery). Used by .ci/run in its own build folder.
+option(STICKSLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(STICKSLIP_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "STICKSLIP_SANITIZE needs GCC or Clang")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  message(STATUS "AddressSanitizer + UndefinedBehaviorSanitizer: on")
+endif()
+
 # ---- dependencies -------------------------------------------------------------
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test)
+if(STICKSLIP_GUI)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test)
+else()
+  find_package(Qt6 REQUIRED COMPONENTS Core Test)
+endif()
 qt_standard_project_setup()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# Qwt for Qt 6: pass -DQWT_ROOT=<prefix> (scripts/build.sh does, with the
-# prefix printed by scripts/install-deps.sh); see cmake/FindQwt.cmake.
-find_package(Qwt REQUIRED)
-message(STATUS "Qwt ${Qwt_VERSION}: ${Qwt_LIBRARY} (headers in ${Qwt_INCLUDE_DIR})")
+if(STICKSLIP_GUI)
+  # Qwt for Qt 6: pass -DQWT_ROOT=<prefix> (scripts/build.sh does, with the
+  # prefix printed by scripts/install-deps.sh); see cmake/FindQwt.cmake.
+  find_package(Qwt REQUIRED)
+  message(STATUS "Qwt ${Qwt_VERSION}: ${Qwt_LIBRARY} (headers in ${Qwt_INCLUDE_DIR})")
+endif()
 
 option(STICKSLIP_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
 if(STICKSLIP_BENCHMARKS)
@@ -70,6 +97,11 @@ add_library(stickslip::warnings ALIAS stickslip_warnings)
 target_compile_options(stickslip_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic>
   $<$<CXX_COMPILER_ID:MSVC>:/W4>)
+if(STICKSLIP_WERROR)
+  target_compile_options(stickslip_warnings INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Werror>
+    $<$<CXX_COMPILER_ID:MSVC>:/WX>)
+endif()
 
 function(stickslip_enable_warnings)
   foreach(_target IN LISTS ARGN)
@@ -84,7 +116,7 @@ enable_testing()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
   add_subdirectory(core)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+if(STICKSLIP_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
@@ -95,7 +127,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
 endif()
 
 # Qwt smoke test (owned by the build infrastructure, added from here).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/qwt_smoke/CMakeLists.txt AND NOT TARGET tst_qwtsmoke)
+if(STICKSLIP_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/qwt_smoke/CMakeLists.txt
+   AND NOT TARGET tst_qwtsmoke)
   add_subdirectory(tests/qwt_smoke)
 endif()
 

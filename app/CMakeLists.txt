@@ -1,4 +1,7 @@
 foreach(dir stickslip explorer)
+  if(dir STREQUAL "explorer" AND NOT STICKSLIP_GUI)
+    continue()  # the window needs ui/ (STICKSLIP_GUI=OFF builds the command line only)
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,6 +1,6 @@
 # QtTest suites for the core library (no GUI).
 foreach(name tst_papertables tst_formulations tst_geometry tst_simulation)
-  add_executable(${name} ${name}.cpp tolerances.h)
+  add_executable(${name} ${name}.cpp tolerances.h test_scale.h)
   target_link_libraries(${name} PRIVATE stickslip_core Qt6::Test stickslip_warnings)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()

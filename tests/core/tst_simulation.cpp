@@ -1,4 +1,5 @@
 // simulate(): samples, events, stop reasons; PD trajectories end in E_PD (paper, PD section).
+#include "test_scale.h"
 #include "tolerances.h"
 
 #include "core/friction.h"
@@ -8,8 +9,10 @@
 #include <QTest>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -122,14 +125,14 @@ private slots:
         // ... and the zero crossing of v, resolved at h = 1e-6, lies within that step.
         SimulationOptions fine = o;
         fine.step = 1e-6;
-        const Trajectory ref = simulate(p, z0, fine);
-        double crossing = -1;
-        for (std::size_t i = 1; i < ref.size(); ++i)
-            if (ref.t[i] > free.t && ref.v[i - 1] < 0 && ref.v[i] >= 0) {
-                crossing = ref.t[i - 1] + (ref.t[i] - ref.t[i - 1]) * ref.v[i - 1] /
-                                              (ref.v[i - 1] - ref.v[i]);
-                break;
-            }
+        double crossing = -1, tPrev = 0, vPrev = 0;
+        auto findCrossing = [&](double t, const State& z, double, double, Mode) {
+            if (crossing < 0 && t > free.t && vPrev < 0 && z[2] >= 0)
+                crossing = tPrev + (t - tPrev) * vPrev / (vPrev - z[2]);
+            tPrev = t;
+            vPrev = z[2];
+        };
+        const Trajectory ref = simulate(p, z0, fine, {}, {}, findCrossing);
         EXPECT_TRUE_MSG(crossing > reversal.t - o.step - tolerance::rk4EventDrift &&
                             crossing <= reversal.t + tolerance::rk4EventDrift,
                         "v = 0 at t = " + std::to_string(crossing) +
@@ -138,6 +141,95 @@ private slots:
         int reversals = 0;
         for (const Event& e : ref.events) reversals += e.kind == EventKind::Reversal;
         QCOMPARE(reversals, 1);
+    }
+
+    // The event rule of the RK4 path (core/rk4_karnopp.h), recomputed from the samples, from a
+    // seeded spread of general states (v != 0, inside and outside the band, both sides) for
+    // each law and b in {0, 2, 20}: the same events at the same samples, and every sample's mode
+    // the Karnopp band's for its v and u.
+    void rk4EventsFollowTheDirectionRule() {
+        std::mt19937_64 random(20240601);
+        auto uniform = [&](double lo, double hi) {
+            return lo + (hi - lo) * static_cast<double>(random() >> 11) * 0x1p-53;
+        };
+        const int n = testscale::count(300, 12);
+        int reversals = 0, sameDirectionBreakFrees = 0;
+        for (int i = 0; i < n; ++i) {
+            Parameters p;
+            p.law = SlipLaw(i % 3);
+            p.b = std::array<double, 3>{0.0, 2.0, 20.0}[(i / 3) % 3];
+            const double v = i % 4 == 0 ? uniform(-p.alpha, p.alpha) : uniform(-1.0, 1.0);
+            const State z0(uniform(-0.1, 0.1), uniform(-0.6, 0.6), v);
+            SimulationOptions o;
+            o.tEnd = 3.0;
+            const Trajectory tr = simulate(p, z0, o);
+            const std::string from = std::string(name(p.law)) + " b=" + std::to_string(p.b) +
+                                     " from (" + std::to_string(z0[0]) + ", " +
+                                     std::to_string(z0[1]) + ", " + std::to_string(z0[2]) + ")";
+            QCOMPARE(tr.size(), std::size_t(tr.steps + 1));
+            std::vector<std::pair<std::size_t, EventKind>> expected;
+            int sign = tr.v[0] > 0 ? 1 : (tr.v[0] < 0 ? -1 : 0);
+            auto direction = [](Mode m) {
+                return m == Mode::SlipPositive ? 1 : (m == Mode::SlipNegative ? -1 : 0);
+            };
+            int dir = direction(tr.mode[0]);
+            for (std::size_t k = 0; k < tr.size(); ++k) {
+                const double vk = tr.v[k], uk = tr.u[k];
+                EXPECT_TRUE_MSG(std::isfinite(vk) && std::isfinite(uk) && std::isfinite(tr.friction[k]),
+                                from + ": finite samples");
+                EXPECT_NEAR_MSG(from + ": u of the sample (N)", uk, p.controlForce(tr.state(k)), 0.0);
+                const Mode mode = vk > p.alpha    ? Mode::SlipPositive
+                                  : vk < -p.alpha ? Mode::SlipNegative
+                                  : std::abs(uk) <= p.Fs ? Mode::Stick
+                                  : uk > 0 ? Mode::SlipPositive : Mode::SlipNegative;
+                EXPECT_TRUE_MSG(tr.mode[k] == mode, from + ": the Karnopp mode at t = " +
+                                                        std::to_string(tr.t[k]));
+                if (k == 0) continue;
+                const Mode before = tr.mode[k - 1];
+                if (mode == Mode::Stick && before != Mode::Stick) {
+                    expected.push_back({k, EventKind::Stick});
+                    dir = 0;
+                } else if (mode != Mode::Stick && before == Mode::Stick) {
+                    expected.push_back({k, EventKind::BreakFree});
+                    dir = direction(mode);
+                    sameDirectionBreakFrees += dir * vk > 0;
+                }
+                const int s = vk > 0 ? 1 : (vk < 0 ? -1 : 0);
+                if (s != 0 && s != sign) {
+                    if (mode != Mode::Stick) {
+                        if (dir == -s) expected.push_back({k, EventKind::Reversal});
+                        dir = s;
+                    }
+                    sign = s;
+                }
+            }
+            auto list = [&](auto&& kindAt, std::size_t count) {
+                std::string out;
+                for (std::size_t j = 0; j < count; ++j) out += " " + std::string(name(kindAt(j)));
+                return out;
+            };
+            EXPECT_TRUE_MSG(tr.events.size() == expected.size(),
+                            from + ": events" +
+                                list([&](std::size_t j) { return tr.events[j].kind; }, tr.events.size()) +
+                                ", expected" +
+                                list([&](std::size_t j) { return expected[j].second; }, expected.size()));
+            for (std::size_t j = 0; j < expected.size(); ++j) {
+                const Event& e = tr.events[j];
+                const std::size_t k = expected[j].first;
+                EXPECT_TRUE_MSG(e.kind == expected[j].second && e.t == tr.t[k] &&
+                                    e.z == tr.state(k),
+                                from + ": event " + std::to_string(j + 1) + " is " +
+                                    std::string(name(expected[j].second)) + " at t = " +
+                                    std::to_string(tr.t[k]) + ", got " +
+                                    std::string(name(e.kind)) + " at t = " + std::to_string(e.t));
+                reversals += e.kind == EventKind::Reversal;
+            }
+        }
+        // The spread covers what the rule is about.
+        EXPECT_TRUE_MSG(reversals > 0 && sameDirectionBreakFrees > 0,
+                        "the states include reversals (" + std::to_string(reversals) +
+                            ") and break-frees the way the mass creeps (" +
+                            std::to_string(sameDirectionBreakFrees) + ")");
     }
 
     // The RK4 loop and slipForce() use the same law: the friction of every slipping sample

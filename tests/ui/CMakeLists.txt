@@ -1,5 +1,9 @@
 # UI tests: the model, worker, panels and window (tst_explorer), the stickslip-explorer executable
 # (tst_explorer_cli), and a benchmark that is built but not run by ctest (bench_redraw).
+if(NOT STICKSLIP_GUI)
+  return()
+endif()
+
 add_executable(tst_explorer tst_explorer.cpp)
 target_link_libraries(tst_explorer PRIVATE stickslip_ui Qt6::Test)
 if(TARGET stickslip_warnings)
@@ -27,4 +31,4 @@ endif()
 
 # Not in ctest: timings depend on the machine. Run bin/bench_redraw (offscreen or under xvfb).
 add_executable(bench_redraw bench_redraw.cpp)
-target_link_libraries(bench_redraw PRIVATE stickslip_ui Qt6::Test)
+target_link_libraries(bench_redraw PRIVATE stickslip_ui Qt6::Test stickslip_warnings)

@@ -1,5 +1,9 @@
 # The Qwt views (ui/views) and export (ui/export): rendering, export formats and failures, and
 # click-to-launch, offscreen.
+if(NOT STICKSLIP_GUI)
+  return()
+endif()
+
 add_executable(tst_views tst_views.cpp viewscenes.h)
 target_link_libraries(tst_views PRIVATE stickslip_ui Qt6::Test Qt6::Svg)
 if(TARGET stickslip_warnings)
@@ -11,9 +15,9 @@ set_tests_properties(tst_views PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen 
 # Not a test: exports every view of the PD and PID scenes to PNG for looking at them by eye
 # (views_gallery <output dir> [width height]).
 add_executable(views_gallery views_gallery.cpp viewscenes.h)
-target_link_libraries(views_gallery PRIVATE stickslip_ui)
+target_link_libraries(views_gallery PRIVATE stickslip_ui stickslip_warnings)
 
 # Not a test: the paint cost of every view for the Table 2 PID scene at the default dock size
 # (bench_views_paint [runs [width height]]).
 add_executable(bench_views_paint bench_views_paint.cpp)
-target_link_libraries(bench_views_paint PRIVATE stickslip_ui)
+target_link_libraries(bench_views_paint PRIVATE stickslip_ui stickslip_warnings)
