@@ -9,11 +9,11 @@ using namespace stickslip;
 
 namespace {
 
-void karnoppRK4(benchmark::State& state, SlipLaw law, bool record) {
+void karnoppRK4(benchmark::State& state, SlipLaw law, bool record, double step = 1e-4) {
     Parameters p;
     p.law = law;
     SimulationOptions o;
-    o.step = 1e-4;
+    o.step = step;
     o.tEnd = 20.0;
     o.recordSamples = record;
     long steps = 0;
@@ -46,6 +46,8 @@ BENCHMARK_CAPTURE(karnoppRK4, stiction_events_only, SlipLaw::Stiction, false)->U
 BENCHMARK_CAPTURE(karnoppRK4, stiction_with_samples, SlipLaw::Stiction, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(karnoppRK4, coulomb_events_only, SlipLaw::Coulomb, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(karnoppRK4, exponential_events_only, SlipLaw::Exponential, false)->Unit(benchmark::kMillisecond);
+// The paper's step: larger stage increments, so the exponential's series gives way to exp() more often.
+BENCHMARK_CAPTURE(karnoppRK4, exponential_events_only_h1e-3, SlipLaw::Exponential, false, 1e-3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(map36, karnopp_rk4_h1e-4, Formulation::KarnoppBand, Integrator::RK4, 1e-4, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(map36, karnopp_rk4_h1e-4_with_map_fixed_points, Formulation::KarnoppBand, Integrator::RK4, 1e-4, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(map36, karnopp_rk4_h1e-3, Formulation::KarnoppBand, Integrator::RK4, 1e-3, false)->Unit(benchmark::kMillisecond);
