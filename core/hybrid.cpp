@@ -11,27 +11,43 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 namespace stickslip::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-enum class HMode { Stick, SlipPos, SlipNeg, BandStuck, BandPos, BandNeg };
+// Ideal: Stick, SlipPos, SlipNeg. Karnopp band: SlipPos/SlipNeg outside the band (|v| > alpha),
+// BandStuck (|v| <= alpha, |u| <= F_s: F_d = u, v held), BandPos/BandNeg (inside the band driven
+// through it by |u| > F_s: F_d = ±F_s), EdgePos/EdgeNeg (sliding motion on v = ±alpha when
+// F_s < ±u < F_slip(alpha): the flow points into the band from outside and out of it from
+// inside, so the Filippov solution stays on the edge with v' = 0 and F_d = u).
+enum class HMode { Stick, SlipPos, SlipNeg, BandStuck, BandPos, BandNeg, EdgePos, EdgeNeg };
+constexpr int kModes = 8;
 
 Mode publicMode(HMode m) {
     switch (m) {
     case HMode::Stick:
     case HMode::BandStuck: return Mode::Stick;
     case HMode::SlipPos:
-    case HMode::BandPos: return Mode::SlipPositive;
+    case HMode::BandPos:
+    case HMode::EdgePos: return Mode::SlipPositive;
     case HMode::SlipNeg:
-    case HMode::BandNeg: return Mode::SlipNegative;
+    case HMode::BandNeg:
+    case HMode::EdgeNeg: return Mode::SlipNegative;
     }
     return Mode::Stick;
 }
 
-enum class GuardId { SlipEnd, EnterBand, BreakPos, BreakNeg, LeaveBand, Restick, ZeroCross };
+// Modes in which v is held constant (v' = 0).
+bool holdsVelocity(HMode m) {
+    return m == HMode::Stick || m == HMode::BandStuck || m == HMode::EdgePos || m == HMode::EdgeNeg;
+}
+
+int sign(double s) { return s > 0 ? 1 : (s < 0 ? -1 : 0); }
+
+enum class GuardId { SlipEnd, EnterBand, BreakPos, BreakNeg, LeaveBand, Restick, ZeroCross, LeaveEdge };
 
 // g(z) = w·z + w0; the guard fires when g crosses zero in `direction` (+1 rising, -1 falling).
 struct Guard {
@@ -45,7 +61,9 @@ struct Guard {
 // The switched system: one smooth ODE per mode.
 class System {
 public:
-    explicit System(const Parameters& p) : p_(p), wu_(-p.integralGain(), -p.Kp, -p.Kd) {}
+    explicit System(const Parameters& p)
+        : p_(p), wu_(-p.integralGain(), -p.Kp, -p.Kd),
+          fEdge_(p.formulation == Formulation::KarnoppBand ? slipForcePositive(p, p.alpha) : p.Fs) {}
 
     const Parameters& parameters() const { return p_; }
     double u(const State& z) const { return wu_.dot(z); }
@@ -58,14 +76,37 @@ public:
         case HMode::SlipNeg: return -slipForcePositive(p_, -z[2]);
         case HMode::BandPos: return p_.Fs;
         case HMode::BandNeg: return -p_.Fs;
+        case HMode::EdgePos:
+        case HMode::EdgeNeg: return u(z);  // sliding on |v| = alpha: F_d balances u
         }
         return 0.0;
     }
 
     State rhs(HMode m, const State& z) const {
         if (m == HMode::Stick) return State(z[1], 0.0, 0.0);
-        if (m == HMode::BandStuck) return State(z[1], z[2], 0.0);
-        return State(z[1], z[2], (u(z) - friction(m, z)) / p_.m);
+        if (holdsVelocity(m)) return State(z[1], z[2], 0.0);
+        return State(z[1], z[2], (u(z) - friction(m, z)) / p_.m);  // eq. (2)
+    }
+
+    // F_slip(alpha) on the positive side: the friction just outside the band.
+    double edgeFriction() const { return fEdge_; }
+
+    // At v = dir·alpha with dir·u > F_s: slipping outside the band when u overcomes F_slip(alpha),
+    // otherwise the sliding motion on the edge.
+    HMode slipOrEdge(int dir, double uz) const {
+        const bool slides = dir * uz < fEdge_;
+        if (dir > 0) return slides ? HMode::EdgePos : HMode::SlipPos;
+        return slides ? HMode::EdgeNeg : HMode::SlipNeg;
+    }
+
+    // The step bound of a mode at z: the exponential law's slope F'(v) = -(F_s - F_k)/v0 e^{-|v|/v0}
+    // acts as a (negative) damping of rate |F'|/m while slipping; a step keeps 0.1 of its time scale.
+    double slopeStepBound(HMode m, const State& z) const {
+        if (p_.law != SlipLaw::Exponential || holdsVelocity(m) || m == HMode::BandPos ||
+            m == HMode::BandNeg)
+            return kInf;
+        const double slope = (p_.Fs - p_.Fk) / p_.v0 * std::exp(-std::abs(z[2]) / p_.v0);
+        return slope > 0 ? 0.1 * p_.m / slope : kInf;
     }
 
     // z' = A z + c for the piecewise-linear laws (Coulomb, stiction).
@@ -79,6 +120,8 @@ public:
             A(0, 1) = 1.0;
             break;
         case HMode::BandStuck:
+        case HMode::EdgePos:
+        case HMode::EdgeNeg:
             A.row(2).setZero();
             break;
         case HMode::SlipPos:
@@ -127,6 +170,14 @@ public:
             out[1] = {wu_, Fs, +1, GuardId::Restick};
             out[2] = {ev, 0.0, -1, GuardId::ZeroCross};
             return 3;
+        case HMode::EdgePos:
+            out[0] = {wu_, -fEdge_, +1, GuardId::LeaveEdge};  // u reaches F_slip(alpha)
+            out[1] = {wu_, -Fs, -1, GuardId::Restick};        // u falls back to F_s
+            return 2;
+        case HMode::EdgeNeg:
+            out[0] = {wu_, fEdge_, -1, GuardId::LeaveEdge};
+            out[1] = {wu_, Fs, +1, GuardId::Restick};
+            return 2;
         }
         return 0;
     }
@@ -142,25 +193,32 @@ public:
         }
         if (v > p_.alpha) return HMode::SlipPos;
         if (v < -p_.alpha) return HMode::SlipNeg;
-        if (uz > p_.Fs) return HMode::BandPos;
-        if (uz < -p_.Fs) return HMode::BandNeg;
-        return HMode::BandStuck;
+        if (std::abs(uz) <= p_.Fs) return HMode::BandStuck;
+        const int dir = sign(uz);
+        if (v == dir * p_.alpha) return slipOrEdge(dir, uz);
+        return dir > 0 ? HMode::BandPos : HMode::BandNeg;
     }
 
 private:
     const Parameters& p_;
     Eigen::Vector3d wu_;
+    double fEdge_;
 };
+
+enum class StepStatus { Ok, Underflow, NonFinite };
 
 // A propagator advances one mode's smooth ODE and offers its continuous solution on the last step.
 class Propagator {
 public:
     virtual ~Propagator() = default;
     virtual void start(HMode mode, double t, const State& z) = 0;
-    virtual void step(double tMax) = 0;  // one step from t0() to t1() <= tMax
+    // One step from t0() to t1() <= tMax, no longer than hMax.
+    virtual StepStatus step(double tMax, double hMax) = 0;
     virtual State at(double t) const = 0;  // t in [t0(), t1()]
+    virtual State f1() const = 0;          // the mode's right-hand side at z1()
     double t0() const { return t0_; }
     double t1() const { return t1_; }
+    const State& z0() const { return z0_; }
     const State& z1() const { return z1_; }
     long steps = 0;
 
@@ -188,7 +246,7 @@ public:
         h_ = std::min(h_, hMax_);
     }
 
-    void step(double tMax) override {
+    StepStatus step(double tMax, double hMaxHere) override {
         static constexpr double a21 = 1.0 / 5, a31 = 3.0 / 40, a32 = 9.0 / 40, a41 = 44.0 / 45,
                                 a42 = -56.0 / 15, a43 = 32.0 / 9, a51 = 19372.0 / 6561,
                                 a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729,
@@ -206,7 +264,7 @@ public:
         t0_ = t1_;
         z0_ = z1_;
         for (int attempt = 0;; ++attempt) {
-            double h = std::min(h_, tMax - t0_);
+            double h = std::min({h_, hMaxHere, tMax - t0_});
             const bool last = h >= tMax - t0_;
             if (last) h = tMax - t0_;
             const State& y = z0_;
@@ -222,7 +280,16 @@ public:
             const Eigen::Array3d sc = atol_ + rtol_ * y.array().abs().max(y1.array().abs());
             const double err = std::sqrt((e.array() / sc).square().mean());
             ++steps;
-            if (err <= 1.0 || h <= 1e-14 * std::max(1.0, std::abs(t0_)) || attempt > 60) {
+            const bool tiny = h <= 1e-14 * std::max(1.0, std::abs(t0_));
+            if (!std::isfinite(err) || !y1.allFinite() || !k7.allFinite()) {
+                // A stage left the domain where the law is finite: retry shorter, and give up
+                // with its own stop reason rather than accept a non-finite state.
+                if (tiny || attempt > 60) return StepStatus::NonFinite;
+                h_ = 0.1 * h;
+                continue;
+            }
+            if (err > 1.0 && (tiny || attempt > 60)) return StepStatus::Underflow;
+            if (err <= 1.0) {
                 // Accepted: prepare the dense output.
                 r1_ = y;
                 r2_ = y1 - y;
@@ -236,7 +303,7 @@ public:
                 const double factor =
                     err == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0);
                 if (!last || factor < 1.0) h_ = std::min(hMax_, h * factor);
-                return;
+                return StepStatus::Ok;
             }
             h_ = h * std::clamp(0.9 * std::pow(err, -0.2), 0.1, 1.0);
         }
@@ -244,9 +311,12 @@ public:
 
     State at(double t) const override {
         if (t >= t1_) return z1_;
+        if (t <= t0_) return z0_;
         const double s = (t - t0_) / hLast_, s1 = 1.0 - s;
         return r1_ + s * (r2_ + s1 * (r3_ + s * (r4_ + s1 * r5_)));
     }
+
+    State f1() const override { return k1_; }  // FSAL: k7 of the accepted step
 
 private:
     const System& sys_;
@@ -263,6 +333,8 @@ class ExactAffine final : public Propagator {
 public:
     ExactAffine(const System& sys, double preferredStep) : sys_(sys), dt_(preferredStep) {}
 
+    State f1() const override { return A_ * z1_ + c_; }
+
     void start(HMode mode, double t, const State& z) override {
         mode_ = mode;
         Cache& c = cache_[static_cast<int>(mode)];
@@ -277,21 +349,26 @@ public:
             c.ready = true;
         }
         M_ = &c;
+        A_ = c.M.topLeftCorner<3, 3>();
+        c_ = c.M.topRightCorner<3, 1>();
+        holdV_ = holdsVelocity(mode);
         t0_ = t1_ = t;
         z0_ = z1_ = z;
     }
 
-    void step(double tMax) override {
+    StepStatus step(double tMax, double hMaxHere) override {
         t0_ = t1_;
         z0_ = z1_;
-        const double h = std::min(dt_, tMax - t0_);
+        const double h = std::min({dt_, hMaxHere, tMax - t0_});
         Eigen::Vector4d a;
         a << z0_, 1.0;
         const Eigen::Matrix4d phi = std::abs(h - dt_) <= 1e-15 * dt_ ? M_->phi
                                                                      : Eigen::Matrix4d((M_->M * h).exp());
         z1_ = (phi * a).head<3>();
+        if (holdV_) z1_[2] = z0_[2];  // v' = 0 exactly, whatever the rounding of exp(M h)
         t1_ = h >= tMax - t0_ ? tMax : t0_ + h;
         ++steps;
+        return z1_.allFinite() ? StepStatus::Ok : StepStatus::NonFinite;
     }
 
     State at(double t) const override {
@@ -299,7 +376,9 @@ public:
         if (t >= t1_) return z1_;
         Eigen::Vector4d a;
         a << z0_, 1.0;
-        return (Eigen::Matrix4d((M_->M * (t - t0_)).exp()) * a).head<3>();
+        State z = (Eigen::Matrix4d((M_->M * (t - t0_)).exp()) * a).head<3>();
+        if (holdV_) z[2] = z0_[2];
+        return z;
     }
 
 private:
@@ -310,8 +389,11 @@ private:
     const System& sys_;
     double dt_;
     HMode mode_ = HMode::SlipPos;
-    std::array<Cache, 6> cache_;
+    std::array<Cache, kModes> cache_;
     const Cache* M_ = nullptr;
+    Eigen::Matrix3d A_ = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d c_ = Eigen::Vector3d::Zero();
+    bool holdV_ = false;
 };
 
 // Locates the crossing of g on [a, b] (g(a) on the pre-crossing side, g(b) at or past zero) by
@@ -336,14 +418,27 @@ double locate(const Guard& g, HMode mode, const System& sys, const Propagator& p
     return b;
 }
 
+// The extremum of direction·g on [a, b] where its rate falls from > 0 at a to < 0 at b (the guard
+// approaches its crossing, then turns back inside the step): bisection on the rate along the
+// propagator's continuous solution.
+double extremumTime(const Guard& g, HMode mode, const System& sys, const Propagator& prop, double a,
+                    double b) {
+    for (int i = 0; i < 60 && b - a > 4e-16 * std::max(1.0, std::abs(b)); ++i) {
+        const double mid = 0.5 * (a + b);
+        const double rate = g.direction * g.w.dot(sys.rhs(mode, prop.at(mid)));
+        if (rate > 0) a = mid; else b = mid;
+    }
+    return 0.5 * (a + b);
+}
+
 class Engine {
 public:
     Engine(const Parameters& p, const SimulationOptions& o, Integrator integrator,
            const CancelToken& cancel, const EventObserver& observer, const SampleSink& sink)
         : p_(p), o_(o), sys_(p), cancel_(cancel), observer_(observer), sink_(sink) {
         tr_.integrator = integrator;
-        // Guards are only checked at step ends: keep steps short against the fastest dynamics
-        // so that no crossing and re-crossing fits inside one step.
+        // Keep steps short against the fastest linear dynamics, so that the dense output follows
+        // each guard closely enough for the extremum test of integrateMode to see a tangency.
         const Eigen::Matrix3d A = closedLoopMatrix(p, true);
         const double rho = A.eigenvalues().cwiseAbs().maxCoeff();
         double hMax = rho > 0 ? 0.1 / rho : 1.0;
@@ -361,7 +456,7 @@ public:
         double t = 0.0;
         State z = z0;
         HMode mode = sys_.initialMode(z);
-        stuckSinceSign_ = publicMode(mode) == Mode::Stick;
+        dir_ = initialDirection(mode, z);
         sample(t, z, mode);
         nextSample_ = 1;
         bool running = true;
@@ -373,22 +468,30 @@ public:
             }
             running = integrateMode(t, z, mode);
         }
-        if (lastSample_ < t) sample(t, z, mode);
+        if (lastSample_ < t && z.allFinite()) sample(t, z, mode);
         tr_.steps = prop_->steps;
+        tr_.tStop = t;
         return std::move(tr_);
     }
 
 private:
+    // The direction of the current motion phase: +1 or -1 while moving, 0 while stuck. A reversal
+    // is a sign change of v while the phase moves the other way (it never stuck in between).
+    int initialDirection(HMode mode, const State& z) const {
+        switch (publicMode(mode)) {
+        case Mode::Stick: return 0;
+        case Mode::SlipPositive: return +1;
+        case Mode::SlipNegative: return -1;
+        }
+        return sign(z[2]);
+    }
+
     double sampleTime(long k) const { return std::min(o_.tEnd, k * o_.step); }
 
     void sample(double t, const State& z, HMode m) {
         if (!o_.recordSamples) return;
-        if (sink_) {
-            sink_(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
-            lastSample_ = t;
-            return;
-        }
-        tr_.append(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
+        if (sink_) sink_(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
+        else tr_.append(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
         lastSample_ = t;
     }
 
@@ -419,7 +522,12 @@ private:
         return true;
     }
 
-    bool diverged(const State& z) {
+    // A non-finite state or one beyond the bound ends the run, each with its own reason.
+    bool failed(const State& z) {
+        if (!z.allFinite()) {
+            tr_.stopReason = StopReason::NonFinite;
+            return true;
+        }
         const double bound = o_.divergenceBound;
         if (std::abs(z[0]) <= bound && std::abs(z[1]) <= bound && std::abs(z[2]) <= bound)
             return false;
@@ -430,6 +538,13 @@ private:
     // Ideal stick: v = 0, x constant, y grows at rate x until |u| = F_s (the paper's t_sf).
     bool stick(double& t, State& z, HMode& mode) {
         z[2] = 0.0;
+        const double uz = sys_.u(z);
+        if (std::abs(uz) > p_.Fs) {  // |u| beyond F_s at v = 0 (rounding at a reversal): it slips
+            mode = uz > 0 ? HMode::SlipPos : HMode::SlipNeg;
+            dir_ = sign(uz);
+            sample(t, z, mode);
+            return emit(t, EventKind::BreakFree, z);
+        }
         const double tb = breakFreeTime(p_, z);
         const double x = z[1];
         const double tBreak = t + std::max(0.0, tb);
@@ -447,6 +562,7 @@ private:
         z = stateAt(t);
         // Eq. (10): x > 0 drives y up until u = -F_s, so the mass breaks free towards v < 0.
         mode = x > 0 ? HMode::SlipNeg : HMode::SlipPos;
+        dir_ = x > 0 ? -1 : +1;
         sample(t, z, mode);
         return emit(t, EventKind::BreakFree, z);
     }
@@ -455,23 +571,24 @@ private:
     bool integrateMode(double& t, State& z, HMode& mode) {
         std::array<Guard, 3> guards;
         const int n = sys_.guards(mode, guards);
-        std::array<bool, 3> armed{};
-        // A guard that starts at zero fires at once when the flow clearly leaves through it
-        // (the Karnopp band's sliding at |v| = alpha). A rate that is zero up to rounding, as at
-        // the break-free of a law with F_slip(0+) = F_s, leaves the guard to arm in the first step.
+        // Armed: on the pre-crossing side. Pending: starting at zero with no clear rate; it fires
+        // at the start if the first step finds it past its crossing (the flow leaves through it).
+        enum class Arm { Off, Armed, Pending };
+        std::array<Arm, 3> arm{};
         const State f = sys_.rhs(mode, z);
         const double scale = 1e-13 * (1.0 + z.cwiseAbs().maxCoeff() + p_.Fs);
         const double rateScale = 1e-9 * (p_.Fs + std::abs(sys_.u(z)) + 1.0) / p_.m;
         for (int i = 0; i < n; ++i) {
-            const double g = guards[i](z);
-            const double wScale = guards[i].w.cwiseAbs().maxCoeff() + 1.0;
+            const Guard& gi = guards[i];
+            const double g = gi(z);
+            const double wScale = gi.w.cwiseAbs().maxCoeff() + 1.0;
             if (std::abs(g) <= scale * wScale) {
-                // v = 0 inside the band only records a reversal: it never fires twice.
-                if (guards[i].id != GuardId::ZeroCross && guards[i].direction * guards[i].w.dot(f) > rateScale * wScale)
-                    return fire(guards[i], t, z, mode);
-                armed[i] = false;
+                // v = 0 inside the band only records a reversal: it never fires at its start.
+                if (gi.id == GuardId::ZeroCross) { arm[i] = Arm::Off; continue; }
+                if (gi.direction * gi.w.dot(f) > rateScale * wScale) return fire(gi, t, z, mode);
+                arm[i] = Arm::Pending;
             } else {
-                armed[i] = guards[i].direction * g < 0;
+                arm[i] = gi.direction * g < 0 ? Arm::Armed : Arm::Off;
             }
         }
         prop_->start(mode, t, z);
@@ -481,31 +598,73 @@ private:
                 tr_.stopReason = StopReason::Cancelled;
                 return false;
             }
-            prop_->step(o_.tEnd);
+            const double tStart = prop_->t1();
+            const State zStart = prop_->z1();
+            const State fStart = stepsHere == 1 ? f : prop_->f1();
+            const StepStatus status = prop_->step(o_.tEnd, sys_.slopeStepBound(mode, zStart));
+            if (status != StepStatus::Ok) {
+                t = tStart;
+                z = zStart;
+                tr_.stopReason = status == StepStatus::NonFinite ? StopReason::NonFinite
+                                                                 : StopReason::StepUnderflow;
+                return false;
+            }
             const double t0 = prop_->t0(), t1 = prop_->t1();
             const State& z1 = prop_->z1();
+            const State f1 = prop_->f1();
             int which = -1;
             double tHit = kInf;
             for (int i = 0; i < n; ++i) {
-                if (!armed[i] || guards[i].direction * guards[i](z1) < 0) continue;
-                const double th = locate(guards[i], mode, sys_, *prop_, t0, t1);
+                const Guard& gi = guards[i];
+                if (arm[i] == Arm::Pending) {
+                    if (gi.direction * gi(z1) > 0) { which = i; tHit = t0; break; }
+                    continue;
+                }
+                if (arm[i] != Arm::Armed) continue;
+                double tEnd = t1;
+                if (gi.direction * gi(z1) < 0) {
+                    // Not past at the step's end: a crossing and return inside the step shows as
+                    // the rate turning from approaching to receding; test the extremum.
+                    const double r0 = gi.direction * gi.w.dot(fStart);
+                    const double r1 = gi.direction * gi.w.dot(f1);
+                    if (!(r0 > 0 && r1 < 0)) continue;
+                    tEnd = extremumTime(gi, mode, sys_, *prop_, t0, t1);
+                    if (gi.direction * gi(prop_->at(tEnd)) < 0) continue;
+                }
+                const double th = locate(gi, mode, sys_, *prop_, t0, tEnd);
                 if (th < tHit) { tHit = th; which = i; }
             }
             if (which >= 0) {
                 samplesUntil(tHit, false, mode, [&](double ts) { return prop_->at(ts); });
                 t = tHit;
-                z = prop_->at(tHit);
-                if (diverged(z)) return false;
+                z = tHit == t0 ? prop_->z0() : prop_->at(tHit);
+                if (failed(z)) return false;
                 return fire(guards[which], t, z, mode);
+            }
+            if (!z1.allFinite()) {
+                t = t0;
+                z = prop_->z0();
+                tr_.stopReason = StopReason::NonFinite;
+                return false;
             }
             samplesUntil(t1, true, mode, [&](double ts) { return prop_->at(ts); });
             t = t1;
             z = z1;
-            if (diverged(z)) return false;
+            if (failed(z)) return false;
             if (t >= o_.tEnd) { tr_.stopReason = StopReason::EndTime; return false; }
-            for (int i = 0; i < n; ++i)
-                if (!armed[i]) armed[i] = guards[i].direction * guards[i](z) < 0;
+            for (int i = 0; i < n; ++i) {
+                const double g = guards[i].direction * guards[i](z);
+                if (arm[i] == Arm::Pending && g < 0) arm[i] = Arm::Armed;
+                if (arm[i] == Arm::Off && g < 0) arm[i] = Arm::Armed;
+            }
         }
+    }
+
+    // A sign change of v while moving: a reversal when the phase moved the other way.
+    bool crossZero(double t, const State& z, int newSign) {
+        const bool reversal = dir_ == -newSign;
+        dir_ = newSign;
+        return !reversal || emit(t, EventKind::Reversal, z);
     }
 
     // The mode switch at a guard crossing (see hybrid.h).
@@ -515,37 +674,76 @@ private:
             return false;
         }
         const double Fs = p_.Fs, a = p_.alpha;
-        const double uz = sys_.u(z);
         std::optional<EventKind> kind;
+        bool go = true;
         switch (g.id) {
-        case GuardId::SlipEnd:  // ideal: v reaches 0
+        case GuardId::SlipEnd: {  // ideal: v reaches 0
             z[2] = 0.0;
-            if (mode == HMode::SlipPos && sys_.u(z) < -Fs) { mode = HMode::SlipNeg; kind = EventKind::Reversal; }
-            else if (mode == HMode::SlipNeg && sys_.u(z) > Fs) { mode = HMode::SlipPos; kind = EventKind::Reversal; }
-            else { mode = HMode::Stick; kind = EventKind::Stick; }
-            break;
-        case GuardId::EnterBand:  // Karnopp: |v| reaches alpha from outside
-            z[2] = mode == HMode::SlipPos ? a : -a;
-            if (std::abs(sys_.u(z)) <= Fs) { mode = HMode::BandStuck; kind = EventKind::Stick; }
-            else mode = sys_.u(z) > 0 ? HMode::BandPos : HMode::BandNeg;
-            break;
-        case GuardId::BreakPos: mode = HMode::BandPos; kind = EventKind::BreakFree; break;
-        case GuardId::BreakNeg: mode = HMode::BandNeg; kind = EventKind::BreakFree; break;
-        case GuardId::LeaveBand:
-            z[2] = mode == HMode::BandPos ? a : -a;
-            mode = mode == HMode::BandPos ? HMode::SlipPos : HMode::SlipNeg;
-            break;
-        case GuardId::Restick: mode = HMode::BandStuck; kind = EventKind::Stick; break;
-        case GuardId::ZeroCross:
-            z[2] = 0.0;
-            if (!stuckSinceSign_) kind = EventKind::Reversal;
-            stuckSinceSign_ = false;
+            const double uz = sys_.u(z);
+            if (mode == HMode::SlipPos && uz < -Fs) {
+                mode = HMode::SlipNeg;
+                go = crossZero(t, z, -1);
+            } else if (mode == HMode::SlipNeg && uz > Fs) {
+                mode = HMode::SlipPos;
+                go = crossZero(t, z, +1);
+            } else {
+                mode = HMode::Stick;
+                kind = EventKind::Stick;
+            }
             break;
         }
-        (void)uz;
-        if (kind == EventKind::Stick) stuckSinceSign_ = true;
-        if (kind == EventKind::Reversal && g.id == GuardId::SlipEnd) stuckSinceSign_ = false;
+        case GuardId::EnterBand: {  // Karnopp: |v| reaches alpha from outside
+            const int side = mode == HMode::SlipPos ? 1 : -1;
+            z[2] = side * a;
+            const double uz = sys_.u(z);
+            if (std::abs(uz) <= Fs) {
+                mode = HMode::BandStuck;
+                kind = EventKind::Stick;
+            } else if (sign(uz) == side) {
+                mode = sys_.slipOrEdge(side, uz);  // F_s < |u| < F_slip(alpha): on the edge
+            } else {
+                mode = side > 0 ? HMode::BandNeg : HMode::BandPos;  // driven through the band
+            }
+            break;
+        }
+        case GuardId::BreakPos:
+        case GuardId::BreakNeg: {
+            const int side = g.id == GuardId::BreakPos ? 1 : -1;
+            const double uz = sys_.u(z);
+            if (std::abs(z[2] - side * a) <= 1e-12 * a) {
+                // Stuck on the edge it breaks free across: straight out of the band (or onto the
+                // edge's sliding motion), never "stuck at speed".
+                z[2] = side * a;
+                mode = sys_.slipOrEdge(side, side * std::max(side * uz, Fs));
+            } else {
+                mode = side > 0 ? HMode::BandPos : HMode::BandNeg;
+            }
+            dir_ = side;
+            kind = EventKind::BreakFree;
+            break;
+        }
+        case GuardId::LeaveBand: {
+            const int side = mode == HMode::BandPos ? 1 : -1;
+            z[2] = side * a;
+            mode = sys_.slipOrEdge(side, sys_.u(z));
+            break;
+        }
+        case GuardId::LeaveEdge:
+            z[2] = mode == HMode::EdgePos ? a : -a;
+            mode = mode == HMode::EdgePos ? HMode::SlipPos : HMode::SlipNeg;
+            break;
+        case GuardId::Restick:
+            mode = HMode::BandStuck;
+            kind = EventKind::Stick;
+            break;
+        case GuardId::ZeroCross:
+            z[2] = 0.0;
+            go = crossZero(t, z, mode == HMode::BandPos ? +1 : -1);
+            break;
+        }
+        if (kind == EventKind::Stick) dir_ = 0;
         sample(t, z, mode);
+        if (!go) return false;
         if (kind && !emit(t, *kind, z)) return false;
         if (t >= o_.tEnd) { tr_.stopReason = StopReason::EndTime; return false; }
         return true;
@@ -562,7 +760,7 @@ private:
     Trajectory tr_;
     long nextSample_ = 1;
     long switches_ = 0;
-    bool stuckSinceSign_ = false;
+    int dir_ = 0;
 };
 
 }  // namespace

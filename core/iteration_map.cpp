@@ -2,6 +2,7 @@
 
 #include "core/geometry.h"
 #include "core/simulation.h"
+#include "core/step_limits.h"
 
 #include <Eigen/QR>
 
@@ -79,12 +80,16 @@ QuadraticFit fitQuadratic(const std::vector<double>& xs, const std::vector<doubl
         V(i, 2) = xs[i] * xs[i];
         b[i] = ys[i];
     }
-    const Eigen::Vector3d a = V.colPivHouseholderQr().solve(b);
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(V);
+    if (qr.rank() < 3) return fit;  // fewer than 3 distinct x: the quadratic is not determined
+    const Eigen::Vector3d a = qr.solve(b);
     fit.a0 = a[0];
     fit.a1 = a[1];
     fit.a2 = a[2];
+    fit.points = n;
     for (int i = 0; i < n; ++i) fit.maxResidual = std::max(fit.maxResidual, std::abs(fit(xs[i]) - ys[i]));
-    fit.valid = a.allFinite();
+    fit.valid = a.allFinite() && std::isfinite(fit.maxResidual);
+    fit.hasResidual = fit.valid && n > 3;
     return fit;
 }
 
@@ -147,6 +152,10 @@ FitFixedPoint fitFixedPoint(const QuadraticFit& fit, double guess) {
     r.found = true;
     r.x = *x;
     // The paper's conservative estimate: fixed points of the band edges f ± max residual.
+    if (!fit.hasResidual) {  // 3 points: the fit interpolates, its residual says nothing
+        r.epsilon = std::numeric_limits<double>::infinity();
+        return r;
+    }
     const auto up = iterateToFixedPoint(fit, fit.maxResidual, *x, nullptr);
     const auto down = iterateToFixedPoint(fit, -fit.maxResidual, *x, nullptr);
     r.epsilon = (up && down) ? std::max(std::abs(*up - *x), std::abs(*down - *x))
@@ -159,6 +168,7 @@ MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelTok
     MapResult result;
     result.parameters = p;
     result.options = o;
+    result.warnings = stepWarnings(p, o.simulation);
     const int n = o.points;
     result.points.resize(static_cast<std::size_t>(n));
     const double dx = (o.to - o.from) / (n - 1);
@@ -198,14 +208,31 @@ MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelTok
             const MapStep s = mapNext(p, x, o.simulation, cancel);
             return s.returned ? s.next - x : std::numeric_limits<double>::quiet_NaN();
         };
-        for (std::size_t i = 0; i + 1 < result.points.size(); ++i) {
+        // Brackets of map(x) - x between neighbouring returned grid points. A root exactly at a
+        // grid point is taken once, from that point; a probe that does not return to S1 (NaN)
+        // inside a bracket drops the bracket rather than hand NaN to the root search.
+        std::vector<double> roots;
+        for (std::size_t i = 0; i < result.points.size(); ++i) {
             const MapPoint& a = result.points[i];
+            if (!a.returned) continue;
+            const double ga = a.next - a.x;
+            if (ga == 0.0) { roots.push_back(a.x); continue; }
+            if (i + 1 >= result.points.size()) break;
             const MapPoint& b = result.points[i + 1];
-            if (!a.returned || !b.returned) continue;
-            const double ga = a.next - a.x, gb = b.next - b.x;
-            if ((ga > 0) == (gb > 0) && ga != 0) continue;
-            if (ga == 0 && i > 0) continue;  // counted in the previous interval
-            const double x = brent(g, a.x, b.x, ga, gb, 1e-10, cancel);
+            if (!b.returned) continue;
+            const double gb = b.next - b.x;
+            if (gb == 0.0 || (ga > 0) == (gb > 0)) continue;
+            bool lost = false;
+            auto gSafe = [&](double x) {
+                const double value = g(x);
+                if (!std::isfinite(value)) { lost = true; return 0.0; }  // ends Brent at once
+                return value;
+            };
+            const double x = brent(gSafe, a.x, b.x, ga, gb, 1e-10, cancel);
+            if (cancel.cancelled()) break;
+            if (!lost) roots.push_back(x);
+        }
+        for (const double x : roots) {
             if (cancel.cancelled()) break;
             FixedPoint fp;
             fp.x = x;
@@ -222,7 +249,7 @@ MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelTok
                 const QuadraticFit local = fitQuadratic(lx, ly);
                 fp.slope = local.valid ? local.a1 + 2 * local.a2 * x : std::nan("");
             }
-            fp.stable = std::abs(fp.slope) < 1.0;
+            fp.stable = std::isfinite(fp.slope) && std::abs(fp.slope) < 1.0;
             result.fixedPoints.push_back(fp);
         }
         if (cancel.cancelled()) result.cancelled = true;

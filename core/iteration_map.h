@@ -8,6 +8,7 @@
 #include "core/trajectory.h"
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace stickslip {
@@ -46,11 +47,15 @@ struct MapPoint {
     bool returned = false;
 };
 
-// Least-squares x_{i+1} = a0 + a1 x_i + a2 x_i^2 and the largest absolute residual.
+// Least-squares x_{i+1} = a0 + a1 x_i + a2 x_i^2 and the largest absolute residual. Valid only
+// with at least 3 points at distinct x (full rank); the residual band (and so the paper's eps)
+// means something only with more than 3 points (hasResidual).
 struct QuadraticFit {
     double a0 = 0.0, a1 = 0.0, a2 = 0.0;
     double maxResidual = 0.0;
+    int points = 0;
     bool valid = false;
+    bool hasResidual = false;
     double operator()(double s) const { return a0 + s * (a1 + s * a2); }
 };
 QuadraticFit fitQuadratic(const std::vector<double>& xs, const std::vector<double>& ys);
@@ -61,7 +66,8 @@ QuadraticFit fitQuadratic(const std::vector<double>& xs, const std::vector<doubl
 struct FitFixedPoint {
     bool found = false;
     double x = 0.0;
-    double epsilon = 0.0;
+    double epsilon = 0.0;  // +inf when the fit has no residual band (3 points) or a shifted fit
+                           // has no fixed point
     int iterations = 0;
 };
 FitFixedPoint fitFixedPoint(const QuadraticFit& fit, double guess);
@@ -82,6 +88,8 @@ struct MapResult {
     FitFixedPoint fitFixed;
     std::vector<FixedPoint> fixedPoints;
     bool cancelled = false;
+    // Cautions that apply to every point (the step warnings of core/step_limits.h).
+    std::vector<std::string> warnings;
 };
 
 // Grid points are computed in parallel (options.threads). Preconditions: validate(p, o).

@@ -1,5 +1,7 @@
 #include "core/parameters.h"
 
+#include "core/step_limits.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -74,6 +76,17 @@ std::optional<ValidationError> validate(const Parameters& p, const SimulationOpt
         return ValidationError{"integrator",
                                "integrator = exact needs a piecewise-linear law (coulomb or "
                                "stiction); use dopri5 for the exponential law"};
+    if (integrator == Integrator::RK4) {
+        // A step beyond RK4's stability region turns a decaying mode into a growing one: refuse
+        // it here rather than report "diverged" at t = 0.
+        const double hStable = rk4StableStep(p);
+        if (o.step > hStable)
+            return ValidationError{
+                "step", "step = " + formatNumber(o.step) +
+                            " s is beyond the stability limit of rk4 at these parameters: the "
+                            "largest usable step is " + formatNumber(hStable) +
+                            " s; use a smaller step or integrator dopri5"};
+    }
     return std::nullopt;
 }
 

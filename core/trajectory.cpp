@@ -36,13 +36,21 @@ std::string_view name(StopReason r) {
     case StopReason::EventLimit: return "event limit";
     case StopReason::Cancelled: return "cancelled";
     case StopReason::Observer: return "stopped by observer";
+    case StopReason::NonFinite: return "non-finite";
+    case StopReason::StepUnderflow: return "step underflow";
     }
     return "";
 }
 
+bool isFailure(StopReason r) {
+    return r == StopReason::Diverged || r == StopReason::EventLimit ||
+           r == StopReason::NonFinite || r == StopReason::StepUnderflow;
+}
+
 std::string describeStop(const Trajectory& tr) {
-    char line[200];
-    const double tLast = tr.t.empty() ? 0.0 : tr.t.back();
+    char line[240];
+    // tStop is set by every integrator; the last sample is the fallback of a hand-made result.
+    const double tLast = tr.tStop > 0 || tr.t.empty() ? tr.tStop : tr.t.back();
     switch (tr.stopReason) {
     case StopReason::EndTime:
         std::snprintf(line, sizeof line, "end time reached at t = %.6g s (%zu events)", tLast,
@@ -54,13 +62,13 @@ std::string describeStop(const Trajectory& tr) {
                       tr.events.empty() ? tLast : tr.events.back().t);
         break;
     case StopReason::Diverged:
-        std::snprintf(line, sizeof line, "diverged: the state left the bound at t = %.6g s",
-                      tLast);
+        std::snprintf(line, sizeof line,
+                      "diverged: |y|, |x| or |v| exceeded the bound at t = %.6g s", tLast);
         break;
     case StopReason::EventLimit:
         std::snprintf(line, sizeof line,
-                      "event limit: %zu mode switches by t = %.6g s (chattering)",
-                      tr.events.size(), tLast);
+                      "event limit: %zu events by t = %.6g s (chattering)", tr.events.size(),
+                      tLast);
         break;
     case StopReason::Cancelled:
         std::snprintf(line, sizeof line, "cancelled at t = %.6g s", tLast);
@@ -68,8 +76,19 @@ std::string describeStop(const Trajectory& tr) {
     case StopReason::Observer:
         std::snprintf(line, sizeof line, "stopped at t = %.6g s", tLast);
         break;
+    case StopReason::NonFinite:
+        std::snprintf(line, sizeof line,
+                      "numerical failure: a NaN or infinity appeared at t = %.6g s", tLast);
+        break;
+    case StopReason::StepUnderflow:
+        std::snprintf(line, sizeof line,
+                      "step size underflow at t = %.6g s: the error tolerance cannot be met",
+                      tLast);
+        break;
     }
-    return line;
+    std::string text = line;
+    for (const std::string& w : tr.warnings) text += "; warning: " + w;
+    return text;
 }
 
 }  // namespace stickslip

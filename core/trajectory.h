@@ -33,7 +33,13 @@ enum class StopReason {
     EventLimit,  // more than SimulationOptions::maxEvents events (chattering)
     Cancelled,   // the cancel token was set
     Observer,    // the event observer asked to stop (iteration map)
+    NonFinite,   // a NaN or infinity appeared in the state or the right-hand side
+    StepUnderflow,  // the adaptive step fell below 1e-14 t (or too many rejected tries)
 };
+
+// True for the reasons that mean the run did not finish as the physics would (divergence,
+// chattering, a numerical failure); false for end time, settled, cancelled and observer.
+bool isFailure(StopReason);
 
 // Structure of arrays, one entry per sample (one per RK4 step, or per output sample of the
 // event-located integrators, plus every event). u is the control force, friction is F_d.
@@ -44,6 +50,10 @@ struct Trajectory {
     StopReason stopReason = StopReason::EndTime;
     Integrator integrator = Integrator::RK4;  // the integrator actually used
     long steps = 0;                           // integrator steps taken
+    double tStop = 0.0;                       // s, the time at which the run ended
+    // Numerical cautions carried with the result (e.g. an RK4 step too large to resolve the
+    // Karnopp band); the command line prints them on standard error, the window beside the stop.
+    std::vector<std::string> warnings;
 
     std::size_t size() const { return t.size(); }
     State state(std::size_t i) const { return State(y[i], x[i], v[i]); }

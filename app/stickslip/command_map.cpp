@@ -9,6 +9,9 @@
 
 #include "core/iteration_map.h"
 
+#include <cstdio>
+#include <string>
+
 namespace stickslip::cli {
 namespace {
 
@@ -50,6 +53,8 @@ int runMap(const std::vector<std::string>& args) {
 
     OutputFile out("-");
     const MapResult result = iterationMap(setup.parameters, map);
+    for (const std::string& w : result.warnings)
+        std::fprintf(stderr, "stickslip: warning: %s\n", w.c_str());
     if (json) {
         JsonWriter writer;
         writer.beginObject();

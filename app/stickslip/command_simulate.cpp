@@ -75,8 +75,12 @@ int runSimulate(const std::vector<std::string>& args) {
     if (events) events->commit();
 
     // Divergence and chattering are results of the model, not errors: say so, exit 0.
-    if (trajectory.stopReason != StopReason::EndTime && trajectory.stopReason != StopReason::Settled)
+    if (trajectory.stopReason != StopReason::EndTime && trajectory.stopReason != StopReason::Settled) {
         std::fprintf(stderr, "stickslip: %s\n", describeStop(trajectory).c_str());
+    } else {
+        for (const std::string& w : trajectory.warnings)
+            std::fprintf(stderr, "stickslip: warning: %s\n", w.c_str());
+    }
     return kExitOk;
 }
 

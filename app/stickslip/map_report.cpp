@@ -60,7 +60,9 @@ void writeMapResultJson(JsonWriter& json, const MapResult& result) {
     const FitFixedPoint& ffp = result.fitFixed;
     const auto ifFound = [&](double v) { return ffp.found ? std::optional<double>(v) : std::nullopt; };
     json.key("fit_fixed_point").beginObject(true);
-    json.field("x", ifFound(ffp.x)).field("epsilon", ifFound(ffp.epsilon));
+    json.field("x", ifFound(ffp.x))
+        .field("epsilon", ffp.found && std::isfinite(ffp.epsilon) ? std::optional<double>(ffp.epsilon)
+                                                                  : std::nullopt);
     json.endObject();
 
     json.key("fixed_points").beginArray();
@@ -123,7 +125,12 @@ std::string mapReportText(const MapResult& r) {
     }
     out += "\nFixed point of the fit (iterated to 1e-9, ε from the residual band)\n";
     if (r.fitFixed.found) {
-        out += "  x = " + g(r.fitFixed.x, 4) + " ± " + g(r.fitFixed.epsilon, 3) + " m\n";
+        if (std::isfinite(r.fitFixed.epsilon))
+            out += "  x = " + g(r.fitFixed.x, 4) + " ± " + g(r.fitFixed.epsilon, 3) + " m\n";
+        else
+            out += "  x = " + g(r.fitFixed.x, 4) + " m (no error estimate: " +
+                   (r.fit.hasResidual ? std::string("a shifted fit has no fixed point")
+                                      : std::string("3 points leave no residual band")) + ")\n";
     } else {
         out += "  none found\n";
     }
