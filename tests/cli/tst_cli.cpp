@@ -255,7 +255,15 @@ void TestCli::simulateWritesOneRowPerRk4Step() {
     const Run run = runStickslip({"simulate", "--integrator", "rk4", "--step", step, "--t-end",
                                   tEnd, "--csv", csv});
     QCOMPARE(run.exitCode, 0);
-    QVERIFY2(run.err.isEmpty(), run.err.constData());
+    // A step of 0.01 s or more cannot resolve the band alpha = 1e-3 m/s: exactly one warning line
+    // that says so; finer steps run silently.
+    if (step.toDouble() >= 0.01) {
+        QVERIFY2(run.err.startsWith("stickslip: warning: the RK4 step") &&
+                     run.err.count('\n') == 1 && run.err.contains("integrator dopri5"),
+                 run.err.constData());
+    } else {
+        QVERIFY2(run.err.isEmpty(), run.err.constData());
+    }
     QVERIFY(run.out.isEmpty());
     QCOMPARE(directoryEntries(dir), QStringList{"out.csv"});
     const QList<QByteArray> all = lines(readFile(csv));
