@@ -230,8 +230,9 @@ protected:
 // Dormand–Prince 5(4) (Dormand & Prince 1980) with FSAL and Hairer's 4th-order dense output.
 class DormandPrince final : public Propagator {
 public:
-    DormandPrince(const System& sys, double relTol, double absTol, double hMax)
-        : sys_(sys), rtol_(relTol), atol_(absTol), hMax_(hMax) {}
+    // hMin: a step the error control wants below it cannot finish the run (1e-12 of its length).
+    DormandPrince(const System& sys, double relTol, double absTol, double hMax, double hMin)
+        : sys_(sys), rtol_(relTol), atol_(absTol), hMax_(hMax), hMin_(hMin) {}
 
     void start(HMode mode, double t, const State& z) override {
         mode_ = mode;
@@ -280,7 +281,7 @@ public:
             const Eigen::Array3d sc = atol_ + rtol_ * y.array().abs().max(y1.array().abs());
             const double err = std::sqrt((e.array() / sc).square().mean());
             ++steps;
-            const bool tiny = h <= 1e-14 * std::max(1.0, std::abs(t0_));
+            const bool tiny = h <= std::max(hMin_, 1e-14 * std::max(1.0, std::abs(t0_)));
             if (!std::isfinite(err) || !y1.allFinite() || !k7.allFinite()) {
                 // A stage left the domain where the law is finite: retry shorter, and give up
                 // with its own stop reason rather than accept a non-finite state.
@@ -320,7 +321,7 @@ public:
 
 private:
     const System& sys_;
-    double rtol_, atol_, hMax_;
+    double rtol_, atol_, hMax_, hMin_;
     double h_ = 0.0, hLast_ = 1.0;
     HMode mode_ = HMode::SlipPos;
     State k1_ = State::Zero();
@@ -447,7 +448,7 @@ public:
         if (integrator == Integrator::Exact)
             prop_ = std::make_unique<ExactAffine>(sys_, hMax);
         else
-            prop_ = std::make_unique<DormandPrince>(sys_, o.relTol, o.absTol, hMax);
+            prop_ = std::make_unique<DormandPrince>(sys_, o.relTol, o.absTol, hMax, 1e-12 * o.tEnd);
         if (o.recordSamples && !sink)
             tr_.reserve(static_cast<std::size_t>(std::min(o.tEnd / o.step, 2e6)) + 64);
     }

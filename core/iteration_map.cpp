@@ -163,6 +163,31 @@ FitFixedPoint fitFixedPoint(const QuadraticFit& fit, double guess) {
     return r;
 }
 
+std::vector<double> mapRoots(const std::vector<MapPoint>& points,
+                             const std::function<double(double)>& g, const CancelToken& cancel) {
+    std::vector<double> roots;
+    for (std::size_t i = 0; i < points.size() && !cancel.cancelled(); ++i) {
+        const MapPoint& a = points[i];
+        if (!a.returned) continue;
+        const double ga = a.next - a.x;
+        if (ga == 0.0) { roots.push_back(a.x); continue; }
+        if (i + 1 >= points.size()) break;
+        const MapPoint& b = points[i + 1];
+        if (!b.returned) continue;
+        const double gb = b.next - b.x;
+        if (gb == 0.0 || (ga > 0) == (gb > 0)) continue;  // a root at b is taken from b
+        bool lost = false;
+        auto gSafe = [&](double x) {
+            const double value = g(x);
+            if (!std::isfinite(value)) { lost = true; return 0.0; }  // ends the search at once
+            return value;
+        };
+        const double x = brent(gSafe, a.x, b.x, ga, gb, 1e-10, cancel);
+        if (!lost && !cancel.cancelled()) roots.push_back(x);
+    }
+    return roots;
+}
+
 MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelToken& cancel) {
     if (auto e = validate(p, o)) throw std::invalid_argument(e->message);
     MapResult result;
@@ -208,30 +233,7 @@ MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelTok
             const MapStep s = mapNext(p, x, o.simulation, cancel);
             return s.returned ? s.next - x : std::numeric_limits<double>::quiet_NaN();
         };
-        // Brackets of map(x) - x between neighbouring returned grid points. A root exactly at a
-        // grid point is taken once, from that point; a probe that does not return to S1 (NaN)
-        // inside a bracket drops the bracket rather than hand NaN to the root search.
-        std::vector<double> roots;
-        for (std::size_t i = 0; i < result.points.size(); ++i) {
-            const MapPoint& a = result.points[i];
-            if (!a.returned) continue;
-            const double ga = a.next - a.x;
-            if (ga == 0.0) { roots.push_back(a.x); continue; }
-            if (i + 1 >= result.points.size()) break;
-            const MapPoint& b = result.points[i + 1];
-            if (!b.returned) continue;
-            const double gb = b.next - b.x;
-            if (gb == 0.0 || (ga > 0) == (gb > 0)) continue;
-            bool lost = false;
-            auto gSafe = [&](double x) {
-                const double value = g(x);
-                if (!std::isfinite(value)) { lost = true; return 0.0; }  // ends Brent at once
-                return value;
-            };
-            const double x = brent(gSafe, a.x, b.x, ga, gb, 1e-10, cancel);
-            if (cancel.cancelled()) break;
-            if (!lost) roots.push_back(x);
-        }
+        const std::vector<double> roots = mapRoots(result.points, g, cancel);
         for (const double x : roots) {
             if (cancel.cancelled()) break;
             FixedPoint fp;

@@ -7,6 +7,7 @@
 #include "core/parameters.h"
 #include "core/trajectory.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,6 +92,12 @@ struct MapResult {
     // Cautions that apply to every point (the step warnings of core/step_limits.h).
     std::vector<std::string> warnings;
 };
+
+// The roots of g(x) = map(x) - x bracketed by neighbouring returned grid points, in order. A root
+// exactly at a grid point is taken once, from that point; a bracket inside which g is not finite
+// (a probe that does not return to S1) is dropped rather than handed to the root search.
+std::vector<double> mapRoots(const std::vector<MapPoint>& points,
+                             const std::function<double(double)>& g, const CancelToken& cancel = {});
 
 // Grid points are computed in parallel (options.threads). Preconditions: validate(p, o).
 MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelToken& cancel = {});

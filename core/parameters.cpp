@@ -65,7 +65,9 @@ std::optional<ValidationError> validate(const Parameters& p, const SimulationOpt
     if (auto e = require(o.tEnd / o.step <= 2e7, "step", o.step,
                          "t-end / step must be at most 2e7 samples"))
         return e;
-    if (auto e = require(o.relTol > 0 && o.relTol < 1, "rtol", o.relTol, "0 < rtol < 1")) return e;
+    if (auto e = require(o.relTol >= 1e-14 && o.relTol < 1, "rtol", o.relTol,
+                         "1e-14 <= rtol < 1 (below 1e-14 double precision cannot meet it)"))
+        return e;
     if (auto e = require(o.absTol > 0, "atol", o.absTol, "atol > 0")) return e;
     const Integrator integrator = resolveIntegrator(p, o.integrator);
     if (integrator == Integrator::RK4 && p.formulation == Formulation::Ideal)
