@@ -1,7 +1,10 @@
 #include "core/parameters.h"
 
+#include "core/parameter_table.h"
+
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 namespace stickslip {
 namespace {
@@ -25,14 +28,33 @@ std::optional<ValidationError> finite(const char* parameter, double value) {
                                           " is not a finite number"};
 }
 
+// Every field by reference, in declaration order. The structured binding names each field once:
+// adding a field to the struct without adding it here fails to compile.
+auto fields(const Parameters& p) {
+    const auto& [m, Fs, Fk, b, v0, alpha, Kp, Ki, Kd, control, law, formulation] = p;
+    return std::tie(m, Fs, Fk, b, v0, alpha, Kp, Ki, Kd, control, law, formulation);
+}
+
+auto fields(const SimulationOptions& o) {
+    const auto& [integrator, step, tEnd, relTol, absTol, divergenceBound, maxEvents,
+                 recordSamples] = o;
+    return std::tie(integrator, step, tEnd, relTol, absTol, divergenceBound, maxEvents,
+                    recordSamples);
+}
+
 }  // namespace
 
+bool operator==(const Parameters& a, const Parameters& b) { return fields(a) == fields(b); }
+
+bool operator==(const SimulationOptions& a, const SimulationOptions& b) {
+    return fields(a) == fields(b);
+}
+
 std::optional<ValidationError> validate(const Parameters& p) {
-    const std::pair<const char*, double> all[] = {{"m", p.m},   {"Fs", p.Fs},   {"Fk", p.Fk},
-                                                  {"b", p.b},   {"v0", p.v0},   {"alpha", p.alpha},
-                                                  {"Kp", p.Kp}, {"Ki", p.Ki},   {"Kd", p.Kd}};
-    for (const auto& [parameter, value] : all)
-        if (auto e = finite(parameter, value)) return e;
+    // Every number of the parameter table, a new row included.
+    for (const ParameterRow& row : parameterRows())
+        if (row.parameter)
+            if (auto e = finite(std::string(row.key).c_str(), p.*row.parameter)) return e;
     if (auto e = require(p.m > 0, "m", p.m, "the mass must be > 0 kg")) return e;
     if (auto e = require(p.Fs >= 0, "Fs", p.Fs, "the static friction must be >= 0 N")) return e;
     if (p.law != SlipLaw::Coulomb) {

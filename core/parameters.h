@@ -47,6 +47,13 @@ struct Parameters {
     }
 };
 
+// Every field compared (exactly: a change detector must see any change). The project is C++17, so
+// these are written out; a structured binding over all fields inside each makes the build fail
+// when a field is added and the comparison is not extended (sizeof would not: a new bool can
+// hide in padding).
+bool operator==(const Parameters& a, const Parameters& b);
+inline bool operator!=(const Parameters& a, const Parameters& b) { return !(a == b); }
+
 struct SimulationOptions {
     Integrator integrator = Integrator::Automatic;
     double step = 1e-3;        // s: RK4 step; output sample spacing of DormandPrince and Exact
@@ -57,6 +64,9 @@ struct SimulationOptions {
     long maxEvents = 200000;        // more events than this stops with EventLimit (chattering)
     bool recordSamples = true;      // false: events only (used by the iteration map)
 };
+
+bool operator==(const SimulationOptions& a, const SimulationOptions& b);
+inline bool operator!=(const SimulationOptions& a, const SimulationOptions& b) { return !(a == b); }
 
 struct ValidationError {
     std::string parameter;  // e.g. "Fk"
