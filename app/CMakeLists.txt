@@ -1,4 +1,4 @@
-foreach(dir stickslip explorer)
+foreach(dir common stickslip explorer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,45 +1,44 @@
 #include "model_options.h"
 
-#include "cli_error.h"
+#include "usage_error.h"
 
 #include <algorithm>
 #include <cctype>
-#include <iterator>
-#include <initializer_list>
+#include <cstdio>
 
 namespace stickslip::cli {
 namespace {
 
-// "coulomb, stiction or exponential" from the core's own names.
-template <typename Enum>
-std::string choices(std::initializer_list<Enum> values) {
+// The iteration map chooses its own run length: --t-end belongs to one run.
+bool isRunRow(const ParameterRow& row) { return row.key == "tEnd"; }
+
+std::string upper(std::string_view text) {
+    std::string s(text);
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return c == '-' ? '_' : char(std::toupper(c)); });
+    return s;
+}
+
+std::string g(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+}
+
+ModelOptionSpec numberSpec(const ParameterRow& row) {
+    std::string help;
+    if (!row.unit.empty()) help = std::string(row.unit) + ", ";
+    help += std::string(row.description) + " " + std::string(row.symbol) + " (default " +
+            g(row.defaultValue()) + ")";
+    return {std::string(row.option), upper(row.option), help};
+}
+
+// "coulomb|stiction|exponential"
+std::string choiceNames(const ChoiceRow& row) {
     std::string text;
-    std::size_t i = 0;
-    for (Enum e : values) {
-        if (i > 0) text += (i + 1 == values.size()) ? " or " : ", ";
-        text += name(e);
-        ++i;
-    }
+    for (const Choice& c : row.choices) text += (text.empty() ? "" : "|") + std::string(c.name);
     return text;
 }
-
-template <typename Enum, typename Parse>
-Enum parseChoice(const Option& option, Parse parse, std::initializer_list<Enum> values) {
-    if (const std::optional<Enum> e = parse(option.value)) return *e;
-    throw UsageError("unknown --" + option.name + " '" + option.value + "' (expected " +
-                     choices(values) + ")");
-}
-
-// The numeric model options and the Parameters field each sets.
-struct NumericParameter {
-    std::string_view option;
-    double Parameters::*field;
-};
-constexpr NumericParameter kNumericParameters[] = {
-    {"m", &Parameters::m},   {"fs", &Parameters::Fs}, {"fk", &Parameters::Fk},
-    {"b", &Parameters::b},   {"v0", &Parameters::v0}, {"kp", &Parameters::Kp},
-    {"ki", &Parameters::Ki}, {"kd", &Parameters::Kd}, {"alpha", &Parameters::alpha},
-};
 
 std::string presetNames() {
     std::string text;
@@ -55,26 +54,60 @@ void applyPreset(ModelSetup& setup, const Option& option) {
     }
     setup.preset = preset;
     setup.parameters = preset->parameters;
-    setup.integrator = preset->simulation.integrator;
-    setup.step = preset->simulation.step;
+    setup.simulation = preset->simulation;
     setup.initialState = preset->initialState;
+    // A preset fixes how its case is integrated; its end time is for one run only.
+    setup.simulationGiven = {"integrator", "step"};
 }
 
 }  // namespace
 
-const std::vector<OptionSpec>& modelOptionSpecs() {
-    static const std::vector<OptionSpec> specs = {
-        {"preset"}, {"model"}, {"control"}, {"formulation"}, {"integrator"}, {"step"},
-        {"m"},      {"fs"},    {"fk"},      {"b"},           {"v0"},         {"kp"},
-        {"ki"},     {"kd"},    {"alpha"},
-    };
+const std::vector<ModelOptionSpec>& modelOptionSpecs() {
+    static const std::vector<ModelOptionSpec> specs = [] {
+        std::vector<ModelOptionSpec> v;
+        v.push_back({"preset", "NAME",
+                     "start from a named preset: its parameters, integrator, step, initial "
+                     "state and end time; explicit options override it"});
+        for (const ChoiceRow& row : choiceRows())
+            v.push_back({std::string(row.option), choiceNames(row), std::string(row.description)});
+        for (const ParameterRow& row : parameterRows())
+            if (!isRunRow(row)) v.push_back(numberSpec(row));
+        return v;
+    }();
     return specs;
 }
 
-bool isModelOption(const Option& option) {
+const std::vector<ModelOptionSpec>& runOptionSpecs() {
+    static const std::vector<ModelOptionSpec> specs = [] {
+        std::vector<ModelOptionSpec> v;
+        v.push_back({"ic", "Y,X,V", "initial state y, x, v in m·s, m, m/s (default 0,0.2,0)"});
+        for (const ParameterRow& row : parameterRows())
+            if (isRunRow(row)) v.push_back(numberSpec(row));
+        return v;
+    }();
+    return specs;
+}
+
+bool isModelOption(const std::string& name) {
     const auto& specs = modelOptionSpecs();
     return std::any_of(specs.begin(), specs.end(),
-                       [&](const OptionSpec& s) { return s.name == option.name; });
+                       [&](const ModelOptionSpec& s) { return s.name == name; });
+}
+
+bool isRunOption(const std::string& name) {
+    const auto& specs = runOptionSpecs();
+    return std::any_of(specs.begin(), specs.end(),
+                       [&](const ModelOptionSpec& s) { return s.name == name; });
+}
+
+void ModelSetup::applyGivenSimulation(SimulationOptions& o) const {
+    Parameters unused;
+    for (const ParameterRow& row : parameterRows())
+        if (row.simulation && simulationGiven.count(std::string(row.key)))
+            row.set(unused, o, row.value(parameters, simulation));
+    for (const ChoiceRow& row : choiceRows())
+        if (simulationGiven.count(std::string(row.key)))
+            row.assign(unused, o, row.get(parameters, simulation));
 }
 
 ModelSetup readModelOptions(const std::vector<Option>& options) {
@@ -83,24 +116,19 @@ ModelSetup readModelOptions(const std::vector<Option>& options) {
         if (option.name == "preset") applyPreset(setup, option);
 
     for (const Option& option : options) {
-        const std::string& n = option.name;
-        if (n == "model") {
-            setup.parameters.law = parseChoice(
-                option, parseSlipLaw, {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential});
-        } else if (n == "control") {
-            setup.parameters.control = parseChoice(option, parseControl, {Control::PID, Control::PD});
-        } else if (n == "formulation") {
-            setup.parameters.formulation = parseChoice(
-                option, parseFormulation, {Formulation::KarnoppBand, Formulation::Ideal});
-        } else if (n == "integrator") {
-            setup.integrator = parseChoice(option, parseIntegrator,
-                                           {Integrator::RK4, Integrator::DormandPrince,
-                                            Integrator::Exact, Integrator::Automatic});
-        } else if (n == "step") {
-            setup.step = parseNumber(option);
-        } else {
-            for (const NumericParameter& p : kNumericParameters)
-                if (n == p.option) setup.parameters.*(p.field) = parseNumber(option);
+        if (const ChoiceRow* row = findChoiceRowByOption(option.name)) {
+            const Choice* choice = row->find(option.value);
+            if (!choice) {
+                throw UsageError("unknown --" + option.name + " '" + option.value +
+                                 "' (expected " + row->choiceList() + ")");
+            }
+            row->assign(setup.parameters, setup.simulation, choice->value);
+            if (row->ofSimulation) setup.simulationGiven.insert(std::string(row->key));
+        } else if (const ParameterRow* row = findParameterRowByOption(option.name)) {
+            row->set(setup.parameters, setup.simulation, parseNumber(option));
+            if (row->simulation) setup.simulationGiven.insert(std::string(row->key));
+        } else if (option.name == "ic") {
+            setup.initialState = parseState(option);
         }
     }
     return setup;
@@ -108,13 +136,9 @@ ModelSetup readModelOptions(const std::vector<Option>& options) {
 
 void throwValidationError(const ValidationError& error) {
     // The core names parameters as in the paper (Fk, Kp); say which option sets them.
-    std::string option = error.parameter;
-    std::transform(option.begin(), option.end(), option.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const bool isOption = std::any_of(
-        kNumericParameters, std::end(kNumericParameters),
-        [&](const NumericParameter& n) { return n.option == option; });
-    if (isOption && option != error.parameter) throw UsageError("--" + option + ": " + error.message);
+    const std::string option = optionForParameter(error.parameter);
+    if (!option.empty() && option != error.parameter)
+        throw UsageError("--" + option + ": " + error.message);
     throw UsageError(error.message);
 }
 

@@ -9,7 +9,7 @@ add_executable(stickslip-explorer
 )
 set_target_properties(stickslip-explorer PROPERTIES AUTORCC ON AUTOMOC ON)
 target_include_directories(stickslip-explorer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stickslip-explorer PRIVATE stickslip_ui)
+target_link_libraries(stickslip-explorer PRIVATE stickslip_ui stickslip_options)
 if(TARGET stickslip_warnings)
   target_link_libraries(stickslip-explorer PRIVATE stickslip_warnings)
 endif()

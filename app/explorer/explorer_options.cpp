@@ -1,16 +1,15 @@
 #include "explorer_options.h"
 
+#include "model_options.h"
+#include "usage_error.h"
+
 #include "ui/export.h"
 #include "ui/view.h"
 
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
-#include <QLocale>
 #include <QRegularExpression>
-
-#include <cmath>
-#include <initializer_list>
 
 namespace stickslip::explorer {
 
@@ -21,64 +20,6 @@ QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size()
 struct Fail {
     QString message;
 };
-
-template <typename Enum>
-QString choices(std::initializer_list<Enum> values) {
-    QString text;
-    int i = 0;
-    for (Enum e : values) {
-        if (i > 0) text += (i + 1 == int(values.size())) ? QStringLiteral(" or ") : QStringLiteral(", ");
-        text += qs(name(e));
-        ++i;
-    }
-    return text;
-}
-
-template <typename Enum, typename Parse>
-Enum parseChoice(const QString& option, const QString& value, Parse parse,
-                 std::initializer_list<Enum> values) {
-    if (const std::optional<Enum> e = parse(value.toStdString())) return *e;
-    throw Fail{QStringLiteral("unknown --%1 '%2' (expected %3)").arg(option, value, choices(values))};
-}
-
-double number(const QString& option, const QString& text) {
-    bool ok = false;
-    const double v = QLocale::c().toDouble(text, &ok);
-    if (!ok || !std::isfinite(v) || text.trimmed() != text)
-        throw Fail{QStringLiteral("--%1 expects a finite number, got '%2'").arg(option, text)};
-    return v;
-}
-
-State state(const QString& option, const QString& text) {
-    const QStringList parts = text.split(QLatin1Char(','));
-    if (parts.size() == 3) {
-        State z;
-        bool good = true;
-        for (int k = 0; k < 3 && good; ++k) {
-            bool ok = false;
-            z[k] = QLocale::c().toDouble(parts[k], &ok);
-            good = ok && std::isfinite(z[k]);
-        }
-        if (good) return z;
-    }
-    throw Fail{QStringLiteral("--%1 expects three finite numbers Y,X,V (m\u00B7s, m, m/s), got '%2'")
-                   .arg(option, text)};
-}
-
-// core's parameter names (Fk, Kp) -> the option that sets them (--fk, --kp).
-[[noreturn]] void validationFailed(const ValidationError& e) {
-    const QString parameter = QString::fromStdString(e.parameter);
-    const QString message = QString::fromStdString(e.message);
-    static const QStringList options{QStringLiteral("m"),  QStringLiteral("fs"), QStringLiteral("fk"),
-                                     QStringLiteral("b"),  QStringLiteral("v0"), QStringLiteral("kp"),
-                                     QStringLiteral("ki"), QStringLiteral("kd"), QStringLiteral("alpha"),
-                                     QStringLiteral("step"), QStringLiteral("t-end"),
-                                     QStringLiteral("integrator")};
-    const QString option = parameter.toLower();
-    if (options.contains(option) && option != parameter)
-        throw Fail{QStringLiteral("--%1: %2").arg(option, message)};
-    throw Fail{message};
-}
 
 }  // namespace
 
@@ -112,37 +53,14 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
     const QCommandLineOption listViews(QStringLiteral("list-views"), QStringLiteral("Print the view names."));
     parser.addOption(listPresets);
     parser.addOption(listViews);
-    const auto presetOpt = valueOption(QStringLiteral("preset"), QStringLiteral("Start from a preset (see --list-presets)."),
-                                       QStringLiteral("NAME"));
-    const auto modelOpt = valueOption(QStringLiteral("model"), QStringLiteral("Slip law: coulomb, stiction or exponential."),
-                                      QStringLiteral("LAW"));
-    const auto controlOpt = valueOption(QStringLiteral("control"), QStringLiteral("pid or pd."), QStringLiteral("C"));
-    const auto formulationOpt = valueOption(QStringLiteral("formulation"), QStringLiteral("karnopp or ideal."),
-                                            QStringLiteral("F"));
-    const auto integratorOpt = valueOption(QStringLiteral("integrator"), QStringLiteral("auto, rk4, dopri5 or exact."),
-                                           QStringLiteral("I"));
-    const auto stepOpt = valueOption(QStringLiteral("step"), QStringLiteral("RK4 step / output spacing (s)."),
-                                     QStringLiteral("H"));
-    struct Numeric {
-        QString option;
-        double Parameters::*field;
-        QString description;
-    };
-    const std::vector<Numeric> numerics{
-        {QStringLiteral("m"), &Parameters::m, QStringLiteral("Mass (kg).")},
-        {QStringLiteral("fs"), &Parameters::Fs, QStringLiteral("Static friction F_s (N).")},
-        {QStringLiteral("fk"), &Parameters::Fk, QStringLiteral("Kinetic friction F_k (N).")},
-        {QStringLiteral("b"), &Parameters::b, QStringLiteral("Viscous damping (N s/m).")},
-        {QStringLiteral("v0"), &Parameters::v0, QStringLiteral("Exponential law's velocity constant (m/s).")},
-        {QStringLiteral("kp"), &Parameters::Kp, QStringLiteral("Proportional gain (N/m).")},
-        {QStringLiteral("ki"), &Parameters::Ki, QStringLiteral("Integral gain (N/(m s)).")},
-        {QStringLiteral("kd"), &Parameters::Kd, QStringLiteral("Derivative gain (N s/m).")},
-        {QStringLiteral("alpha"), &Parameters::alpha, QStringLiteral("Karnopp band half-width (m/s).")},
-    };
-    for (const Numeric& n : numerics) valueOption(n.option, n.description, QStringLiteral("X"));
-    const auto icOpt = valueOption(QStringLiteral("ic"), QStringLiteral("Initial state y,x,v (m s, m, m/s)."),
-                                   QStringLiteral("Y,X,V"));
-    const auto tEndOpt = valueOption(QStringLiteral("t-end"), QStringLiteral("End time (s)."), QStringLiteral("T"));
+    // The model options and --ic, --t-end: the same as stickslip's, from the parameter table.
+    std::vector<std::string> modelOptions;
+    for (const auto* specs : {&cli::modelOptionSpecs(), &cli::runOptionSpecs()})
+        for (const cli::ModelOptionSpec& spec : *specs) {
+            valueOption(QString::fromStdString(spec.name), QString::fromStdString(spec.help) + QLatin1Char('.'),
+                        QString::fromStdString(spec.valueName));
+            modelOptions.push_back(spec.name);
+        }
     const QCommandLineOption presentationOpt(
         QStringLiteral("presentation"),
         QStringLiteral("Open in the presentation layout: the phase plane and the iteration map large "
@@ -202,46 +120,25 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
             return r;
         }
 
-        // The model: --preset first, then explicit options.
-        r.preset = QStringLiteral("table2");
-        if (parser.isSet(presetOpt)) {
-            r.preset = parser.value(presetOpt);
-            if (!findPreset(r.preset.toStdString())) {
-                QStringList names;
-                for (const Preset& p : presets()) names << qs(p.name);
-                throw Fail{QStringLiteral("unknown --preset '%1' (expected one of %2)")
-                               .arg(r.preset, names.join(QStringLiteral(", ")))};
-            }
+        // The model: --preset (Table 2 when none) first, then the explicit options, read by the
+        // parser stickslip uses.
+        std::vector<cli::Option> given{{"preset", "table2"}};
+        for (const std::string& name : modelOptions) {
+            const QString option = QString::fromStdString(name);
+            if (!parser.isSet(option)) continue;
+            if (name == "preset") given.front().value = parser.value(option).toStdString();
+            else given.push_back({name, parser.value(option).toStdString()});
         }
-        if (const Preset* p = findPreset(r.preset.toStdString())) {
-            r.parameters = p->parameters;
-            r.simulation = p->simulation;
-            r.initialState = p->initialState;
-        } else {
-            r.preset.clear();
+        try {
+            const cli::ModelSetup setup = cli::readModelOptions(given);
+            cli::requireValid(setup.parameters, setup.simulation);
+            r.preset = qs(setup.preset->name);
+            r.parameters = setup.parameters;
+            r.simulation = setup.simulation;
+            if (setup.initialState) r.initialState = *setup.initialState;
+        } catch (const cli::UsageError& e) {
+            throw Fail{QString::fromUtf8(e.what())};
         }
-        if (parser.isSet(modelOpt))
-            r.parameters.law = parseChoice(QStringLiteral("model"), parser.value(modelOpt), parseSlipLaw,
-                                           {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential});
-        if (parser.isSet(controlOpt))
-            r.parameters.control = parseChoice(QStringLiteral("control"), parser.value(controlOpt),
-                                               parseControl, {Control::PID, Control::PD});
-        if (parser.isSet(formulationOpt))
-            r.parameters.formulation =
-                parseChoice(QStringLiteral("formulation"), parser.value(formulationOpt), parseFormulation,
-                            {Formulation::KarnoppBand, Formulation::Ideal});
-        if (parser.isSet(integratorOpt))
-            r.simulation.integrator =
-                parseChoice(QStringLiteral("integrator"), parser.value(integratorOpt), parseIntegrator,
-                            {Integrator::RK4, Integrator::DormandPrince, Integrator::Exact,
-                             Integrator::Automatic});
-        if (parser.isSet(stepOpt)) r.simulation.step = number(QStringLiteral("step"), parser.value(stepOpt));
-        for (const Numeric& n : numerics)
-            if (parser.isSet(n.option)) r.parameters.*(n.field) = number(n.option, parser.value(n.option));
-        if (parser.isSet(icOpt)) r.initialState = state(QStringLiteral("ic"), parser.value(icOpt));
-        if (parser.isSet(tEndOpt)) r.simulation.tEnd = number(QStringLiteral("t-end"), parser.value(tEndOpt));
-        if (auto e = validate(r.parameters)) validationFailed(*e);
-        if (auto e = validate(r.parameters, r.simulation)) validationFailed(*e);
 
         if (parser.isSet(screenshotOpt)) r.screenshot = parser.value(screenshotOpt);
         r.presentation = parser.isSet(presentationOpt);

@@ -1,6 +1,7 @@
 // The command line of stickslip-explorer: parsed with QCommandLineParser before any QApplication
-// exists (so that headless runs can pick the offscreen platform first), values checked through
-// core's parse*() and validate().
+// exists (so that headless runs can pick the offscreen platform first); the model options are
+// read by the parser stickslip uses (app/common/model_options.h), so a bad value gets the same
+// message from both programs.
 //
 //   stickslip-explorer [--preset NAME] [--presentation] [model options]     the window
 //   stickslip-explorer --export FILE --view NAME [--preset NAME] [--size WxH] [--dpi N]

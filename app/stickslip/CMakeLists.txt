@@ -9,7 +9,6 @@ add_executable(stickslip
   csv_export.cpp
   json_writer.cpp
   map_report.cpp
-  model_options.cpp
   number_format.cpp
   output_file.cpp
   text_table.cpp
@@ -19,7 +18,7 @@ add_executable(stickslip
 # turns them on everywhere).
 set_target_properties(stickslip PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 find_package(Threads REQUIRED)
-target_link_libraries(stickslip PRIVATE stickslip_core Threads::Threads)
+target_link_libraries(stickslip PRIVATE stickslip_options stickslip_core Threads::Threads)
 if(TARGET stickslip_warnings)
   target_link_libraries(stickslip PRIVATE stickslip_warnings)
 endif()

@@ -1,6 +1,8 @@
 // Errors of the command line and the exit statuses they map to.
 #pragma once
 
+#include "usage_error.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -12,10 +14,8 @@ enum ExitStatus : int {
     kExitUsage = 2,    // bad input: unknown option or command, bad value, unwritable file
 };
 
-// Bad input. what() is one line without the "stickslip: " prefix; main() prints it and exits 2.
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+// Bad input (UsageError, usage_error.h): what() is one line without the "stickslip: " prefix;
+// main() prints it and exits 2.
 
 // A failure during the run (exit 1), e.g. the disk filled up while writing.
 struct RunError : std::runtime_error {

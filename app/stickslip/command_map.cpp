@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "json_writer.h"
 #include "map_report.h"
+#include "arguments.h"
 #include "model_options.h"
 #include "number_format.h"
 #include "output_file.h"
@@ -13,7 +14,7 @@ namespace stickslip::cli {
 namespace {
 
 std::vector<OptionSpec> mapOptionSpecs() {
-    std::vector<OptionSpec> specs = modelOptionSpecs();
+    std::vector<OptionSpec> specs = optionSpecsOf(modelOptionSpecs());
     specs.insert(specs.end(), {{"from"}, {"to"}, {"points"}, {"json", false}});
     return specs;
 }
@@ -26,8 +27,7 @@ int runMap(const std::vector<std::string>& args) {
     requireValid(setup.parameters);
 
     MapOptions map = defaultMapOptions(setup.parameters);
-    if (setup.integrator) map.simulation.integrator = *setup.integrator;
-    if (setup.step) map.simulation.step = *setup.step;
+    setup.applyGivenSimulation(map.simulation);  // the preset's or --integrator, --step
     bool json = false;
     for (const Option& option : options) {
         if (option.name == "from") map.from = parseNumber(option);

@@ -2,6 +2,7 @@
 #include "cli_error.h"
 #include "commands.h"
 #include "csv_export.h"
+#include "arguments.h"
 #include "model_options.h"
 #include "number_format.h"
 #include "output_file.h"
@@ -21,8 +22,9 @@ namespace {
 constexpr double kMaxSamples = 1e8;
 
 std::vector<OptionSpec> simulateOptionSpecs() {
-    std::vector<OptionSpec> specs = modelOptionSpecs();
-    specs.insert(specs.end(), {{"ic"}, {"t-end"}, {"csv"}, {"events"}});
+    std::vector<OptionSpec> specs = optionSpecsOf(modelOptionSpecs());
+    for (const OptionSpec& spec : optionSpecsOf(runOptionSpecs())) specs.push_back(spec);
+    specs.insert(specs.end(), {{"csv"}, {"events"}});
     return specs;
 }
 
@@ -32,16 +34,12 @@ int runSimulate(const std::vector<std::string>& args) {
     const std::vector<Option> options = splitOptions(args, simulateOptionSpecs(), "simulate");
     const ModelSetup setup = readModelOptions(options);
 
-    SimulationOptions simulation = setup.preset ? setup.preset->simulation : SimulationOptions{};
-    if (setup.integrator) simulation.integrator = *setup.integrator;
-    if (setup.step) simulation.step = *setup.step;
-    State z0 = setup.initialState.value_or(State(0.0, 0.2, 0.0));
+    SimulationOptions simulation = setup.simulation;
+    const State z0 = setup.initialState.value_or(State(0.0, 0.2, 0.0));
     std::string csvPath = "-";
     std::optional<std::string> eventsPath;
     for (const Option& option : options) {
-        if (option.name == "ic") z0 = parseState(option);
-        else if (option.name == "t-end") simulation.tEnd = parseNumber(option);
-        else if (option.name == "csv") csvPath = option.value;
+        if (option.name == "csv") csvPath = option.value;
         else if (option.name == "events") eventsPath = option.value;
     }
     simulation.recordSamples = true;

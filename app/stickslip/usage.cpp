@@ -1,5 +1,7 @@
 #include "usage.h"
 
+#include "model_options.h"
+
 #include "core/presets.h"
 
 #ifndef STICKSLIP_VERSION
@@ -9,6 +11,39 @@
 namespace stickslip::cli {
 
 std::string versionText() { return std::string("stickslip ") + STICKSLIP_VERSION + "\n"; }
+
+namespace {
+
+// "  --fs FS              N, static friction level F_s (default 4)", wrapped at 92 columns.
+std::string modelOptionsHelp() {
+    constexpr std::size_t indent = 23, width = 92;
+    std::string text;
+    for (const ModelOptionSpec& o : modelOptionSpecs()) {
+        std::string line = "  --" + o.name + " " + o.valueName;
+        line += line.size() + 1 < indent ? std::string(indent - line.size(), ' ')
+                                         : "\n" + std::string(indent, ' ');
+        std::size_t column = line.size() - (line.rfind('\n') + 1);
+        std::size_t start = 0;
+        while (start < o.help.size()) {
+            std::size_t end = o.help.find(' ', start);
+            if (end == std::string::npos) end = o.help.size();
+            const std::string word = o.help.substr(start, end - start);
+            if (column + word.size() > width && column > indent) {
+                line.back() = '\n';
+                line += std::string(indent, ' ');
+                column = indent;
+            }
+            line += word + " ";
+            column += word.size() + 1;
+            start = end + 1;
+        }
+        line.pop_back();
+        text += line + "\n";
+    }
+    return text;
+}
+
+}  // namespace
 
 std::string usageText() {
     std::string text = R"(Usage:
@@ -40,30 +75,15 @@ Commands:
   tables    Recompute the paper's Tables 1, 3, 4 and 5 for the Karnopp band and the ideal
             formulation, beside the paper's values. --json: one object instead.
 
-Model options (defaults: Table 2 of the paper, stiction, PID, Karnopp band):
-  --preset NAME        start from a named preset (below): its parameters, integrator, step,
-                       initial state and (simulate) end time; explicit options override it
-  --model coulomb|stiction|exponential   slip law, each + viscous b·v
-  --control pid|pd     controller (PD ignores K_i)
-  --formulation karnopp|ideal   Karnopp band |v| <= alpha, or ideal stick/slip modes
-  --integrator rk4|dopri5|exact|auto   auto (default): rk4 for the Karnopp band, exact
-                       for ideal Coulomb and stiction, dopri5 for ideal exponential
-  --step H             s, RK4 step or output sample spacing (default 0.001)
-  --m M                kg, mass (1)
-  --fs FS              N, static friction level F_s (4)
-  --fk FK              N, kinetic friction level F_k (2)
-  --b B                N·s/m, viscous damping (0)
-  --v0 V0              m/s, velocity constant of the exponential law (0.1)
-  --kp KP              N/m, proportional gain (10)
-  --ki KI              N/(m·s), integral gain (100)
-  --kd KD              N·s/m, derivative gain (10)
-  --alpha A            m/s, half-width of the Karnopp band (0.001)
-  Options are written "--name value" or "--name=value".
+Model options (defaults: Table 2 of the paper, stiction, PID, Karnopp band), the same for
+stickslip-explorer:
+@MODEL_OPTIONS@  Options are written "--name value" or "--name=value".
 
 Exit status: 0 success; 2 bad input (unknown option or command, a value that is not a
 finite number or is out of range, an unwritable file), with one line "stickslip: ..." on
 standard error and no output file written; 1 the run failed (e.g. a write error).
 )";
+    text.replace(text.find("@MODEL_OPTIONS@"), 15, modelOptionsHelp());
     text += "\nPresets:\n";
     for (const Preset& preset : presets()) {
         std::string line = "  " + preset.name;

@@ -12,10 +12,9 @@ add_test(NAME cli COMMAND tst_cli)
 set_tests_properties(cli PROPERTIES TIMEOUT 900 LABELS cli)
 
 add_executable(tst_cli_number_format tst_cli_number_format.cpp
-  ${PROJECT_SOURCE_DIR}/app/stickslip/number_format.cpp
-  ${PROJECT_SOURCE_DIR}/app/stickslip/arguments.cpp)
+  ${PROJECT_SOURCE_DIR}/app/stickslip/number_format.cpp)
 target_include_directories(tst_cli_number_format PRIVATE ${PROJECT_SOURCE_DIR}/app/stickslip)
-target_link_libraries(tst_cli_number_format PRIVATE Qt6::Core Qt6::Test stickslip_core)
+target_link_libraries(tst_cli_number_format PRIVATE Qt6::Core Qt6::Test stickslip_options)
 if(TARGET stickslip_warnings)
   target_link_libraries(tst_cli_number_format PRIVATE stickslip_warnings)
 endif()

@@ -2,7 +2,7 @@
 // the round-trip JSON formatting, and the strict parsing of option values.
 #include "cli_tolerances.h"
 
-#include "arguments.h"
+#include "option_values.h"
 #include "number_format.h"
 
 #include <QtTest>

@@ -1,0 +1,15 @@
+# stickslip_options: what both command lines share, plain C++ on the core (no Qt): strict option
+# values and the model options read through the parameter table, with the same messages.
+add_library(stickslip_options STATIC
+  model_options.cpp
+  model_options.h
+  option_values.cpp
+  option_values.h
+  usage_error.h
+)
+set_target_properties(stickslip_options PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+target_include_directories(stickslip_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stickslip_options PUBLIC stickslip_core)
+if(TARGET stickslip_warnings)
+  target_link_libraries(stickslip_options PRIVATE stickslip_warnings)
+endif()
