@@ -9,18 +9,10 @@
 
 namespace stickslip::ui {
 
-bool sameParameters(const Parameters& a, const Parameters& b) {
-    return a.m == b.m && a.Fs == b.Fs && a.Fk == b.Fk && a.b == b.b && a.v0 == b.v0 &&
-           a.alpha == b.alpha && a.Kp == b.Kp && a.Ki == b.Ki && a.Kd == b.Kd &&
-           a.control == b.control && a.law == b.law && a.formulation == b.formulation;
-}
+// Every field: the structs' operator== (core/parameters.h) cannot forget one.
+bool sameParameters(const Parameters& a, const Parameters& b) { return a == b; }
 
-bool sameSimulation(const SimulationOptions& a, const SimulationOptions& b) {
-    return a.integrator == b.integrator && a.step == b.step && a.tEnd == b.tEnd &&
-           a.relTol == b.relTol && a.absTol == b.absTol &&
-           a.divergenceBound == b.divergenceBound && a.maxEvents == b.maxEvents &&
-           a.recordSamples == b.recordSamples;
-}
+bool sameSimulation(const SimulationOptions& a, const SimulationOptions& b) { return a == b; }
 
 bool sameMapOptions(const MapOptions& a, const MapOptions& b) {
     return a.from == b.from && a.to == b.to && a.points == b.points &&

@@ -1,5 +1,6 @@
 #include "ui/explorermodel.h"
 
+#include "core/parameter_table.h"
 #include "core/trajectory.h"
 
 #include <QCoreApplication>
@@ -22,23 +23,8 @@ QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size()
 
 bool finite(const State& z) { return z.allFinite(); }
 
-double* parameterField(Parameters& p, const QString& key) {
-    if (key == QLatin1String("m")) return &p.m;
-    if (key == QLatin1String("Fs")) return &p.Fs;
-    if (key == QLatin1String("Fk")) return &p.Fk;
-    if (key == QLatin1String("b")) return &p.b;
-    if (key == QLatin1String("v0")) return &p.v0;
-    if (key == QLatin1String("alpha")) return &p.alpha;
-    if (key == QLatin1String("Kp")) return &p.Kp;
-    if (key == QLatin1String("Ki")) return &p.Ki;
-    if (key == QLatin1String("Kd")) return &p.Kd;
-    return nullptr;
-}
-
-double* simulationField(SimulationOptions& o, const QString& key) {
-    if (key == QLatin1String("tEnd")) return &o.tEnd;
-    if (key == QLatin1String("step")) return &o.step;
-    return nullptr;
+const ParameterRow* rowOf(const QString& key) {
+    return findParameterRow(std::string_view(key.toUtf8().constData()));
 }
 
 int stateIndex(const QString& key) {
@@ -67,11 +53,11 @@ bool stateFromJson(const QJsonValue& v, State* z, const QString& what, QString* 
 }  // namespace
 
 QStringList ExplorerModel::valueKeys() {
-    return {QStringLiteral("m"),    QStringLiteral("Fs"),    QStringLiteral("Fk"),
-            QStringLiteral("b"),    QStringLiteral("v0"),    QStringLiteral("alpha"),
-            QStringLiteral("Kp"),   QStringLiteral("Ki"),    QStringLiteral("Kd"),
-            QStringLiteral("tEnd"), QStringLiteral("step"),  QStringLiteral("y0"),
-            QStringLiteral("x0"),   QStringLiteral("vInit"), QStringLiteral("cobweb")};
+    QStringList keys;
+    for (const ParameterRow& row : parameterRows()) keys << qs(row.key);
+    keys << QStringLiteral("y0") << QStringLiteral("x0") << QStringLiteral("vInit")
+         << QStringLiteral("cobweb");
+    return keys;
 }
 
 ExplorerModel::ExplorerModel(QObject* parent) : QObject(parent) {
@@ -92,16 +78,13 @@ ExplorerModel::ExplorerModel(QObject* parent) : QObject(parent) {
 ExplorerModel::~ExplorerModel() { worker_->cancelAll(); }
 
 std::optional<PaperCase> ExplorerModel::paperCase() const {
-    if (presetPaperCase_ && sameParameters(presetPaperCase_->parameters(), parameters_))
+    if (presetPaperCase_ && presetPaperCase_->parameters() == parameters_)
         return presetPaperCase_;
     return std::nullopt;
 }
 
 double ExplorerModel::value(const QString& key) const {
-    Parameters p = parameters_;
-    if (double* f = parameterField(p, key)) return *f;
-    SimulationOptions o = simulation_;
-    if (double* f = simulationField(o, key)) return *f;
+    if (const ParameterRow* row = rowOf(key)) return row->value(parameters_, simulation_);
     if (int i = stateIndex(key); i >= 0) return initialState_[i];
     if (key == QLatin1String("cobweb")) return cobwebStart_;
     return std::nan("");
@@ -124,8 +107,8 @@ void ExplorerModel::markModified() {
     if (presetModified_ || presetName_.isEmpty()) return;
     const Preset* preset = findPreset(presetName_.toStdString());
     if (!preset) return;
-    if (!sameParameters(preset->parameters, parameters_) ||
-        !sameSimulation(preset->simulation, simulation_) || preset->initialState != initialState_) {
+    if (preset->parameters != parameters_ || preset->simulation != simulation_ ||
+        preset->initialState != initialState_) {
         presetModified_ = true;
         emit presetChanged(presetName_);
     }
@@ -139,8 +122,8 @@ bool ExplorerModel::setAll(const Parameters& p, const SimulationOptions& o, cons
         return false;
     }
     if (!check(p, o, changedKey)) return false;
-    const bool changed = !sameParameters(p, parameters_) || !sameSimulation(o, simulation_) ||
-                         z0 != initialState_;
+    const bool changed = p != parameters_ || o != simulation_ || z0 != initialState_;
+    lastChange_ = Change::Values;
     parameters_ = p;
     simulation_ = o;
     initialState_ = z0;
@@ -158,10 +141,8 @@ bool ExplorerModel::setValue(const QString& key, double v) {
     SimulationOptions o = simulation_;
     State z = initialState_;
     if (key == QLatin1String("cobweb")) return setCobwebStart(v);
-    if (double* f = parameterField(p, key)) {
-        *f = v;
-    } else if (double* g = simulationField(o, key)) {
-        *g = v;
+    if (const ParameterRow* row = rowOf(key)) {
+        row->set(p, o, v);
     } else if (int i = stateIndex(key); i >= 0) {
         z[i] = v;
     } else {
@@ -221,6 +202,7 @@ bool ExplorerModel::setCobwebStart(double x) {
     }
     emit accepted();
     if (x != cobwebStart_) {
+        lastChange_ = Change::Values;
         cobwebStart_ = x;
         emit stateChanged();
         scheduleCompute();
@@ -248,6 +230,7 @@ bool ExplorerModel::applyPreset(const QString& name) {
     if (!preset) return false;
     if (validate(preset->parameters) || validate(preset->parameters, preset->simulation))
         return false;
+    lastChange_ = Change::Preset;
     parameters_ = preset->parameters;
     simulation_ = preset->simulation;
     initialState_ = preset->initialState;
@@ -268,6 +251,7 @@ bool ExplorerModel::applyPreset(const QString& name) {
 
 void ExplorerModel::resetToPreset() {
     if (presetName_.isEmpty() || !applyPreset(presetName_)) {
+        lastChange_ = Change::Preset;
         parameters_ = Parameters{};
         simulation_ = SimulationOptions{};
         initialState_ = State(0.0, 0.2, 0.0);
@@ -277,10 +261,35 @@ void ExplorerModel::resetToPreset() {
     }
 }
 
+ModelSnapshot ExplorerModel::snapshot() const {
+    return ModelSnapshot{parameters_, simulation_,  initialState_,  launched_,
+                         cobwebStart_, presetName_, presetModified_};
+}
+
+void ExplorerModel::restore(const ModelSnapshot& s, bool withLaunched) {
+    parameters_ = s.parameters;
+    simulation_ = s.simulation;
+    initialState_ = s.initialState;
+    cobwebStart_ = s.cobwebStart;
+    const bool launchedChanged = withLaunched && launched_ != s.launched;
+    if (withLaunched) launched_ = s.launched;
+    presetName_ = s.preset;
+    presetModified_ = s.presetModified;
+    presetPaperCase_.reset();
+    if (const Preset* pr = presetName_.isEmpty() ? nullptr : findPreset(presetName_.toStdString()))
+        if (!pr->paperCase.empty())
+            if (const PaperCase* c = findPaperCase(pr->paperCase)) presetPaperCase_ = *c;
+    emit accepted();
+    emit presetChanged(presetName_);
+    emit stateChanged();
+    if (launchedChanged) emit launchedCountChanged(int(launched_.size()));
+    scheduleCompute();
+}
+
 void ExplorerModel::setMapWanted(bool wanted) {
     if (wanted == mapWanted_) return;
     mapWanted_ = wanted;
-    if (wanted && (!scene_ || !scene_->map || !sameParameters(scene_->map->parameters, parameters_)))
+    if (wanted && (!scene_ || !scene_->map || scene_->map->parameters != parameters_))
         scheduleCompute();
 }
 
@@ -395,26 +404,14 @@ void ExplorerModel::setBusy(bool busy) {
 // Sessions
 
 QJsonObject ExplorerModel::toJson() const {
-    const Parameters& p = parameters_;
-    QJsonObject parameters{
-        {QStringLiteral("law"), qs(name(p.law))},
-        {QStringLiteral("control"), qs(name(p.control))},
-        {QStringLiteral("formulation"), qs(name(p.formulation))},
-        {QStringLiteral("m"), p.m},
-        {QStringLiteral("Fs"), p.Fs},
-        {QStringLiteral("Fk"), p.Fk},
-        {QStringLiteral("b"), p.b},
-        {QStringLiteral("v0"), p.v0},
-        {QStringLiteral("alpha"), p.alpha},
-        {QStringLiteral("Kp"), p.Kp},
-        {QStringLiteral("Ki"), p.Ki},
-        {QStringLiteral("Kd"), p.Kd},
-    };
-    QJsonObject simulation{
-        {QStringLiteral("integrator"), qs(name(simulation_.integrator))},
-        {QStringLiteral("step"), simulation_.step},
-        {QStringLiteral("tEnd"), simulation_.tEnd},
-    };
+    // Every row of the parameter table, in "parameters" or "simulation" by the field it sets.
+    QJsonObject parameters, simulation;
+    for (const ChoiceRow& row : choiceRows())
+        if (const Choice* c = row.current(parameters_, simulation_))
+            (row.ofSimulation ? simulation : parameters).insert(qs(row.key), qs(c->name));
+    for (const ParameterRow& row : parameterRows())
+        (row.simulation ? simulation : parameters)
+            .insert(qs(row.key), row.value(parameters_, simulation_));
     QJsonArray launched;
     for (const State& z : launched_) launched.append(stateToJson(z));
     return QJsonObject{
@@ -450,77 +447,49 @@ bool ExplorerModel::fromJson(const QJsonObject& json, QString* error) {
         *error = QStringLiteral("\"parameters\" must be an object");
         return false;
     }
-    const QJsonObject pj = pv.toObject();
-    for (auto it = pj.begin(); it != pj.end(); ++it) {
-        const QString key = it.key();
-        const QJsonValue v = it.value();
-        if (key == QLatin1String("law") || key == QLatin1String("control") ||
-            key == QLatin1String("formulation")) {
-            const std::string s = v.toString().toStdString();
-            bool ok = v.isString();
-            if (ok && key == QLatin1String("law")) {
-                auto law = parseSlipLaw(s);
-                ok = bool(law);
-                if (ok) p.law = *law;
-            } else if (ok && key == QLatin1String("control")) {
-                auto c = parseControl(s);
-                ok = bool(c);
-                if (ok) p.control = *c;
-            } else if (ok) {
-                auto f = parseFormulation(s);
-                ok = bool(f);
-                if (ok) p.formulation = *f;
+    // One reader for both objects: a key must be a row of the table that belongs there.
+    auto read = [&p, &o, error](const QJsonObject& object, const QString& where,
+                                bool simulationObject) {
+        for (auto it = object.begin(); it != object.end(); ++it) {
+            const QString key = it.key();
+            const QJsonValue v = it.value();
+            const std::string k = key.toStdString();
+            if (const ChoiceRow* row = findChoiceRow(k); row && row->ofSimulation == simulationObject) {
+                const Choice* c = v.isString() ? row->find(v.toString().toStdString()) : nullptr;
+                if (!c) {
+                    *error = QStringLiteral("%1.%2: unknown value %3 (expected %4)")
+                                 .arg(where, key,
+                                      QString::fromUtf8(QJsonDocument(QJsonArray{v}).toJson(
+                                                            QJsonDocument::Compact))
+                                          .mid(1)
+                                          .chopped(1),
+                                      qs(row->choiceList()));
+                    return false;
+                }
+                row->assign(p, o, c->value);
+                continue;
             }
-            if (!ok) {
-                *error = QStringLiteral("parameters.%1: unknown value %2")
-                             .arg(key, QString::fromUtf8(QJsonDocument(QJsonArray{v}).toJson(
-                                           QJsonDocument::Compact)));
+            const ParameterRow* row = findParameterRow(k);
+            if (!row || (row->simulation != nullptr) != simulationObject) {
+                *error = QStringLiteral("%1: unknown key \"%2\"").arg(where, key);
                 return false;
             }
-            continue;
+            if (!v.isDouble() || !std::isfinite(v.toDouble())) {
+                *error = QStringLiteral("%1.%2 must be a finite number").arg(where, key);
+                return false;
+            }
+            row->set(p, o, v.toDouble());
         }
-        double* f = parameterField(p, key);
-        if (!f) {
-            *error = QStringLiteral("parameters: unknown key \"%1\"").arg(key);
-            return false;
-        }
-        if (!v.isDouble() || !std::isfinite(v.toDouble())) {
-            *error = QStringLiteral("parameters.%1 must be a finite number").arg(key);
-            return false;
-        }
-        *f = v.toDouble();
-    }
-
+        return true;
+    };
+    if (!read(pv.toObject(), QStringLiteral("parameters"), false)) return false;
     if (json.contains(QStringLiteral("simulation"))) {
         const QJsonValue sv = json.value(QStringLiteral("simulation"));
         if (!sv.isObject()) {
             *error = QStringLiteral("\"simulation\" must be an object");
             return false;
         }
-        const QJsonObject sj = sv.toObject();
-        for (auto it = sj.begin(); it != sj.end(); ++it) {
-            const QString key = it.key();
-            const QJsonValue v = it.value();
-            if (key == QLatin1String("integrator")) {
-                auto i = parseIntegrator(v.toString().toStdString());
-                if (!v.isString() || !i) {
-                    *error = QStringLiteral("simulation.integrator: unknown value");
-                    return false;
-                }
-                o.integrator = *i;
-                continue;
-            }
-            double* f = simulationField(o, key);
-            if (!f) {
-                *error = QStringLiteral("simulation: unknown key \"%1\"").arg(key);
-                return false;
-            }
-            if (!v.isDouble() || !std::isfinite(v.toDouble())) {
-                *error = QStringLiteral("simulation.%1 must be a finite number").arg(key);
-                return false;
-            }
-            *f = v.toDouble();
-        }
+        if (!read(sv.toObject(), QStringLiteral("simulation"), true)) return false;
     }
 
     if (auto e = validate(p); e) {
@@ -574,6 +543,7 @@ bool ExplorerModel::fromJson(const QJsonObject& json, QString* error) {
     if (!preset.isEmpty() && !findPreset(preset.toStdString())) preset.clear();
 
     // Everything checked: apply.
+    lastChange_ = Change::Session;
     parameters_ = p;
     simulation_ = o;
     initialState_ = z0;
@@ -585,8 +555,7 @@ bool ExplorerModel::fromJson(const QJsonObject& json, QString* error) {
     if (const Preset* pr = preset.isEmpty() ? nullptr : findPreset(preset.toStdString())) {
         if (!pr->paperCase.empty())
             if (const PaperCase* c = findPaperCase(pr->paperCase)) presetPaperCase_ = *c;
-        presetModified_ = !sameParameters(pr->parameters, p) ||
-                          !sameSimulation(pr->simulation, o) || pr->initialState != z0;
+        presetModified_ = pr->parameters != p || pr->simulation != o || pr->initialState != z0;
     }
     emit accepted();
     emit presetChanged(presetName_);

@@ -22,6 +22,25 @@
 
 namespace stickslip::ui {
 
+// Everything an undo step puts back: what the panel shows, the launched states and the preset.
+struct ModelSnapshot {
+    Parameters parameters;
+    SimulationOptions simulation;
+    State initialState = State(0.0, 0.2, 0.0);
+    std::vector<State> launched;
+    double cobwebStart = 0.3;
+    QString preset;
+    bool presetModified = false;
+
+    bool operator==(const ModelSnapshot& o) const {
+        return parameters == o.parameters && simulation == o.simulation &&
+               initialState == o.initialState && launched == o.launched &&
+               cobwebStart == o.cobwebStart && preset == o.preset &&
+               presetModified == o.presetModified;
+    }
+    bool operator!=(const ModelSnapshot& o) const { return !(*this == o); }
+};
+
 class ExplorerModel : public QObject {
     Q_OBJECT
 public:
@@ -112,6 +131,14 @@ public:
 
     const ComputeWorker& worker() const { return *worker_; }
 
+    // Undo and redo (ui/undo.h): the state as one value, and what the last accepted change was.
+    enum class Change { Values, Preset, Session };
+    ModelSnapshot snapshot() const;
+    Change lastChange() const { return lastChange_; }
+    // Puts a snapshot back (it was an accepted state, so it is not validated again); the launched
+    // states only when `withLaunched`. Emits what a session load emits.
+    void restore(const ModelSnapshot& snapshot, bool withLaunched);
+
 signals:
     // Something the panel shows changed (any accepted setter, preset, session).
     void stateChanged();
@@ -161,6 +188,7 @@ private:
     bool busy_ = false;
     QString stopReason_;
     double lastComputeMs_ = 0.0;
+    Change lastChange_ = Change::Values;
 };
 
 }  // namespace stickslip::ui

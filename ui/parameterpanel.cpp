@@ -2,6 +2,8 @@
 
 #include "ui/explorermodel.h"
 
+#include "core/parameter_table.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -84,16 +86,68 @@ void setItemEnabled(QComboBox* combo, int index, bool enabled) {
         if (QStandardItem* item = m->item(index)) item->setEnabled(enabled);
 }
 
-const double stepChoices[] = {1e-5, 2e-5, 5e-5, 1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3, 1e-2, 2e-2};
+// 1, 2, 5 times the powers of ten within [lo, hi].
+std::vector<double> stepSeries(double lo, double hi) {
+    std::vector<double> v;
+    for (int e = int(std::floor(std::log10(lo))) - 1; e <= int(std::ceil(std::log10(hi))); ++e)
+        for (double m : {1.0, 2.0, 5.0}) {
+            const double h = m * std::pow(10.0, e);
+            if (h >= lo * (1 - 1e-9) && h <= hi * (1 + 1e-9)) v.push_back(h);
+        }
+    return v;
+}
 
-// Titles short enough for the panel's combo box (core's title() is the long form).
-QString shortTitle(Integrator i) {
-    switch (i) {
-    case Integrator::Automatic: return QObject::tr("Automatic");
-    case Integrator::RK4: return QObject::tr("RK4");
-    case Integrator::DormandPrince: return QObject::tr("Dormand\u2013Prince");
-    case Integrator::Exact: return QObject::tr("Exact");
-    }
+// The panel's controls for the initial state of the main trajectory and the cobweb start: rows
+// of the same kind as the parameter table's, but of no Parameters field.
+const std::vector<ParameterRow>& initialStateRows() {
+    static const std::vector<ParameterRow> rows = [] {
+        auto row = [](std::string_view key, std::string_view label, std::string_view unit,
+                      double min, double max, AppliesTo applies, std::string_view tooltip) {
+            ParameterRow r;
+            r.key = key;
+            r.label = label;
+            r.unit = unit;
+            r.min = min;
+            r.max = max;
+            r.decimals = 3;
+            r.singleStep = 0.01;
+            r.appliesTo = applies;
+            r.tooltip = tooltip;
+            return r;
+        };
+        AppliesTo pidOnly;
+        pidOnly.controls = 1u << int(Control::PID);
+        return std::vector<ParameterRow>{
+            row("y0", "y(0) = \u222Bx dt", "m\u00B7s", -2.0, 2.0, pidOnly,
+                "Initial integral of the position error (PID only; y of eq. 2)."),
+            row("x0", "x(0)", "m", -5.0, 5.0, {}, "Initial position."),
+            row("vInit", "v(0)", "m/s", -3.0, 3.0, {}, "Initial velocity."),
+        };
+    }();
+    return rows;
+}
+
+const ParameterRow& cobwebRow() {
+    static const ParameterRow row = [] {
+        ParameterRow r;
+        r.key = "cobweb";
+        r.richSymbol = "x<sub>0</sub>";
+        r.label = "cobweb";
+        r.unit = "m";
+        r.min = 0.001;
+        r.max = 1.0;
+        r.decimals = 3;
+        r.singleStep = 0.01;
+        r.tooltip = "Start of the cobweb drawn on the iteration map: x of a stick in S1.";
+        return r;
+    }();
+    return row;
+}
+
+QString choiceTitle(std::string_view key, int value) {
+    if (const ChoiceRow* row = findChoiceRow(key))
+        for (const Choice& c : row->choices)
+            if (c.value == value) return qs(c.title);
     return {};
 }
 
@@ -143,111 +197,57 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
         return grid;
     };
 
-    // --- Friction ------------------------------------------------------------------------------
-    QGridLayout* friction = makeGroup(tr("Friction"));
-    law_ = new QComboBox(content);
-    law_->setObjectName(QStringLiteral("combo_law"));
-    for (SlipLaw l : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential})
-        law_->addItem(qs(title(l)), int(l));
-    addCombo(friction, law_, tr("slip law"),
-             tr("Slipping-friction law F_slip(v) (paper Fig. 3), each with viscous damping b v.\n"
-                "Coulomb is not in the set U of eq. (11); stiction and exponential are, and they "
-                "give limit cycles under PID control."),
-             QStringLiteral("law"));
-    formulation_ = new QComboBox(content);
-    formulation_->setObjectName(QStringLiteral("combo_formulation"));
-    for (Formulation f : {Formulation::KarnoppBand, Formulation::Ideal})
-        formulation_->addItem(qs(title(f)), int(f));
-    addCombo(friction, formulation_, tr("zero velocity"),
-             tr("Karnopp band: eqs. (3)-(7), the mass counts as stuck while |v| <= alpha.\n"
-                "Ideal: the alpha -> 0 limit with explicit stick and slip modes."),
-             QStringLiteral("formulation"));
-    addQuantity(friction, QStringLiteral("Fs"), tr("F<sub>s</sub> static"),
-                tr("Static friction level F_s: the largest force a stuck mass resists."), 0.1, 20.0,
-                2, 0.1, QStringLiteral(" N"));
-    addQuantity(friction, QStringLiteral("Fk"), tr("F<sub>k</sub> kinetic"),
-                tr("Kinetic friction level F_k of the stiction and exponential laws (F_k <= F_s)."),
-                0.0, 20.0, 2, 0.1, QStringLiteral(" N"));
-    addQuantity(friction, QStringLiteral("b"), tr("b viscous"),
-                tr("Viscous damping coefficient b: friction grows by b v when slipping."), 0.0, 20.0,
-                2, 0.1, QStringLiteral(" N\u00B7s/m"));
-    addQuantity(friction, QStringLiteral("v0"), tr("v<sub>0</sub> decay"),
-                tr("Velocity constant v\u2080 of the exponential law "
-                   "F_k + (F_s - F_k) exp(-|v|/v\u2080)."),
-                1e-3, 1.0, 3, 0.01, QStringLiteral(" m/s"), true);
-    addQuantity(friction, QStringLiteral("alpha"), tr("\u03B1 band"),
-                tr("Karnopp's artificial-zero band half-width \u03B1: |v| <= \u03B1 counts as "
-                   "stuck (logarithmic slider)."),
-                1e-6, 1e-1, 6, 1e-4, QStringLiteral(" m/s"), true);
-
-    // --- Plant and controller ------------------------------------------------------------------
-    QGridLayout* controller = makeGroup(tr("Mass and controller"));
-    addQuantity(controller, QStringLiteral("m"), tr("m mass"), tr("Mass of the block."), 0.1,
-                10.0, 2, 0.1, QStringLiteral(" kg"));
-    control_ = new QComboBox(content);
-    control_->setObjectName(QStringLiteral("combo_control"));
-    control_->addItem(tr("PID"), int(Control::PID));
-    control_->addItem(tr("PD (no integral)"), int(Control::PD));
-    addCombo(controller, control_, tr("control"),
-             tr("PID: u = -K_i y - K_p x - K_d v (eq. 1). PD drops the integral term: the phase "
-                "space is the plane (x, v) and every trajectory ends on E_PD."),
-             QStringLiteral("control"));
-    addQuantity(controller, QStringLiteral("Kp"), tr("K<sub>p</sub> proportional"),
-                tr("Proportional gain K_p."), 0.1, 100.0, 2, 0.5, QStringLiteral(" N/m"));
-    addQuantity(controller, QStringLiteral("Ki"), tr("K<sub>i</sub> integral"),
-                tr("Integral gain K_i (PID only). Drag it to watch the orbit go from settling to "
-                   "hunting; the frictionless loop is stable while K_d K_p > m K_i."),
-                0.0, 300.0, 1, 1.0, QStringLiteral(" N/(m\u00B7s)"));
-    addQuantity(controller, QStringLiteral("Kd"), tr("K<sub>d</sub> derivative"),
-                tr("Derivative gain K_d."), 0.0, 100.0, 2, 0.5, QStringLiteral(" N\u00B7s/m"));
-
-    // --- Simulation ----------------------------------------------------------------------------
-    QGridLayout* sim = makeGroup(tr("Simulation"));
-    integrator_ = new QComboBox(content);
-    integrator_->setObjectName(QStringLiteral("combo_integrator"));
-    for (Integrator i : {Integrator::Automatic, Integrator::RK4, Integrator::DormandPrince,
-                         Integrator::Exact}) {
-        integrator_->addItem(shortTitle(i), int(i));
-        integrator_->setItemData(integrator_->count() - 1, qs(title(i)), Qt::ToolTipRole);
+    // --- The parameter table: its rows by panel section, the choices of a section first ---------
+    const std::pair<std::string_view, QString> sections[] = {
+        {"friction", tr("Friction")},
+        {"controller", tr("Mass and controller")},
+        {"simulation", tr("Simulation")},
+    };
+    for (const auto& [group, title] : sections) {
+        QGridLayout* grid = makeGroup(title);
+        for (const ChoiceRow& row : choiceRows()) {
+            if (row.group != group) continue;
+            auto* combo = new QComboBox(content);
+            combo->setObjectName(QStringLiteral("combo_") + qs(row.key));
+            for (const Choice& c : row.choices) {
+                combo->addItem(qs(c.title), c.value);
+                if (!c.detail.empty())
+                    combo->setItemData(combo->count() - 1, qs(c.detail), Qt::ToolTipRole);
+            }
+            addCombo(grid, combo, qs(row.label), qs(row.tooltip), qs(row.key));
+            combos_.insert(qs(row.key), combo);
+            if (row.key == "integrator") {
+                integrator_ = combo;
+                integratorNote_ = new QLabel(content);
+                integratorNote_->setWordWrap(true);
+                integratorNote_->setStyleSheet(QStringLiteral("color: #555555;"));
+                grid->addWidget(integratorNote_, grid->rowCount(), 0, 1, 3);
+            }
+        }
+        for (const ParameterRow& row : parameterRows()) {
+            if (row.group != group) continue;
+            if (row.key == "step") {
+                // The step is chosen from a 1-2-5 series within the row's range.
+                step_ = new QComboBox(content);
+                step_->setObjectName(QStringLiteral("combo_step"));
+                for (double h : stepSeries(row.min, row.max)) step_->addItem(stepText(h), h);
+                stepLabel_ = addCombo(grid, step_, tr("step h"), qs(row.tooltip), qs(row.key));
+                continue;
+            }
+            addQuantity(grid, row);
+        }
     }
-    addCombo(sim, integrator_, tr("integrator"),
-             tr("Automatic: RK4 for the Karnopp band, exact for the ideal Coulomb/stiction laws, "
-                "Dormand\u2013Prince for the ideal exponential law. Exact needs a piecewise-linear "
-                "law (Coulomb or stiction)."),
-             QStringLiteral("integrator"));
-    integratorNote_ = new QLabel(content);
-    integratorNote_->setWordWrap(true);
-    integratorNote_->setStyleSheet(QStringLiteral("color: #555555;"));
-    sim->addWidget(integratorNote_, sim->rowCount(), 0, 1, 3);
-    step_ = new QComboBox(content);
-    step_->setObjectName(QStringLiteral("combo_step"));
-    for (double h : stepChoices) step_->addItem(stepText(h), h);
-    stepLabel_ = addCombo(sim, step_, tr("step h"),
-             tr("RK4: the fixed step h. Dormand\u2013Prince and exact: only the spacing of the "
-                "output samples (they choose their own steps and locate every event)."),
-             QStringLiteral("step"));
-    addQuantity(sim, QStringLiteral("tEnd"), tr("end time"), tr("Length of every simulation."),
-                0.5, 200.0, 1, 1.0, QStringLiteral(" s"), false);
 
-    // --- Initial state -------------------------------------------------------------------------
+    // --- Initial state and cobweb: not model parameters, same kind of control ----------------
     QGridLayout* ic = makeGroup(tr("Initial state (main trajectory)"));
-    addQuantity(ic, QStringLiteral("y0"), tr("y(0) = \u222Bx dt"),
-                tr("Initial integral of the position error (PID only)."), -2.0, 2.0, 3, 0.01,
-                QStringLiteral(" m\u00B7s"));
-    addQuantity(ic, QStringLiteral("x0"), tr("x(0)"), tr("Initial position."), -5.0, 5.0, 3,
-                0.01, QStringLiteral(" m"));
-    addQuantity(ic, QStringLiteral("vInit"), tr("v(0)"), tr("Initial velocity."), -3.0, 3.0, 3,
-                0.01, QStringLiteral(" m/s"));
+    for (const ParameterRow& row : initialStateRows()) addQuantity(ic, row);
     auto* hint = new QLabel(tr("Click in a phase plane to launch more trajectories."), content);
     hint->setWordWrap(true);
     hint->setStyleSheet(QStringLiteral("color: #555555;"));
     ic->addWidget(hint, ic->rowCount(), 0, 1, 3);
 
-    // --- Iteration map -------------------------------------------------------------------------
     QGridLayout* map = makeGroup(tr("Iteration map"));
-    addQuantity(map, QStringLiteral("cobweb"), tr("cobweb x<sub>0</sub>"),
-                tr("Start of the cobweb drawn on the iteration map: x of a stick in S1."), 0.001,
-                1.0, 3, 0.01, QStringLiteral(" m"));
+    addQuantity(map, cobwebRow());
 
     auto* reset = new QPushButton(tr("Reset to preset"), content);
     reset->setObjectName(QStringLiteral("button_reset"));
@@ -265,10 +265,7 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
             if (!updating_) userChangedChoice(key);
         });
     };
-    choiceChanged(law_, QStringLiteral("law"));
-    choiceChanged(formulation_, QStringLiteral("formulation"));
-    choiceChanged(control_, QStringLiteral("control"));
-    choiceChanged(integrator_, QStringLiteral("integrator"));
+    for (auto it = combos_.cbegin(); it != combos_.cend(); ++it) choiceChanged(it.value(), it.key());
     choiceChanged(step_, QStringLiteral("step"));
 
     connect(model_, &ExplorerModel::stateChanged, this, &ParameterPanel::syncFromModel);
@@ -297,14 +294,23 @@ QLabel* ParameterPanel::addCombo(QGridLayout* grid, QComboBox* combo, const QStr
     return label;
 }
 
-void ParameterPanel::addQuantity(QGridLayout* grid, const QString& key, const QString& labelHtml,
-                                 const QString& tooltip, double min, double max, int decimals,
-                                 double step, const QString& unit, bool logarithmic) {
+void ParameterPanel::addQuantity(QGridLayout* grid, const ParameterRow& row) {
+    const QString key = qs(row.key);
+    const QString labelHtml = row.richSymbol.empty()
+                                  ? qs(row.label)
+                                  : qs(row.richSymbol) + QLatin1Char(' ') + qs(row.label);
+    const QString tooltip = qs(row.tooltip);
+    const double min = row.min, max = row.max;
+    const bool logarithmic = row.scale == Scale::Logarithmic;
+    const int decimals = row.decimals;
+    const double step = row.singleStep;
+    const QString unit = row.unit.empty() ? QString() : QLatin1Char(' ') + qs(row.unit);
     Quantity q;
     q.key = key;
     q.min = min;
     q.max = max;
     q.logarithmic = logarithmic;
+    q.appliesTo = row.appliesTo;
     QWidget* parent = grid->parentWidget();
 
     q.label = new QLabel(labelHtml, parent);
@@ -345,11 +351,11 @@ void ParameterPanel::addQuantity(QGridLayout* grid, const QString& key, const QS
     q.error->setStyleSheet(QStringLiteral("color: #C00000;"));
     q.error->hide();
 
-    const int row = grid->rowCount();
-    grid->addWidget(q.label, row, 0);
-    grid->addWidget(q.slider, row, 1);
-    grid->addWidget(q.spin, row, 2);
-    grid->addWidget(q.error, row + 1, 0, 1, 3);
+    const int at = grid->rowCount();
+    grid->addWidget(q.label, at, 0);
+    grid->addWidget(q.slider, at, 1);
+    grid->addWidget(q.spin, at, 2);
+    grid->addWidget(q.error, at + 1, 0, 1, 3);
 
     QSlider* slider = q.slider;
     QDoubleSpinBox* spin = q.spin;
@@ -362,6 +368,8 @@ void ParameterPanel::addQuantity(QGridLayout* grid, const QString& key, const QS
         }
         userChangedValue(key, spin->value());  // the model gets what the spin box shows
     });
+    connect(slider, &QSlider::sliderPressed, this, [this, key] { emit editStarted(key); });
+    connect(slider, &QSlider::sliderReleased, this, [this, key] { emit editFinished(key); });
     connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this, key, slider](double v) {
                 if (updating_) return;
@@ -436,10 +444,9 @@ void ParameterPanel::syncFromModel() {
         const QSignalBlocker block(combo);
         combo->setCurrentIndex(std::max(0, combo->findData(data)));
     };
-    selectData(law_, int(parameters_.law));
-    selectData(formulation_, int(parameters_.formulation));
-    selectData(control_, int(parameters_.control));
-    selectData(integrator_, int(simulation_.integrator));
+    for (const ChoiceRow& row : choiceRows())
+        if (QComboBox* combo = combos_.value(qs(row.key)))
+            selectData(combo, row.get(parameters_, simulation_));
     {
         const QSignalBlocker block(step_);
         int index = -1;
@@ -468,16 +475,8 @@ void ParameterPanel::userChangedValue(const QString& key, double value) {
         updating_ = false;
         return;
     }
-    if (key == QLatin1String("m")) parameters_.m = value;
-    else if (key == QLatin1String("Fs")) parameters_.Fs = value;
-    else if (key == QLatin1String("Fk")) parameters_.Fk = value;
-    else if (key == QLatin1String("b")) parameters_.b = value;
-    else if (key == QLatin1String("v0")) parameters_.v0 = value;
-    else if (key == QLatin1String("alpha")) parameters_.alpha = value;
-    else if (key == QLatin1String("Kp")) parameters_.Kp = value;
-    else if (key == QLatin1String("Ki")) parameters_.Ki = value;
-    else if (key == QLatin1String("Kd")) parameters_.Kd = value;
-    else if (key == QLatin1String("tEnd")) simulation_.tEnd = value;
+    if (const ParameterRow* row = findParameterRow(key.toStdString()))
+        row->set(parameters_, simulation_, value);
     else if (key == QLatin1String("y0")) initialState_[0] = value;
     else if (key == QLatin1String("x0")) initialState_[1] = value;
     else if (key == QLatin1String("vInit")) initialState_[2] = value;
@@ -485,10 +484,9 @@ void ParameterPanel::userChangedValue(const QString& key, double value) {
 }
 
 void ParameterPanel::userChangedChoice(const QString& key) {
-    parameters_.law = SlipLaw(law_->currentData().toInt());
-    parameters_.formulation = Formulation(formulation_->currentData().toInt());
-    parameters_.control = Control(control_->currentData().toInt());
-    simulation_.integrator = Integrator(integrator_->currentData().toInt());
+    for (const ChoiceRow& row : choiceRows())
+        if (QComboBox* combo = combos_.value(qs(row.key)))
+            row.assign(parameters_, simulation_, combo->currentData().toInt());
     simulation_.step = step_->currentData().toDouble();
     updateApplicability();  // may fall back from an integrator that no longer applies
     submit(key);
@@ -505,17 +503,14 @@ void ParameterPanel::submit(const QString& changedKey) {
 void ParameterPanel::updateApplicability() {
     const Parameters& p = parameters_;
     auto enable = [this](const QString& key, bool on) {
-        Quantity& q = quantities_[key];
+        const Quantity& q = quantities_[key];
         q.slider->setEnabled(on);
         q.spin->setEnabled(on);
         q.label->setEnabled(on);
     };
-    const bool pid = p.control == Control::PID;
-    enable(QStringLiteral("v0"), p.law == SlipLaw::Exponential);
-    enable(QStringLiteral("Fk"), p.law != SlipLaw::Coulomb);
-    enable(QStringLiteral("Ki"), pid);
-    enable(QStringLiteral("y0"), pid);
-    enable(QStringLiteral("alpha"), p.formulation == Formulation::KarnoppBand);
+    // Which laws and controls a quantity acts in: the parameter table says.
+    for (auto it = quantities_.cbegin(); it != quantities_.cend(); ++it)
+        enable(it.key(), it->appliesTo(p));
 
     // Each integrator is offered where core accepts it for this law and formulation (tested on
     // Table 2 values, so that an unrelated bad value does not disable every integrator).
@@ -533,7 +528,9 @@ void ParameterPanel::updateApplicability() {
             setItemEnabled(integrator_, i, ok);
             if (o.integrator == Integrator::Automatic)
                 integrator_->setItemText(
-                    i, tr("Automatic (%1)").arg(shortTitle(resolveIntegrator(p, Integrator::Automatic))));
+                    i, tr("Automatic (%1)")
+                           .arg(choiceTitle("integrator",
+                                            int(resolveIntegrator(p, Integrator::Automatic)))));
             if (!ok && i == integrator_->currentIndex()) fellBack = true;
         }
         if (fellBack) {

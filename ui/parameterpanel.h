@@ -1,5 +1,6 @@
-// ParameterPanel: every parameter of the model as a slider bound two ways to a spin box with units,
-// and combo boxes for the discrete choices. Bound to the ExplorerModel both ways with a guard flag
+// ParameterPanel: built from the parameter table (core/parameter_table.h): every number row as a
+// slider bound two ways to a spin box with its unit, range, scale and tooltip, every choice row as
+// a combo box, greyed out where the row does not apply. Bound to the ExplorerModel both ways with a guard flag
 // so that a programmatic update does not echo back (LabPlot's BaseDock pattern).
 //
 // Values the spin boxes cannot hold cannot be typed (ranges, validators). A combination core
@@ -8,7 +9,7 @@
 // the message.
 #pragma once
 
-#include "core/parameters.h"
+#include "core/parameter_table.h"
 
 #include <QHash>
 #include <QString>
@@ -36,10 +37,14 @@ public:
     QSlider* slider(const QString& key) const;
     QDoubleSpinBox* spinBox(const QString& key) const;
     QLabel* errorLabel(const QString& key) const;  // red text beside the control; hidden if none
-    QComboBox* lawCombo() const { return law_; }
-    QComboBox* controlCombo() const { return control_; }
-    QComboBox* formulationCombo() const { return formulation_; }
-    QComboBox* integratorCombo() const { return integrator_; }
+    // The combo box of a choice row of the parameter table ("law", "control", ...) or "step".
+    QComboBox* combo(const QString& key) const {
+        return key == QLatin1String("step") ? step_ : combos_.value(key, nullptr);
+    }
+    QComboBox* lawCombo() const { return combo(QStringLiteral("law")); }
+    QComboBox* controlCombo() const { return combo(QStringLiteral("control")); }
+    QComboBox* formulationCombo() const { return combo(QStringLiteral("formulation")); }
+    QComboBox* integratorCombo() const { return combo(QStringLiteral("integrator")); }
     QComboBox* stepCombo() const { return step_; }
     // The message shown for a rejection that names no control of the panel.
     QLabel* generalErrorLabel() const { return generalError_; }
@@ -47,20 +52,25 @@ public:
     // Re-read everything from the model (guarded: emits nothing to the model).
     void syncFromModel();
 
+signals:
+    // A slider is held down / let go: the changes in between are one edit (one undo step).
+    void editStarted(const QString& key);
+    void editFinished(const QString& key);
+
 private:
     struct Quantity {
         QString key;
         double min = 0.0, max = 1.0;
         bool logarithmic = false;
+        AppliesTo appliesTo;  // greyed out where it does not act
         QSlider* slider = nullptr;
         QDoubleSpinBox* spin = nullptr;
         QLabel* label = nullptr;
         QLabel* error = nullptr;
     };
 
-    void addQuantity(QGridLayout* grid, const QString& key, const QString& labelHtml,
-                     const QString& tooltip, double min, double max, int decimals, double step,
-                     const QString& unit, bool logarithmic = false);
+    // One slider and spin box for a row (ranges, scale, unit, tooltip from the row).
+    void addQuantity(QGridLayout* grid, const ParameterRow& row);
     QLabel* addCombo(QGridLayout* grid, QComboBox* combo, const QString& labelHtml,
                   const QString& tooltip, const QString& errorKey);
     int sliderPosition(const Quantity& q, double value) const;
@@ -86,9 +96,7 @@ private:
 
     QHash<QString, Quantity> quantities_;
     QHash<QString, QLabel*> comboErrors_;
-    QComboBox* law_ = nullptr;
-    QComboBox* control_ = nullptr;
-    QComboBox* formulation_ = nullptr;
+    QHash<QString, QComboBox*> combos_;  // by choice-row key
     QComboBox* integrator_ = nullptr;
     QComboBox* step_ = nullptr;
     QLabel* stepLabel_ = nullptr;
