@@ -6,7 +6,9 @@
 #include "ui/export.h"
 #include "ui/exportdialog.h"
 #include "ui/parameterpanel.h"
+#include "ui/settings.h"
 #include "ui/style.h"
+#include "ui/undo.h"
 #include "ui/view.h"
 
 #include "core/presets.h"
@@ -15,6 +17,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QClipboard>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -36,6 +39,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <functional>
@@ -164,6 +168,9 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
                    QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
 
     buildDocks();
+    undo_ = new UndoController(model_, this);
+    connect(panel_, &ParameterPanel::editStarted, undo_, &UndoController::beginGesture);
+    connect(panel_, &ParameterPanel::editFinished, undo_, &UndoController::endGesture);
     buildActions();
     buildToolBar();
     buildStatusBar();
@@ -379,8 +386,34 @@ void MainWindow::showEvent(QShowEvent* event) {
         QTimer::singleShot(0, this, [this] {
             applyDefaultSizes();
             defaultState_ = saveState();
+            if (settings_) settings_->restoreDockState(*this);  // the layout the user left
         });
     }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (settings_) {
+        settings_->saveWindow(*this);
+        settings_->sync();
+    }
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::useSettings(ExplorerSettings* settings) {
+    settings_ = settings;
+    if (!settings_) return;
+    lastDirectory_ = settings_->lastDirectory();
+    settings_->restoreGeometry(*this);
+}
+
+void MainWindow::rememberDirectory(const QString& fileName) {
+    lastDirectory_ = QFileInfo(fileName).absolutePath();
+    if (settings_) settings_->setLastDirectory(lastDirectory_);
+}
+
+void MainWindow::rememberSession(const QString& fileName) {
+    rememberDirectory(fileName);
+    if (settings_) settings_->addRecentSession(fileName);
 }
 
 void MainWindow::restoreDefaultLayout() {
@@ -494,14 +527,42 @@ void MainWindow::buildActions() {
                          tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
 
+    QAction* undo = undo_->stack()->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("action_undo"));
+    undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+    undo->setIcon(st->standardIcon(QStyle::SP_ArrowBack));
+    QAction* redo = undo_->stack()->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("action_redo"));
+    redo->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    redo->setIcon(st->standardIcon(QStyle::SP_ArrowForward));
+    for (QAction* a : {undo, redo}) {
+        a->setShortcutContext(Qt::WindowShortcut);
+        addAction(a);
+    }
+
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(load);
+    recentMenu_ = file->addMenu(tr("Recent &sessions"));
+    recentMenu_->setObjectName(QStringLiteral("menu_recent"));
+    recentMenu_->setToolTipsVisible(true);
+    auto fillRecent = [this] {
+        fillRecentSessionsMenu(recentMenu_, settings_, [this](const QString& f) {
+            // Queued: loading changes the list the menu shows.
+            QTimer::singleShot(0, this, [this, f] { loadSessionFrom(f, nullptr, true); });
+        });
+    };
+    connect(recentMenu_, &QMenu::aboutToShow, this, fillRecent);
+    fillRecent();
     file->addAction(save);
     file->addSeparator();
     file->addAction(exportAct);
     file->addAction(copy);
     file->addSeparator();
     file->addAction(quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(undo);
+    edit->addAction(redo);
 
     QMenu* presetMenu = menuBar()->addMenu(tr("&Presets"));
     presetMenu->setToolTipsVisible(true);
@@ -932,7 +993,9 @@ void MainWindow::copyViewToClipboard(const QString& viewName) {
 }
 
 bool MainWindow::saveSessionTo(const QString& fileName, QString* error) {
-    return model_->saveSession(fileName, error);
+    const bool ok = model_->saveSession(fileName, error);
+    if (ok) rememberSession(fileName);
+    return ok;
 }
 
 bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool interactive) {
@@ -945,7 +1008,9 @@ bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool i
                                  tr("The session was not loaded; the current one is kept.\n\n%1")
                                      .arg(why));
         statusBar()->showMessage(tr("Session not loaded: %1").arg(why), 8000);
+        if (settings_ && !QFileInfo::exists(fileName)) settings_->removeRecentSession(fileName);
     } else {
+        rememberSession(fileName);
         statusBar()->showMessage(tr("Loaded %1").arg(QDir::toNativeSeparators(fileName)), 4000);
     }
     return ok;
@@ -963,7 +1028,7 @@ void MainWindow::exportInteractive() {
     dialog.setFileName(QDir(dir).filePath((cur ? cur->viewName() : QStringLiteral("view")) +
                                           QStringLiteral(".png")));
     if (dialog.exec() != QDialog::Accepted) return;
-    lastDirectory_ = QFileInfo(dialog.fileName()).absolutePath();
+    rememberDirectory(dialog.fileName());
     QString error;
     if (exportViewTo(dialog.viewName(), dialog.fileName(), dialog.sizePx(), dialog.dpi(), &error))
         statusBar()->showMessage(tr("Exported to %1").arg(QDir::toNativeSeparators(dialog.fileName())), 5000);
@@ -977,7 +1042,6 @@ void MainWindow::saveInteractive() {
                                                    QDir(dir).filePath(QStringLiteral("session.json")),
                                                    tr("Session (*.json)"));
     if (f.isEmpty()) return;
-    lastDirectory_ = QFileInfo(f).absolutePath();
     QString error;
     if (saveSessionTo(f, &error))
         statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(f)), 4000);
@@ -990,7 +1054,6 @@ void MainWindow::loadInteractive() {
     const QString f = QFileDialog::getOpenFileName(this, tr("Load session"), dir,
                                                    tr("Session (*.json);;All files (*)"));
     if (f.isEmpty()) return;
-    lastDirectory_ = QFileInfo(f).absolutePath();
     loadSessionFrom(f, nullptr, true);
 }
 

@@ -29,6 +29,8 @@ namespace stickslip::ui {
 
 class AnalysisPanel;
 class ExplorerModel;
+class ExplorerSettings;
+class UndoController;
 class ParameterPanel;
 class View;
 
@@ -74,6 +76,15 @@ public:
     // Whether the view is on screen: its dock shown and, in a tab group, the current tab.
     bool isViewShown(const QString& name) const;
 
+    // Undo and redo of every parameter change, preset and session load (Edit menu).
+    UndoController* undoController() const { return undo_; }
+    // Remember geometry, dock layout, last directory and recent sessions in `settings` (not
+    // owned; it must outlive the window). Without it the window remembers nothing. Call before
+    // the window is first shown: the geometry now, the dock layout once the default is laid out.
+    void useSettings(ExplorerSettings* settings);
+    ExplorerSettings* settings() const { return settings_; }
+    QMenu* recentSessionsMenu() const { return recentMenu_; }
+
     // Number of scenes pushed to views (benchmark, tests).
     unsigned long scenesShown() const { return scenesShown_; }
 
@@ -84,6 +95,7 @@ signals:
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
     void showEvent(QShowEvent* event) override;
+    void closeEvent(QCloseEvent* event) override;
 
 private:
     void buildDocks();
@@ -106,6 +118,8 @@ private:
     void showHelp();
     void stepPreset(int direction);  // Presets ▸ Next / Previous
     void setBusyShown(bool busy);    // the status bar's "computing…" / "ready"
+    void rememberDirectory(const QString& fileName);  // its directory: the next dialog's start
+    void rememberSession(const QString& fileName);    // File ▸ Recent sessions
 
     ExplorerModel* model_ = nullptr;
     ParameterPanel* panel_ = nullptr;
@@ -138,6 +152,9 @@ private:
     bool shownOnce_ = false;
     bool tearingDown_ = false;  // set first thing in ~MainWindow
     QString lastDirectory_;
+    UndoController* undo_ = nullptr;
+    ExplorerSettings* settings_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
 };
 
 }  // namespace stickslip::ui

@@ -9,6 +9,7 @@
 #include "ui/explorermodel.h"
 #include "ui/export.h"
 #include "ui/mainwindow.h"
+#include "ui/settings.h"
 #include "ui/view.h"
 
 #include "core/presets.h"
@@ -268,7 +269,11 @@ int main(int argc, char** argv) {
     ui::ExplorerModel model;
     if (!o.preset.isEmpty()) model.applyPreset(o.preset);
     model.setAll(o.parameters, o.simulation, o.initialState);
+    // The user's geometry, layout, directory and recent sessions; not for a scripted screenshot,
+    // which must look the same on every machine. (Declared first: it outlives the window.)
+    ui::ExplorerSettings settings;
     ui::MainWindow window(&model);
+    if (o.screenshot.isEmpty()) window.useSettings(&settings);
     window.show();
     // After the window's first layout pass has sized the docks (queued by its show event), so
     // that leaving the presentation layout returns to the sized default.
