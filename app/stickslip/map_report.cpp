@@ -4,6 +4,8 @@
 #include "number_format.h"
 #include "text_table.h"
 
+#include "core/parameter_table.h"
+
 #include <cmath>
 
 namespace stickslip::cli {
@@ -20,21 +22,14 @@ int returnedCount(const MapResult& r) {
 }  // namespace
 
 void writeParametersJson(JsonWriter& json, const Parameters& p, const SimulationOptions& o) {
+    // Every row of the parameter table under its option's name; the integrator as resolved.
+    SimulationOptions used = o;
+    used.integrator = resolveIntegrator(p, o.integrator);
     json.key("parameters").beginObject();
-    json.field("model", name(p.law))
-        .field("control", name(p.control))
-        .field("formulation", name(p.formulation))
-        .field("integrator", name(resolveIntegrator(p, o.integrator)))
-        .field("step", o.step)
-        .field("m", p.m)
-        .field("fs", p.Fs)
-        .field("fk", p.Fk)
-        .field("b", p.b)
-        .field("v0", p.v0)
-        .field("kp", p.Kp)
-        .field("ki", p.Ki)
-        .field("kd", p.Kd)
-        .field("alpha", p.alpha);
+    for (const ChoiceRow& row : choiceRows())
+        if (const Choice* c = row.current(p, used)) json.field(row.option, c->name);
+    for (const ParameterRow& row : parameterRows())
+        if (row.parameter || row.key == "step") json.field(row.option, row.value(p, o));
     json.endObject();
 }
 
@@ -97,9 +92,14 @@ std::string fixedPointsSummary(const std::vector<FixedPoint>& fixedPoints, int d
 std::string mapReportText(const MapResult& r) {
     const Parameters& p = r.parameters;
     std::string out = "Iteration map x_i → x_{i+1}: " + modelSummary(p, r.options.simulation) + "\n";
-    out += "  m = " + g(p.m) + " kg, F_s = " + g(p.Fs) + " N, F_k = " + g(p.Fk) + " N, b = " +
-           g(p.b) + " N·s/m, v_0 = " + g(p.v0) + " m/s, K_p = " + g(p.Kp) + " N/m, K_i = " +
-           g(p.Ki) + " N/(m·s), K_d = " + g(p.Kd) + " N·s/m\n";
+    // The numbers that act in this model, from the parameter table (α is in the line above).
+    std::string numbers;
+    for (const SummaryItem& item : parameterSummary(p)) {
+        if (item.row->key == "alpha") continue;
+        numbers += (numbers.empty() ? "" : ", ") + std::string(item.row->symbol) + " = " +
+                   g(item.value) + (item.row->unit.empty() ? "" : " " + std::string(item.row->unit));
+    }
+    out += "  " + numbers + "\n";
     out += "  " + std::to_string(r.points.size()) + " points x_i in [" + g(r.options.from) + ", " +
            g(r.options.to) + "] m, " + std::to_string(returnedCount(r)) + " returned to S1\n\n";
 

@@ -1,6 +1,7 @@
 #include "ui/views/plotview.h"
 
 #include "ui/export.h"
+#include "ui/parametertext.h"
 #include "ui/style.h"
 #include "ui/views/plotitems.h"
 
@@ -36,8 +37,6 @@
 namespace stickslip::ui {
 
 namespace {
-
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
 
 QFont pointFont(const QFont& base, int pointSize, bool bold = false) {
     QFont f = base;
@@ -502,27 +501,7 @@ QString PlotView::num(double value, int digits) {
 }
 
 QString PlotView::parameterSummary(const Scene& scene) {
-    const Parameters& p = scene.parameters;
-    QStringList law;
-    law << QStringLiteral("F<sub>s</sub> = %1 N").arg(num(p.Fs));
-    if (p.law != SlipLaw::Coulomb) law << QStringLiteral("F<sub>k</sub> = %1 N").arg(num(p.Fk));
-    law << QStringLiteral("b = %1 N·s/m").arg(num(p.b));
-    if (p.law == SlipLaw::Exponential)
-        law << QStringLiteral("v<sub>0</sub> = %1 m/s").arg(num(p.v0));
-
-    QStringList gains;
-    gains << QStringLiteral("K<sub>p</sub> = %1").arg(num(p.Kp));
-    if (p.control == Control::PID) gains << QStringLiteral("K<sub>i</sub> = %1").arg(num(p.Ki));
-    gains << QStringLiteral("K<sub>d</sub> = %1").arg(num(p.Kd));
-
-    QString formulation = p.formulation == Formulation::KarnoppBand
-                              ? QStringLiteral("Karnopp band α = %1 m/s").arg(num(p.alpha))
-                              : QStringLiteral("ideal stick-slip (α → 0)");
-    const QString sep = QStringLiteral(" &nbsp;·&nbsp; ");
-    QString s = qs(title(p.law)) + QStringLiteral(": ") + law.join(QStringLiteral(", ")) + sep +
-                (p.control == Control::PID ? QStringLiteral("PID: ") : QStringLiteral("PD: ")) +
-                gains.join(QStringLiteral(", ")) + sep + QStringLiteral("m = %1 kg").arg(num(p.m)) +
-                sep + formulation;
+    QString s = parameterSummaryHtml(scene.parameters, [](double v) { return num(v); });
     const Trajectory& t = scene.main;
     if (t.stopReason == StopReason::Diverged || t.stopReason == StopReason::EventLimit ||
         t.stopReason == StopReason::Cancelled)
