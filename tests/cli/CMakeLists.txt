@@ -20,3 +20,18 @@ if(TARGET stickslip_warnings)
 endif()
 add_test(NAME cli_number_format COMMAND tst_cli_number_format)
 set_tests_properties(cli_number_format PROPERTIES LABELS cli)
+
+# Both command lines read the model options with one parser: the same bad value, the same line.
+if(TARGET stickslip-explorer)
+  add_executable(tst_shared_options tst_shared_options.cpp)
+  target_link_libraries(tst_shared_options PRIVATE Qt6::Core Qt6::Test stickslip_options)
+  target_compile_definitions(tst_shared_options PRIVATE
+    STICKSLIP_EXE="$<TARGET_FILE:stickslip>"
+    STICKSLIP_EXPLORER_EXE="$<TARGET_FILE:stickslip-explorer>")
+  add_dependencies(tst_shared_options stickslip stickslip-explorer)
+  if(TARGET stickslip_warnings)
+    target_link_libraries(tst_shared_options PRIVATE stickslip_warnings)
+  endif()
+  add_test(NAME shared_options COMMAND tst_shared_options)
+  set_tests_properties(shared_options PROPERTIES LABELS cli TIMEOUT 300)
+endif()
