@@ -11,6 +11,18 @@ set_tests_properties(tst_explorer PROPERTIES
   LABELS "ui"
   TIMEOUT 600)
 
+# The parameter table in the panel and the session, undo and redo, settings.
+add_executable(tst_table_undo_settings tst_table_undo_settings.cpp)
+target_link_libraries(tst_table_undo_settings PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_table_undo_settings PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_table_undo_settings COMMAND tst_table_undo_settings)
+set_tests_properties(tst_table_undo_settings PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 600)
+
 if(TARGET stickslip-explorer)
   add_executable(tst_explorer_cli tst_explorer_cli.cpp)
   target_link_libraries(tst_explorer_cli PRIVATE stickslip_ui Qt6::Test)
