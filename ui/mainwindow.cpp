@@ -39,7 +39,6 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
-#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <functional>
@@ -527,32 +526,13 @@ void MainWindow::buildActions() {
                          tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
 
-    QAction* undo = undo_->stack()->createUndoAction(this, tr("&Undo"));
-    undo->setObjectName(QStringLiteral("action_undo"));
-    undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
-    undo->setIcon(st->standardIcon(QStyle::SP_ArrowBack));
-    QAction* redo = undo_->stack()->createRedoAction(this, tr("&Redo"));
-    redo->setObjectName(QStringLiteral("action_redo"));
-    redo->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
-    redo->setIcon(st->standardIcon(QStyle::SP_ArrowForward));
-    for (QAction* a : {undo, redo}) {
-        a->setShortcutContext(Qt::WindowShortcut);
-        addAction(a);
-    }
+    const auto [undo, redo] = undo_->createActions(this);
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(load);
-    recentMenu_ = file->addMenu(tr("Recent &sessions"));
-    recentMenu_->setObjectName(QStringLiteral("menu_recent"));
-    recentMenu_->setToolTipsVisible(true);
-    auto fillRecent = [this] {
-        fillRecentSessionsMenu(recentMenu_, settings_, [this](const QString& f) {
-            // Queued: loading changes the list the menu shows.
-            QTimer::singleShot(0, this, [this, f] { loadSessionFrom(f, nullptr, true); });
-        });
-    };
-    connect(recentMenu_, &QMenu::aboutToShow, this, fillRecent);
-    fillRecent();
+    recentMenu_ = addRecentSessionsMenu(file, [this] { return settings_; }, [this](const QString& f) {
+        loadSessionFrom(f, nullptr, true);
+    });
     file->addAction(save);
     file->addSeparator();
     file->addAction(exportAct);

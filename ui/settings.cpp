@@ -6,6 +6,7 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QSettings>
+#include <QTimer>
 
 namespace stickslip::ui {
 
@@ -79,6 +80,22 @@ bool ExplorerSettings::restoreDockState(QMainWindow& window) const {
 void ExplorerSettings::sync() { settings_->sync(); }
 
 QString ExplorerSettings::fileName() const { return settings_->fileName(); }
+
+QMenu* addRecentSessionsMenu(QMenu* file, const std::function<ExplorerSettings*()>& settings,
+                             const std::function<void(const QString&)>& open) {
+    QMenu* menu = file->addMenu(QObject::tr("Recent &sessions"));
+    menu->setObjectName(QStringLiteral("menu_recent"));
+    menu->setToolTipsVisible(true);
+    auto fill = [menu, settings, open] {
+        fillRecentSessionsMenu(menu, settings(), [menu, open](const QString& f) {
+            // Queued: loading changes the list this menu shows.
+            QTimer::singleShot(0, menu, [open, f] { open(f); });
+        });
+    };
+    QObject::connect(menu, &QMenu::aboutToShow, menu, fill);
+    fill();
+    return menu;
+}
 
 void fillRecentSessionsMenu(QMenu* menu, ExplorerSettings* settings,
                             const std::function<void(const QString&)>& open) {

@@ -55,6 +55,11 @@ private:
     std::unique_ptr<QSettings> settings_;
 };
 
+// Adds File ▸ Recent sessions ("menu_recent") to `file`, filled from settings() each time it
+// opens; `open` gets the file chosen (after the menu has closed).
+QMenu* addRecentSessionsMenu(QMenu* file, const std::function<ExplorerSettings*()>& settings,
+                             const std::function<void(const QString&)>& open);
+
 // Fills `menu` with the recent sessions (a disabled "No recent sessions" when none) and a
 // "Clear list" item; `open` is called with the file chosen. Call it when the menu is about to
 // show: a chosen item may change the list.

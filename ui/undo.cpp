@@ -2,9 +2,12 @@
 
 #include "core/parameter_table.h"
 
+#include <QAction>
 #include <QLocale>
+#include <QStyle>
 #include <QUndoCommand>
 #include <QUndoStack>
+#include <QWidget>
 
 namespace stickslip::ui {
 
@@ -59,6 +62,22 @@ UndoController::UndoController(ExplorerModel* model, QObject* parent)
     connect(model_, &ExplorerModel::launchedCountChanged, this, [this] {
         if (!restoring_) last_.launched = model_->launchedStarts();
     });
+}
+
+std::pair<QAction*, QAction*> UndoController::createActions(QWidget* window) const {
+    QAction* undo = stack_->createUndoAction(window, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("action_undo"));
+    undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+    undo->setIcon(window->style()->standardIcon(QStyle::SP_ArrowBack));
+    QAction* redo = stack_->createRedoAction(window, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("action_redo"));
+    redo->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    redo->setIcon(window->style()->standardIcon(QStyle::SP_ArrowForward));
+    for (QAction* a : {undo, redo}) {
+        a->setShortcutContext(Qt::WindowShortcut);
+        window->addAction(a);
+    }
+    return {undo, redo};
 }
 
 void UndoController::beginGesture() { gesture_ = ++gestures_; }

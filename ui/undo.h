@@ -10,7 +10,11 @@
 #include <QObject>
 #include <QString>
 
+#include <utility>
+
+class QAction;
 class QUndoStack;
+class QWidget;
 
 namespace stickslip::ui {
 
@@ -20,6 +24,9 @@ public:
     explicit UndoController(ExplorerModel* model, QObject* parent = nullptr);
 
     QUndoStack* stack() const { return stack_; }
+    // Edit ▸ Undo (Ctrl+Z) and Redo (Ctrl+Shift+Z), named "action_undo", "action_redo", added
+    // to `window` so that their shortcuts work while the menu bar is hidden.
+    std::pair<QAction*, QAction*> createActions(QWidget* window) const;
 
     void beginGesture();
     void endGesture();
