@@ -17,7 +17,6 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QClipboard>
-#include <QCloseEvent>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -388,31 +387,6 @@ void MainWindow::showEvent(QShowEvent* event) {
             if (settings_) settings_->restoreDockState(*this);  // the layout the user left
         });
     }
-}
-
-void MainWindow::closeEvent(QCloseEvent* event) {
-    if (settings_) {
-        settings_->saveWindow(*this);
-        settings_->sync();
-    }
-    QMainWindow::closeEvent(event);
-}
-
-void MainWindow::useSettings(ExplorerSettings* settings) {
-    settings_ = settings;
-    if (!settings_) return;
-    lastDirectory_ = settings_->lastDirectory();
-    settings_->restoreGeometry(*this);
-}
-
-void MainWindow::rememberDirectory(const QString& fileName) {
-    lastDirectory_ = QFileInfo(fileName).absolutePath();
-    if (settings_) settings_->setLastDirectory(lastDirectory_);
-}
-
-void MainWindow::rememberSession(const QString& fileName) {
-    rememberDirectory(fileName);
-    if (settings_) settings_->addRecentSession(fileName);
 }
 
 void MainWindow::restoreDefaultLayout() {
