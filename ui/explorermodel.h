@@ -45,9 +45,9 @@ class ExplorerModel : public QObject {
     Q_OBJECT
 public:
     // Keys of the numeric quantities, as used by setValue()/value(), the panel's object names and
-    // the session file: the names core's ValidationError uses for the parameters ("m", "Fs", "Fk",
-    // "b", "v0", "alpha", "Kp", "Ki", "Kd"), the simulation's "tEnd" and "step", the initial state
-    // "y0", "x0", "vInit" (v(0); distinct from the law's constant v0) and "cobweb".
+    // the session file: the keys of the parameter table's number rows (core/parameter_table.h:
+    // "m", "Fs", ..., "step", "tEnd"), then the initial state "y0", "x0", "vInit" (v(0); distinct
+    // from the law's constant v0) and "cobweb".
     static QStringList valueKeys();
 
     // Launched trajectories beyond this many drop the oldest (a class can click a lot).
