@@ -6,7 +6,9 @@
 #include "ui/export.h"
 #include "ui/exportdialog.h"
 #include "ui/parameterpanel.h"
+#include "ui/settings.h"
 #include "ui/style.h"
+#include "ui/undo.h"
 #include "ui/view.h"
 
 #include "core/presets.h"
@@ -164,6 +166,9 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
                    QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
 
     buildDocks();
+    undo_ = new UndoController(model_, this);
+    connect(panel_, &ParameterPanel::editStarted, undo_, &UndoController::beginGesture);
+    connect(panel_, &ParameterPanel::editFinished, undo_, &UndoController::endGesture);
     buildActions();
     buildToolBar();
     buildStatusBar();
@@ -379,6 +384,7 @@ void MainWindow::showEvent(QShowEvent* event) {
         QTimer::singleShot(0, this, [this] {
             applyDefaultSizes();
             defaultState_ = saveState();
+            if (settings_) settings_->restoreDockState(*this);  // the layout the user left
         });
     }
 }
@@ -494,14 +500,23 @@ void MainWindow::buildActions() {
                          tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
 
+    const auto [undo, redo] = undo_->createActions(this);
+
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(load);
+    recentMenu_ = addRecentSessionsMenu(file, [this] { return settings_; }, [this](const QString& f) {
+        loadSessionFrom(f, nullptr, true);
+    });
     file->addAction(save);
     file->addSeparator();
     file->addAction(exportAct);
     file->addAction(copy);
     file->addSeparator();
     file->addAction(quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(undo);
+    edit->addAction(redo);
 
     QMenu* presetMenu = menuBar()->addMenu(tr("&Presets"));
     presetMenu->setToolTipsVisible(true);
@@ -932,7 +947,9 @@ void MainWindow::copyViewToClipboard(const QString& viewName) {
 }
 
 bool MainWindow::saveSessionTo(const QString& fileName, QString* error) {
-    return model_->saveSession(fileName, error);
+    const bool ok = model_->saveSession(fileName, error);
+    if (ok) rememberSession(fileName);
+    return ok;
 }
 
 bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool interactive) {
@@ -945,7 +962,9 @@ bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool i
                                  tr("The session was not loaded; the current one is kept.\n\n%1")
                                      .arg(why));
         statusBar()->showMessage(tr("Session not loaded: %1").arg(why), 8000);
+        if (settings_ && !QFileInfo::exists(fileName)) settings_->removeRecentSession(fileName);
     } else {
+        rememberSession(fileName);
         statusBar()->showMessage(tr("Loaded %1").arg(QDir::toNativeSeparators(fileName)), 4000);
     }
     return ok;
@@ -963,7 +982,7 @@ void MainWindow::exportInteractive() {
     dialog.setFileName(QDir(dir).filePath((cur ? cur->viewName() : QStringLiteral("view")) +
                                           QStringLiteral(".png")));
     if (dialog.exec() != QDialog::Accepted) return;
-    lastDirectory_ = QFileInfo(dialog.fileName()).absolutePath();
+    rememberDirectory(dialog.fileName());
     QString error;
     if (exportViewTo(dialog.viewName(), dialog.fileName(), dialog.sizePx(), dialog.dpi(), &error))
         statusBar()->showMessage(tr("Exported to %1").arg(QDir::toNativeSeparators(dialog.fileName())), 5000);
@@ -977,7 +996,6 @@ void MainWindow::saveInteractive() {
                                                    QDir(dir).filePath(QStringLiteral("session.json")),
                                                    tr("Session (*.json)"));
     if (f.isEmpty()) return;
-    lastDirectory_ = QFileInfo(f).absolutePath();
     QString error;
     if (saveSessionTo(f, &error))
         statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(f)), 4000);
@@ -990,7 +1008,6 @@ void MainWindow::loadInteractive() {
     const QString f = QFileDialog::getOpenFileName(this, tr("Load session"), dir,
                                                    tr("Session (*.json);;All files (*)"));
     if (f.isEmpty()) return;
-    lastDirectory_ = QFileInfo(f).absolutePath();
     loadSessionFrom(f, nullptr, true);
 }
 
