@@ -47,12 +47,24 @@ std::vector<RecomputedCase> recomputeTables(const CancelToken& cancel) {
     std::vector<RecomputedCase> out;
     for (const PaperCase& c : paperCases()) {
         if (cancel.cancelled()) break;
-        RecomputedCase r{c, {}, {}};
+        RecomputedCase r{c, {}, {}, {}, {}};
         Parameters p = c.parameters();
         MapOptions o = defaultMapOptions(p);
         o.simulation.integrator = Integrator::RK4;
         o.simulation.step = 1e-3;
         r.karnopp = iterationMap(p, o, cancel);
+        if (c.table == 3) {
+            MapOptions below = o;
+            below.from = kBelowFrom;
+            below.to = o.from;
+            below.points = 50;
+            below.simulation.integrator = Integrator::DormandPrince;
+            r.karnoppBelow = iterationMap(p, below, cancel);
+            Parameters ideal = p;
+            ideal.formulation = Formulation::Ideal;
+            below.simulation.integrator = Integrator::Automatic;
+            r.idealBelow = iterationMap(ideal, below, cancel);
+        }
         p.formulation = Formulation::Ideal;
         o.simulation.integrator = Integrator::Automatic;
         r.ideal = iterationMap(p, o, cancel);

@@ -37,7 +37,14 @@ struct RecomputedCase {
     PaperCase paper;
     MapResult karnopp;  // Karnopp band, RK4, h = 1e-3, default range, 36 points
     MapResult ideal;    // ideal formulation, automatic integrator
+    // Table 3 only: the maps below the paper's fit range, [kBelowFrom, F_s/(4 K_p)], where the
+    // Karnopp-band Coulomb map has a small stable fixed point of its own (Dormand–Prince, the
+    // band's crossings located) and the ideal map has none: the paper's "no limit cycle" is its
+    // fit extrapolated outside [0.1, 0.45] m, and the ideal model's answer.
+    MapResult karnoppBelow;
+    MapResult idealBelow;
 };
+constexpr double kBelowFrom = 0.002;  // m
 std::vector<RecomputedCase> recomputeTables(const CancelToken& cancel = {});
 
 }  // namespace stickslip

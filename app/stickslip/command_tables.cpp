@@ -94,7 +94,20 @@ std::string caseTableText(int tableNumber, const std::vector<RecomputedCase>& ca
     text += "  ideal:        " + modelSummary(i.parameters, i.options.simulation) + "\n";
     text += "  x_i in [" + g(k.options.from, 4) + ", " + g(k.options.to, 4) + "] m, " +
             std::to_string(k.options.points) + " points; other parameters from Table 2\n\n";
-    return text + table.render();
+    text += table.render();
+    if (tableNumber == 3) {
+        text += "\n  Below the fit range, x_i in [" + g(kBelowFrom, 3) + ", " + g(k.options.from, 3) +
+                "] m (Dormand–Prince, crossings located):\n";
+        for (const RecomputedCase* c : mine)
+            text += "    " + c->paper.id + ": Karnopp band map fixed points " +
+                    listFixedPoints(c->karnoppBelow.fixedPoints) + "; ideal " +
+                    listFixedPoints(c->idealBelow.fixedPoints) + "\n";
+        text += "  The Karnopp band's own small cycle is the band's creep, not friction physics: the\n"
+                "  ideal model has no limit cycle (its map is linear through 0, slope a1 < 1). The\n"
+                "  paper's \"no limit cycle\" is its fit extrapolated outside the fit range, and the\n"
+                "  ideal model's answer.\n";
+    }
+    return text;
 }
 
 std::string tablesText(const std::vector<Table1Row>& table1Rows,
@@ -139,6 +152,10 @@ std::string tablesJson(const std::vector<Table1Row>& table1Rows,
         json.endObject();
         writeCaseJson(json, "karnopp", c.karnopp);
         writeCaseJson(json, "ideal", c.ideal);
+        if (p.table == 3) {
+            writeCaseJson(json, "karnopp_below_range", c.karnoppBelow);
+            writeCaseJson(json, "ideal_below_range", c.idealBelow);
+        }
         json.endObject();
     }
     json.endArray();

@@ -80,6 +80,41 @@ private slots:
                             std::to_string(r.fitFixed.x));
     }
 
+    // The paper's Coulomb claim, honestly: the ideal model has no limit cycle anywhere (its map is
+    // below the diagonal from 0.002 m to 0.45 m), while the Karnopp-band Coulomb map, with its
+    // crossings located, has a small stable fixed point of its own below the fit range.
+    void table3BelowTheFitRange_data() { addRows(3); }
+    void table3BelowTheFitRange() {
+        QFETCH(QString, id);
+        const PaperCase& c = *findPaperCase(id.toStdString());
+        Parameters p = c.parameters();
+        MapOptions o = defaultMapOptions(p);
+        o.from = kBelowFrom;
+        o.to = 0.45;
+        o.points = 60;
+        o.simulation.integrator = Integrator::DormandPrince;
+        const MapResult karnopp = iterationMap(p, o);
+        QCOMPARE(karnopp.fixedPoints.size(), std::size_t(1));
+        const FixedPoint& fp = karnopp.fixedPoints.front();
+        EXPECT_TRUE_MSG(fp.stable && fp.x > 0.01 && fp.x < 0.05,
+                        c.id + ": the band's own stable cycle below the fit range, got x = " +
+                            std::to_string(fp.x) + ", slope " + std::to_string(fp.slope));
+        p.formulation = Formulation::Ideal;
+        o.simulation.integrator = Integrator::Exact;
+        const MapResult ideal = iterationMap(p, o);
+        QVERIFY2(ideal.fixedPoints.empty(), "the ideal Coulomb model has no limit cycle");
+        for (const MapPoint& pt : ideal.points)
+            EXPECT_TRUE_MSG(pt.returned && pt.next < pt.x,
+                            c.id + ": ideal map below the diagonal at x = " + std::to_string(pt.x));
+        // The band's cycle shrinks with the band (alpha / 10): it is the band's, not friction's.
+        Parameters narrow = c.parameters();
+        narrow.alpha *= 0.1;
+        o.simulation.integrator = Integrator::DormandPrince;
+        const MapResult k10 = iterationMap(narrow, o);
+        EXPECT_TRUE_MSG(k10.fixedPoints.empty() || k10.fixedPoints.front().x < 0.5 * fp.x,
+                        c.id + ": the band's cycle shrinks as alpha falls");
+    }
+
     void table1() {
         for (const Table1Row& row : stickslip::table1()) {
             const std::string what = std::string(name(row.law)) + ": set U membership (Table 1)";
