@@ -36,6 +36,18 @@ constexpr double rk4StickX = 2e-3;
 // The exponential law in the RK4 loop (a series of the stage increments) against slipForce(),
 // relative.
 constexpr double rk4SlipLaw = 1e-13;
+// The event-located Karnopp engine against RK4 at h = 1e-5 s (tst_engine). RK4 sees events at
+// step ends (1e-5 s) and holds the velocity it had at that step while stuck, up to |v'| h = 6e-5
+// m/s off the edge, so its mass creeps at a slightly different speed: over a 0.5 s stick x differs
+// by ~3e-5 m and u by ~1e-3 N. A reversal inside the band, driven by |u| - F_s of ~0.5 N, turns
+// that 6e-5 m/s into ~1.2e-4 s; a break-free follows u, whose rate K_i |x| is small near the
+// origin (3 N/s at x = 0.03 m), so its time moves by ~1e-3 N / 3 N/s.
+constexpr double engineEventTime = 3e-4;      // s, stick entries and reversals
+constexpr double engineBreakFreeTime = 1e-3;  // s
+constexpr double engineStickPosition = 1e-4;  // m
+// A decision (stick or pass, slip or edge) within this relative distance of its threshold may
+// legitimately go either way between two integrators.
+constexpr double engineDecisionMargin = 1e-3;
 
 }  // namespace tolerance
 
