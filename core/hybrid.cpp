@@ -337,7 +337,6 @@ public:
     State f1() const override { return A_ * z1_ + c_; }
 
     void start(HMode mode, double t, const State& z) override {
-        mode_ = mode;
         Cache& c = cache_[static_cast<int>(mode)];
         if (!c.ready) {
             Eigen::Matrix3d A;
@@ -389,7 +388,6 @@ private:
     };
     const System& sys_;
     double dt_;
-    HMode mode_ = HMode::SlipPos;
     std::array<Cache, kModes> cache_;
     const Cache* M_ = nullptr;
     Eigen::Matrix3d A_ = Eigen::Matrix3d::Zero();
