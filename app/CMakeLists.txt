@@ -1,4 +1,4 @@
-foreach(dir stickslip explorer)
+foreach(dir common stickslip explorer)
   if(dir STREQUAL "explorer" AND NOT STICKSLIP_GUI)
     continue()  # the window needs ui/ (STICKSLIP_GUI=OFF builds the command line only)
   endif()
