@@ -1,0 +1,25 @@
+// DockTitleBar: a dock's title bar: the title in bold, tinted while its view is the current one
+// (the one export and copy act on), and buttons to show the view alone, float it or hide it.
+// Mouse events it does not use go on to the QDockWidget, which drags and docks as usual.
+#pragma once
+
+#include <QWidget>
+
+#include <functional>
+
+class QDockWidget;
+class QLabel;
+
+namespace stickslip::ui {
+
+class DockTitleBar : public QWidget {
+public:
+    // `showAlone` (may be empty: no such button) is called by the "show alone" button.
+    DockTitleBar(QDockWidget* dock, const std::function<void()>& showAlone);
+    void setCurrent(bool current);
+
+private:
+    QLabel* title_ = nullptr;
+};
+
+}  // namespace stickslip::ui
