@@ -3,8 +3,8 @@
 #include "ui/computeworker.h"
 #include "ui/style.h"
 
-#include "core/friction.h"
-#include "core/geometry.h"
+#include "core/display_trajectory.h"
+
 
 #include <QScrollBar>
 #include <QTextBrowser>
@@ -183,15 +183,20 @@ void AnalysisPanel::rebuild() {
 
     // --- Geometry
     {
-        const Interval ePD = equilibriumSetPD(p);
-        const Interval ePID = equilibriumSetPID(p);
-        const SetUVerdict u = setUVerdict(p);
+        const SceneGeometry& g = s.geometry;
+        const SetUVerdict& u = s.friction.setU;
         QString html = QStringLiteral("<table>");
         html += row(tr("x<sub>L</sub>, x<sub>H</sub> (E<sub>PD</sub>)"),
-                    interval(ePD.lo, ePD.hi, QStringLiteral("m")));
-        if (pid)
+                    interval(g.ePD.lo, g.ePD.hi, QStringLiteral("m")));
+        if (g.stickingBand) {
             html += row(tr("y<sub>L</sub>, y<sub>H</sub> (E<sub>PID</sub>)"),
-                        interval(ePID.lo, ePID.hi, QStringLiteral("m\u00B7s")));
+                        interval(g.ePID.lo, g.ePID.hi, QStringLiteral("m\u00B7s")));
+            if (std::isfinite(g.breakFreeTime))
+                html += row(tr("t<sub>sf</sub> from the start"),
+                            tr("%1 s stuck, then breaks free").arg(formatNumber(g.breakFreeTime)));
+        } else if (pid) {
+            html += row(tr("sticking band"), QString::fromStdString(g.noBandReason).toHtmlEscaped());
+        }
         QString uText;
         if (u.inU) {
             uText = tr("<b>in U</b>: F<sub>slip</sub> &lt; F<sub>s</sub> near v = 0");
@@ -219,7 +224,7 @@ void AnalysisPanel::rebuild() {
 void AnalysisPanel::rebuildRun() {
     const Scene& s = *scene_;
     {
-        const Trajectory& t = s.main;
+        const Trajectory& t = *s.main;
         int sticks = 0;
         for (const Event& e : t.events)
             if (e.kind == EventKind::Stick) ++sticks;
@@ -235,6 +240,11 @@ void AnalysisPanel::rebuildRun() {
                                       .arg(sticks == 1 ? tr("stick") : tr("sticks")));
         if (!s.launched.empty())
             html += row(tr("launched"), tr("%1 trajectories").arg(s.launched.size()));
+        if (t.size() > 0 && t.size() < expectedSamples(s.simulation) &&
+            t.stopReason == StopReason::EndTime)
+            html += row(tr("drawn"), tr("%1 of %2 samples (every k-th and every mode change)")
+                                         .arg(t.size())
+                                         .arg(expectedSamples(s.simulation)));
         if (computeMs_ >= 0)
             html += row(tr("compute"), tr("%1 ms").arg(QString::number(computeMs_, 'f', 1)));
         html += QStringLiteral("</table>");
@@ -244,20 +254,20 @@ void AnalysisPanel::rebuildRun() {
 
 void AnalysisPanel::rebuildMap() {
     const Scene& s = *scene_;
-    const Parameters& p = s.parameters;
-    const bool pid = p.control == Control::PID;
     {
         QString html;
-        if (!pid) {
-            html = tr("Only under PID control (the map goes from a stick in S1 to the next).");
-        } else if (!s.map) {
+        if (s.mapStatus == MapStatus::Unavailable) {
+            html = QString::fromStdString(s.mapReason).toHtmlEscaped();
+        } else if (s.mapStatus == MapStatus::NotWanted) {
             html = tr("<i>Show the iteration-map view to compute it.</i>");
+        } else if (!s.map) {
+            html = tr("<i>computing the iteration map\u2026</i>");
         } else {
             const MapResult& m = *s.map;
             int returned = 0;
             for (const MapPoint& pt : m.points)
                 if (pt.returned) ++returned;
-            const bool stale = !sameParameters(m.parameters, p);
+            const bool stale = s.mapStatus == MapStatus::Stale;
             if (stale) html += tr("<i>updating\u2026 (shown: previous parameters)</i><br>");
             html += QStringLiteral("<table>");
             html += row(tr("range"), tr("%1 \u2026 %2 m, %3 of %4 returned")

@@ -1,6 +1,10 @@
 #include "ui/computeworker.h"
 
+#include "core/display_trajectory.h"
 #include "core/simulation.h"
+
+#include <algorithm>
+#include <cmath>
 
 #include <QElapsedTimer>
 #include <QMutexLocker>
@@ -45,11 +49,129 @@ MapOptions mapOptionsFor(const ComputeRequest& request) {
     return o;
 }
 
+void PlaneBounds::include(double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    if (!valid) {
+        xLo = xHi = x;
+        yLo = yHi = y;
+        valid = true;
+        return;
+    }
+    xLo = std::min(xLo, x);
+    xHi = std::max(xHi, x);
+    yLo = std::min(yLo, y);
+    yHi = std::max(yHi, y);
+}
+
+void PlaneBounds::include(const PlaneBounds& o) {
+    if (!o.valid) return;
+    include(o.xLo, o.yLo);
+    include(o.xHi, o.yHi);
+}
+
+std::vector<const Trajectory*> Scene::trajectories() const {
+    std::vector<const Trajectory*> all;
+    all.reserve(1 + launched.size());
+    all.push_back(main.get());
+    for (const TrajectoryPtr& t : launched) all.push_back(t.get());
+    return all;
+}
+
 namespace {
 
-// Stage 1: trajectories and the linear analysis. False when cancelled.
-bool computeTrajectories(const ComputeRequest& r, const CancelToken& cancel,
-                         const Scene* previous, Scene& out) {
+// The extent of one trajectory in the three planes (every sample; a decimated one has at most
+// displaySampleBudget plus its mode changes).
+struct Extent {
+    PlaneBounds xv, yx, yv;
+    double speed = 0.0;
+    double xMax = 0.0;
+};
+
+Extent extentOf(const Trajectory& t) {
+    Extent e;
+    const std::size_t n = t.size();
+    double yLo = INFINITY, yHi = -INFINITY, xLo = INFINITY, xHi = -INFINITY, vLo = INFINITY, vHi = -INFINITY;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double y = t.y[i], x = t.x[i], v = t.v[i];
+        if (!std::isfinite(y) || !std::isfinite(x) || !std::isfinite(v)) continue;
+        yLo = std::min(yLo, y);
+        yHi = std::max(yHi, y);
+        xLo = std::min(xLo, x);
+        xHi = std::max(xHi, x);
+        vLo = std::min(vLo, v);
+        vHi = std::max(vHi, v);
+    }
+    if (xLo <= xHi) {
+        e.xv.include(xLo, vLo);
+        e.xv.include(xHi, vHi);
+        e.yx.include(yLo, xLo);
+        e.yx.include(yHi, xHi);
+        e.yv.include(yLo, vLo);
+        e.yv.include(yHi, vHi);
+        e.speed = std::max(std::abs(vLo), std::abs(vHi));
+        e.xMax = std::max(std::abs(xLo), std::abs(xHi));
+    }
+    return e;
+}
+
+SceneGeometry geometryOf(const Parameters& p, const State& z0, double xMax) {
+    SceneGeometry g;
+    g.pid = p.control == Control::PID;
+    g.stickingBand = g.pid && p.Ki > 0.0;
+    g.ePD = equilibriumSetPD(p);  // eq. (8)
+    if (g.stickingBand) {
+        g.ePID = equilibriumSetPID(p);  // eq. (9)
+        g.bandRatio = p.Kp / p.Ki;       // eq. (10)
+    } else if (!g.pid) {
+        g.noBandReason = "PD control: no integral term, so no sticking band S (eq. 10); y = \u222Bx dt "
+                         "is only recorded";
+    } else {
+        g.noBandReason = "K_i = 0: without the integral term there is no sticking band S (eq. 10)";
+    }
+    g.initialRegion = classify(p, z0);
+    if (g.stickingBand && (g.initialRegion == Region::S1 || g.initialRegion == Region::S2))
+        g.breakFreeTime = breakFreeTime(p, z0);
+    if (!(xMax > 0.0)) xMax = std::max(std::abs(z0[1]), 0.5 * p.Fs / std::max(p.Kp, 1e-12));
+    g.labelX = 1.12 * xMax;
+    return g;
+}
+
+// Bounds of the planes: the motion, the starts and the paper's sets.
+void planeBounds(const std::vector<Extent>& extents, const std::vector<State>& starts, Scene& s) {
+    s.boundsXV = s.boundsYX = s.boundsYV = {};
+    s.largestSpeed = 0.0;
+    for (const Extent& e : extents) {
+        s.boundsXV.include(e.xv);
+        s.boundsYX.include(e.yx);
+        s.boundsYV.include(e.yv);
+        s.largestSpeed = std::max(s.largestSpeed, e.speed);
+    }
+    for (const State& z : starts) {
+        s.boundsXV.include(z[1], z[2]);
+        s.boundsYX.include(z[0], z[1]);
+        s.boundsYV.include(z[0], z[2]);
+    }
+    const SceneGeometry& g = s.geometry;
+    if (!g.pid && std::isfinite(g.ePD.lo) && std::isfinite(g.ePD.hi)) {
+        s.boundsXV.include(g.ePD.lo, 0.0);
+        s.boundsXV.include(g.ePD.hi, 0.0);
+    }
+    if (g.stickingBand) {
+        s.boundsYX.include(g.ePID.lo, 0.0);
+        s.boundsYX.include(g.ePID.hi, 0.0);
+        // The S1 and S2 labels on the band's centre line.
+        const double r = g.bandRatio, xl = g.labelX;
+        s.boundsYX.include(-r * xl, 1.04 * xl);
+        s.boundsYX.include(r * xl, -1.04 * xl);
+        s.boundsYV.include(g.ePID.lo, 0.0);
+        s.boundsYV.include(g.ePID.hi, 0.0);
+    }
+}
+
+}  // namespace
+
+bool computeMotion(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
+                   Scene& out) {
     out.parameters = r.parameters;
     out.simulation = r.simulation;
     out.initialState = r.initialState;
@@ -60,11 +182,15 @@ bool computeTrajectories(const ComputeRequest& r, const CancelToken& cancel,
 
     const bool sameModel = previous && sameParameters(previous->parameters, r.parameters) &&
                            sameSimulation(previous->simulation, r.simulation);
+    auto run = [&](const State& z0) {
+        return std::make_shared<const Trajectory>(
+            simulateForDisplay(r.parameters, z0, r.simulation, cancel));
+    };
 
     if (sameModel && previous->initialState == r.initialState) {
         out.main = previous->main;
     } else {
-        out.main = simulate(r.parameters, r.initialState, r.simulation, cancel);
+        out.main = run(r.initialState);
         if (cancel.cancelled()) return false;
     }
 
@@ -72,13 +198,23 @@ bool computeTrajectories(const ComputeRequest& r, const CancelToken& cancel,
     out.launched.reserve(r.launchedStarts.size());
     for (std::size_t i = 0; i < r.launchedStarts.size(); ++i) {
         const State& z0 = r.launchedStarts[i];
-        if (sameModel && i < previous->launchedStarts.size() &&
-            i < previous->launched.size() && previous->launchedStarts[i] == z0) {
+        if (sameModel && i < previous->launchedStarts.size() && i < previous->launched.size() &&
+            previous->launchedStarts[i] == z0) {
             out.launched.push_back(previous->launched[i]);
             continue;
         }
-        out.launched.push_back(simulate(r.parameters, z0, r.simulation, cancel));
+        out.launched.push_back(run(z0));
         if (cancel.cancelled()) return false;
+    }
+
+    const std::size_t expected = expectedSamples(r.simulation);
+    out.decimatedSamples = 0;
+    std::vector<Extent> extents;
+    extents.reserve(1 + out.launched.size());
+    for (const Trajectory* t : out.trajectories()) {
+        extents.push_back(extentOf(*t));
+        if (t->size() < expected && t->stopReason == StopReason::EndTime)
+            out.decimatedSamples += expected - t->size();
     }
 
     if (previous && sameParameters(previous->parameters, r.parameters)) {
@@ -88,8 +224,31 @@ bool computeTrajectories(const ComputeRequest& r, const CancelToken& cancel,
         out.linear = analyseLinear(r.parameters, false);
         out.linearViscous = analyseLinear(r.parameters, true);
     }
+
+    out.geometry = geometryOf(r.parameters, r.initialState, extents.front().xMax);
+    std::vector<State> starts = r.launchedStarts;
+    starts.push_back(r.initialState);
+    planeBounds(extents, starts, out);
+    out.friction = frictionCurve(r.parameters, out.largestSpeed);
+
+    // The direction field over the (x, v) bounds with the views' margin, at the initial y.
+    PlaneBounds b = out.boundsXV;
+    if (b.valid) {
+        const double mx = std::max(0.08 * (b.xHi - b.xLo), 1e-3);
+        const double mv = std::max(0.08 * (b.yHi - b.yLo), 1e-3);
+        out.directionField = directionField(r.parameters, r.initialState[0], b.xLo - mx, b.xHi + mx,
+                                            b.yLo - mv, b.yHi + mv, directionFieldColumns,
+                                            directionFieldRows);
+    }
     return true;
 }
+
+std::string mapUnavailableReason(const ComputeRequest& r) {
+    if (auto e = validate(r.parameters, mapOptionsFor(r))) return e->message;
+    return {};
+}
+
+namespace {
 
 // Whether the request wants a map and core can compute one for its parameters.
 bool mapApplies(const ComputeRequest& r) {
@@ -98,7 +257,7 @@ bool mapApplies(const ComputeRequest& r) {
 
 // A map of `previous` that is still right for this request, if any.
 const MapResult* reusableMap(const ComputeRequest& r, const Scene* previous) {
-    if (!previous || !previous->map) return nullptr;
+    if (!previous || !previous->map || previous->mapStatus != MapStatus::Ready) return nullptr;
     const MapResult& m = *previous->map;
     if (m.cancelled || !sameParameters(m.parameters, r.parameters)) return nullptr;
     MapOptions wanted = mapOptionsFor(r);
@@ -108,30 +267,86 @@ const MapResult* reusableMap(const ComputeRequest& r, const Scene* previous) {
     return sameMapOptions(wanted, had) ? &m : nullptr;
 }
 
-// Stage 2: the iteration map. False when cancelled.
-bool computeMap(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
-                Scene& out) {
-    if (const MapResult* reuse = reusableMap(r, previous)) {
-        out.map = *reuse;
-        return true;
+// The cobweb and the bounds of the map (the points, the cobweb, the fixed points and the fit's
+// fixed point with its error bar; the same range on both axes, so the diagonal is the diagonal).
+void finishMapSection(Scene& s) {
+    s.cobweb = {};
+    s.boundsMap = {};
+    if (!s.map) {
+        const double upper = defaultMapOptions(s.parameters).to;
+        s.boundsMap.include(0.0, 0.0);
+        s.boundsMap.include(upper, upper);
+        return;
     }
-    if (!mapApplies(r)) {
-        out.map.reset();  // not wanted, or no map for these parameters (PD control, K_i = 0)
-        return true;
+    const MapResult& m = *s.map;
+    s.cobweb = cobweb(m, s.cobwebStart);
+    double lo = m.options.from, hi = m.options.to;
+    for (const MapPoint& mp : m.points)
+        if (mp.returned && std::isfinite(mp.next)) {
+            lo = std::min({lo, mp.x, mp.next});
+            hi = std::max({hi, mp.x, mp.next});
+        }
+    for (const auto& q : s.cobweb.path) {
+        lo = std::min({lo, q.first, q.second});
+        hi = std::max({hi, q.first, q.second});
     }
-    MapResult result = iterationMap(r.parameters, mapOptionsFor(r), cancel);
-    if (result.cancelled || cancel.cancelled()) return false;
-    out.map = std::move(result);
-    return true;
+    for (const FixedPoint& fp : m.fixedPoints) {
+        lo = std::min(lo, fp.x);
+        hi = std::max(hi, fp.x);
+    }
+    const FitFixedPoint& ff = m.fitFixed;
+    if (ff.found && std::isfinite(ff.x) && ff.x > lo - (hi - lo) && ff.x < hi + (hi - lo)) {
+        lo = std::min(lo, ff.x - ff.epsilon);
+        hi = std::max(hi, ff.x + ff.epsilon);
+    }
+    s.boundsMap.include(lo, lo);
+    s.boundsMap.include(hi, hi);
 }
 
 }  // namespace
 
+void markMapPending(const Scene* previous, Scene& out) {
+    if (previous && previous->map && previous->mapShown()) {
+        out.map = previous->map;
+        out.mapStatus = MapStatus::Stale;
+    } else {
+        out.map.reset();
+        out.mapStatus = MapStatus::Computing;
+    }
+    out.mapReason.clear();
+    finishMapSection(out);
+}
+
+bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
+                       Scene& out) {
+    out.mapReason.clear();
+    if (const MapResult* reuse = reusableMap(r, previous)) {
+        out.map = *reuse;
+        out.mapStatus = MapStatus::Ready;
+    } else if (!r.wantMap) {
+        out.map.reset();
+        out.mapStatus = MapStatus::NotWanted;
+        out.mapReason = mapUnavailableReason(r);  // said even when not wanted (analysis panel)
+        if (!out.mapReason.empty()) out.mapStatus = MapStatus::Unavailable;
+    } else if (std::string why = mapUnavailableReason(r); !why.empty()) {
+        out.map.reset();
+        out.mapStatus = MapStatus::Unavailable;  // PD control, K_i = 0
+        out.mapReason = std::move(why);
+    } else {
+        MapResult result = iterationMap(r.parameters, mapOptionsFor(r), cancel);
+        if (result.cancelled || cancel.cancelled()) return false;
+        out.map = std::move(result);
+        out.mapStatus = MapStatus::Ready;
+    }
+    finishMapSection(out);
+    return true;
+}
+
 ScenePtr computeScene(const ComputeRequest& request, const CancelToken& cancel,
                       const Scene* previous) {
     auto scene = std::make_shared<Scene>();
-    if (!computeTrajectories(request, cancel, previous, *scene)) return nullptr;
-    if (!computeMap(request, cancel, previous, *scene)) return nullptr;
+    if (!computeMotion(request, cancel, previous, *scene)) return nullptr;
+    if (!computeMapSection(request, cancel, previous, *scene)) return nullptr;
     return scene;
 }
 
@@ -190,18 +405,18 @@ void ComputeWorker::run() {
         clock.start();
         try {
             auto scene = std::make_shared<Scene>();
-            bool ok = computeTrajectories(request, cancel, last.get(), *scene);
+            bool ok = computeMotion(request, cancel, last.get(), *scene);
             const bool mapToCompute = ok && mapApplies(request) && !reusableMap(request, last.get());
             if (mapToCompute) {
-                // The map takes longest: the trajectories go first, with the previous map
-                // (views can tell it is old: its parameters differ from the scene's), and the
-                // GUI thread draws them while this thread computes the map.
+                // The map takes longest: the trajectories go first, with the previous map marked
+                // Stale, and the GUI thread draws them while this thread computes the map. The
+                // copy shares the trajectories.
                 auto partial = std::make_shared<Scene>(*scene);
-                if (last && last->map) partial->map = last->map;
+                markMapPending(last.get(), *partial);
                 if (!cancel.cancelled())
                     emit sceneReady(partial, false, double(clock.nsecsElapsed()) / 1e6);
             }
-            if (ok) ok = computeMap(request, cancel, last.get(), *scene);
+            if (ok) ok = computeMapSection(request, cancel, last.get(), *scene);
             if (ok && !cancel.cancelled()) {
                 last = scene;
                 ++delivered_;

@@ -55,11 +55,31 @@ bool sameSimulation(const SimulationOptions& a, const SimulationOptions& b);
 bool sameMapOptions(const MapOptions& a, const MapOptions& b);
 
 // Computes a whole Scene in the calling thread (the worker, the headless exporter, tests).
-// `previous` (may be null) is a scene whose results are reused where the inputs are identical.
-// Returns nullptr when cancelled. Throws std::exception on invalid input (the model validates
-// before it asks, so this only guards against programming errors).
+// `previous` (may be null) is a scene whose results are reused where the inputs are identical
+// (trajectories are shared, not copied). Returns nullptr when cancelled. Throws std::exception on
+// invalid input (the model validates before it asks, so this only guards against programming
+// errors).
 ScenePtr computeScene(const ComputeRequest& request, const CancelToken& cancel = {},
                       const Scene* previous = nullptr);
+
+// The stages of computeScene, for the worker's two deliveries and for tests.
+// 1. Trajectories (decimated for display, core/display_trajectory.h) and everything derived from
+//    them and the parameters: geometry, linear analysis, friction curve, direction field, bounds.
+//    False when cancelled.
+bool computeMotion(const ComputeRequest& request, const CancelToken& cancel, const Scene* previous,
+                   Scene& out);
+// 2. The iteration map with its status, reason, cobweb and bounds. False when cancelled.
+bool computeMapSection(const ComputeRequest& request, const CancelToken& cancel,
+                       const Scene* previous, Scene& out);
+// The map section of a partial delivery: the previous map marked Stale (or Computing when there
+// is none), with its cobweb.
+void markMapPending(const Scene* previous, Scene& out);
+// Why the request has no map (empty when it has one, or does not want one).
+std::string mapUnavailableReason(const ComputeRequest& request);
+
+// The direction field's grid (columns x rows over the (x, v) bounds).
+constexpr int directionFieldColumns = 21;
+constexpr int directionFieldRows = 15;
 
 class ComputeWorker : public QObject {
     Q_OBJECT

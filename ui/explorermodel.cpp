@@ -280,7 +280,11 @@ void ExplorerModel::resetToPreset() {
 void ExplorerModel::setMapWanted(bool wanted) {
     if (wanted == mapWanted_) return;
     mapWanted_ = wanted;
-    if (wanted && (!scene_ || !scene_->map || !sameParameters(scene_->map->parameters, parameters_)))
+    // A map to compute: none was asked for, or the one shown is the previous parameters'. A scene
+    // whose parameters have no map (PD, K_i = 0) says so already: nothing to compute.
+    if (wanted && (!scene_ || scene_->mapStatus == MapStatus::NotWanted ||
+                   scene_->mapStatus == MapStatus::Stale ||
+                   (scene_->mapStatus == MapStatus::Computing && sceneComplete_)))
         scheduleCompute();
 }
 
@@ -359,7 +363,7 @@ ScenePtr ExplorerModel::computeNow() {
 void ExplorerModel::deliver(const ScenePtr& scene) {
     if (!scene) return;
     scene_ = scene;
-    const QString reason = QString::fromStdString(describeStop(scene->main));
+    const QString reason = QString::fromStdString(describeStop(*scene->main));
     if (reason != stopReason_) {
         stopReason_ = reason;
         emit stopReasonChanged(stopReason_);

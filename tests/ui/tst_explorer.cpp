@@ -95,7 +95,7 @@ private slots:
         QVERIFY(spy.count() >= 1);
         QCOMPARE(m.presetName(), QStringLiteral("table2"));
         const ScenePtr s = m.scene();
-        QVERIFY(s->main.size() > 1000);
+        QVERIFY(s->main->size() > 1000);
         QCOMPARE(s->parameters.Ki, 100.0);
         QCOMPARE(s->linear.eigenvalues.size(), std::size_t(3));
         QVERIFY(!m.stopReasonText().isEmpty());
@@ -136,7 +136,7 @@ private slots:
         const ScenePtr after = m.scene();
         QVERIFY(after->generation > before->generation);
         QCOMPARE(after->parameters.Ki, spin->value());
-        QVERIFY(after->main.x != before->main.x);
+        QVERIFY(after->main->x != before->main->x);
         QVERIFY(curveSignature(view) != signatureBefore);
 
         // The keyboard moves the real slider too.
@@ -327,7 +327,7 @@ private slots:
         QVERIFY(waitIdle(m));
         QCOMPARE(m.scene()->launched.size(), std::size_t(1));
         QCOMPARE(m.scene()->map->fit.a0, before->map->fit.a0);
-        QVERIFY(m.scene()->main.x == before->main.x);  // the main orbit is reused as well
+        QVERIFY(m.scene()->main == before->main);  // the main orbit is reused as well
         // PD has no map: nothing is computed, nothing fails.
         QVERIFY(m.setControl(Control::PD));
         QVERIFY(waitIdle(m));
@@ -357,7 +357,7 @@ private slots:
         QVERIFY(second.complete);
         QCOMPARE(first.scene->generation, second.scene->generation);
         QCOMPARE(first.scene->parameters.Ki, 80.0);
-        QVERIFY(first.scene->main.x == second.scene->main.x);
+        QVERIFY(first.scene->main->x == second.scene->main->x);
         QVERIFY(first.scene->map);  // the previous one
         QCOMPARE(first.scene->map->parameters.Ki, 100.0);
         QCOMPARE(second.scene->map->parameters.Ki, 80.0);

@@ -1,6 +1,7 @@
 // Renders the 3-D phase portrait's standard pictures to PNG (1600x1000) and prints paint times,
 // for judging the view by eye: view3d_snapshots [output dir, default /tmp/view3d].
 #include "core/simulation.h"
+#include "ui/computeworker.h"
 #include "ui/views/phase3dview.h"
 
 #include <QApplication>
@@ -16,17 +17,13 @@ using namespace stickslip::ui;
 namespace {
 ScenePtr scene(Control control, double tEnd, const std::vector<State>& launches, double b = 0.0,
                State z0 = State(0.0, 0.2, 0.0)) {
-    auto s = std::make_shared<Scene>();
-    s->initialState = z0;
-    s->parameters.control = control;
-    s->parameters.b = b;
-    s->simulation.tEnd = tEnd;
-    s->main = simulate(s->parameters, s->initialState, s->simulation);
-    for (const State& z : launches) {
-        s->launchedStarts.push_back(z);
-        s->launched.push_back(simulate(s->parameters, z, s->simulation));
-    }
-    return s;
+    ComputeRequest r;
+    r.initialState = z0;
+    r.parameters.control = control;
+    r.parameters.b = b;
+    r.simulation.tEnd = tEnd;
+    r.launchedStarts = launches;
+    return computeScene(r);
 }
 
 void save(Phase3DView& v, const QString& dir, const QString& name, const Camera3D& cam) {

@@ -8,9 +8,11 @@
 //    view's repaint,
 //  - export: renderImage at the same size,
 // and how many times the canvas was painted per setScene (it must be once).
+#include "ui/computeworker.h"
 #include "core/iteration_map.h"
 #include "core/linear_analysis.h"
 #include "core/simulation.h"
+#include "ui/computeworker.h"
 #include "ui/view.h"
 
 #include <qwt_plot.h>
@@ -38,16 +40,13 @@ double median(std::vector<double> v) {
 }
 
 ScenePtr table2Scene(double ki, unsigned long generation) {
-    auto s = std::make_shared<Scene>();
-    s->parameters.Ki = ki;
-    s->simulation.tEnd = 20.0;
-    s->initialState = State(0.0, 0.2, 0.0);
-    s->main = simulate(s->parameters, s->initialState, s->simulation);
-    s->map = iterationMap(s->parameters, defaultMapOptions(s->parameters));
-    s->linear = analyseLinear(s->parameters);
-    s->linearViscous = analyseLinear(s->parameters, true);
-    s->generation = generation;
-    return s;
+    ComputeRequest r;
+    r.parameters.Ki = ki;
+    r.simulation.tEnd = 20.0;
+    r.initialState = State(0.0, 0.2, 0.0);
+    r.wantMap = true;
+    r.generation = generation;
+    return computeScene(r);
 }
 
 class PaintCounter : public QObject {
@@ -73,7 +72,7 @@ int main(int argc, char** argv) {
 
     const ScenePtr scenes[2] = {table2Scene(100.0, 1), table2Scene(99.0, 2)};
     std::printf("Table 2 PID scene: %zu samples; views at %dx%d; median of %d runs\n",
-                scenes[0]->main.size(), size.width(), size.height(), runs);
+                scenes[0]->main->size(), size.width(), size.height(), runs);
     std::printf("%-16s %10s %10s %10s %8s\n", "view", "setScene", "replot", "export", "paints");
 
     double sumSet = 0.0;

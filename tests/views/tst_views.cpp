@@ -128,8 +128,8 @@ private slots:
     void initTestCase() {
         pd_ = testscenes::pdScene();
         pid_ = testscenes::pidScene();
-        QVERIFY(pd_->main.size() > 100);
-        QVERIFY(pid_->main.size() > 100);
+        QVERIFY(pd_->main->size() > 100);
+        QVERIFY(pid_->main->size() > 100);
         QVERIFY(pid_->map.has_value());
         QVERIFY(!pid_->map->points.empty());
     }
@@ -522,13 +522,12 @@ private slots:
         QVERIFY(pid_->map);
         const MapResult& map = *pid_->map;
         QVERIFY(!map.fixedPoints.empty());
-        bool usedPoints = false;
-        const std::vector<QPointF> web = IterationMapView::cobweb(map, pid_->cobwebStart, &usedPoints);
-        QVERIFY(usedPoints);
-        QVERIFY(web.size() >= 5);
+        const Cobweb& web = pid_->cobweb;
+        QVERIFY(web.onPoints);
+        QVERIFY(web.path.size() >= 5);
         double nearest = 1e9;
         for (const FixedPoint& fp : map.fixedPoints)
-            if (fp.stable) nearest = std::min(nearest, std::abs(web.back().x() - fp.x));
+            if (fp.stable) nearest = std::min(nearest, std::abs(web.path.back().first - fp.x));
         QVERIFY2(nearest < 0.01, qPrintable(QString::number(nearest)));
     }
 };

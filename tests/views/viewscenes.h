@@ -1,12 +1,11 @@
-// The scenes the view tests and the gallery draw, built by calling core as the compute worker does.
+// The scenes the view tests and the gallery draw, built by computeScene as the compute worker
+// builds them (so every derived part, geometry, verdicts, field, cobweb and bounds, is there).
 #pragma once
 
+#include "ui/computeworker.h"
 #include "ui/scene.h"
 
-#include "core/iteration_map.h"
-#include "core/linear_analysis.h"
 #include "core/paper_tables.h"
-#include "core/simulation.h"
 
 #include <memory>
 
@@ -16,49 +15,61 @@ namespace stickslip::ui::testscenes {
 // preset: the trajectories spiral), from (y, x, v) = (0, 0.5, 0) and two launched starts. No map
 // (PD has none).
 inline ScenePtr pdScene() {
-    auto s = std::make_shared<Scene>();
-    s->parameters.control = Control::PD;
-    s->parameters.law = SlipLaw::Stiction;
-    s->parameters.Kd = 1.0;
-    s->simulation.tEnd = 10.0;
-    s->initialState = State(0.0, 0.5, 0.0);
-    s->main = simulate(s->parameters, s->initialState, s->simulation);
-    for (const State& z : {State(0.0, -2.0, 0.0), State(0.0, 0.1, 1.5)}) {
-        s->launchedStarts.push_back(z);
-        s->launched.push_back(simulate(s->parameters, z, s->simulation));
-    }
-    s->linear = analyseLinear(s->parameters);
-    s->linearViscous = analyseLinear(s->parameters, true);
-    s->generation = 1;
-    return s;
+    ComputeRequest r;
+    r.parameters.control = Control::PD;
+    r.parameters.law = SlipLaw::Stiction;
+    r.parameters.Kd = 1.0;
+    r.simulation.tEnd = 10.0;
+    r.initialState = State(0.0, 0.5, 0.0);
+    r.launchedStarts = {State(0.0, -2.0, 0.0), State(0.0, 0.1, 1.5)};
+    r.wantMap = true;
+    r.generation = 1;
+    return computeScene(r);
 }
 
 // A column of the paper's Tables 3-5 under PID (Table 2 otherwise), with its iteration map and the
 // paper's values. Default: Table 4, b = 2 (stiction): a limit cycle.
 inline ScenePtr pidScene(const char* paperCase = "table4-b2") {
-    auto s = std::make_shared<Scene>();
+    ComputeRequest r;
     const PaperCase* paper = findPaperCase(paperCase);
-    s->parameters = paper ? paper->parameters() : Parameters{};
-    s->simulation.tEnd = 20.0;
-    s->initialState = State(0.0, 0.3, 0.0);
-    s->main = simulate(s->parameters, s->initialState, s->simulation);
-    const State z(0.02, -0.1, 0.0);
-    s->launchedStarts.push_back(z);
-    s->launched.push_back(simulate(s->parameters, z, s->simulation));
-    MapOptions o = defaultMapOptions(s->parameters);
-    s->map = iterationMap(s->parameters, o);
-    s->cobwebStart = 0.3;
-    s->linear = analyseLinear(s->parameters);
-    s->linearViscous = analyseLinear(s->parameters, true);
-    if (paper) s->paperCase = *paper;
-    s->generation = 2;
+    r.parameters = paper ? paper->parameters() : Parameters{};
+    r.simulation.tEnd = 20.0;
+    r.initialState = State(0.0, 0.3, 0.0);
+    r.launchedStarts = {State(0.02, -0.1, 0.0)};
+    r.cobwebStart = 0.3;
+    r.wantMap = true;
+    r.mapThreads = 2;
+    if (paper) r.paperCase = *paper;
+    r.generation = 2;
+    return computeScene(r);
+}
+
+// The PID scene while its map is still being computed (no previous map).
+inline ScenePtr pidSceneWithoutMap(const ScenePtr& pid) {
+    auto s = std::make_shared<Scene>(*pid);
+    markMapPending(nullptr, *s);
     return s;
 }
 
-// The PID scene while its map is still being computed.
-inline ScenePtr pidSceneWithoutMap(const ScenePtr& pid) {
-    auto s = std::make_shared<Scene>(*pid);
+// The scene `next` as its partial delivery shows it while its map is computed: `previous`'s map,
+// marked stale.
+inline ScenePtr partialScene(const ScenePtr& next, const ScenePtr& previous) {
+    auto s = std::make_shared<Scene>(*next);
+    markMapPending(previous.get(), *s);
+    return s;
+}
+
+// A scene with no motion and no map: what a view draws of its frame alone (axes, legend, title).
+// The "not blank" tests compare against it.
+inline ScenePtr emptyScene(const ScenePtr& like) {
+    auto s = std::make_shared<Scene>(*like);
+    s->main = std::make_shared<const Trajectory>();
+    s->launched.clear();
+    s->launchedStarts.clear();
     s->map.reset();
+    s->mapStatus = MapStatus::NotWanted;
+    s->cobweb = {};
+    s->directionField = {};
     return s;
 }
 

@@ -3,7 +3,6 @@
 #include "ui/style.h"
 #include "ui/views/plotitems.h"
 
-#include "core/friction.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
@@ -101,19 +100,6 @@ FrictionLawView::FrictionLawView(QWidget* parent) : PlotView(parent) {
     });
 }
 
-double FrictionLawView::velocityRange(const Scene& scene) {
-    const Parameters& p = scene.parameters;
-    double vMax = 0.0;
-    for (double v : scene.main.v)
-        if (std::isfinite(v)) vMax = std::max(vMax, std::abs(v));
-    double V = std::max(0.5, 1.15 * vMax);
-    if (p.law == SlipLaw::Exponential) V = std::max(V, 5.0 * p.v0);
-    const SetUVerdict u = setUVerdict(p);
-    if (u.inU && std::isfinite(u.vStar) && u.vStar > 0.0 && u.vStar < 4.0 * V)
-        V = std::max(V, 1.3 * u.vStar);
-    return std::min(V, 1e3);
-}
-
 QString FrictionLawView::plotTitle(const Scene& scene) const {
     return QStringLiteral("Friction law \u00b7 %1").arg(qs(title(scene.parameters.law)));
 }
@@ -127,18 +113,16 @@ QString FrictionLawView::plotDetails(const Scene& scene) const {
 
 void FrictionLawView::updateItems(const Scene& scene) {
     const Parameters& p = scene.parameters;
-    const double V = velocityRange(scene);
+    const FrictionCurve& curve = scene.friction;
+    const double V = curve.velocityRange;
+    const double fMax = curve.forceMax;
 
     QVector<QPointF> pos, neg;
-    pos.reserve(samplesPerBranch + 1);
-    neg.reserve(samplesPerBranch + 1);
-    double fMax = p.Fs;
-    for (int i = 0; i <= samplesPerBranch; ++i) {
-        const double v = V * double(i) / samplesPerBranch;
-        const double f = slipForcePositive(p, v);  // v = 0: the limit v -> 0+
-        pos.append(QPointF(v, f));
-        neg.append(QPointF(-v, -f));
-        if (std::isfinite(f)) fMax = std::max(fMax, std::abs(f));
+    pos.reserve(int(curve.v.size()));
+    neg.reserve(int(curve.v.size()));
+    for (std::size_t i = 0; i < curve.v.size(); ++i) {
+        pos.append(QPointF(curve.v[i], curve.force[i]));
+        neg.append(QPointF(-curve.v[i], -curve.force[i]));
     }
     positive_->setSamples(pos);
     negative_->setSamples(neg);
@@ -166,9 +150,9 @@ void FrictionLawView::updateItems(const Scene& scene) {
                              QwtText::PlainText));
     setItemShown(alpha_, band);
 
-    const SetUVerdict u = setUVerdict(p);
-    const bool dissipative = isDissipative(p, std::max(V, 10.0));
-    const bool showVStar = u.inU && std::isfinite(u.vStar) && u.vStar > 0.0 && u.vStar <= V;
+    const SetUVerdict& u = curve.setU;
+    const bool dissipative = curve.dissipative;
+    const bool showVStar = curve.vStarShown();
     vStarPos_->setVisible(showVStar);
     vStarNeg_->setVisible(showVStar);
     if (showVStar) {

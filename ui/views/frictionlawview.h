@@ -1,9 +1,8 @@
-// friction-law: the slipping force F_slip(v) of the active law (eq. 7, Fig. 3) over
-// v in [-V, V], the static levels ±F_s dashed, the sticking force at v = 0 (any value in
+// friction-law: the slipping force F_slip(v) of the active law (eq. 7, Fig. 3) as the Scene's
+// FrictionCurve carries it, over v in [-V, V], the static levels ±F_s dashed, the sticking force at v = 0 (any value in
 // [-F_s, F_s], eq. 4) as a vertical segment, Karnopp's band |v| <= alpha shaded (drawn a few pixels
 // wide however small alpha is, with its true value in the legend), and the set-U verdict of eq. (11)
-// / Table 1 and dissipativity (eq. 6) from core. V = max(0.5 m/s, the trajectory's |v| max, 5 v_0
-// for the exponential law, 1.3 v* when v* is finite and comparable).
+// / Table 1 and dissipativity (eq. 6) of the scene (V: core/friction_curve.h).
 #pragma once
 
 #include "ui/views/plotview.h"
@@ -21,16 +20,10 @@ class VerticalBandsItem;
 class FrictionLawView : public PlotView {
     Q_OBJECT
 public:
-    // Number of samples of each branch of F_slip.
-    static constexpr int samplesPerBranch = 600;
-
     explicit FrictionLawView(QWidget* parent = nullptr);
 
     QString viewName() const override { return QStringLiteral("friction-law"); }
     QString viewTitle() const override { return QStringLiteral("Friction law"); }
-
-    // The velocity range chosen for these parameters and trajectory (m/s).
-    static double velocityRange(const Scene& scene);
 
 protected:
     void updateItems(const Scene& scene) override;

@@ -3,7 +3,6 @@
 #include "ui/style.h"
 #include "ui/views/plotitems.h"
 
-#include "core/iteration_map.h"
 
 #include <qwt_interval_symbol.h>
 #include <qwt_plot.h>
@@ -13,6 +12,9 @@
 #include <qwt_scale_map.h>
 #include <qwt_samples.h>
 #include <qwt_text.h>
+#include <qwt_plot_canvas.h>
+
+#include <QPainter>
 
 #include <algorithm>
 #include <cmath>
@@ -27,28 +29,6 @@ const QColor cobwebColor(0x33, 0x33, 0x33);
 
 QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
 
-// Piecewise-linear interpolation of the returned points, sorted by x_i.
-struct Interpolant {
-    std::vector<QPointF> pts;
-    explicit Interpolant(const MapResult& map) {
-        for (const MapPoint& p : map.points)
-            if (p.returned && std::isfinite(p.next)) pts.emplace_back(p.x, p.next);
-        std::sort(pts.begin(), pts.end(), [](QPointF a, QPointF b) { return a.x() < b.x(); });
-    }
-    bool covers(double x) const {
-        return pts.size() >= 2 && x >= pts.front().x() && x <= pts.back().x();
-    }
-    double operator()(double x) const {
-        auto it = std::lower_bound(pts.begin(), pts.end(), x,
-                                   [](QPointF p, double v) { return p.x() < v; });
-        if (it == pts.begin()) return pts.front().y();
-        if (it == pts.end()) return pts.back().y();
-        const QPointF b = *it, a = *(it - 1);
-        const double w = b.x() > a.x() ? (x - a.x()) / (b.x() - a.x()) : 0.0;
-        return a.y() + w * (b.y() - a.y());
-    }
-};
-
 // A marker label drawn only on a canvas large enough for it beside the legend and the numbers
 // (the numbers box names the fixed point too).
 class LargeCanvasMarker : public QwtPlotMarker {
@@ -57,6 +37,24 @@ public:
               const QRectF& canvasRect) const override {
         if (canvasRect.width() < 640 || canvasRect.height() < 400) return;
         QwtPlotMarker::draw(painter, xMap, yMap, canvasRect);
+    }
+};
+
+// A translucent layer of the canvas colour over the map items: a stale map shows through it,
+// greyed, under the "updating…" message.
+class VeilItem : public QwtPlotItem {
+public:
+    VeilItem() {
+        setZ(95);  // above the data and the numbers box, below the message
+        setItemAttribute(QwtPlotItem::AutoScale, false);
+        setItemAttribute(QwtPlotItem::Legend, false);
+    }
+    void draw(QPainter* painter, const QwtScaleMap&, const QwtScaleMap&,
+              const QRectF& canvasRect) const override {
+        QColor c = plot() && plot()->canvas() ? plot()->canvas()->palette().color(QPalette::Window)
+                                              : QColor(Qt::white);
+        c.setAlpha(165);
+        painter->fillRect(canvasRect, c);
     }
 };
 
@@ -145,6 +143,10 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     // points lie near the diagonal); the numbers in the upper left, above it.
     setCanvasLegend(Qt::AlignBottom | Qt::AlignRight);
 
+    veil_ = new VeilItem();
+    veil_->attach(plot());
+    veil_->hide();
+
     setTrackerFormat([](QPointF p) {
         return QStringLiteral("x<sub>i</sub> = %1 m, x<sub>i+1</sub> = %2 m")
             .arg(num(p.x()), num(p.y()));
@@ -157,7 +159,7 @@ QString IterationMapView::plotTitle(const Scene& scene) const {
 }
 
 QString IterationMapView::plotDetails(const Scene& scene) const {
-    if (scene.parameters.control != Control::PID || !scene.map || scene.map->points.empty()) return {};
+    if (!scene.mapShown() || scene.map->points.empty()) return {};
     QString s = QStringLiteral("Each point: a stuck position x<sub>i</sub> in S<sub>1</sub> and the next "
                                "one; the cobweb iterates the %1")
                     .arg(cobwebOnPoints_ ? QStringLiteral("interpolated points")
@@ -169,27 +171,6 @@ QString IterationMapView::plotDetails(const Scene& scene) const {
     return s + QStringLiteral(".");
 }
 
-std::vector<QPointF> IterationMapView::cobweb(const MapResult& map, double x0, bool* usedPoints) {
-    const Interpolant interp(map);
-    const bool onPoints = interp.covers(x0);
-    if (usedPoints) *usedPoints = onPoints;
-    std::vector<QPointF> path;
-    if (!onPoints && !map.fit.valid) return path;
-    const double range = std::max(map.options.to - map.options.from, 1e-9);
-    double x = x0;
-    path.emplace_back(x, x);
-    for (int k = 0; k < cobwebMaxSteps; ++k) {
-        if (onPoints && !interp.covers(x)) break;
-        const double next = onPoints ? interp(x) : map.fit(x);
-        if (!std::isfinite(next)) break;
-        path.emplace_back(x, next);
-        path.emplace_back(next, next);
-        if (std::abs(next - x) < cobwebTolerance * range) break;
-        x = next;
-    }
-    return path;
-}
-
 void IterationMapView::showMapItems(bool on) {
     for (QwtPlotItem* item : std::initializer_list<QwtPlotItem*>{
              residualBand_, fit_, paperFit_, points_, cobweb_, cobwebStart_, fitFixedBar_,
@@ -198,37 +179,39 @@ void IterationMapView::showMapItems(bool on) {
 }
 
 void IterationMapView::updateItems(const Scene& scene) {
-    const Parameters& p = scene.parameters;
-    const bool pid = p.control == Control::PID;
-    const MapResult* map = scene.map ? &*scene.map : nullptr;
+    const MapResult* map = scene.mapShown() ? &*scene.map : nullptr;
+    const PlaneBounds& mb = scene.boundsMap;
+    bounds_ = mb.valid ? QRectF(QPointF(mb.xLo, mb.yLo), QPointF(mb.xHi, mb.yHi)) : QRectF();
+    stale_ = scene.mapStatus == MapStatus::Stale;
 
-    // Without points: the square over the default range from 0.
-    const double upper = map ? map->options.to : defaultMapOptions(p).to;
-    bounds_ = QRectF(QPointF(0.0, 0.0), QPointF(upper, upper));
-
-    if (!pid || !map || map->cancelled || map->points.empty()) {
+    if (!map || map->cancelled || map->points.empty()) {
         showMapItems(false);
+        veil_->hide();
         setTextBox(Numbers, Qt::AlignTop | Qt::AlignLeft, QString());
-        if (!pid)
-            setMessage(QStringLiteral("No map under PD control<br><small>The iteration map needs "
-                                      "the integral term:<br>switch to PID.</small>"));
-        else if (!map || map->cancelled)
-            setMessage(QStringLiteral("computing the iteration map…"));
-        else
-            setMessage(QStringLiteral("the iteration map has no points"));
+        switch (scene.mapStatus) {
+        case MapStatus::Unavailable:
+            setMessage(QStringLiteral("No iteration map<br><small>%1</small>")
+                           .arg(QString::fromStdString(scene.mapReason).toHtmlEscaped()));
+            break;
+        case MapStatus::NotWanted:
+        case MapStatus::Computing:
+        case MapStatus::Stale: setMessage(QStringLiteral("computing the iteration map…")); break;
+        case MapStatus::Ready: setMessage(QStringLiteral("the iteration map has no points")); break;
+        }
         return;
     }
-    setMessage(QString());
+    // The previous parameters' map while the new one is computed: drawn greyed, and said so.
+    veil_->setVisible(stale_);
+    setMessage(stale_ ? QStringLiteral("updating…<br><small>shown: the map of the previous "
+                                       "parameters</small>")
+                      : QString());
 
     // Points.
     std::vector<QPointF> pts;
     int lost = 0;
-    double lo = map->options.from, hi = map->options.to;
     for (const MapPoint& mp : map->points) {
         if (mp.returned && std::isfinite(mp.next)) {
             pts.emplace_back(mp.x, mp.next);
-            lo = std::min({lo, mp.x, mp.next});
-            hi = std::max({hi, mp.x, mp.next});
         } else {
             ++lost;
         }
@@ -318,29 +301,16 @@ void IterationMapView::updateItems(const Scene& scene) {
     }
 
     // Cobweb.
-    bool onPoints = false;
-    const std::vector<QPointF> web = cobweb(*map, scene.cobwebStart, &onPoints);
+    std::vector<QPointF> web;
+    web.reserve(scene.cobweb.path.size());
+    for (const auto& q : scene.cobweb.path) web.emplace_back(q.first, q.second);
     setPoints(cobweb_, web);
     if (!web.empty()) setPoints(cobwebStart_, {web.front()});
     cobweb_->setTitle(QwtText(QStringLiteral("cobweb from x<sub>0</sub> = %1 m").arg(num(scene.cobwebStart)),
                               QwtText::RichText));
-    cobwebOnPoints_ = onPoints;
+    cobwebOnPoints_ = scene.cobweb.onPoints;
     setItemShown(cobweb_, !web.empty());
     cobwebStart_->setVisible(!web.empty());
-    for (const QPointF& q : web) {
-        lo = std::min({lo, q.x(), q.y()});
-        hi = std::max({hi, q.x(), q.y()});
-    }
-    for (const FixedPoint& fp : map->fixedPoints) {
-        lo = std::min(lo, fp.x);
-        hi = std::max(hi, fp.x);
-    }
-    if (ff.found && std::isfinite(ff.x) && ff.x > lo - (hi - lo) && ff.x < hi + (hi - lo)) {
-        lo = std::min(lo, ff.x - ff.epsilon);
-        hi = std::max(hi, ff.x + ff.epsilon);
-    }
-    // The same range on both axes, so the diagonal is the diagonal.
-    bounds_ = QRectF(QPointF(lo, lo), QPointF(hi, hi));
 
     // The numbers, beside the paper's.
     const QString th = QStringLiteral("<th align=\"left\">%1&nbsp;&nbsp;</th>");

@@ -1,11 +1,10 @@
 // iteration-map: the paper's Figs. 7-9 for the active parameters. The points (x_i, x_{i+1}) of
 // Scene::map (x_i in S1 mapped to the next x in S1), the diagonal x_{i+1} = x_i, the quadratic fit
 // with its band fit ± max residual, the fit's fixed point x with its error bar ±ε, the map's own
-// fixed points (filled: stable, |slope| < 1; hollow: unstable), a cobweb from Scene::cobwebStart
-// (iterating the piecewise-linear interpolation of the computed points; the fit where the start
-// lies outside them) and a box with the numbers, beside the paper's when Scene::paperCase is set
-// (with the paper's fitted curve dashed). Without a map: "computing…", or under PD control a note
-// that the map needs the integral term.
+// fixed points (filled: stable, |slope| < 1; hollow: unstable), the Scene's cobweb and a box with
+// the numbers, beside the paper's when Scene::paperCase is set (with the paper's fitted curve
+// dashed). A Stale map (the previous parameters', while the new one is computed) is drawn greyed
+// under "updating…". Without a map: "computing…", or the Scene's reason (PD control, K_i = 0).
 #pragma once
 
 #include "ui/views/plotview.h"
@@ -15,6 +14,7 @@
 
 class QwtPlotCurve;
 class QwtPlotIntervalCurve;
+class QwtPlotItem;
 class QwtPlotMarker;
 
 namespace stickslip::ui {
@@ -24,20 +24,14 @@ class InfiniteLineItem;
 class IterationMapView : public PlotView {
     Q_OBJECT
 public:
-    // Cobweb: at most this many iterations, stopping when a step moves less than this fraction of
-    // the map's range.
-    static constexpr int cobwebMaxSteps = 60;
-    static constexpr double cobwebTolerance = 1e-5;
-
     explicit IterationMapView(QWidget* parent = nullptr);
 
     QString viewName() const override { return QStringLiteral("iteration-map"); }
     QString viewTitle() const override { return QStringLiteral("Iteration map"); }
     bool needsMap() const override { return true; }
 
-    // The cobweb path from x0 (diagonal, map, diagonal, ...), and whether it iterated the
-    // interpolated points (true) or the fit (false). Public for the tests.
-    static std::vector<QPointF> cobweb(const MapResult& map, double x0, bool* usedPoints = nullptr);
+    // Whether the map drawn is the previous parameters' (greyed, "updating…").
+    bool showsStaleMap() const { return stale_; }
 
 protected:
     void updateItems(const Scene& scene) override;
@@ -60,9 +54,11 @@ private:
     QwtPlotCurve* stable_ = nullptr;
     QwtPlotCurve* unstable_ = nullptr;
     QwtPlotMarker* fixedLabel_ = nullptr;
+    QwtPlotItem* veil_ = nullptr;
     QRectF bounds_;
     std::vector<QPointF> avoid_;   // data the numbers box must not cover
     bool cobwebOnPoints_ = true;
+    bool stale_ = false;
 };
 
 }  // namespace stickslip::ui

@@ -291,26 +291,25 @@ namespace {
 std::unique_ptr<Phase3DView::Geometry> buildGeometry(const Scene& scene) {
     auto g = std::make_unique<Phase3DView::Geometry>();
     const Parameters& p = scene.parameters;
-    g->pid = p.control == Control::PID;
-    const double ki = p.integralGain();
+    const SceneGeometry& sg = scene.geometry;
+    g->pid = sg.pid;
 
-    // Bounds: all orbits, launched starts, the origin and E_PID.
+    // Bounds: the scene's bounds of the planes (all orbits, the starts, E_PID) and the origin.
     std::array<double, 3> mn{0.0, 0.0, 0.0}, mx{0.0, 0.0, 0.0};
     auto include = [&](double y, double x, double v) {
         const double c[3] = {y, x, v};
         if (!std::isfinite(y) || !std::isfinite(x) || !std::isfinite(v)) return;
         for (int k = 0; k < 3; ++k) mn[k] = std::min(mn[k], c[k]), mx[k] = std::max(mx[k], c[k]);
     };
-    std::vector<const Trajectory*> trajectories{&scene.main};
-    for (const Trajectory& t : scene.launched) trajectories.push_back(&t);
-    for (const Trajectory* t : trajectories)
-        for (std::size_t i = 0; i < t->size(); ++i) include(t->y[i], t->x[i], t->v[i]);
-    for (const State& z : scene.launchedStarts) include(z[0], z[1], z[2]);
-    double yH = std::numeric_limits<double>::infinity();
-    if (g->pid && ki > 0.0) {
-        yH = p.Fs / ki;
-        include(-yH, 0.0, 0.0);
-        include(yH, 0.0, 0.0);
+    const std::vector<const Trajectory*> trajectories = scene.trajectories();
+    if (scene.boundsYV.valid && scene.boundsXV.valid) {
+        include(scene.boundsYV.xLo, scene.boundsXV.xLo, scene.boundsXV.yLo);
+        include(scene.boundsYV.xHi, scene.boundsXV.xHi, scene.boundsXV.yHi);
+    }
+    const double yH = sg.stickingBand ? sg.ePID.hi : std::numeric_limits<double>::infinity();
+    if (sg.stickingBand) {
+        include(sg.ePID.lo, 0.0, 0.0);
+        include(sg.ePID.hi, 0.0, 0.0);
     }
     for (int k = 0; k < 3; ++k) g->axis[k] = makeScale(mn[k], mx[k]);
     g->planeZ = g->axis[2].toUnit(0.0);
@@ -348,16 +347,18 @@ std::unique_ptr<Phase3DView::Geometry> buildGeometry(const Scene& scene) {
     const AxisScale& ay = g->axis[0];
     const AxisScale& ax = g->axis[1];
     std::vector<Eigen::Vector2d> box{{ay.lo, ax.lo}, {ay.hi, ax.lo}, {ay.hi, ax.hi}, {ay.lo, ax.hi}};
-    const Eigen::Vector2d n(ki, p.Kp);
-    std::vector<Eigen::Vector2d> band = clipHalfPlane(clipHalfPlane(box, n, p.Fs), -n, p.Fs);
+    // |n·(y, x)| <= bound: under PID n = (1, K_p/K_i), bound y_H; under PD n = (0, 1), bound x_H.
+    const Eigen::Vector2d n = sg.stickingBand ? Eigen::Vector2d(1.0, sg.bandRatio) : Eigen::Vector2d(0.0, 1.0);
+    const double bound = sg.stickingBand ? sg.ePID.hi : sg.ePD.hi;
+    std::vector<Eigen::Vector2d> band = clipHalfPlane(clipHalfPlane(box, n, bound), -n, bound);
     auto unit2 = [&](const Eigen::Vector2d& q) { return g->toUnit(q[0], q[1], 0.0); };
     for (const auto& q : band) g->band.push_back(unit2(q));
-    const double tol = 1e-9 * std::max(1.0, p.Fs);
+    const double tol = 1e-9 * std::max(1.0, std::isfinite(bound) ? bound : 1.0);
     for (std::size_t i = 0; i < band.size() && band.size() > 2; ++i) {
         const auto& a = band[i];
         const auto& b = band[(i + 1) % band.size()];
         const double fa = std::abs(n.dot(a)), fb = std::abs(n.dot(b));
-        if (std::abs(fa - p.Fs) < tol && std::abs(fb - p.Fs) < tol && n.dot(a) * n.dot(b) > 0)
+        if (std::abs(fa - bound) < tol && std::abs(fb - bound) < tol && n.dot(a) * n.dot(b) > 0)
             g->bandBorders.emplace_back(unit2(a), unit2(b));
     }
     auto centreOf = [&](const std::vector<Eigen::Vector2d>& poly, Vector3d* c) {
@@ -378,13 +379,13 @@ std::unique_ptr<Phase3DView::Geometry> buildGeometry(const Scene& scene) {
         *c = unit2(m);
         return true;
     };
-    if (g->pid) {
+    if (sg.stickingBand) {
         g->hasS1 = centreOf(clipHalfPlane(band, Eigen::Vector2d(0, -1), 0.0), &g->s1Centre);
         g->hasS2 = centreOf(clipHalfPlane(band, Eigen::Vector2d(0, 1), 0.0), &g->s2Centre);
         // Prefer the outer ends of the strip (near the largest |x| of the box), where orbits seldom
         // pass, over the centroids, which lie where the stick segments run.
         auto outer = [&](double xs, Vector3d* c) {
-            const double ys = -p.Kp / ki * xs;  // the strip's centre line, u = 0
+            const double ys = -sg.bandRatio * xs;  // the strip's centre line, u = 0
             if (ys < ay.lo + 0.05 * (ay.hi - ay.lo) || ys > ay.hi - 0.05 * (ay.hi - ay.lo)) return;
             *c = unit2(Eigen::Vector2d(ys, xs));
         };
@@ -409,9 +410,9 @@ std::unique_ptr<Phase3DView::Geometry> buildGeometry(const Scene& scene) {
         sub += QStringLiteral(" (\u03b1 = %1 m/s)").arg(p.alpha, 0, 'g', 3);
     if (!scene.launched.empty()) sub += QStringLiteral(" \u00b7 %1 launched").arg(scene.launched.size());
     g->subtitle = sub;
-    const StopReason r = scene.main.stopReason;
+    const StopReason r = scene.main->stopReason;
     if (r == StopReason::Diverged || r == StopReason::EventLimit || r == StopReason::Cancelled)
-        g->warning = QString::fromStdString(describeStop(scene.main));
+        g->warning = QString::fromStdString(describeStop(*scene.main));
     return g;
 }
 

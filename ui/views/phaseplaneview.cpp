@@ -91,9 +91,8 @@ bool PhasePlaneView::boxAvoidsTrajectories(const QRectF& box, const QwtScaleMap&
             if (r.contains(xMap.transform(a[i]), yMap.transform(b[i]))) return false;
         return true;
     };
-    if (!clear(scene()->main)) return false;
-    for (const Trajectory& t : scene()->launched)
-        if (!clear(t)) return false;
+    for (const Trajectory* t : scene()->trajectories())
+        if (!clear(*t)) return false;
     return true;
 }
 
@@ -103,7 +102,7 @@ QPointF PhasePlaneView::project(const State& z) const {
 
 void PhasePlaneView::updateItems(const Scene& scene) {
     const ScenePtr& keep = this->scene();
-    main_->setTrajectory(keep, &scene.main, horizontal_, vertical_);
+    main_->setTrajectory(keep, scene.main.get(), horizontal_, vertical_);
 
     // One item per launched trajectory, reused across scenes.
     while (launched_.size() < scene.launched.size()) {
@@ -115,7 +114,7 @@ void PhasePlaneView::updateItems(const Scene& scene) {
     }
     for (size_t i = 0; i < launched_.size(); ++i) {
         if (i < scene.launched.size()) {
-            launched_[i]->setTrajectory(keep, &scene.launched[i], horizontal_, vertical_);
+            launched_[i]->setTrajectory(keep, scene.launched[i].get(), horizontal_, vertical_);
             launched_[i]->show();
         } else {
             launched_[i]->hide();
@@ -136,8 +135,7 @@ void PhasePlaneView::updateItems(const Scene& scene) {
             for (const Event& e : t.events)
                 if (e.kind == EventKind::Stick) sticks.push_back(project(e.z));
         };
-        collect(scene.main);
-        for (const Trajectory& t : scene.launched) collect(t);
+        for (const Trajectory* t : scene.trajectories()) collect(*t);
         // Set once: a new symbol is a legend change (a relayout) at every scene.
         if (!stickEntries_->symbol() || stickEntries_->symbol()->size().width() != markerSize)
             stickEntries_->setSymbol(
@@ -150,32 +148,15 @@ void PhasePlaneView::updateItems(const Scene& scene) {
 }
 
 QRectF PhasePlaneView::dataBounds() const {
-    QRectF r;
-    bool any = false;
-    auto add = [&](const QRectF& b) {
-        if (!(b.width() >= 0.0 && b.height() >= 0.0)) return;
-        if (!any) {
-            r = b;
-            any = true;
-        } else {
-            // QRectF::united ignores null (zero-size) rectangles; unite the corners by hand.
-            r = QRectF(QPointF(std::min(r.left(), b.left()), std::min(r.top(), b.top())),
-                       QPointF(std::max(r.right(), b.right()), std::max(r.bottom(), b.bottom())));
-        }
-    };
-    if (main_->dataSize() > 0) add(main_->dataRect());
-    for (auto* item : launched_)
-        if (item->isVisible() && item->dataSize() > 0) add(item->dataRect());
-    if (scene()) {
-        const QPointF s = project(scene()->initialState);
-        add(QRectF(s, s));
-        for (const State& z : scene()->launchedStarts) {
-            const QPointF p = project(z);
-            add(QRectF(p, p));
-        }
-    }
-    if (auto d = decorationBounds()) add(*d);
-    return any ? r : QRectF();
+    // The region the scene suggests for this plane: the motion, the starts and the paper's sets.
+    if (!scene()) return QRectF();
+    const Scene& s = *scene();
+    const PlaneBounds* b = nullptr;
+    if (horizontal_ == Quantity::X && vertical_ == Quantity::V) b = &s.boundsXV;
+    else if (horizontal_ == Quantity::Y && vertical_ == Quantity::X) b = &s.boundsYX;
+    else if (horizontal_ == Quantity::Y && vertical_ == Quantity::V) b = &s.boundsYV;
+    if (!b || !b->valid) return QRectF();
+    return QRectF(QPointF(b->xLo, b->yLo), QPointF(b->xHi, b->yHi));
 }
 
 }  // namespace stickslip::ui

@@ -3,7 +3,7 @@
 // mode (one ModeTrajectoryItem each, reading the Trajectory arrays in place), their start points,
 // the stick entries of Trajectory::events, the mode legend, and turns on click-to-launch: a click
 // at (a, b) asks for a trajectory from the initial state with these two coordinates replaced.
-// Subclasses add the paper's sets for their plane.
+// Subclasses add the paper's sets for their plane. Autoscaling shows the Scene's bounds of the plane.
 #pragma once
 
 #include "ui/views/plotitems.h"
@@ -37,8 +37,6 @@ protected:
     QRectF dataBounds() const override;
     // The paper's sets of this plane (equilibria, band, notes).
     virtual void updateDecorations(const Scene& scene) = 0;
-    // Extra region autoscaling should include (e.g. E_PD).
-    virtual std::optional<QRectF> decorationBounds() const { return std::nullopt; }
     // Size of the stick-entry markers in pixels (0 hides them).
     virtual int stickMarkerSize() const { return 7; }
 

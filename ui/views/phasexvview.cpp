@@ -1,9 +1,8 @@
 #include "ui/views/phasexvview.h"
 
 #include "ui/style.h"
+#include "ui/views/directionfielditem.h"
 
-#include "core/geometry.h"
-#include "core/simulation.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
@@ -73,29 +72,16 @@ QString PhaseXVView::plotDetails(const Scene& scene) const {
 }
 
 void PhaseXVView::updateDecorations(const Scene& scene) {
-    const Parameters& p = scene.parameters;
-    const bool pd = p.control == Control::PD;
-    bounds_.reset();
-    if (pd) {
-        const Interval e = equilibriumSetPD(p);
-        if (std::isfinite(e.lo) && std::isfinite(e.hi)) {
-            setPoints(equilibriumPD_, {QPointF(e.lo, 0.0), QPointF(e.hi, 0.0)});
-            bounds_ = QRectF(QPointF(e.lo, 0.0), QPointF(e.hi, 0.0));
-        }
-    }
-    setItemShown(equilibriumPD_, pd && bounds_.has_value());
+    const SceneGeometry& g = scene.geometry;
+    const bool pd = !g.pid;
+    const bool segment = pd && std::isfinite(g.ePD.lo) && std::isfinite(g.ePD.hi);
+    if (segment) setPoints(equilibriumPD_, {QPointF(g.ePD.lo, 0.0), QPointF(g.ePD.hi, 0.0)});
+    setItemShown(equilibriumPD_, segment);
     setPoints(equilibriumPID_, {QPointF(0.0, 0.0)});
     setItemShown(equilibriumPID_, !pd);
 
-    const double y0 = scene.initialState[0];
-    field_->setField([p, y0](double x, double v) {
-        const State d = karnoppDerivative(p, State(y0, x, v));
-        return QPointF(d[1], d[2]);
-    });
-    (void)y0;  // the slice's y is named in the footer (plotDetails)
+    field_->setField(scene.directionField);  // the slice's y is named in the footer (plotDetails)
     setItemShown(field_, fieldToggle_->isChecked());
 }
-
-std::optional<QRectF> PhaseXVView::decorationBounds() const { return bounds_; }
 
 }  // namespace stickslip::ui

@@ -1,8 +1,7 @@
 // phase-xv: the (x, v) plane, the whole phase space under PD control (paper Fig. 4).
 // Draws E_PD = {v = 0, |x| <= F_s/K_p} (eq. 8) as a thick black segment under PD, the projection
-// (0, 0) of E_PID (eq. 9) under PID, and on request the direction field of eq. (2) with the
-// Karnopp friction of eq. (3) (core karnoppDerivative): the whole PD field, or under PID its slice
-// at the initial y.
+// (0, 0) of E_PID (eq. 9) under PID, and on request the Scene's direction field of eq. (2) with
+// the Karnopp friction of eq. (3): the whole PD field, or under PID its slice at the initial y.
 #pragma once
 
 #include "ui/views/phaseplaneview.h"
@@ -27,7 +26,6 @@ public:
 
 protected:
     void updateDecorations(const Scene& scene) override;
-    std::optional<QRectF> decorationBounds() const override;
     QString plotTitle(const Scene& scene) const override;
     QString plotDetails(const Scene& scene) const override;
 
@@ -36,7 +34,6 @@ private:
     QwtPlotCurve* equilibriumPID_ = nullptr;
     DirectionFieldItem* field_ = nullptr;
     QCheckBox* fieldToggle_ = nullptr;
-    std::optional<QRectF> bounds_;
 };
 
 }  // namespace stickslip::ui

@@ -2,7 +2,6 @@
 
 #include "ui/style.h"
 
-#include "core/geometry.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
@@ -35,20 +34,17 @@ QString PhaseYVView::plotDetails(const Scene& scene) const {
 }
 
 void PhaseYVView::updateDecorations(const Scene& scene) {
-    const Parameters& p = scene.parameters;
-    const bool pid = p.control == Control::PID && p.Ki > 0.0;
-    bounds_.reset();
+    const SceneGeometry& g = scene.geometry;
+    const bool pid = g.stickingBand;
     setItemShown(equilibriumPID_, pid);
     if (pid) {
-        const Interval e = equilibriumSetPID(p);
-        setPoints(equilibriumPID_, {QPointF(e.lo, 0.0), QPointF(e.hi, 0.0)});
-        bounds_ = QRectF(QPointF(e.lo, 0.0), QPointF(e.hi, 0.0));
+        setPoints(equilibriumPID_, {QPointF(g.ePID.lo, 0.0), QPointF(g.ePID.hi, 0.0)});
         setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight, QString());
     } else {
         setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight,
-                   QStringLiteral("Under PD control y = ∫x dt is only recorded:<br>"
-                                  "it does not act on the motion (K<sub>i</sub> = 0)."),
-                   {QStringLiteral("PD: y does not act on the motion")},
+                   QStringLiteral("Without the integral term (K<sub>i</sub> = 0) y = ∫x dt is<br>"
+                                  "only recorded: it does not act on the motion."),
+                   {QStringLiteral("K<sub>i</sub> = 0: y does not act on the motion")},
                    [this](const QRectF& box, const QwtScaleMap& x, const QwtScaleMap& y) {
                        return boxAvoidsTrajectories(box, x, y);
                    },
@@ -56,7 +52,5 @@ void PhaseYVView::updateDecorations(const Scene& scene) {
                     Qt::AlignBottom | Qt::AlignLeft});
     }
 }
-
-std::optional<QRectF> PhaseYVView::decorationBounds() const { return bounds_; }
 
 }  // namespace stickslip::ui

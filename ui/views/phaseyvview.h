@@ -17,13 +17,11 @@ public:
 
 protected:
     void updateDecorations(const Scene& scene) override;
-    std::optional<QRectF> decorationBounds() const override;
     QString plotTitle(const Scene& scene) const override;
     QString plotDetails(const Scene& scene) const override;
 
 private:
     QwtPlotCurve* equilibriumPID_ = nullptr;
-    std::optional<QRectF> bounds_;
 };
 
 }  // namespace stickslip::ui

@@ -1,6 +1,6 @@
 // Plot items shared by the Qwt views: trajectory adapters (no copies of the Trajectory arrays), the
 // mode-coloured trajectory, the sticking band S of eq. (10), translucent vertical bands (stick
-// intervals, the Karnopp band |v| <= alpha), infinite straight lines, a direction field, and small
+// intervals, the Karnopp band |v| <= alpha), infinite straight lines, and small
 // factories for legend swatches, segments and marker sets.
 #pragma once
 
@@ -41,7 +41,6 @@ enum ItemRtti {
     RttiStickingBand,
     RttiVerticalBands,
     RttiInfiniteLine,
-    RttiDirectionField,
     RttiModeRibbon,
     RttiAdaptiveTextBox,
 };
@@ -186,28 +185,6 @@ public:
 private:
     QPointF point_{0, 0}, direction_{1, 1};
     QPen pen_;
-};
-
-// Arrows of a planar vector field (a, b) -> (a', b') on a regular grid over the visible region,
-// recomputed at every draw (so zooming refines it), all of one length in pixels: they show the
-// direction of motion, not its speed.
-class DirectionFieldItem : public QwtPlotItem {
-public:
-    using Field = std::function<QPointF(double a, double b)>;
-    explicit DirectionFieldItem(const QString& title = {});
-    int rtti() const override { return RttiDirectionField; }
-    void setField(Field field) { field_ = std::move(field); }
-    void setColor(const QColor& c) { color_ = c; }
-    // Grid spacing in pixels.
-    void setSpacing(double px) { spacing_ = px; }
-    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-              const QRectF& canvasRect) const override;
-    QwtGraphic legendIcon(int index, const QSizeF& size) const override;
-
-private:
-    Field field_;
-    QColor color_ = QColor(0xA8, 0xA8, 0xA8);
-    double spacing_ = 48.0;
 };
 
 // A ribbon along the bottom of the canvas coloured by the Mode of a trajectory over the horizontal

@@ -523,7 +523,7 @@ QString PlotView::parameterSummary(const Scene& scene) {
                 (p.control == Control::PID ? QStringLiteral("PID: ") : QStringLiteral("PD: ")) +
                 gains.join(QStringLiteral(", ")) + sep + QStringLiteral("m = %1 kg").arg(num(p.m)) +
                 sep + formulation;
-    const Trajectory& t = scene.main;
+    const Trajectory& t = *scene.main;
     if (t.stopReason == StopReason::Diverged || t.stopReason == StopReason::EventLimit ||
         t.stopReason == StopReason::Cancelled)
         s += QStringLiteral("<br><span style=\"color:#B00000\">%1</span>")

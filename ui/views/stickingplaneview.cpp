@@ -2,7 +2,6 @@
 
 #include "ui/style.h"
 
-#include "core/geometry.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
@@ -44,41 +43,54 @@ StickingPlaneView::StickingPlaneView(QWidget* parent)
 }
 
 QString StickingPlaneView::plotTitle(const Scene& scene) const {
-    return scene.parameters.control == Control::PID
-               ? QStringLiteral("Sticking plane (y, x) \u00b7 PID")
-               : QStringLiteral("Plane (y, x) \u00b7 PD: no sticking band");
+    const SceneGeometry& g = scene.geometry;
+    if (g.stickingBand) return QStringLiteral("Sticking plane (y, x) \u00b7 PID");
+    return g.pid ? QStringLiteral("Plane (y, x) \u00b7 PID, K<sub>i</sub> = 0: no sticking band")
+                 : QStringLiteral("Plane (y, x) \u00b7 PD: no sticking band");
 }
 
 QString StickingPlaneView::plotDetails(const Scene& scene) const {
-    return scene.parameters.control == Control::PID
+    return scene.geometry.stickingBand
                ? QStringLiteral("S = {|y + (K<sub>p</sub>/K<sub>i</sub>) x| ≤ F<sub>s</sub>/K<sub>i</sub>}"
                                 " (eq. 10): stuck states slide along y until they reach its border; "
                                 "E<sub>PID</sub>: x = 0, y<sub>L</sub> ≤ y ≤ y<sub>H</sub>.")
-               : QStringLiteral("The sticking band S is a PID notion (K<sub>i</sub> = 0 under PD).");
+               : QString::fromStdString(scene.geometry.noBandReason).toHtmlEscaped() + QStringLiteral(".");
 }
 
 void StickingPlaneView::updateDecorations(const Scene& scene) {
-    const Parameters& p = scene.parameters;
-    const bool pid = p.control == Control::PID && p.Ki > 0.0;
-    bounds_.reset();
+    const SceneGeometry& g = scene.geometry;
+    const bool band = g.stickingBand;
 
-    setItemShown(band_, pid);
-    setItemShown(equilibriumPID_, pid);
-    labelS1_->setVisible(pid);
-    labelS2_->setVisible(pid);
-    if (!pid) {
-        setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight,
-                   QStringLiteral(
-                       "<b>The sticking band S is a PID notion.</b><br>"
-                       "Under PD control (no integral term, K<sub>i</sub> = 0) y = ∫x dt is only<br>"
-                       "recorded: it does not act on the motion. The mass sticks for good<br>"
-                       "as soon as it stops with |x| ≤ F<sub>s</sub>/K<sub>p</sub> (the set E<sub>PD</sub>, "
-                       "see the (x, v) view).<br>Switch to PID to see S, S<sub>1</sub>, S<sub>2</sub> "
-                       "and E<sub>PID</sub>."),
-                   {QStringLiteral("<b>No sticking band under PD</b> (K<sub>i</sub> = 0):<br>"
-                                   "y does not act on the motion. Switch to PID<br>"
-                                   "to see S, S<sub>1</sub>, S<sub>2</sub> and E<sub>PID</sub>."),
-                    QStringLiteral("<b>PD: no sticking band</b>")},
+    setItemShown(band_, band);
+    setItemShown(equilibriumPID_, band);
+    labelS1_->setVisible(band);
+    labelS2_->setVisible(band);
+    if (!band) {
+        // The note says why there is no band: PD control, or PID with K_i = 0.
+        const QString why = g.pid
+            ? QStringLiteral("<b>No sticking band: K<sub>i</sub> = 0.</b><br>"
+                             "Without the integral term y = ∫x dt does not act on the motion,<br>"
+                             "so there is no band S (eq. 10). The mass sticks for good as soon<br>"
+                             "as it stops with |x| ≤ F<sub>s</sub>/K<sub>p</sub> (E<sub>PD</sub>, see the "
+                             "(x, v) view).<br>Raise K<sub>i</sub> to see S, S<sub>1</sub>, S<sub>2</sub> "
+                             "and E<sub>PID</sub>.")
+            : QStringLiteral(
+                  "<b>The sticking band S is a PID notion.</b><br>"
+                  "Under PD control (no integral term, K<sub>i</sub> = 0) y = ∫x dt is only<br>"
+                  "recorded: it does not act on the motion. The mass sticks for good<br>"
+                  "as soon as it stops with |x| ≤ F<sub>s</sub>/K<sub>p</sub> (the set E<sub>PD</sub>, "
+                  "see the (x, v) view).<br>Switch to PID to see S, S<sub>1</sub>, S<sub>2</sub> "
+                  "and E<sub>PID</sub>.");
+        const QString shorter = g.pid
+            ? QStringLiteral("<b>No sticking band: K<sub>i</sub> = 0</b><br>y does not act on the "
+                             "motion. Raise K<sub>i</sub><br>to see S, S<sub>1</sub>, S<sub>2</sub> "
+                             "and E<sub>PID</sub>.")
+            : QStringLiteral("<b>No sticking band under PD</b> (K<sub>i</sub> = 0):<br>"
+                             "y does not act on the motion. Switch to PID<br>"
+                             "to see S, S<sub>1</sub>, S<sub>2</sub> and E<sub>PID</sub>.");
+        const QString shortest = g.pid ? QStringLiteral("<b>K<sub>i</sub> = 0: no sticking band</b>")
+                                       : QStringLiteral("<b>PD: no sticking band</b>");
+        setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight, why, {shorter, shortest},
                    [this](const QRectF& box, const QwtScaleMap& x, const QwtScaleMap& y) {
                        return boxAvoidsTrajectories(box, x, y);
                    },
@@ -88,19 +100,13 @@ void StickingPlaneView::updateDecorations(const Scene& scene) {
     }
     setTextBox(PdNote, Qt::AlignTop | Qt::AlignRight, QString());
 
-    const Interval e = equilibriumSetPID(p);
-    const double r = p.Kp / p.Ki;
-    band_->setBand(r, e.lo, e.hi);
-    setPoints(equilibriumPID_, {QPointF(e.lo, 0.0), QPointF(e.hi, 0.0)});
+    const double r = g.bandRatio;
+    band_->setBand(r, g.ePID.lo, g.ePID.hi);
+    setPoints(equilibriumPID_, {QPointF(g.ePID.lo, 0.0), QPointF(g.ePID.hi, 0.0)});
 
-    // The half-band labels sit on the band's centre line at a height the trajectory reaches.
-    double xMax = 0.0;
-    for (double x : scene.main.x)
-        if (std::isfinite(x)) xMax = std::max(xMax, std::abs(x));
-    if (!(xMax > 0.0)) xMax = std::max(std::abs(scene.initialState[1]), 0.5 * p.Fs / p.Kp);
-    // Beyond the trajectory's reach, so the labels do not sit on the orbits.
-    const double xl = 1.12 * xMax;
-
+    // The half-band labels sit on the band's centre line beyond the motion's reach (the scene
+    // places them), so they do not sit on the orbits.
+    const double xl = g.labelX;
     QFont f = font();
     f.setPointSize(style::axisTitlePointSize);
     f.setBold(true);
@@ -118,10 +124,6 @@ void StickingPlaneView::updateDecorations(const Scene& scene) {
     labelS1_->setValue(-r * xl, xl);
     labelS2_->setLabel(s2);
     labelS2_->setValue(r * xl, -xl);
-    bounds_ = QRectF(QPointF(std::min(e.lo, -r * xl), -1.04 * xl),
-                     QPointF(std::max(e.hi, r * xl), 1.04 * xl));
 }
-
-std::optional<QRectF> StickingPlaneView::decorationBounds() const { return bounds_; }
 
 }  // namespace stickslip::ui

@@ -24,7 +24,6 @@ public:
 
 protected:
     void updateDecorations(const Scene& scene) override;
-    std::optional<QRectF> decorationBounds() const override;
     int stickMarkerSize() const override { return 10; }
     QString plotTitle(const Scene& scene) const override;
     QString plotDetails(const Scene& scene) const override;
@@ -34,7 +33,6 @@ private:
     QwtPlotCurve* equilibriumPID_ = nullptr;
     QwtPlotMarker* labelS1_ = nullptr;
     QwtPlotMarker* labelS2_ = nullptr;
-    std::optional<QRectF> bounds_;
 };
 
 }  // namespace stickslip::ui

@@ -85,7 +85,7 @@ QString TimeSeriesView::plotDetails(const Scene&) const {
 
 void TimeSeriesView::updateItems(const Scene& scene) {
     const ScenePtr& keep = this->scene();
-    const Trajectory& t = scene.main;
+    const Trajectory& t = *scene.main;
     x_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::X));
     v_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::V));
     friction_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::Friction));
