@@ -1,15 +1,6 @@
 #include "ui/export.h"
 
 #include "ui/view.h"
-#include "ui/views/plotview.h"
-
-#if __has_include("ui/views/phase3dview.h")
-#include "ui/views/phase3dview.h"
-#define STICKSLIP_HAVE_PHASE3D 1
-#endif
-
-#include <qwt_plot.h>
-#include <qwt_plot_renderer.h>
 
 #include <QFileInfo>
 #include <QPageSize>
@@ -58,39 +49,10 @@ void paintInto(QPainter* painter, const PaintFunction& paint, const QRectF& targ
     paint(painter, target, dpi);
 }
 
+// Every view paints itself through its one paint entry.
 PaintFunction paintFunctionFor(const View& view) {
-#ifdef STICKSLIP_HAVE_PHASE3D
-    if (const auto* v3 = qobject_cast<const Phase3DView*>(&view)) {
-        return [v3](QPainter* painter, const QRectF& target, int dpi) {
-            v3->render(painter, target, double(dpi));
-        };
-    }
-#endif
-    if (const auto* pv = qobject_cast<const PlotView*>(&view)) {
-        return [pv](QPainter* painter, const QRectF& target, int) { pv->renderPlot(painter, target); };
-    }
-    if (auto* plot = view.findChild<QwtPlot*>()) {
-        return [plot](QPainter* painter, const QRectF& target, int) {
-            QwtPlotRenderer renderer;
-            // The plot's own (white) background is kept: with it the renderer also keeps the
-            // plot's contents margins.
-            renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
-            renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
-            renderer.setLayoutFlag(QwtPlotRenderer::FrameWithScales, true);
-            renderer.render(plot, painter, target);
-        };
-    }
-    // Any other widget: as it looks on screen, scaled to fit the target.
-    const QWidget* widget = &view;
-    return [widget](QPainter* painter, const QRectF& target, int) {
-        QSize s = widget->size();
-        if (s.isEmpty()) s = widget->sizeHint().expandedTo(QSize(320, 240));
-        painter->save();
-        painter->translate(target.topLeft());
-        painter->scale(target.width() / s.width(), target.height() / s.height());
-        const_cast<QWidget*>(widget)->render(painter, QPoint(), QRegion(0, 0, s.width(), s.height()),
-                                             QWidget::DrawChildren);
-        painter->restore();
+    return [&view](QPainter* painter, const QRectF& target, int dpi) {
+        view.paint(painter, target, double(dpi));
     };
 }
 

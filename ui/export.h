@@ -11,9 +11,8 @@
 // - Nothing partial is left behind: the output is written to a temporary file next to the target
 //   (QSaveFile) and renamed over it only when rendering and writing succeeded. On failure the
 //   function returns false, sets *error (when given) to one sentence, and the target is untouched.
-// - Qwt plots are rendered by QwtPlotRenderer at the requested size (the widget on screen is not
-//   resized); the 3-D view through its own paint routine; any other view by QWidget::render,
-//   scaled to fit.
+// - Every view is drawn by its one paint entry, View::paint (the Qwt plots through QwtPlotRenderer
+//   at the requested size, the widget on screen not resized; the 3-D view by its QPainter routine).
 #pragma once
 
 #include <QImage>
@@ -43,7 +42,7 @@ bool exportView(const View& view, const QString& fileName, QSize sizePx, int dpi
 QImage renderViewImage(const View& view, QSize sizePx, int dpi = defaultExportDpi);
 
 // The machinery behind exportView for anything that can paint itself into a rectangle of a
-// device of the given resolution (the 3-D view may use it directly).
+// device of the given resolution.
 using PaintFunction = std::function<void(QPainter* painter, const QRectF& target, int dpi)>;
 bool exportPainting(const PaintFunction& paint, const QString& fileName, QSize sizePx, int dpi,
                     QString* error, const QString& title = {});

@@ -4,10 +4,14 @@
 
 #include "ui/scene.h"
 
+#include <QImage>
+#include <QRectF>
 #include <QSize>
 #include <QString>
 #include <QStringList>
 #include <QWidget>
+
+class QPainter;
 
 namespace stickslip::ui {
 
@@ -23,11 +27,16 @@ public:
     // Whether this view needs the iteration map computed (only the iteration-map view).
     virtual bool needsMap() const { return false; }
     virtual void resetZoom() = 0;
-    // Render to PNG, SVG or PDF (by suffix) at sizePx pixels (PNG) or the same size at `dpi`
-    // (SVG/PDF). Returns false and sets *error on failure.
-    virtual bool exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const = 0;
-    // Renders into an image of the given size (clipboard, tests).
-    virtual QImage renderImage(QSize sizePx) const = 0;
+
+    // The one paint entry of every view: draws the whole view (title, plot, legend, notes) into
+    // `target` of the painter's device, with text and line widths sized for `dpi` (96: as on
+    // screen). Export to files, the clipboard and the headless command line all call it through
+    // ui/export.h; it never changes what the widget shows.
+    virtual void paint(QPainter* painter, const QRectF& target, double dpi) const = 0;
+
+    // exportView() and renderViewImage() of ui/export.h for this view.
+    bool exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const;
+    QImage renderImage(QSize sizePx) const;
 
 signals:
     // A click in a phase plane asks for a trajectory from this state.

@@ -104,7 +104,7 @@ double bestRenderMs(const Phase3DView& view, int runs, Phase3DView::RenderStats*
     for (int i = 0; i < runs; ++i) {
         img.fill(Qt::white);
         QPainter p(&img);
-        view.render(&p, QRectF(QPointF(0, 0), QSizeF(limits::timingSize)), 96);
+        view.paint(&p, QRectF(QPointF(0, 0), QSizeF(limits::timingSize)), 96);
         p.end();
         ms.push_back(view.lastRenderStats().milliseconds);
     }

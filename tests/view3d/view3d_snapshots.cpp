@@ -43,7 +43,7 @@ void timing(Phase3DView& v, const char* what) {
     const int runs = 7;
     for (int i = 0; i < runs; ++i) {
         QPainter p(&img);
-        v.render(&p, QRectF(0, 0, 1600, 1000), 96);
+        v.paint(&p, QRectF(0, 0, 1600, 1000), 96);
         p.end();
         best = std::min(best, v.lastRenderStats().milliseconds);
         sum += v.lastRenderStats().milliseconds;

@@ -953,10 +953,6 @@ void drawLegend(QPainter* p, const Layout& layout, const std::vector<LegendEntry
     }
 }
 
-bool fail(QString* error, const QString& message) {
-    if (error) *error = message;
-    return false;
-}
 
 }  // namespace
 
@@ -1003,7 +999,7 @@ void Phase3DView::setCamera(const Camera3D& camera) {
     update();
 }
 
-void Phase3DView::render(QPainter* painter, const QRectF& rect, double dpi) const {
+void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const {
     QElapsedTimer timer;
     timer.start();
     if (!(dpi > 0)) dpi = look::referenceDpi;
@@ -1072,83 +1068,6 @@ void Phase3DView::render(QPainter* painter, const QRectF& rect, double dpi) cons
     stats_.milliseconds = timer.nsecsElapsed() / 1e6;
 }
 
-QImage Phase3DView::renderImage(QSize sizePx) const {
-    if (sizePx.isEmpty()) return QImage();
-    QImage image(sizePx, QImage::Format_RGB32);
-    image.fill(look::background);
-    const int dpm = qRound(look::referenceDpi / 0.0254);
-    image.setDotsPerMeterX(dpm);
-    image.setDotsPerMeterY(dpm);
-    QPainter painter(&image);
-    render(&painter, QRectF(QPointF(0, 0), QSizeF(sizePx)), look::referenceDpi);
-    painter.end();
-    return image;
-}
-
-bool Phase3DView::exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const {
-    const QString suffix = QFileInfo(fileName).suffix().toLower();
-    if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") && suffix != QLatin1String("pdf"))
-        return fail(error, tr("cannot export to \"%1\": unknown format \"%2\" (use .png, .svg or .pdf)")
-                               .arg(fileName, suffix.isEmpty() ? tr("no suffix") : suffix));
-    if (sizePx.width() <= 0 || sizePx.height() <= 0 || sizePx.width() > 20000 || sizePx.height() > 20000)
-        return fail(error, tr("cannot export to \"%1\": size %2x%3 px is outside 1..20000")
-                               .arg(fileName).arg(sizePx.width()).arg(sizePx.height()));
-    const double res = dpi > 0 ? dpi : look::referenceDpi;
-
-    QSaveFile file(fileName);  // written to a temporary file, renamed on commit: never partial
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(error, tr("cannot write \"%1\": %2").arg(fileName, file.errorString()));
-    const QRectF target(QPointF(0, 0), QSizeF(sizePx));
-
-    if (suffix == QLatin1String("png")) {
-        QImage image(sizePx, QImage::Format_RGB32);
-        image.fill(look::background);
-        image.setDotsPerMeterX(qRound(res / 0.0254));
-        image.setDotsPerMeterY(qRound(res / 0.0254));
-        QPainter painter(&image);
-        render(&painter, target, res);
-        painter.end();
-        if (!image.save(&file, "PNG")) {
-            file.cancelWriting();
-            return fail(error, tr("cannot encode PNG \"%1\"").arg(fileName));
-        }
-    } else if (suffix == QLatin1String("svg")) {
-        QSvgGenerator svg;
-        svg.setOutputDevice(&file);
-        svg.setSize(sizePx);
-        svg.setViewBox(target);
-        svg.setResolution(qRound(res));
-        svg.setTitle(viewTitle());
-        svg.setDescription(tr("stick-slip explorer: %1").arg(viewName()));
-        QPainter painter;
-        if (!painter.begin(&svg)) {
-            file.cancelWriting();
-            return fail(error, tr("cannot start SVG output \"%1\"").arg(fileName));
-        }
-        render(&painter, target, res);
-        painter.end();
-    } else {
-        QPdfWriter pdf(&file);
-        pdf.setResolution(qRound(res));
-        pdf.setCreator(QStringLiteral("stick-slip explorer"));
-        pdf.setTitle(viewTitle());
-        const QSizeF mm(sizePx.width() * 25.4 / res, sizePx.height() * 25.4 / res);
-        pdf.setPageSize(QPageSize(mm, QPageSize::Millimeter, QString(), QPageSize::ExactMatch));
-        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-        QPainter painter;
-        if (!painter.begin(&pdf)) {
-            file.cancelWriting();
-            return fail(error, tr("cannot start PDF output \"%1\"").arg(fileName));
-        }
-        // The page is sizePx at `res` up to rounding of the page size: map sizePx onto it.
-        painter.scale(pdf.width() / double(sizePx.width()), pdf.height() / double(sizePx.height()));
-        render(&painter, target, res);
-        painter.end();
-    }
-    if (!file.commit())
-        return fail(error, tr("cannot write \"%1\": %2").arg(fileName, file.errorString()));
-    return true;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Interaction
@@ -1162,7 +1081,7 @@ constexpr int kClickSlopPx = 4;
 
 void Phase3DView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
-    render(&painter, QRectF(rect()), logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi);
+    paint(&painter, QRectF(rect()), logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi);
 }
 
 void Phase3DView::mousePressEvent(QMouseEvent* event) {

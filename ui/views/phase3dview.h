@@ -38,12 +38,11 @@ public:
     QString viewTitle() const override { return QStringLiteral("Phase portrait (y, x, v)"); }
     void setScene(const ScenePtr& scene) override;
     void resetZoom() override;
-    bool exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const override;
-    QImage renderImage(QSize sizePx) const override;
 
-    // The paint routine behind the widget and every export: draws the whole view into `rect` of
-    // the painter's device; text and line widths are sized for `dpi` (96 = as on screen).
-    void render(QPainter* painter, const QRectF& rect, double dpi) const;
+    // View::paint, the paint routine behind the widget and every export: draws the whole view
+    // into `rect` of the painter's device; text and line widths are sized for `dpi` (96 = as on
+    // screen).
+    void paint(QPainter* painter, const QRectF& rect, double dpi) const override;
 
     const Camera3D& camera() const { return camera_; }
     void setCamera(const Camera3D& camera);
@@ -59,7 +58,7 @@ public:
     struct RenderStats {
         std::size_t samples = 0;    // samples in all orbits
         std::size_t drawn = 0;      // vertices actually drawn
-        double milliseconds = 0.0;  // time of the last render()
+        double milliseconds = 0.0;  // time of the last paint()
     };
     RenderStats lastRenderStats() const { return stats_; }
 

@@ -331,11 +331,9 @@ void PlotView::autoscale() {
     autoscaling_ = false;
 }
 
-bool PlotView::exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const {
-    return exportView(*this, fileName, sizePx, dpi, error);
+void PlotView::paint(QPainter* painter, const QRectF& target, double) const {
+    renderPlot(painter, target);
 }
-
-QImage PlotView::renderImage(QSize sizePx) const { return renderViewImage(*this, sizePx); }
 
 void PlotView::setCanvasLegend(Qt::Alignment alignment) {
     if (canvasLegend_) return;

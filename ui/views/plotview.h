@@ -15,7 +15,7 @@
 // - setScene() stores the Scene, lets the subclass update its items (no physics), autoscales unless
 //   the user has zoomed or panned, and replots once (autoReplot is off); texts that did not change
 //   are not set again (a rich-text layout costs about a millisecond).
-// - exportTo()/renderImage() go through ui/export.h, like every other export.
+// - paint() renders the plot at any size and resolution (the export path of ui/export.h).
 #pragma once
 
 #include "ui/view.h"
@@ -65,8 +65,9 @@ public:
 
     void setScene(const ScenePtr& scene) final;
     void resetZoom() override;
-    bool exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const override;
-    QImage renderImage(QSize sizePx) const override;
+    // View::paint: renderPlot() into the target (QwtPlotRenderer takes the resolution from the
+    // painter's device).
+    void paint(QPainter* painter, const QRectF& target, double dpi) const override;
     QSize sizeHint() const override { return QSize(800, 600); }
     // Renders the plot into `target` of the painter's device (the export path): the footer and the
     // legend are laid out for the target's size, as the widget would be at that size.
