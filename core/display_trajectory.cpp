@@ -69,6 +69,10 @@ Trajectory simulateForDisplay(const Parameters& p, const State& z0, const Simula
                                   decimator(t, z, f, u, m);
                               });
     decimator.finish();
+    // The mode changes may have grown the arrays past the reserve: give back what is not used.
+    for (auto* column : {&samples.t, &samples.y, &samples.x, &samples.v, &samples.friction, &samples.u})
+        column->shrink_to_fit();
+    samples.mode.shrink_to_fit();
     run.t = std::move(samples.t);
     run.y = std::move(samples.y);
     run.x = std::move(samples.x);

@@ -6,6 +6,8 @@
 #include "core/display_trajectory.h"
 
 
+#include <QApplication>
+#include <QEvent>
 #include <QScrollBar>
 #include <QTextBrowser>
 #include <QTextDocument>
@@ -22,13 +24,19 @@ QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size()
 
 const QString minus = QStringLiteral("\u2212");
 
+// A colour of the panel's text, made legible on the panel's background (the application's
+// palette: a dark desktop theme lightens it).
+QString ink(const QColor& c) {
+    return style::legibleOn(QApplication::palette().color(QPalette::Window), c).name();
+}
+
 QString stabilityColour(Stability s) {
     switch (s) {
-    case Stability::Stable: return QStringLiteral("#007A4D");
-    case Stability::Marginal: return QStringLiteral("#B36B00");
-    case Stability::Unstable: return QStringLiteral("#C00000");
+    case Stability::Stable: return ink(QColor(0x00, 0x7A, 0x4D));
+    case Stability::Marginal: return ink(QColor(0xB3, 0x6B, 0x00));
+    case Stability::Unstable: return ink(QColor(0xC0, 0x00, 0x00));
     }
-    return QStringLiteral("#000000");
+    return ink(Qt::black);
 }
 
 QString row(const QString& name, const QString& value) {
@@ -103,12 +111,26 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
     view_->setOpenLinks(false);
     view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     view_->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
-    QPalette palette = view_->palette();
-    palette.setColor(QPalette::Base, palette.color(QPalette::Window));
-    view_->setPalette(palette);
+    applyPalette();
     view_->document()->setDocumentMargin(8);
     outer->addWidget(view_);
     rebuild();
+}
+
+void AnalysisPanel::applyPalette() {
+    // The document on the window colour of the application's palette, its text the palette's.
+    QPalette palette = QApplication::palette(view_);
+    palette.setColor(QPalette::Base, palette.color(QPalette::Window));
+    palette.setColor(QPalette::Text, palette.color(QPalette::WindowText));
+    view_->setPalette(palette);
+}
+
+void AnalysisPanel::changeEvent(QEvent* event) {
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::ApplicationPaletteChange && view_) {
+        applyPalette();
+        if (scene_) rebuild();  // the coloured verdicts
+    }
 }
 
 void AnalysisPanel::setScene(const ScenePtr& scene) {
@@ -293,16 +315,16 @@ void AnalysisPanel::rebuildMap() {
                 for (const FixedPoint& f : m.fixedPoints)
                     fps << tr("x = %1 m, slope %2: <span style='color:%3'>%4</span>")
                                .arg(formatNumber(f.x, 4), formatNumber(f.slope),
-                                    f.stable ? QStringLiteral("#007A4D") : QStringLiteral("#C00000"),
+                                    f.stable ? ink(QColor(0x00, 0x7A, 0x4D)) : ink(QColor(0xC0, 0x00, 0x00)),
                                     f.stable ? tr("stable limit cycle") : tr("unstable"));
                 html += row(tr("map fixed points"), fps.join(QStringLiteral("<br>")));
             }
             if (s.paperCase) {
                 const PaperCase& c = *s.paperCase;
                 html += row(QStringLiteral("<span style='color:%1'>%2</span>")
-                                .arg(style::paperValue().name(), tr("paper (Table %1)").arg(c.table)),
+                                .arg(ink(style::paperValue()), tr("paper (Table %1)").arg(c.table)),
                             QStringLiteral("<span style='color:%1'>a = %2, %3, %4; x = %5 \u00B1 %6 m</span>")
-                                .arg(style::paperValue().name(), formatNumber(c.a0), formatNumber(c.a1),
+                                .arg(ink(style::paperValue()), formatNumber(c.a0), formatNumber(c.a1),
                                      formatNumber(c.a2), formatNumber(c.x), formatNumber(c.epsilon)));
             }
             html += QStringLiteral("</table>");

@@ -24,7 +24,11 @@ public:
     QString html() const;  // the document shown
     ScenePtr scene() const { return scene_; }
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void applyPalette();
     void rebuild();
     void rebuildRun();  // the "Last run" section (also on a new compute time)
     void rebuildMap();

@@ -1,6 +1,10 @@
 #include "ui/docktitlebar.h"
 
+#include "ui/style.h"
+
+#include <QApplication>
 #include <QDockWidget>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QStyle>
@@ -57,11 +61,36 @@ DockTitleBar::DockTitleBar(QDockWidget* dock, const std::function<void()>& showA
 }
 
 void DockTitleBar::setCurrent(bool current) {
-    QPalette p = palette();
-    p.setColor(QPalette::Window, current ? QColor(0xCC, 0xE0, 0xF2) : QColor(0xE6, 0xE6, 0xE6));
-    setPalette(p);
+    current_ = current;
+    applyColours();
     title_->setToolTip(current ? QObject::tr("The current view: Export and Copy act on it")
                                : QObject::tr("Click into the view to make it the current one"));
+}
+
+void DockTitleBar::applyColours() {
+    // From the application's palette, so that a dark desktop theme gives a dark bar with light
+    // text: the bar a step away from the window colour, the current view's tinted with the
+    // highlight colour; the text is the palette's, or black or white where that reads better.
+    const QPalette app = QApplication::palette(this);
+    const QColor window = app.color(QPalette::Window);
+    const bool dark = window.lightness() < 128;
+    QColor bg = dark ? window.lighter(135) : window.darker(108);
+    if (current_) bg = style::mix(bg, app.color(QPalette::Highlight), dark ? 0.45 : 0.30);
+    const QColor text = style::readableOn(bg, app.color(QPalette::WindowText));
+    applying_ = true;
+    QPalette p = palette();
+    p.setColor(QPalette::Window, bg);
+    p.setColor(QPalette::WindowText, text);
+    p.setColor(QPalette::ButtonText, text);
+    setPalette(p);
+    applying_ = false;
+}
+
+void DockTitleBar::changeEvent(QEvent* event) {
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::ApplicationPaletteChange ||
+        (event->type() == QEvent::PaletteChange && !applying_))
+        applyColours();
 }
 
 }  // namespace stickslip::ui

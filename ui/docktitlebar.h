@@ -18,8 +18,15 @@ public:
     DockTitleBar(QDockWidget* dock, const std::function<void()>& showAlone);
     void setCurrent(bool current);
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void applyColours();
+
     QLabel* title_ = nullptr;
+    bool current_ = false;
+    bool applying_ = false;
 };
 
 }  // namespace stickslip::ui

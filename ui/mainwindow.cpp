@@ -45,6 +45,8 @@
 
 namespace stickslip::ui {
 
+QString legendHtml();  // mainwindow_actions.cpp
+
 namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
@@ -371,6 +373,10 @@ void MainWindow::showHelp() {
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if (tearingDown_) return QMainWindow::eventFilter(watched, event);
+    if (event->type() == QEvent::ApplicationPaletteChange && watched == this) {
+        // The colour key's swatches follow the desktop theme.
+        if (auto* key = findChild<QLabel*>(QStringLiteral("modeLegend"))) key->setText(legendHtml());
+    }
     if (event->type() == QEvent::MouseButtonDblClick) {
         if (auto* d = qobject_cast<QDockWidget*>(watched); d && d->widget()) {
             auto* me = static_cast<QMouseEvent*>(event);

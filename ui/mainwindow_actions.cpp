@@ -49,13 +49,17 @@ namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
+}  // namespace
+
 // The colour key every view shares (style.h), for the toolbar: two compact rows, the modes of
-// motion above, the geometry below.
+// motion above, the geometry below. The swatches are made legible on the toolbar's colour of the
+// application's palette (the black of E is light grey in a dark theme).
 QString legendHtml() {
-    auto swatch = [](const QColor& c, const QString& text, const QString& glyph) {
+    const QColor window = QApplication::palette().color(QPalette::Window);
+    auto swatch = [window](const QColor& c, const QString& text, const QString& glyph) {
         return QStringLiteral("<td style='padding-right:10px'><span style='color:%1'>%2</span>"
                               "&nbsp;%3</td>")
-            .arg(c.name(), glyph, text.toHtmlEscaped());
+            .arg(style::legibleOn(window, c, 3.0).name(), glyph, text.toHtmlEscaped());
     };
     const QString square = QStringLiteral("\u25A0");
     const QString line = QStringLiteral("\u2501");
@@ -69,8 +73,6 @@ QString legendHtml() {
            swatch(style::launchedAccent(), QObject::tr("launched"), line) +
            QStringLiteral("</tr></table>");
 }
-
-}  // namespace
 
 QAction* MainWindow::action(const QString& objectName) const {
     return findChild<QAction*>(objectName);

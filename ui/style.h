@@ -5,6 +5,8 @@
 #include "core/trajectory.h"
 
 #include <QColor>
+
+#include <cmath>
 #include <QString>
 
 namespace stickslip::ui::style {
@@ -37,6 +39,39 @@ inline QColor paperValue() { return QColor(0x55, 0x55, 0x55); }
 inline QColor controlForce() { return QColor(0xE6, 0x9F, 0x00); }          // orange
 inline QColor frictionForce() { return QColor(0x44, 0x44, 0x44); }
 inline QColor staticLevel() { return QColor(0xD5, 0x5E, 0x00); }           // ±F_s: the stick level
+
+// Relative luminance (WCAG) and the contrast ratio of two colours (1 to 21).
+inline double luminance(const QColor& c) {
+    auto channel = [](double v) { return v <= 0.03928 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
+    return 0.2126 * channel(c.redF()) + 0.7152 * channel(c.greenF()) + 0.0722 * channel(c.blueF());
+}
+inline double contrast(const QColor& a, const QColor& b) {
+    const double la = luminance(a) + 0.05, lb = luminance(b) + 0.05;
+    return la > lb ? la / lb : lb / la;
+}
+// `preferred` when it reads on `background` (contrast at least 4.5), else black or white.
+inline QColor readableOn(const QColor& background, const QColor& preferred) {
+    if (contrast(background, preferred) >= 4.5) return preferred;
+    return contrast(background, Qt::black) >= contrast(background, Qt::white) ? QColor(Qt::black)
+                                                                              : QColor(Qt::white);
+}
+// `c` lightened (on a dark background) or darkened (on a light one) until it reads on
+// `background`, keeping its hue: coloured text and swatches in any desktop theme.
+inline QColor legibleOn(const QColor& background, QColor c, double minContrast = 4.5) {
+    const bool dark = background.lightness() < 128;
+    for (int i = 0; i < 8 && contrast(background, c) < minContrast; ++i) {
+        if (dark) c = c.lightness() < 40 ? QColor(0x80, 0x80, 0x80) : c.lighter(125);
+        else c = c.darker(125);
+    }
+    return c;
+}
+
+// a + t (b - a), channel by channel.
+inline QColor mix(const QColor& a, const QColor& b, double t) {
+    return QColor::fromRgbF(float(a.redF() + t * (b.redF() - a.redF())),
+                            float(a.greenF() + t * (b.greenF() - a.greenF())),
+                            float(a.blueF() + t * (b.blueF() - a.blueF())));
+}
 
 // Sizes chosen to be readable on a projector at 1920x1080.
 constexpr int axisTitlePointSize = 12;

@@ -1,3 +1,12 @@
+# The Scene as the worker builds it, without widgets (tst_scene).
+add_executable(tst_scene tst_scene.cpp)
+target_link_libraries(tst_scene PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_scene PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_scene COMMAND tst_scene)
+set_tests_properties(tst_scene PROPERTIES LABELS "ui" TIMEOUT 300)
+
 # UI tests: the model, worker, panels and window (tst_explorer), the stickslip-explorer executable
 # (tst_explorer_cli), and a benchmark that is built but not run by ctest (bench_redraw).
 add_executable(tst_explorer tst_explorer.cpp)

@@ -5,6 +5,7 @@
 #include "ui/exportdialog.h"
 #include "ui/mainwindow.h"
 #include "ui/parameterpanel.h"
+#include "ui/style.h"
 #include "ui/view.h"
 #include "ui/views/plotview.h"
 
@@ -12,8 +13,10 @@
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_text.h>
 #include <qwt_series_data.h>
 
+#include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
 #include <QGuiApplication>
@@ -478,6 +481,99 @@ private slots:
         QVERIFY(text.contains(QStringLiteral("end time")));
         QVERIFY(text.contains(QStringLiteral("stable limit cycle")));
         QCOMPARE(formatEigenvalue({-1.5, 2.0}), QStringLiteral("\u22121.5 + 2i"));
+    }
+
+    // K_i = 0 under PID: the map view and the analysis panel give the reason instead of waiting
+    // for a map that never comes, and asking for the map again asks the worker for nothing.
+    void integralGainZeroGivesTheReason() {
+        ExplorerModel m;
+        m.setMapWanted(true);
+        QVERIFY(m.setValue(QStringLiteral("Ki"), 0.0));
+        QVERIFY(waitIdle(m));
+        const ScenePtr s = m.scene();
+        QCOMPARE(s->parameters.control, Control::PID);
+        QCOMPARE(s->mapStatus, MapStatus::Unavailable);
+        QVERIFY(!s->mapReason.empty());
+        // Negative check, no sleep: toggling the wish for a map requests no computation.
+        const unsigned long generation = m.requestedGeneration();
+        m.setMapWanted(false);
+        m.setMapWanted(true);
+        QCoreApplication::processEvents();
+        QCOMPARE(m.requestedGeneration(), generation);
+
+        AnalysisPanel panel;
+        panel.setScene(s);
+        const QString text = panel.text();
+        QVERIFY2(!text.contains(QStringLiteral("Show the iteration-map view")), qPrintable(text));
+        QVERIFY2(text.contains(QString::fromStdString(s->mapReason)), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("K_i = 0")), qPrintable(text));  // no sticking band
+
+        MainWindow w(&m);
+        View* map = w.view(QStringLiteral("iteration-map"));
+        View* plane = w.view(QStringLiteral("sticking-plane"));
+        map->setScene(s);
+        plane->setScene(s);
+        const QString message = qobject_cast<PlotView*>(map)->messageText();
+        QVERIFY2(!message.contains(QStringLiteral("computing")), qPrintable(message));
+        const QString title = qobject_cast<PlotView*>(plane)->plot()->title().text();
+        QVERIFY2(title.contains(QStringLiteral("PID")) && !title.contains(QStringLiteral("PD:")),
+                 qPrintable(title));
+    }
+
+    // A dark desktop theme: the dock title bars and the analysis panel take the application's
+    // palette, so their text stays readable (contrast against their own background).
+    void darkPaletteKeepsTitleBarsReadable() {
+        const QPalette original = QApplication::palette();
+        QPalette dark;
+        dark.setColor(QPalette::Window, QColor(0x2B, 0x2B, 0x2B));
+        dark.setColor(QPalette::WindowText, QColor(0xE6, 0xE6, 0xE6));
+        dark.setColor(QPalette::Base, QColor(0x1E, 0x1E, 0x1E));
+        dark.setColor(QPalette::Text, QColor(0xE6, 0xE6, 0xE6));
+        dark.setColor(QPalette::Button, QColor(0x35, 0x35, 0x35));
+        dark.setColor(QPalette::ButtonText, QColor(0xE6, 0xE6, 0xE6));
+        dark.setColor(QPalette::Highlight, QColor(0x2A, 0x82, 0xDA));
+        dark.setColor(QPalette::HighlightedText, Qt::white);
+        QApplication::setPalette(dark);
+        {
+            ExplorerModel m;
+            MainWindow w(&m);
+            w.resize(1280, 720);
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            auto contrast = [](const QColor& a, const QColor& b) { return style::contrast(a, b); };
+            const QList<QDockWidget*> docks = w.findChildren<QDockWidget*>();
+            QVERIFY(!docks.isEmpty());
+            for (QDockWidget* d : docks) {
+                QWidget* bar = d->titleBarWidget();
+                QVERIFY(bar);
+                auto* title = bar->findChild<QLabel*>(QStringLiteral("title"));
+                QVERIFY(title);
+                const QColor bg = bar->palette().color(QPalette::Window);
+                const QColor fg = title->palette().color(QPalette::WindowText);
+                QVERIFY2(bg.lightness() < 128,
+                         qPrintable(QStringLiteral("%1: title bar %2 is light in a dark theme")
+                                        .arg(d->objectName(), bg.name())));
+                QVERIFY2(contrast(bg, fg) >= 4.5,
+                         qPrintable(QStringLiteral("%1: text %2 on %3, contrast %4, expected at least 4.5")
+                                        .arg(d->objectName(), fg.name(), bg.name())
+                                        .arg(contrast(bg, fg))));
+            }
+            // The current view's tint too.
+            w.setCurrentView(w.view(QStringLiteral("iteration-map")));
+            QWidget* bar = w.dock(QStringLiteral("iteration-map"))->titleBarWidget();
+            const QColor bg = bar->palette().color(QPalette::Window);
+            const QColor fg = bar->findChild<QLabel*>(QStringLiteral("title"))->palette().color(QPalette::WindowText);
+            QVERIFY2(contrast(bg, fg) >= 4.5, qPrintable(QStringLiteral("current: %1 on %2").arg(fg.name(), bg.name())));
+            // The analysis panel's text on its background.
+            auto* text = w.analysisPanel()->findChild<QWidget*>(QStringLiteral("analysis_text"));
+            QVERIFY(text);
+            QVERIFY(contrast(text->palette().color(QPalette::Base), text->palette().color(QPalette::Text)) >= 4.5);
+            // The toolbar's colour key: its text colour is the palette's.
+            auto* key = w.findChild<QLabel*>(QStringLiteral("modeLegend"));
+            QVERIFY(key);
+            QVERIFY(contrast(key->palette().color(QPalette::Window), key->palette().color(QPalette::WindowText)) >= 4.5);
+        }
+        QApplication::setPalette(original);
     }
 
     void windowHasEveryViewInADock() {

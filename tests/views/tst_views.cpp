@@ -45,6 +45,12 @@ struct Thresholds {
     static constexpr int minDistinctColours = 16;
     // ... and at least this fraction of its pixels different from the white background.
     static constexpr double minInkFraction = 0.02;
+    // ... and at least this fraction of its pixels different from the render of the empty scene
+    // (the same frame without the motion): axes and legends alone do not pass. 0.4 % of 800 x 600
+    // is a 3-pixel line across 640 pixels (the friction law's two branches are about 0.6 %).
+    static constexpr double minContentFraction = 0.004;
+    // A pixel is dark ink below this grey level (of 255).
+    static constexpr int darkGrey = 140;
     // A click is located to within this many pixels, converted to plot units.
     static constexpr double clickPixels = 1.5;
     // A drag of this many pixels is a zoom, not a click.
@@ -109,6 +115,32 @@ ImageStats stats(const QImage& image) {
     return {int(colours.size()), double(ink) / double(qMax<qint64>(1, qint64(img.width()) * img.height()))};
 }
 
+// Fraction of the pixels in which two images of one size differ.
+double differingFraction(const QImage& a, const QImage& b) {
+    const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
+    if (x.size() != y.size()) return 1.0;
+    qint64 n = 0;
+    for (int r = 0; r < x.height(); ++r) {
+        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(r));
+        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(r));
+        for (int c = 0; c < x.width(); ++c)
+            if ((p[c] | 0xFF000000u) != (q[c] | 0xFF000000u)) ++n;
+    }
+    return double(n) / double(qMax<qint64>(1, qint64(x.width()) * x.height()));
+}
+
+// Fraction of the pixels darker than Thresholds::darkGrey.
+double darkFraction(const QImage& image) {
+    const QImage img = image.convertToFormat(QImage::Format_RGB32);
+    qint64 n = 0;
+    for (int r = 0; r < img.height(); ++r) {
+        const auto* p = reinterpret_cast<const QRgb*>(img.constScanLine(r));
+        for (int c = 0; c < img.width(); ++c)
+            if (qGray(p[c]) < Thresholds::darkGrey) ++n;
+    }
+    return double(n) / double(qMax<qint64>(1, qint64(img.width()) * img.height()));
+}
+
 QByteArray head(const QString& file, int n) {
     QFile f(file);
     if (!f.open(QIODevice::ReadOnly)) return {};
@@ -149,29 +181,87 @@ private slots:
         QVERIFY(createView(QStringLiteral("no-such-view")) == nullptr);
     }
 
-    void renderIsNotBlank_data() {
-        QTest::addColumn<QString>("name");
-        QTest::addColumn<QString>("scene");
-        for (const QString& name : viewNames())
-            for (const char* scene : {"pd", "pid"})
-                QTest::addRow("%s-%s", qPrintable(name), scene) << name << QString::fromLatin1(scene);
-    }
-
     void renderIsNotBlank() {
         QFETCH(QString, name);
         QFETCH(QString, scene);
         std::unique_ptr<View> view(createView(name));
         QVERIFY(view);
-        view->setScene(sceneFor(scene));
+        const ScenePtr full = sceneFor(scene);
+        // The same view of the same scene without its motion, map, field or curve: the frame
+        // alone (axes, title, legend). The content must differ from it.
+        view->setScene(testscenes::emptyScene(full));
+        const QImage frame = view->renderImage(Thresholds::renderSize);
+        view->setScene(full);
         const QImage image = view->renderImage(Thresholds::renderSize);
         QCOMPARE(image.size(), Thresholds::renderSize);
         const ImageStats s = stats(image);
         QVERIFY2(s.distinctColours >= Thresholds::minDistinctColours,
                  qPrintable(QStringLiteral("%1 distinct colours, expected at least %2")
                                 .arg(s.distinctColours).arg(Thresholds::minDistinctColours)));
-        QVERIFY2(s.inkFraction >= Thresholds::minInkFraction,
-                 qPrintable(QStringLiteral("%1 of the pixels differ from white, expected at least %2")
-                                .arg(s.inkFraction).arg(Thresholds::minInkFraction)));
+        const double changed = differingFraction(image, frame);
+        QVERIFY2(changed >= Thresholds::minContentFraction,
+                 qPrintable(QStringLiteral("%1 of the pixels differ from the empty scene's render, "
+                                           "expected at least %2")
+                                .arg(changed).arg(Thresholds::minContentFraction)));
+    }
+
+    void renderIsNotBlank_data() {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QString>("scene");
+        for (const QString& name : viewNames())
+            for (const char* scene : {"pd", "pid"}) {
+                // PD has no map: what that view shows is the reason (mapViewSaysWhyThereIsNoMap).
+                if (name == QLatin1String("iteration-map") && QLatin1String(scene) == QLatin1String("pd"))
+                    continue;
+                QTest::addRow("%s-%s", qPrintable(name), scene) << name << QString::fromLatin1(scene);
+            }
+    }
+
+    void staleMapIsMarked() {
+        // A partial delivery of new parameters (Table 3: Coulomb) carrying the previous
+        // parameters' map (Table 4: stiction): drawn greyed under "updating…", not as the new map.
+        const ScenePtr coulomb = testscenes::pidScene("table3-b2");
+        const ScenePtr partial = testscenes::partialScene(coulomb, pid_);
+        QCOMPARE(partial->mapStatus, MapStatus::Stale);
+        QVERIFY(partial->map && sameParameters(partial->map->parameters, pid_->parameters));
+        IterationMapView view;
+        view.setScene(pid_);
+        QVERIFY(!view.showsStaleMap());
+        const QImage current = view.renderImage(Thresholds::renderSize);
+        view.setScene(partial);
+        QVERIFY2(view.showsStaleMap(), "the previous parameters' map must be marked as out of date");
+        const QImage stale = view.renderImage(Thresholds::renderSize);
+        // Greyed: the same map drawn lighter, so the stale render has less dark ink.
+        QVERIFY2(darkFraction(stale) < 0.8 * darkFraction(current),
+                 qPrintable(QStringLiteral("dark ink stale %1, current %2: expected the stale map greyed")
+                                .arg(darkFraction(stale)).arg(darkFraction(current))));
+        view.setScene(coulomb);
+        QVERIFY(!view.showsStaleMap());
+    }
+
+    void mapViewSaysWhyThereIsNoMap_data() {
+        QTest::addColumn<bool>("pd");
+        QTest::newRow("PID, K_i = 0") << false;
+        QTest::newRow("PD") << true;
+    }
+
+    void mapViewSaysWhyThereIsNoMap() {
+        QFETCH(bool, pd);
+        ComputeRequest r;
+        r.parameters.Ki = 0.0;
+        if (pd) r.parameters.control = Control::PD;
+        r.wantMap = true;
+        const ScenePtr s = computeScene(r);
+        QCOMPARE(s->mapStatus, MapStatus::Unavailable);
+        QVERIFY2(QString::fromStdString(s->mapReason).contains(QStringLiteral("Ki > 0")),
+                 s->mapReason.c_str());
+        IterationMapView view;
+        view.setScene(s);
+        const QString message = view.messageText();
+        QVERIFY2(!message.contains(QStringLiteral("computing")),
+                 qPrintable(QStringLiteral("expected the reason, got \"%1\"").arg(message)));
+        QVERIFY2(message.contains(QStringLiteral("Ki &gt; 0")) || message.contains(QStringLiteral("Ki > 0")),
+                 qPrintable(message));
     }
 
     void emptyAndNullScenesAreHarmless() {

@@ -70,6 +70,8 @@ inline ScenePtr emptyScene(const ScenePtr& like) {
     s->mapStatus = MapStatus::NotWanted;
     s->cobweb = {};
     s->directionField = {};
+    s->friction.v.clear();
+    s->friction.force.clear();
     return s;
 }
 

@@ -374,7 +374,10 @@ void PlotView::enableRightAxis(const QString& title) {
     }
 }
 
+QString PlotView::messageText() const { return message_->isVisible() ? messageText_ : QString(); }
+
 void PlotView::setMessage(const QString& text) {
+    messageText_ = text;
     if (text.isEmpty()) {
         message_->hide();
         return;

@@ -112,6 +112,12 @@ protected:
     void enableRightAxis(const QString& title);
     // A centred message over the canvas ("computing…"); empty hides it.
     void setMessage(const QString& text);
+
+public:
+    // The message shown over the canvas (rich text; empty when none), for the tests.
+    QString messageText() const;
+
+protected:
     // A boxed rich-text label inside the canvas, placed at `alignment` (its text is always
     // left-aligned); one per id, created on first use. Empty text hides it. Shorter variants are
     // shown when the text does not fit the canvas or fails `test` (AdaptiveTextBox).
@@ -143,7 +149,7 @@ private:
     QwtPlotGrid* grid_ = nullptr;
     QwtLegend* legend_ = nullptr;
     QwtPlotItem* canvasLegend_ = nullptr;
-    QString titleText_, detailsText_, parametersText_;
+    QString titleText_, detailsText_, parametersText_, messageText_;
     mutable Footer footer_ = Footer::Full;  // as the plot's footer is now (exports switch it briefly)
     QwtPlotZoomer* zoomer_ = nullptr;
     QwtPlotZoomer* zoomerRight_ = nullptr;
