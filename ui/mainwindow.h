@@ -4,8 +4,9 @@
 // on the right, a toolbar (preset, reset zoom, clear launched trajectories, export, copy,
 // presentation layout, help, the colour key) and a status bar (stop reason and messages, current
 // view, last compute time, busy indicator). The default layout fits a 1920x1080 projector and
-// gives the phase plane (x, v) and the iteration map the most room; View ▸ Presentation layout
-// (F5) shows those two alone, large.
+// gives the phase plane (x, v) and the iteration map the most room; below 1600x900 (a 1280x720
+// projector) it shows those two alone beside the parameters, the rest a tab away. View ▸
+// Presentation layout (F5) shows the two without the panels' other tabs.
 //
 // The window never computes: it forwards the model's scenes to the visible views and the views'
 // launch requests to the model. Views hidden behind others get the newest scene when shown.
@@ -74,6 +75,13 @@ public:
     // Whether the view is on screen: its dock shown and, in a tab group, the current tab.
     bool isViewShown(const QString& name) const;
 
+    // Below this size the default layout is compact: the parameters (with the analysis a tab
+    // away), and the phase plane (x, v) and the iteration map side by side with the other views
+    // in their tab groups.
+    static constexpr QSize compactBelow{1600, 900};
+    static bool isCompactSize(QSize size);
+    bool compactLayout() const { return compact_; }
+
     // Number of scenes pushed to views (benchmark, tests).
     unsigned long scenesShown() const { return scenesShown_; }
 
@@ -122,6 +130,7 @@ private:
     QString maximised_;
     QByteArray stateBeforeMaximise_;
     bool presentation_ = false;
+    bool compact_ = false;  // the default layout applied last was the compact one
     QByteArray stateBeforePresentation_;
     QList<QAction*> presetActions_;
     QByteArray defaultState_;

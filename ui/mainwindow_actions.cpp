@@ -261,7 +261,10 @@ void MainWindow::buildToolBar() {
     bar->addWidget(presetLabel);
     presetCombo_ = new QComboBox(bar);
     presetCombo_->setObjectName(QStringLiteral("combo_preset"));
-    presetCombo_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    // Not as wide as the longest description: on a 1280-pixel screen the actions after it
+    // would fall into the toolbar's overflow menu.
+    presetCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    presetCombo_->setMinimumContentsLength(30);
     for (const Preset& p : presets()) {
         presetCombo_->addItem(qs(p.description), qs(p.name));
         presetCombo_->setItemData(presetCombo_->count() - 1,
@@ -274,14 +277,16 @@ void MainWindow::buildToolBar() {
     connect(presetCombo_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
         model_->applyPreset(presetCombo_->itemData(index).toString());
     });
+    // The presentation layout first: it is what a projector needs, and the last actions are the
+    // ones a narrow window puts into the overflow menu.
+    bar->addSeparator();
+    bar->addAction(action(QStringLiteral("action_presentation")));
     bar->addSeparator();
     bar->addAction(action(QStringLiteral("action_resetZoom")));
     bar->addAction(action(QStringLiteral("action_clearLaunched")));
     bar->addSeparator();
     bar->addAction(action(QStringLiteral("action_export")));
     bar->addAction(action(QStringLiteral("action_copy")));
-    bar->addSeparator();
-    bar->addAction(action(QStringLiteral("action_presentation")));
     bar->addAction(action(QStringLiteral("action_help")));
 
     // The colour key every view shares, at the toolbar's right end: always in view, out of the

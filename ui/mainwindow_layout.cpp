@@ -95,14 +95,16 @@ void MainWindow::buildDocks() {
     }
 }
 
+bool MainWindow::isCompactSize(QSize size) {
+    return size.width() < compactBelow.width() || size.height() < compactBelow.height();
+}
+
 void MainWindow::applyDefaultLayout() {
+    compact_ = isCompactSize(size());
     for (QDockWidget* d : std::as_const(docks_)) {
         d->setFloating(false);
         d->show();
     }
-    // Parameters | phase plane (x, v) over the time series | iteration map over the sticking
-    // plane | a narrow analysis column. The two pictures a lesson is about, the phase plane and
-    // the iteration map, get the most room; the other views share tab groups below them.
     auto d = [this](const char* name) { return docks_.value(QLatin1String(name)); };
     QDockWidget* params = d("parameters");
     QDockWidget* analysis = d("analysis");
@@ -114,6 +116,39 @@ void MainWindow::applyDefaultLayout() {
     QDockWidget* yv = d("phase-yv");
     QDockWidget* p3d = d("phase-3d");
 
+    if (compact_) {
+        // A small screen (a 1280x720 projector): two views, large, side by side right of the
+        // parameters; everything else a tab away. The analysis shares the parameters' column,
+        // the other views the tab groups of the two.
+        addDockWidget(Qt::LeftDockWidgetArea, params);
+        QDockWidget* previous = params;
+        for (QDockWidget* dock : {xv, map}) {
+            if (!dock) continue;
+            addDockWidget(Qt::LeftDockWidgetArea, dock);
+            splitDockWidget(previous, dock, Qt::Horizontal);
+            previous = dock;
+        }
+        if (params && analysis) tabifyDockWidget(params, analysis);
+        for (QDockWidget* dock : {time, stick, yv, p3d})
+            if (xv && dock) tabifyDockWidget(xv, dock);
+        if (map && law) tabifyDockWidget(map, law);
+        for (View* v : std::as_const(views_)) {
+            QDockWidget* dock = docks_.value(v->viewName());
+            if (!dock || dock == xv || dock == map || dock == time || dock == law || dock == stick ||
+                dock == yv || dock == p3d)
+                continue;
+            if (map) tabifyDockWidget(map, dock);
+        }
+        for (QDockWidget* dock : std::as_const(docks_)) dock->show();
+        for (QDockWidget* dock : {params, xv, map})
+            if (dock) dock->raise();
+        applyDefaultSizes();
+        return;
+    }
+
+    // Parameters | phase plane (x, v) over the time series | iteration map over the sticking
+    // plane | a narrow analysis column. The two pictures a lesson is about, the phase plane and
+    // the iteration map, get the most room; the other views share tab groups below them.
     addDockWidget(Qt::LeftDockWidgetArea, params);
     QDockWidget* previous = params;
     for (QDockWidget* dock : {xv, map, analysis}) {
@@ -155,8 +190,11 @@ void MainWindow::applyDefaultSizes() {
     const int w = width() > 0 ? width() : 1920;
     QDockWidget* params = d("parameters");
     QDockWidget* analysis = d("analysis");
-    const int side = placed(params) ? std::max(params->minimumSizeHint().width(), 380) : 0;
-    const int right = placed(analysis) ? std::max(analysis->minimumSizeHint().width(), 330) : 0;
+    // Compact: the panel as narrow as its controls allow, the analysis in its tab group.
+    const int side = !placed(params) ? 0
+                     : compact_     ? params->minimumSizeHint().width()
+                                    : std::max(params->minimumSizeHint().width(), 380);
+    const int right = placed(analysis) && !compact_ ? std::max(analysis->minimumSizeHint().width(), 330) : 0;
     QList<QDockWidget*> row;
     QList<int> widths;
     QList<QDockWidget*> columns;
@@ -178,6 +216,7 @@ void MainWindow::applyDefaultSizes() {
         widths << right;
     }
     resizeDocks(row, widths, Qt::Horizontal);
+    if (compact_) return;  // the views below share the upper ones' tab groups
     const int h = std::max(400, height() - 120);
     const int top = int(h * 0.6);
     const std::pair<const char*, const char*> stacks[] = {{"phase-xv", "time"},
@@ -195,7 +234,11 @@ void MainWindow::showEvent(QShowEvent* event) {
         shownOnce_ = true;
         // The dock sizes need the window's final geometry.
         QTimer::singleShot(0, this, [this] {
-            applyDefaultSizes();
+            // The layout suits the size the window was shown at (compact below 1600 x 900).
+            if (isCompactSize(size()) != compact_ && maximised_.isEmpty() && !presentation_)
+                applyDefaultLayout();
+            else
+                applyDefaultSizes();
             defaultState_ = saveState();
         });
     }

@@ -515,7 +515,13 @@ private slots:
         plane->setScene(s);
         const QString message = qobject_cast<PlotView*>(map)->messageText();
         QVERIFY2(!message.contains(QStringLiteral("computing")), qPrintable(message));
-        const QString title = qobject_cast<PlotView*>(plane)->plot()->title().text();
+        // At a size where the whole title fits (a small dock shows the view's short title).
+        std::unique_ptr<View> large(createView(QStringLiteral("sticking-plane")));
+        large->resize(1400, 900);
+        large->show();
+        QVERIFY(QTest::qWaitForWindowExposed(large.get()));
+        large->setScene(s);
+        const QString title = qobject_cast<PlotView*>(large.get())->plot()->title().text();
         QVERIFY2(title.contains(QStringLiteral("PID")) && !title.contains(QStringLiteral("PD:")),
                  qPrintable(title));
     }

@@ -65,7 +65,8 @@ QString pm(double x, double eps) {
 
 IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     setAxisTitles(QStringLiteral("x<sub>i</sub> (m): stuck position in S<sub>1</sub>"),
-                  QStringLiteral("x<sub>i+1</sub> (m): next stuck position in S<sub>1</sub>"));
+                  QStringLiteral("x<sub>i+1</sub> (m): next stuck position in S<sub>1</sub>"),
+                  QStringLiteral("x<sub>i</sub> (m)"), QStringLiteral("x<sub>i+1</sub> (m)"));
 
     diagonal_ = new InfiniteLineItem();
     diagonal_->setPen(QPen(style::diagonal(), 1.5));

@@ -459,6 +459,30 @@ std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
     return e;
 }
 
+// The projection for the camera whose box, seen from the default distance, just fills the
+// viewport (its eight corners inside it): a wide or a tall dock is filled, not only its inscribed
+// square. Moving the camera closer still zooms in.
+Projector fittedProjector(const Camera3D& camera, const QRectF& viewport) {
+    Camera3D probe = camera;
+    probe.distance = Camera3D::defaultView().distance;
+    double radius = look::fitRadius;
+    for (int pass = 0; pass < 2; ++pass) {
+        const Projector pr(probe, viewport, radius);
+        const QPointF c = viewport.center();
+        double ex = 0.0, ey = 0.0;
+        for (int k = 0; k < 8; ++k) {
+            const Vector3d corner(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0);
+            const QPointF q = pr.project(corner);
+            ex = std::max(ex, std::abs(q.x() - c.x()));
+            ey = std::max(ey, std::abs(q.y() - c.y()));
+        }
+        if (!(ex > 0.0) || !(ey > 0.0)) break;
+        const double s = std::min(0.5 * viewport.width() / ex, 0.5 * viewport.height() / ey);
+        radius = std::clamp(radius / s, 0.5, 3.0);
+    }
+    return Projector(camera, viewport, radius);
+}
+
 QString pdNote() { return QStringLiteral("PD: the phase space is the (x, v) plane; see phase-xv"); }
 
 Layout computeLayout(const QRectF& rect, double u, const Fonts& f, const Phase3DView::Geometry* g,
@@ -518,11 +542,12 @@ Layout computeLayout(const QRectF& rect, double u, const Fonts& f, const Phase3D
         area.setBottom(l.note.top() - 4 * u);
     }
 
-    // The cube wants a roughly square area, centred.
-    const double cubeW = std::min(area.width(), area.height() * 1.2);
+    // The whole area, less room for the tick labels and axis titles around the cube (the axis
+    // titles below it): the projection is fitted to it (fittedProjector), so the box fills a
+    // wide dock as well as a square one.
+    const double cubeW = std::min(area.width(), area.height() * 2.0);
     l.cube = QRectF(area.left() + (area.width() - cubeW) / 2, area.top(), cubeW, area.height());
-    // Room for tick labels and axis titles around the cube (the axis titles below it).
-    const double labelRoom = 3.2 * QFontMetricsF(f.tick, device).height();
+    const double labelRoom = 2.8 * QFontMetricsF(f.tick, device).height();
     l.cube = l.cube.adjusted(labelRoom, labelRoom * 0.6, -labelRoom, -1.25 * labelRoom);
     if (l.cube.width() < 10 || l.cube.height() < 10) l.cube = area;
     return l;
@@ -1014,7 +1039,7 @@ void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const
     painter->setRenderHint(QPainter::TextAntialiasing, true);
 
     const Layout layout = computeLayout(rect, u, fonts, g, legendVisible_, painter->device());
-    const Projector pr(camera_, layout.cube, look::fitRadius);
+    const Projector pr = fittedProjector(camera_, layout.cube);
     Painter pt(painter, pr, g, fonts, u);
 
     pt.backPlanes();
@@ -1155,7 +1180,7 @@ void Phase3DView::launchAt(const QPointF& devicePos) {
     const double dpi = logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi;
     const Fonts fonts(dpi);
     const Layout layout = computeLayout(QRectF(rect()), dpi / look::referenceDpi, fonts, geometry_.get(), legendVisible_, this);
-    const Projector pr(camera_, layout.cube, look::fitRadius);
+    const Projector pr = fittedProjector(camera_, layout.cube);
     Vector3d o, d;
     pr.ray(devicePos, &o, &d);
     const double z = geometry_->planeZ;

@@ -13,7 +13,8 @@ namespace stickslip::ui {
 
 PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* parent)
     : PlotView(parent), horizontal_(horizontal), vertical_(vertical) {
-    setAxisTitles(axisTitle(horizontal), axisTitle(vertical));
+    auto shortTitle = [](Quantity q) { return QStringLiteral("%1 (%2)").arg(symbol(q), unit(q)); };
+    setAxisTitles(axisTitle(horizontal), axisTitle(vertical), shortTitle(horizontal), shortTitle(vertical));
 
     addModeLegend(plot());
 

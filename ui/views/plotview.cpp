@@ -152,9 +152,13 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
 
     plot_ = new QwtPlot(this);
     plot_->setAutoReplot(false);
+    // The plot is a white figure with dark ink in any desktop theme (a dark theme's light text
+    // would vanish on it: legend labels, tick labels, titles).
     QPalette pal = plot_->palette();
     pal.setColor(QPalette::Window, Qt::white);
     pal.setColor(QPalette::Base, Qt::white);
+    for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
+        pal.setColor(role, QColor(0x22, 0x22, 0x22));
     plot_->setPalette(pal);
     plot_->setAutoFillBackground(true);
     plot_->setContentsMargins(8, 8, 12, 4);
@@ -237,9 +241,8 @@ void PlotView::setScene(const ScenePtr& scene) {
     const QString title = plotTitle(*scene_);
     if (title != titleText_) {
         titleText_ = title;
-        QwtText t(title, QwtText::AutoText);
-        t.setFont(pointFont(font(), style::titlePointSize, true));
-        plot_->setTitle(t);
+        fit_ = {};  // the title to fit again
+        fitTo(QSizeF(plot_->size()));
     }
     const QString details = plotDetails(*scene_), parameters = parameterSummary(*scene_);
     if (details != detailsText_ || parameters != parametersText_) {
@@ -293,6 +296,10 @@ void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
     const Footer footer = footerFor(target.size() / scale);
     const Footer widgetFooter = footer_;
     if (footer != widgetFooter) setFooter(footer);
+    // Title, legend, ticks and axis titles as the widget would have them at the target's size.
+    const Fit widgetFit = fit_;
+    Fit targetFit = fitFor(target.size() / scale);
+    applyFit(targetFit);
     QwtPlotRenderer renderer;
     // The plot's own (white) background is kept: with it the renderer also keeps the plot's
     // contents margins.
@@ -301,6 +308,7 @@ void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
     renderer.setLayoutFlag(QwtPlotRenderer::FrameWithScales, true);
     renderer.render(plot_, painter, target);
     if (footer != widgetFooter) setFooter(widgetFooter);
+    if (widgetFit.valid) applyFit(widgetFit);
 }
 
 void PlotView::resetZoom() {
@@ -346,14 +354,102 @@ void PlotView::setCanvasLegend(Qt::Alignment alignment) {
     plot_->updateLegend();
 }
 
-void PlotView::setAxisTitles(const QString& bottom, const QString& left) {
-    const QFont f = pointFont(font(), style::axisTitlePointSize);
-    // Plain text where there is no markup: the plain-text engine is much cheaper than rich text.
-    QwtText b(bottom, QwtText::AutoText), l(left, QwtText::AutoText);
-    b.setFont(f);
-    l.setFont(f);
-    plot_->setAxisTitle(QwtAxis::XBottom, b);
-    plot_->setAxisTitle(QwtAxis::YLeft, l);
+void PlotView::setAxisTitles(const QString& bottom, const QString& left, const QString& shortBottom,
+                             const QString& shortLeft) {
+    axisTitles_ = {bottom, left, shortBottom.isEmpty() ? bottom : shortBottom,
+                   shortLeft.isEmpty() ? left : shortLeft};
+    fit_ = {};
+    fitTo(QSizeF(plot_->size()));
+}
+
+PlotView::Fit PlotView::fitFor(QSizeF size) const {
+    Fit f;
+    f.valid = true;
+    // The title: in full when it fits the width, else the view's own title, else smaller type.
+    const double room = size.width() - 40.0;
+    const QFont titleFont = pointFont(font(), style::titlePointSize, true);
+    auto width = [](const QString& text, const QFont& font) {
+        return QwtText(text, QwtText::AutoText).textSize(font).width();
+    };
+    f.title = titleText_;
+    f.titlePointSize = style::titlePointSize;
+    if (!f.title.isEmpty() && width(f.title, titleFont) > room) {
+        f.title = viewTitle();
+        for (int pt = style::titlePointSize; pt >= 9; --pt) {
+            f.titlePointSize = pt;
+            if (width(f.title, pointFont(font(), pt, true)) <= room) break;
+        }
+    }
+    // The legend below the canvas folds away before it would take more than a tenth of the
+    // height (the toolbar's colour key and the title's tooltip still say what the colours mean).
+    f.legend = true;
+    if (size.width() < 100.0 || size.height() < 100.0) {
+        // Not laid out yet: nothing to fold.
+    } else if (legend_) {
+        const int w = std::max(1, int(size.width()) - 20);
+        f.legend = legend_->heightForWidth(w) <= legendMaxShare * size.height();
+    } else if (legendFolded_ && legendHeightFor_) {
+        f.legend = legendHeightFor_(int(size.width()) - 20) <= legendMaxShare * size.height();
+    }
+    // Tick labels about 90 px (horizontal) and 45 px (vertical) apart at least, so they never meet.
+    f.xTicks = std::clamp(int(size.width() / 95.0), 3, 10);
+    f.yTicks = std::clamp(int(size.height() / 48.0), 3, 10);
+    f.shortAxisTitles = size.width() < 560.0 || size.height() < 420.0;
+    return f;
+}
+
+void PlotView::applyFit(const Fit& f) const {
+    if (!f.valid) return;
+    if (f.title != fit_.title || f.titlePointSize != fit_.titlePointSize || !fit_.valid) {
+        QwtText t(f.title, QwtText::AutoText);
+        t.setFont(pointFont(font(), f.titlePointSize, true));
+        plot_->setTitle(t);
+    }
+    if (f.xTicks != fit_.xTicks || f.yTicks != fit_.yTicks) {
+        plot_->setAxisMaxMajor(QwtAxis::XBottom, f.xTicks);
+        plot_->setAxisMaxMajor(QwtAxis::YLeft, f.yTicks);
+        plot_->setAxisMaxMajor(QwtAxis::YRight, f.yTicks);
+        plot_->updateAxes();  // the scale divisions with the new tick counts
+    }
+    if (!axisTitles_.isEmpty() && (f.shortAxisTitles != fit_.shortAxisTitles || !fit_.valid)) {
+        const QFont font = pointFont(this->font(), style::axisTitlePointSize);
+        // Plain text where there is no markup: the plain-text engine is much cheaper than rich text.
+        QwtText b(axisTitles_[f.shortAxisTitles ? 2 : 0], QwtText::AutoText);
+        QwtText l(axisTitles_[f.shortAxisTitles ? 3 : 1], QwtText::AutoText);
+        b.setFont(font);
+        l.setFont(font);
+        plot_->setAxisTitle(QwtAxis::XBottom, b);
+        plot_->setAxisTitle(QwtAxis::YLeft, l);
+    }
+    if (!canvasLegend_ && f.legend != !legendFolded_) {
+        if (f.legend) {
+            auto* legend = new CompactLegend();
+            legend->setFont(pointFont(font(), style::legendPointSize));
+            plot_->insertLegend(legend, QwtPlot::BottomLegend);
+            legend_ = legend;
+            plot_->updateLegend();
+            legendFolded_ = false;
+        } else {
+            // Keep a measure of its height to know when it fits again.
+            QwtLegend* old = legend_;
+            const int rows = old ? old->heightForWidth(std::max(1, plot_->width() - 20)) : 0;
+            const int width = std::max(1, plot_->width() - 20);
+            legendHeightFor_ = [rows, width](int w) { return w >= width ? rows : rows * width / std::max(1, w); };
+            plot_->insertLegend(nullptr);
+            legend_ = nullptr;
+            legendFolded_ = true;
+        }
+    }
+    fit_ = f;
+}
+
+void PlotView::fitTo(QSizeF size) {
+    const Fit f = fitFor(size);
+    if (fit_.valid && f.title == fit_.title && f.titlePointSize == fit_.titlePointSize &&
+        f.legend == fit_.legend && f.xTicks == fit_.xTicks && f.yTicks == fit_.yTicks &&
+        f.shortAxisTitles == fit_.shortAxisTitles)
+        return;
+    applyFit(f);
 }
 
 void PlotView::enableRightAxis(const QString& title) {
@@ -466,7 +562,10 @@ QHBoxLayout* PlotView::controlRow() {
 
 bool PlotView::eventFilter(QObject* watched, QEvent* event) {
     if (watched == plot_->canvas() && event->type() == QEvent::Wheel) userNavigated_ = true;
-    if (watched == plot_ && event->type() == QEvent::Resize) updateFooterForSize();
+    if (watched == plot_ && event->type() == QEvent::Resize) {
+        updateFooterForSize();
+        fitTo(QSizeF(plot_->size()));
+    }
     return View::eventFilter(watched, event);
 }
 

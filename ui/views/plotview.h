@@ -2,7 +2,11 @@
 //
 // - A QwtPlot with a white canvas, a light grid, projector-sized fonts (style.h), a short
 //   one-line title, and a compact legend: one or two rows below the canvas, or (setCanvasLegend)
-//   a translucent box in a corner of the canvas that the view keeps free of data. The view's
+//   a translucent box in a corner of the canvas that the view keeps free of data.
+// - Fitted to its size (the widget's, or an export's): a title too wide for the plot is shortened
+//   to the view's title (then set smaller), the legend below the canvas folds away before it
+//   takes more than a tenth of the height (legendMaxShare), the ticks thin out so their labels never meet, and a
+//   small plot gets the short axis titles. The view's
 //   details and the parameters in the paper's symbols form a footer when the plot is at least
 //   footerMinHeight high (a large window or export), and the title's tooltip otherwise.
 // - Navigation: left-drag zooms to the dragged rectangle (QwtPlotZoomer; a rectangle of a few
@@ -59,6 +63,8 @@ public:
     // dock neither (they are the title's tooltip there).
     static constexpr int footerMinHeight = 560;
     static constexpr int footerDetailsMinWidth = 1000;
+    // The legend below the canvas folds away when it would take more of the plot's height.
+    static constexpr double legendMaxShare = 0.1;
 
     explicit PlotView(QWidget* parent = nullptr);
     ~PlotView() override;
@@ -105,7 +111,9 @@ protected:
     // What the title leaves out (rich text, may be empty): the first line of the footer.
     virtual QString plotDetails(const Scene&) const { return {}; }
 
-    void setAxisTitles(const QString& bottom, const QString& left);
+    // Axis titles, with shorter forms for a small plot (less than 560 x 420 pixels).
+    void setAxisTitles(const QString& bottom, const QString& left, const QString& shortBottom = {},
+                       const QString& shortLeft = {});
     // Moves the legend from below the canvas into its corner at `alignment`, as a translucent box
     // (for views that keep that corner free of data).
     void setCanvasLegend(Qt::Alignment alignment);
@@ -137,6 +145,19 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    // What the plot shows at a size: the title in full or short (and its type size), the legend
+    // below the canvas or folded away, how many ticks, short or full axis titles.
+    struct Fit {
+        bool valid = false;
+        QString title;
+        int titlePointSize = 0;
+        bool legend = true;
+        int xTicks = 0, yTicks = 0;
+        bool shortAxisTitles = false;
+    };
+    Fit fitFor(QSizeF size) const;
+    void applyFit(const Fit& fit) const;
+    void fitTo(QSizeF size);
     void autoscale();
     void updateToolTip();
     void setFooter(Footer footer) const;
@@ -147,7 +168,11 @@ private:
     QHBoxLayout* controlRow_ = nullptr;
     QwtPlot* plot_ = nullptr;
     QwtPlotGrid* grid_ = nullptr;
-    QwtLegend* legend_ = nullptr;
+    mutable QwtLegend* legend_ = nullptr;
+    mutable bool legendFolded_ = false;
+    mutable std::function<int(int)> legendHeightFor_;  // the folded legend's height at a width
+    mutable Fit fit_;
+    QStringList axisTitles_;  // bottom, left, short bottom, short left
     QwtPlotItem* canvasLegend_ = nullptr;
     QString titleText_, detailsText_, parametersText_, messageText_;
     mutable Footer footer_ = Footer::Full;  // as the plot's footer is now (exports switch it briefly)
