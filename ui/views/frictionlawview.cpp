@@ -67,15 +67,18 @@ FrictionLawView::FrictionLawView(QWidget* parent) : PlotView(parent) {
     alpha_->setItemAttribute(QwtPlotItem::Legend, true);
     alpha_->attach(plot());
 
+    // The static levels ±F_s: Qwt's own horizontal line markers.
     QPen levelPen(style::staticLevel(), 2.0, Qt::DashLine);
-    staticUp_ = new InfiniteLineItem();
-    staticUp_->setPen(levelPen);
-    staticUp_->setTitle(QwtText(QStringLiteral("±F<sub>s</sub> (static level)"), QwtText::RichText));
+    staticUp_ = new QwtPlotMarker(QwtText(QStringLiteral("±F<sub>s</sub> (static level)"), QwtText::RichText));
+    staticDown_ = new QwtPlotMarker();
+    for (QwtPlotMarker* m : {staticUp_, staticDown_}) {
+        m->setLineStyle(QwtPlotMarker::HLine);
+        m->setLinePen(levelPen);
+        m->setZ(8);
+        m->setLegendIconSize(legendIconSize());
+        m->attach(plot());
+    }
     staticUp_->setItemAttribute(QwtPlotItem::Legend, true);
-    staticUp_->attach(plot());
-    staticDown_ = new InfiniteLineItem();
-    staticDown_->setPen(levelPen);
-    staticDown_->attach(plot());
 
     QPen stickPen(style::modeColor(Mode::Stick), style::equilibriumPenWidth + 1.0);
     stickPen.setCapStyle(Qt::FlatCap);
@@ -141,8 +144,8 @@ void FrictionLawView::updateItems(const Scene& scene) {
         stickLabel_->setLabel(t);
         stickLabel_->setValue(0.0, -0.45 * p.Fs);
     }
-    staticUp_->setLine(QPointF(0.0, p.Fs), QPointF(1.0, 0.0));
-    staticDown_->setLine(QPointF(0.0, -p.Fs), QPointF(1.0, 0.0));
+    staticUp_->setYValue(p.Fs);
+    staticDown_->setYValue(-p.Fs);
 
     const bool band = p.formulation == Formulation::KarnoppBand;
     alpha_->setIntervals({{-p.alpha, p.alpha}});

@@ -36,8 +36,8 @@ private:
     QwtPlotCurve* positive_ = nullptr;
     QwtPlotCurve* negative_ = nullptr;
     QwtPlotCurve* stick_ = nullptr;
-    InfiniteLineItem* staticUp_ = nullptr;
-    InfiniteLineItem* staticDown_ = nullptr;
+    QwtPlotMarker* staticUp_ = nullptr;
+    QwtPlotMarker* staticDown_ = nullptr;
     VerticalBandsItem* alpha_ = nullptr;
     QwtPlotMarker* stickLabel_ = nullptr;
     QwtPlotMarker* vStarPos_ = nullptr;
