@@ -4,6 +4,7 @@
 #include "core/simulation.h"
 #include "ui/computeworker.h"
 #include "ui/style.h"
+#include "ui/views/phase3dgeometry.h"
 #include "ui/views/phase3dview.h"
 
 #include <QApplication>
@@ -354,6 +355,34 @@ private slots:
         QVERIFY(!v.exportTo(dir.filePath("a.png"), QSize(0, 10), 96, &error));
         QVERIFY(!error.isEmpty());
         QVERIFY(!QFileInfo::exists(dir.filePath("a.png")));
+    }
+
+    // The projection geometry without a painter: the box fills a wide viewport (its projected
+    // corners reach the viewport's sides or top and bottom, not only its inscribed square), the
+    // band lies in the box, and the S1 and S2 labels are placed apart.
+    void geometryFillsTheViewportAndPlacesLabelsApart() {
+        const auto g = phase3d::buildGeometry(*pid_);
+        QVERIFY(g->hasS1 && g->hasS2 && g->hasEquilibrium);
+        for (const auto& q : g->band)
+            for (int k = 0; k < 3; ++k) QVERIFY(std::abs(q[k]) <= 1.0 + 1e-9);
+        const QRectF wide(0, 0, 900, 300);
+        const Projector pr = phase3d::fittedProjector(Camera3D::defaultView(), wide);
+        double left = 1e9, right = -1e9, top = 1e9, bottom = -1e9;
+        for (int k = 0; k < 8; ++k) {
+            const QPointF q = pr.project(Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1));
+            left = std::min(left, q.x());
+            right = std::max(right, q.x());
+            top = std::min(top, q.y());
+            bottom = std::max(bottom, q.y());
+        }
+        // Inside the viewport (within a pixel) and filling it in one direction (to 3 %).
+        QVERIFY(left >= wide.left() - 1 && right <= wide.right() + 1);
+        QVERIFY(top >= wide.top() - 1 && bottom <= wide.bottom() + 1);
+        const double fill = std::max((right - left) / wide.width(), (bottom - top) / wide.height());
+        QVERIFY2(fill > 0.97, qPrintable(QStringLiteral("the box spans %1 of the viewport").arg(fill)));
+        const QPointF s1 = pr.project(g->s1Centre), s2 = pr.project(g->s2Centre);
+        const double apart = std::hypot(s1.x() - s2.x(), s1.y() - s2.y());
+        QVERIFY2(apart > 0.15 * wide.height(), qPrintable(QStringLiteral("S1 and S2 %1 px apart").arg(apart)));
     }
 
     void paintTimeAndDecimation() {

@@ -1,5 +1,7 @@
 #include "ui/views/phase3dview.h"
 
+#include "ui/views/phase3dgeometry.h"
+
 #include "core/parameters.h"
 #include "core/trajectory.h"
 #include "ui/style.h"
@@ -32,13 +34,15 @@ namespace stickslip::ui {
 namespace {
 
 using Eigen::Vector3d;
+using phase3d::AxisScale;
+using phase3d::fittedProjector;
+using phase3d::clipHalfPlane;
 
 // ---------------------------------------------------------------------------------------------
 // Look: every number that shapes the picture, in one place. Lengths are in pixels at 96 dpi.
 // ---------------------------------------------------------------------------------------------
 namespace look {
 constexpr double referenceDpi = 96.0;
-constexpr double fitRadius = 1.60;          // cube half-widths that fill the cube viewport
 constexpr int depthBins = 4;                // depth cueing: 0 = nearest
 constexpr std::array<double, depthBins> depthWhiten{0.0, 0.12, 0.24, 0.36};
 constexpr std::array<double, depthBins> depthWidth{1.0, 0.92, 0.84, 0.76};
@@ -49,7 +53,6 @@ constexpr double stickMarkerRadius = 3.6;
 constexpr double startMarkerRadius = 6.0;
 constexpr double tickLength = 6.0;
 constexpr double labelGap = 5.0;
-constexpr int targetTicks = 5;
 constexpr int maxStickMarkers = 4000;       // beyond this the markers are thinned
 const QColor background(Qt::white);
 const QColor backPlaneFill(0xF3, 0xF4, 0xF6);
@@ -65,43 +68,6 @@ const QColor noteFill(0xFF, 0xF8, 0xD6);
 const QColor noteBorder(0xB8, 0xA8, 0x00);
 const QColor warning(0xB0, 0x30, 0x00);
 }  // namespace look
-
-// ---------------------------------------------------------------------------------------------
-// Axes: a data interval mapped to [-1, 1] with 1-2-5 ticks.
-// ---------------------------------------------------------------------------------------------
-struct AxisScale {
-    double lo = -1.0, hi = 1.0, step = 0.5;
-    int decimals = 1;
-    std::vector<double> ticks;
-    double toUnit(double value) const { return -1.0 + 2.0 * (value - lo) / (hi - lo); }
-    double fromUnit(double unit) const { return lo + (unit + 1.0) * 0.5 * (hi - lo); }
-};
-
-double niceStep(double span, int targetTicks) {
-    const double raw = span / std::max(1, targetTicks);
-    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    const double n = raw / magnitude;
-    const double nice = n < 1.5 ? 1.0 : n < 3.0 ? 2.0 : n < 7.0 ? 5.0 : 10.0;
-    return nice * magnitude;
-}
-
-AxisScale makeScale(double mn, double mx) {
-    AxisScale s;
-    if (!std::isfinite(mn) || !std::isfinite(mx)) mn = -1.0, mx = 1.0;
-    if (mx - mn < 1e-12 * std::max({1.0, std::abs(mn), std::abs(mx)})) {
-        const double pad = std::max(1e-3, 0.1 * std::abs(mx));
-        mn -= pad;
-        mx += pad;
-    }
-    s.step = niceStep(mx - mn, look::targetTicks);
-    s.lo = std::floor(mn / s.step + 1e-9) * s.step;
-    s.hi = std::ceil(mx / s.step - 1e-9) * s.step;
-    if (s.hi <= s.lo) s.hi = s.lo + s.step;
-    s.decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(s.step) - 1e-9)));
-    const int n = static_cast<int>(std::lround((s.hi - s.lo) / s.step));
-    for (int i = 0; i <= n; ++i) s.ticks.push_back(s.lo + i * s.step);
-    return s;
-}
 
 QString formatTick(double value, const AxisScale& s) {
     if (std::abs(value) < 1e-9 * s.step) return QStringLiteral("0");
@@ -207,21 +173,6 @@ QFont makeFont(double pointSize, double dpi, bool bold = false) {
     return f;
 }
 
-// Sutherland–Hodgman: keeps the part of a convex polygon with n·p <= c.
-std::vector<Eigen::Vector2d> clipHalfPlane(const std::vector<Eigen::Vector2d>& poly,
-                                           const Eigen::Vector2d& n, double c) {
-    std::vector<Eigen::Vector2d> out;
-    if (poly.empty()) return out;
-    if (n.squaredNorm() == 0.0) return c >= 0.0 ? poly : out;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const Eigen::Vector2d& a = poly[i];
-        const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
-        const double da = n.dot(a) - c, db = n.dot(b) - c;
-        if (da <= 0) out.push_back(a);
-        if ((da < 0 && db > 0) || (da > 0 && db < 0)) out.push_back(a + (b - a) * (da / (da - db)));
-    }
-    return out;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Layout of the view: title, the area the cube is fitted to, the legend.
@@ -245,176 +196,9 @@ struct LegendEntry {
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-// The scene normalised to the cube.
-// ---------------------------------------------------------------------------------------------
-struct Phase3DView::Geometry {
-    struct Orbit {
-        std::vector<Vector3d> p;    // unit-cube coordinates (X = y, Y = x, Z = v)
-        std::vector<double> v;      // data v (sign decides the side of the v = 0 plane)
-        std::vector<Mode> mode;
-        std::vector<Vector3d> stickEntries;
-        Vector3d start = Vector3d::Zero();
-        bool hasStart = false;
-        bool launched = false;
-    };
-    std::array<AxisScale, 3> axis;  // y, x, v
-    std::vector<Orbit> orbits;
-    std::size_t samples = 0;
-    bool pid = true;
-    double planeZ = 0.0;                      // unit Z of v = 0
-    std::vector<Vector3d> band;               // S (PID) or E_PD (PD), in the v = 0 plane
-    std::vector<std::pair<Vector3d, Vector3d>> bandBorders;
-    Vector3d s1Centre, s2Centre;
-    bool hasS1 = false, hasS2 = false;
-    bool hasEquilibrium = false;              // E_PID segment
-    Vector3d eLo, eHi;
-    QString subtitle, warning;
-
-    // Scratch buffers of the paint routine, kept between paints so that a repaint allocates
-    // nothing proportional to the number of samples.
-    struct Scratch {
-        std::vector<QPointF> screen;
-        std::vector<double> depth;
-        std::vector<std::size_t> keep;
-        std::vector<std::uint8_t> coverage;
-    };
-    mutable Scratch scratch;
-
-    Vector3d toUnit(double y, double x, double v) const {
-        return Vector3d(axis[0].toUnit(y), axis[1].toUnit(x), axis[2].toUnit(v));
-    }
-};
 
 namespace {
 
-std::unique_ptr<Phase3DView::Geometry> buildGeometry(const Scene& scene) {
-    auto g = std::make_unique<Phase3DView::Geometry>();
-    const Parameters& p = scene.parameters;
-    const SceneGeometry& sg = scene.geometry;
-    g->pid = sg.pid;
-
-    // Bounds: the scene's bounds of the planes (all orbits, the starts, E_PID) and the origin.
-    std::array<double, 3> mn{0.0, 0.0, 0.0}, mx{0.0, 0.0, 0.0};
-    auto include = [&](double y, double x, double v) {
-        const double c[3] = {y, x, v};
-        if (!std::isfinite(y) || !std::isfinite(x) || !std::isfinite(v)) return;
-        for (int k = 0; k < 3; ++k) mn[k] = std::min(mn[k], c[k]), mx[k] = std::max(mx[k], c[k]);
-    };
-    const std::vector<const Trajectory*> trajectories = scene.trajectories();
-    if (scene.boundsYV.valid && scene.boundsXV.valid) {
-        include(scene.boundsYV.xLo, scene.boundsXV.xLo, scene.boundsXV.yLo);
-        include(scene.boundsYV.xHi, scene.boundsXV.xHi, scene.boundsXV.yHi);
-    }
-    const double yH = sg.stickingBand ? sg.ePID.hi : std::numeric_limits<double>::infinity();
-    if (sg.stickingBand) {
-        include(sg.ePID.lo, 0.0, 0.0);
-        include(sg.ePID.hi, 0.0, 0.0);
-    }
-    for (int k = 0; k < 3; ++k) g->axis[k] = makeScale(mn[k], mx[k]);
-    g->planeZ = g->axis[2].toUnit(0.0);
-
-    // Orbits.
-    for (std::size_t o = 0; o < trajectories.size(); ++o) {
-        const Trajectory& t = *trajectories[o];
-        Phase3DView::Geometry::Orbit orbit;
-        orbit.launched = o > 0;
-        orbit.p.reserve(t.size());
-        orbit.v.reserve(t.size());
-        orbit.mode.reserve(t.size());
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            if (!std::isfinite(t.y[i]) || !std::isfinite(t.x[i]) || !std::isfinite(t.v[i])) continue;
-            orbit.p.push_back(g->toUnit(t.y[i], t.x[i], t.v[i]));
-            orbit.v.push_back(t.v[i]);
-            orbit.mode.push_back(i < t.mode.size() ? t.mode[i] : Mode::SlipPositive);
-        }
-        for (const Event& e : t.events)
-            if (e.kind == EventKind::Stick && e.z.allFinite())
-                orbit.stickEntries.push_back(g->toUnit(e.z[0], e.z[1], e.z[2]));
-        if (!orbit.p.empty()) {
-            orbit.start = orbit.p.front();
-            orbit.hasStart = true;
-        } else if (o > 0 && o - 1 < scene.launchedStarts.size()) {
-            const State& z = scene.launchedStarts[o - 1];
-            orbit.start = g->toUnit(z[0], z[1], z[2]);
-            orbit.hasStart = z.allFinite();
-        }
-        g->samples += orbit.p.size();
-        g->orbits.push_back(std::move(orbit));
-    }
-
-    // The strip |K_i y + K_p x| <= F_s of the v = 0 plane (eq. 10; E_PD under PD), in data (y, x).
-    const AxisScale& ay = g->axis[0];
-    const AxisScale& ax = g->axis[1];
-    std::vector<Eigen::Vector2d> box{{ay.lo, ax.lo}, {ay.hi, ax.lo}, {ay.hi, ax.hi}, {ay.lo, ax.hi}};
-    // |n·(y, x)| <= bound: under PID n = (1, K_p/K_i), bound y_H; under PD n = (0, 1), bound x_H.
-    const Eigen::Vector2d n = sg.stickingBand ? Eigen::Vector2d(1.0, sg.bandRatio) : Eigen::Vector2d(0.0, 1.0);
-    const double bound = sg.stickingBand ? sg.ePID.hi : sg.ePD.hi;
-    std::vector<Eigen::Vector2d> band = clipHalfPlane(clipHalfPlane(box, n, bound), -n, bound);
-    auto unit2 = [&](const Eigen::Vector2d& q) { return g->toUnit(q[0], q[1], 0.0); };
-    for (const auto& q : band) g->band.push_back(unit2(q));
-    const double tol = 1e-9 * std::max(1.0, std::isfinite(bound) ? bound : 1.0);
-    for (std::size_t i = 0; i < band.size() && band.size() > 2; ++i) {
-        const auto& a = band[i];
-        const auto& b = band[(i + 1) % band.size()];
-        const double fa = std::abs(n.dot(a)), fb = std::abs(n.dot(b));
-        if (std::abs(fa - bound) < tol && std::abs(fb - bound) < tol && n.dot(a) * n.dot(b) > 0)
-            g->bandBorders.emplace_back(unit2(a), unit2(b));
-    }
-    auto centreOf = [&](const std::vector<Eigen::Vector2d>& poly, Vector3d* c) {
-        if (poly.size() < 3) return false;
-        double area = 0.0;
-        Eigen::Vector2d m = Eigen::Vector2d::Zero();
-        for (std::size_t i = 0; i < poly.size(); ++i) {
-            const auto& a = poly[i];
-            const auto& b = poly[(i + 1) % poly.size()];
-            const double cr = a[0] * b[1] - b[0] * a[1];
-            area += cr;
-            m += (a + b) * cr;
-        }
-        // Normalised area (fraction of the box) must be visible to deserve a label.
-        const double boxArea = (ay.hi - ay.lo) * (ax.hi - ax.lo);
-        if (std::abs(area) * 0.5 < 0.01 * boxArea) return false;
-        m /= 3.0 * area;
-        *c = unit2(m);
-        return true;
-    };
-    if (sg.stickingBand) {
-        g->hasS1 = centreOf(clipHalfPlane(band, Eigen::Vector2d(0, -1), 0.0), &g->s1Centre);
-        g->hasS2 = centreOf(clipHalfPlane(band, Eigen::Vector2d(0, 1), 0.0), &g->s2Centre);
-        // Prefer the outer ends of the strip (near the largest |x| of the box), where orbits seldom
-        // pass, over the centroids, which lie where the stick segments run.
-        auto outer = [&](double xs, Vector3d* c) {
-            const double ys = -sg.bandRatio * xs;  // the strip's centre line, u = 0
-            if (ys < ay.lo + 0.05 * (ay.hi - ay.lo) || ys > ay.hi - 0.05 * (ay.hi - ay.lo)) return;
-            *c = unit2(Eigen::Vector2d(ys, xs));
-        };
-        if (g->hasS1 && ax.hi > 0) outer(ax.hi - 0.06 * (ax.hi - ax.lo), &g->s1Centre);
-        if (g->hasS2 && ax.lo < 0) outer(ax.lo + 0.06 * (ax.hi - ax.lo), &g->s2Centre);
-        if (std::isfinite(yH)) {
-            g->hasEquilibrium = true;
-            g->eLo = g->toUnit(std::max(-yH, ay.lo), 0.0, 0.0);
-            g->eHi = g->toUnit(std::min(yH, ay.hi), 0.0, 0.0);
-        }
-    } else {
-        g->hasS1 = centreOf(band, &g->s1Centre);  // one label, E_PD
-    }
-
-    // Subtitle: the model in one line; a warning when the run did not end normally.
-    QString sub = fromView(title(p.law));
-    sub += QStringLiteral(", b = %1 N\u00b7s/m").arg(p.b, 0, 'g', 4);
-    if (p.law == SlipLaw::Exponential) sub += QStringLiteral(", v\u2080 = %1 m/s").arg(p.v0, 0, 'g', 4);
-    sub += g->pid ? QStringLiteral(" \u00b7 PID") : QStringLiteral(" \u00b7 PD");
-    sub += QStringLiteral(" \u00b7 ") + fromView(title(p.formulation));
-    if (p.formulation == Formulation::KarnoppBand)
-        sub += QStringLiteral(" (\u03b1 = %1 m/s)").arg(p.alpha, 0, 'g', 3);
-    if (!scene.launched.empty()) sub += QStringLiteral(" \u00b7 %1 launched").arg(scene.launched.size());
-    g->subtitle = sub;
-    const StopReason r = scene.main->stopReason;
-    if (r == StopReason::Diverged || r == StopReason::EventLimit || r == StopReason::Cancelled)
-        g->warning = QString::fromStdString(describeStop(*scene.main));
-    return g;
-}
 
 // The frame around the cube, as the 2-D views (PlotView) lay theirs out: the title centred on
 // top (a warning in red under it), the legend in compact rows centred at the bottom, above it the
@@ -459,29 +243,6 @@ std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
     return e;
 }
 
-// The projection for the camera whose box, seen from the default distance, just fills the
-// viewport (its eight corners inside it): a wide or a tall dock is filled, not only its inscribed
-// square. Moving the camera closer still zooms in.
-Projector fittedProjector(const Camera3D& camera, const QRectF& viewport) {
-    Camera3D probe = camera;
-    probe.distance = Camera3D::defaultView().distance;
-    double radius = look::fitRadius;
-    for (int pass = 0; pass < 2; ++pass) {
-        const Projector pr(probe, viewport, radius);
-        const QPointF c = viewport.center();
-        double ex = 0.0, ey = 0.0;
-        for (int k = 0; k < 8; ++k) {
-            const Vector3d corner(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0);
-            const QPointF q = pr.project(corner);
-            ex = std::max(ex, std::abs(q.x() - c.x()));
-            ey = std::max(ey, std::abs(q.y() - c.y()));
-        }
-        if (!(ex > 0.0) || !(ey > 0.0)) break;
-        const double s = std::min(0.5 * viewport.width() / ex, 0.5 * viewport.height() / ey);
-        radius = std::clamp(radius / s, 0.5, 3.0);
-    }
-    return Projector(camera, viewport, radius);
-}
 
 QString pdNote() { return QStringLiteral("PD: the phase space is the (x, v) plane; see phase-xv"); }
 
@@ -1001,7 +762,7 @@ Phase3DView::~Phase3DView() = default;
 
 void Phase3DView::setScene(const ScenePtr& scene) {
     scene_ = scene;
-    geometry_ = scene ? buildGeometry(*scene) : nullptr;
+    geometry_ = scene ? phase3d::buildGeometry(*scene) : nullptr;
     // The model line is the footer of a large view, and the tooltip always.
     const QString tip = geometry_ && !geometry_->subtitle.isEmpty()
                             ? geometry_->subtitle + QStringLiteral("\n") + navigationHelp()

@@ -28,6 +28,10 @@ class QPainter;
 
 namespace stickslip::ui {
 
+namespace phase3d {
+struct Geometry;
+}
+
 class Phase3DView : public View {
     Q_OBJECT
 public:
@@ -62,7 +66,7 @@ public:
     };
     RenderStats lastRenderStats() const { return stats_; }
 
-    struct Geometry;  // the scene normalised to the cube, rebuilt by setScene() (opaque)
+    using Geometry = phase3d::Geometry;  // the scene normalised to the cube (phase3dgeometry.h)
 
     QSize sizeHint() const override { return QSize(800, 600); }
     QSize minimumSizeHint() const override { return QSize(320, 240); }
