@@ -17,3 +17,8 @@ target_link_libraries(views_gallery PRIVATE stickslip_ui)
 # (bench_views_paint [runs [width height]]).
 add_executable(bench_views_paint bench_views_paint.cpp)
 target_link_libraries(bench_views_paint PRIVATE stickslip_ui)
+
+# Not a test: the explorer's polyline path (decimation + PolylineRaster) against Qwt's own
+# (QwtPlotCurve with FilterPointsAggressive / FilterPoints) for one trajectory (bench_polyline [runs]).
+add_executable(bench_polyline bench_polyline.cpp viewscenes.h)
+target_link_libraries(bench_polyline PRIVATE stickslip_ui)
