@@ -7,7 +7,9 @@
 #include "core/parameters.h"
 #include "core/trajectory.h"
 
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace stickslip {
@@ -46,11 +48,15 @@ struct MapPoint {
     bool returned = false;
 };
 
-// Least-squares x_{i+1} = a0 + a1 x_i + a2 x_i^2 and the largest absolute residual.
+// Least-squares x_{i+1} = a0 + a1 x_i + a2 x_i^2 and the largest absolute residual. Valid only
+// with at least 3 points at distinct x (full rank); the residual band (and so the paper's eps)
+// means something only with more than 3 points (hasResidual).
 struct QuadraticFit {
     double a0 = 0.0, a1 = 0.0, a2 = 0.0;
     double maxResidual = 0.0;
+    int points = 0;
     bool valid = false;
+    bool hasResidual = false;
     double operator()(double s) const { return a0 + s * (a1 + s * a2); }
 };
 QuadraticFit fitQuadratic(const std::vector<double>& xs, const std::vector<double>& ys);
@@ -61,7 +67,8 @@ QuadraticFit fitQuadratic(const std::vector<double>& xs, const std::vector<doubl
 struct FitFixedPoint {
     bool found = false;
     double x = 0.0;
-    double epsilon = 0.0;
+    double epsilon = 0.0;  // +inf when the fit has no residual band (3 points) or a shifted fit
+                           // has no fixed point
     int iterations = 0;
 };
 FitFixedPoint fitFixedPoint(const QuadraticFit& fit, double guess);
@@ -82,7 +89,15 @@ struct MapResult {
     FitFixedPoint fitFixed;
     std::vector<FixedPoint> fixedPoints;
     bool cancelled = false;
+    // Cautions that apply to every point (the step warnings of core/step_limits.h).
+    std::vector<std::string> warnings;
 };
+
+// The roots of g(x) = map(x) - x bracketed by neighbouring returned grid points, in order. A root
+// exactly at a grid point is taken once, from that point; a bracket inside which g is not finite
+// (a probe that does not return to S1) is dropped rather than handed to the root search.
+std::vector<double> mapRoots(const std::vector<MapPoint>& points,
+                             const std::function<double(double)>& g, const CancelToken& cancel = {});
 
 // Grid points are computed in parallel (options.threads). Preconditions: validate(p, o).
 MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelToken& cancel = {});

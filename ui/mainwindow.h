@@ -30,6 +30,8 @@ namespace stickslip::ui {
 
 class AnalysisPanel;
 class ExplorerModel;
+class ExplorerSettings;
+class UndoController;
 class ParameterPanel;
 class View;
 
@@ -81,6 +83,14 @@ public:
     static constexpr QSize compactBelow{1600, 900};
     static bool isCompactSize(QSize size);
     bool compactLayout() const { return compact_; }
+    // Undo and redo of every parameter change, preset and session load (Edit menu).
+    UndoController* undoController() const { return undo_; }
+    // Remember geometry, dock layout, last directory and recent sessions in `settings` (not
+    // owned; it must outlive the window). Without it the window remembers nothing. Call before
+    // the window is first shown: the geometry now, the dock layout once the default is laid out.
+    void useSettings(ExplorerSettings* settings);
+    ExplorerSettings* settings() const { return settings_; }
+    QMenu* recentSessionsMenu() const { return recentMenu_; }
 
     // Number of scenes pushed to views (benchmark, tests).
     unsigned long scenesShown() const { return scenesShown_; }
@@ -92,6 +102,7 @@ signals:
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
     void showEvent(QShowEvent* event) override;
+    void closeEvent(QCloseEvent* event) override;
 
 private:
     void buildDocks();
@@ -114,6 +125,8 @@ private:
     void showHelp();
     void stepPreset(int direction);  // Presets ▸ Next / Previous
     void setBusyShown(bool busy);    // the status bar's "computing…" / "ready"
+    void rememberDirectory(const QString& fileName);  // its directory: the next dialog's start
+    void rememberSession(const QString& fileName);    // File ▸ Recent sessions
 
     ExplorerModel* model_ = nullptr;
     ParameterPanel* panel_ = nullptr;
@@ -147,6 +160,9 @@ private:
     bool shownOnce_ = false;
     bool tearingDown_ = false;  // set first thing in ~MainWindow
     QString lastDirectory_;
+    UndoController* undo_ = nullptr;
+    ExplorerSettings* settings_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
 };
 
 }  // namespace stickslip::ui

@@ -7,7 +7,9 @@
 #include "ui/export.h"
 #include "ui/exportdialog.h"
 #include "ui/parameterpanel.h"
+#include "ui/settings.h"
 #include "ui/style.h"
+#include "ui/undo.h"
 #include "ui/view.h"
 
 #include "core/presets.h"
@@ -173,14 +175,23 @@ void MainWindow::buildActions() {
                          tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
 
+    const auto [undo, redo] = undo_->createActions(this);
+
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(load);
+    recentMenu_ = addRecentSessionsMenu(file, [this] { return settings_; }, [this](const QString& f) {
+        loadSessionFrom(f, nullptr, true);
+    });
     file->addAction(save);
     file->addSeparator();
     file->addAction(exportAct);
     file->addAction(copy);
     file->addSeparator();
     file->addAction(quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(undo);
+    edit->addAction(redo);
 
     QMenu* presetMenu = menuBar()->addMenu(tr("&Presets"));
     presetMenu->setToolTipsVisible(true);

@@ -9,6 +9,7 @@
 #include "ui/export.h"
 #include "ui/exportdialog.h"
 #include "ui/parameterpanel.h"
+#include "ui/settings.h"
 #include "ui/style.h"
 #include "ui/view.h"
 
@@ -240,6 +241,7 @@ void MainWindow::showEvent(QShowEvent* event) {
             else
                 applyDefaultSizes();
             defaultState_ = saveState();
+            if (settings_) settings_->restoreDockState(*this);  // the layout the user left
         });
     }
 }

@@ -76,7 +76,6 @@ QString formatTick(double value, const AxisScale& s) {
     return t;
 }
 
-QString fromView(std::string_view sv) { return QString::fromUtf8(sv.data(), static_cast<int>(sv.size())); }
 
 // ---------------------------------------------------------------------------------------------
 // Text with subscripts: "E_{PID}" draws PID as a subscript.
