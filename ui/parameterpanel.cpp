@@ -1,9 +1,12 @@
 #include "ui/parameterpanel.h"
 
+#include "ui/style.h"
+
 #include "ui/explorermodel.h"
 
 #include "core/parameter_table.h"
 
+#include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -22,6 +25,17 @@
 #include <cmath>
 
 namespace stickslip::ui {
+
+namespace {
+
+// A style sheet colour legible on the window colour of the application's palette (a dark desktop
+// theme lightens the greys), with the rest of the style.
+QString inkStyle(const QColor& c, const QString& rest) {
+    const QColor ink = style::legibleOn(QApplication::palette().color(QPalette::Window), c);
+    return QStringLiteral("color: %1; %2").arg(ink.name(), rest);
+}
+
+}  // namespace
 
 namespace {
 
@@ -177,13 +191,13 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
                              content);
     intro->setObjectName(QStringLiteral("panel_intro"));
     intro->setWordWrap(true);
-    intro->setStyleSheet(QStringLiteral("color: #333333; font-style: italic;"));
+    intro->setStyleSheet(inkStyle(QColor(0x33, 0x33, 0x33), QStringLiteral("font-style: italic;")));
     column->addWidget(intro);
 
     generalError_ = new QLabel(content);
     generalError_->setObjectName(QStringLiteral("error_general"));
     generalError_->setWordWrap(true);
-    generalError_->setStyleSheet(QStringLiteral("color: #C00000; font-weight: bold;"));
+    generalError_->setStyleSheet(inkStyle(QColor(0xC0, 0x00, 0x00), QStringLiteral("font-weight: bold;")));
     generalError_->hide();
     column->addWidget(generalError_);
 
@@ -220,7 +234,7 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
                 integrator_ = combo;
                 integratorNote_ = new QLabel(content);
                 integratorNote_->setWordWrap(true);
-                integratorNote_->setStyleSheet(QStringLiteral("color: #555555;"));
+                integratorNote_->setStyleSheet(inkStyle(QColor(0x55, 0x55, 0x55), QStringLiteral("")));
                 grid->addWidget(integratorNote_, grid->rowCount(), 0, 1, 3);
             }
         }
@@ -243,7 +257,7 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
     for (const ParameterRow& row : initialStateRows()) addQuantity(ic, row);
     auto* hint = new QLabel(tr("Click in a phase plane to launch more trajectories."), content);
     hint->setWordWrap(true);
-    hint->setStyleSheet(QStringLiteral("color: #555555;"));
+    hint->setStyleSheet(inkStyle(QColor(0x55, 0x55, 0x55), QStringLiteral("")));
     ic->addWidget(hint, ic->rowCount(), 0, 1, 3);
 
     QGridLayout* map = makeGroup(tr("Iteration map"));
@@ -287,7 +301,7 @@ QLabel* ParameterPanel::addCombo(QGridLayout* grid, QComboBox* combo, const QStr
     auto* error = new QLabel(combo->parentWidget());
     error->setObjectName(QStringLiteral("error_") + errorKey);
     error->setWordWrap(true);
-    error->setStyleSheet(QStringLiteral("color: #C00000;"));
+    error->setStyleSheet(inkStyle(QColor(0xC0, 0x00, 0x00), QStringLiteral("")));
     error->hide();
     grid->addWidget(error, row + 1, 0, 1, 3);
     comboErrors_.insert(errorKey, error);
@@ -348,7 +362,7 @@ void ParameterPanel::addQuantity(QGridLayout* grid, const ParameterRow& row) {
     q.error = new QLabel(parent);
     q.error->setObjectName(QStringLiteral("error_") + key);
     q.error->setWordWrap(true);
-    q.error->setStyleSheet(QStringLiteral("color: #C00000;"));
+    q.error->setStyleSheet(inkStyle(QColor(0xC0, 0x00, 0x00), QStringLiteral("")));
     q.error->hide();
 
     const int at = grid->rowCount();
