@@ -127,7 +127,7 @@ void AdaptiveTextBox::setVariants(const QList<QwtText>& variants, Qt::Alignment 
 }
 
 QRectF AdaptiveTextBox::boxFor(int variant, Qt::Alignment alignment, const QRectF& canvasRect) const {
-    const QSizeF size = variants_[variant].textSize();
+    const QSizeF size = variants_[variant].textSize() + QSizeF(2 * padding_, 2 * padding_);
     const QRectF area = canvasRect.adjusted(margin_, margin_, -margin_, -margin_);
     double x = area.left(), y = area.top();
     if (alignment & Qt::AlignRight) x = area.right() - size.width();
@@ -135,6 +135,19 @@ QRectF AdaptiveTextBox::boxFor(int variant, Qt::Alignment alignment, const QRect
     if (alignment & Qt::AlignBottom) y = area.bottom() - size.height();
     else if (alignment & Qt::AlignVCenter) y = area.center().y() - size.height() / 2;
     return QRectF(QPointF(x, y), size);
+}
+
+void AdaptiveTextBox::drawFramed(QPainter* painter, const QwtText& text, const QRectF& box) const {
+    if (fill_.style() != Qt::NoBrush || border_.style() != Qt::NoPen) {
+        painter->save();
+        painter->setRenderHint(QPainter::Antialiasing, true);
+        painter->setBrush(fill_);
+        painter->setPen(border_);
+        const double half = 0.5 * border_.widthF();
+        painter->drawRoundedRect(box.adjusted(half, half, -half, -half), radius_, radius_);
+        painter->restore();
+    }
+    text.draw(painter, box.adjusted(padding_, padding_, -padding_, -padding_));
 }
 
 void AdaptiveTextBox::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
@@ -163,7 +176,7 @@ void AdaptiveTextBox::draw(QPainter* painter, const QwtScaleMap& xMap, const Qwt
     const QTransform device = painter->deviceTransform();
     if (!RasterLayer::worthCaching(painter) || !engine || engine->type() != QPaintEngine::Raster ||
         device.type() > QTransform::TxScale) {
-        text.draw(painter, box);
+        drawFramed(painter, text, box);
         return;
     }
     if (cachedVariant_ != chosen || cachedSize_ != box.size() || cachedDevice_ != device) {
@@ -182,7 +195,7 @@ void AdaptiveTextBox::draw(QPainter* painter, const QwtScaleMap& xMap, const Qwt
         p.setRenderHints(painter->renderHints());
         p.setRenderHint(QPainter::Antialiasing, true);
         p.setTransform(scale);
-        text.draw(&p, QRectF(QPointF(0, 0), box.size()));
+        drawFramed(&p, text, QRectF(QPointF(0, 0), box.size()));
     }
     painter->save();
     painter->setWorldTransform((painter->worldTransform().inverted() * device).inverted());

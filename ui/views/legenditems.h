@@ -78,6 +78,13 @@ public:
         maxHeight_ = height;
     }
     void setMargin(int px) { margin_ = px; }
+    // The box around the text: fill, border, corner radius and the padding inside it (pixels).
+    void setFrame(const QBrush& fill, const QPen& border, double radius, double padding) {
+        fill_ = fill;
+        border_ = border;
+        radius_ = radius;
+        padding_ = padding;
+    }
     // The variant chosen by the last paint (-1: none), for the tests.
     int lastVariant() const { return lastVariant_; }
     const QList<QwtText>& variants() const { return variants_; }
@@ -94,6 +101,10 @@ private:
     Test test_;
     double maxWidth_ = 0.95, maxHeight_ = 0.6;
     int margin_ = 10;
+    QBrush fill_ = Qt::NoBrush;
+    QPen border_ = Qt::NoPen;
+    double radius_ = 0.0, padding_ = 0.0;
+    void drawFramed(QPainter* painter, const QwtText& text, const QRectF& box) const;
     mutable int lastVariant_ = -1;
     mutable int cachedVariant_ = -1;
     mutable QSizeF cachedSize_;

@@ -510,22 +510,20 @@ void PlotView::setTextBox(int id, Qt::Alignment alignment, const QString& richTe
         box->hide();
         return;
     }
-    // The box is placed by `alignment`; its text is always left-aligned, with some padding.
+    // The box is placed by `alignment`; its text is always left-aligned. The box draws the
+    // frame and the padding itself: a wrapping table for the padding made every layout of the
+    // text (measured and drawn at each new scene) a table layout.
     QList<QwtText> variants;
     for (const QString& text : QStringList{richText} + shorter) {
-        QwtText t(QStringLiteral("<div align=\"left\"><table cellpadding=\"3\" cellspacing=\"0\"><tr><td>") +
-                      text + QStringLiteral("</td></tr></table></div>"),
-                  QwtText::RichText);
+        QwtText t(text, QwtText::RichText);
         t.setFont(pointFont(font(), style::axisLabelPointSize));
         t.setColor(QColor(0x22, 0x22, 0x22));
         t.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
-        QColor bg(Qt::white);
-        bg.setAlpha(225);
-        t.setBackgroundBrush(bg);
-        t.setBorderPen(QPen(QColor(0xAA, 0xAA, 0xAA), 1.0));
-        t.setBorderRadius(4);
         variants << t;
     }
+    QColor bg(Qt::white);
+    bg.setAlpha(225);
+    box->setFrame(bg, QPen(QColor(0xAA, 0xAA, 0xAA), 1.0), 4.0, 4.0);
     box->setVariants(variants, alignment);
     box->setTest(std::move(test));
     box->setAlternativeAlignments(otherCorners);
