@@ -64,9 +64,11 @@ QString pm(double x, double eps) {
 }  // namespace
 
 IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
-    setAxisTitles(QStringLiteral("x<sub>i</sub> (m): stuck position in S<sub>1</sub>"),
-                  QStringLiteral("x<sub>i+1</sub> (m): next stuck position in S<sub>1</sub>"),
-                  QStringLiteral("x<sub>i</sub> (m)"), QStringLiteral("x<sub>i+1</sub> (m)"));
+    // Plain text with Unicode subscripts: the axes are redrawn at every new scene (new scales),
+    // and the plain-text engine is much cheaper than rich text.
+    setAxisTitles(QStringLiteral("x\u1D62 (m): stuck position in S\u2081"),
+                  QStringLiteral("x\u1D62\u208A\u2081 (m): next stuck position in S\u2081"),
+                  QStringLiteral("x\u1D62 (m)"), QStringLiteral("x\u1D62\u208A\u2081 (m)"));
 
     diagonal_ = new InfiniteLineItem();
     diagonal_->setPen(QPen(style::diagonal(), 1.5));
@@ -155,7 +157,7 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
 }
 
 QString IterationMapView::plotTitle(const Scene& scene) const {
-    return QStringLiteral("Iteration map x<sub>i</sub> → x<sub>i+1</sub> \u00b7 %1")
+    return QStringLiteral("Iteration map x\u1D62 \u2192 x\u1D62\u208A\u2081 \u00b7 %1")
         .arg(qs(title(scene.parameters.law)));
 }
 

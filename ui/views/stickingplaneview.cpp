@@ -45,7 +45,7 @@ StickingPlaneView::StickingPlaneView(QWidget* parent)
 QString StickingPlaneView::plotTitle(const Scene& scene) const {
     const SceneGeometry& g = scene.geometry;
     if (g.stickingBand) return QStringLiteral("Sticking plane (y, x) \u00b7 PID");
-    return g.pid ? QStringLiteral("Plane (y, x) \u00b7 PID, K<sub>i</sub> = 0: no sticking band")
+    return g.pid ? QStringLiteral("Plane (y, x) \u00b7 PID, K\u1D62 = 0: no sticking band")
                  : QStringLiteral("Plane (y, x) \u00b7 PD: no sticking band");
 }
 
@@ -111,8 +111,9 @@ void StickingPlaneView::updateDecorations(const Scene& scene) {
     f.setPointSize(style::axisTitlePointSize);
     f.setBold(true);
     const QColor ink(0x6B, 0x60, 0x00);
-    QwtText s1(QStringLiteral("S<sub>1</sub> (x &gt; 0): stuck, y grows →"), QwtText::RichText);
-    QwtText s2(QStringLiteral("← S<sub>2</sub> (x &lt; 0): stuck, y falls"), QwtText::RichText);
+    // Plain text with Unicode subscripts: the labels are drawn at every paint of the canvas.
+    QwtText s1(QStringLiteral("S\u2081 (x > 0): stuck, y grows \u2192"), QwtText::PlainText);
+    QwtText s2(QStringLiteral("\u2190 S\u2082 (x < 0): stuck, y falls"), QwtText::PlainText);
     for (QwtText* t : {&s1, &s2}) {
         t->setFont(f);
         t->setColor(ink);

@@ -41,7 +41,7 @@ QwtPlotCurve* makeCurve(QwtPlot* plot, const QString& title, const QPen& pen, Qw
 
 TimeSeriesView::TimeSeriesView(QWidget* parent) : PlotView(parent) {
     setAxisTitles(QStringLiteral("t (s)"), QStringLiteral("x (m), v (m/s)"));
-    enableRightAxis(QStringLiteral("F (N): F<sub>d</sub>, u"));
+    enableRightAxis(QStringLiteral("F (N): friction, u"));  // plain text: redrawn at every scene
 
     // No mode legend here: the ribbon along the bottom is coloured by mode, and the colours are
     // the toolbar's colour key; the legend keeps to the curves, one row.
