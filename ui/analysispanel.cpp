@@ -3,9 +3,11 @@
 #include "ui/computeworker.h"
 #include "ui/style.h"
 
-#include "core/friction.h"
-#include "core/geometry.h"
+#include "core/display_trajectory.h"
 
+
+#include <QApplication>
+#include <QEvent>
 #include <QScrollBar>
 #include <QTextBrowser>
 #include <QTextDocument>
@@ -22,13 +24,19 @@ QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size()
 
 const QString minus = QStringLiteral("\u2212");
 
+// A colour of the panel's text, made legible on the panel's background (the application's
+// palette: a dark desktop theme lightens it).
+QString ink(const QColor& c) {
+    return style::legibleOn(QApplication::palette().color(QPalette::Window), c).name();
+}
+
 QString stabilityColour(Stability s) {
     switch (s) {
-    case Stability::Stable: return QStringLiteral("#007A4D");
-    case Stability::Marginal: return QStringLiteral("#B36B00");
-    case Stability::Unstable: return QStringLiteral("#C00000");
+    case Stability::Stable: return ink(QColor(0x00, 0x7A, 0x4D));
+    case Stability::Marginal: return ink(QColor(0xB3, 0x6B, 0x00));
+    case Stability::Unstable: return ink(QColor(0xC0, 0x00, 0x00));
     }
-    return QStringLiteral("#000000");
+    return ink(Qt::black);
 }
 
 QString row(const QString& name, const QString& value) {
@@ -103,12 +111,26 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
     view_->setOpenLinks(false);
     view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     view_->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
-    QPalette palette = view_->palette();
-    palette.setColor(QPalette::Base, palette.color(QPalette::Window));
-    view_->setPalette(palette);
+    applyPalette();
     view_->document()->setDocumentMargin(8);
     outer->addWidget(view_);
     rebuild();
+}
+
+void AnalysisPanel::applyPalette() {
+    // The document on the window colour of the application's palette, its text the palette's.
+    QPalette palette = QApplication::palette(view_);
+    palette.setColor(QPalette::Base, palette.color(QPalette::Window));
+    palette.setColor(QPalette::Text, palette.color(QPalette::WindowText));
+    view_->setPalette(palette);
+}
+
+void AnalysisPanel::changeEvent(QEvent* event) {
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::ApplicationPaletteChange && view_) {
+        applyPalette();
+        if (scene_) rebuild();  // the coloured verdicts
+    }
 }
 
 void AnalysisPanel::setScene(const ScenePtr& scene) {
@@ -183,15 +205,20 @@ void AnalysisPanel::rebuild() {
 
     // --- Geometry
     {
-        const Interval ePD = equilibriumSetPD(p);
-        const Interval ePID = equilibriumSetPID(p);
-        const SetUVerdict u = setUVerdict(p);
+        const SceneGeometry& g = s.geometry;
+        const SetUVerdict& u = s.friction.setU;
         QString html = QStringLiteral("<table>");
         html += row(tr("x<sub>L</sub>, x<sub>H</sub> (E<sub>PD</sub>)"),
-                    interval(ePD.lo, ePD.hi, QStringLiteral("m")));
-        if (pid)
+                    interval(g.ePD.lo, g.ePD.hi, QStringLiteral("m")));
+        if (g.stickingBand) {
             html += row(tr("y<sub>L</sub>, y<sub>H</sub> (E<sub>PID</sub>)"),
-                        interval(ePID.lo, ePID.hi, QStringLiteral("m\u00B7s")));
+                        interval(g.ePID.lo, g.ePID.hi, QStringLiteral("m\u00B7s")));
+            if (std::isfinite(g.breakFreeTime))
+                html += row(tr("t<sub>sf</sub> from the start"),
+                            tr("%1 s stuck, then breaks free").arg(formatNumber(g.breakFreeTime)));
+        } else if (pid) {
+            html += row(tr("sticking band"), QString::fromStdString(g.noBandReason).toHtmlEscaped());
+        }
         QString uText;
         if (u.inU) {
             uText = tr("<b>in U</b>: F<sub>slip</sub> &lt; F<sub>s</sub> near v = 0");
@@ -219,7 +246,7 @@ void AnalysisPanel::rebuild() {
 void AnalysisPanel::rebuildRun() {
     const Scene& s = *scene_;
     {
-        const Trajectory& t = s.main;
+        const Trajectory& t = *s.main;
         int sticks = 0;
         for (const Event& e : t.events)
             if (e.kind == EventKind::Stick) ++sticks;
@@ -235,6 +262,11 @@ void AnalysisPanel::rebuildRun() {
                                       .arg(sticks == 1 ? tr("stick") : tr("sticks")));
         if (!s.launched.empty())
             html += row(tr("launched"), tr("%1 trajectories").arg(s.launched.size()));
+        if (t.size() > 0 && t.size() < expectedSamples(s.simulation) &&
+            t.stopReason == StopReason::EndTime)
+            html += row(tr("drawn"), tr("%1 of %2 samples (every k-th and every mode change)")
+                                         .arg(t.size())
+                                         .arg(expectedSamples(s.simulation)));
         if (computeMs_ >= 0)
             html += row(tr("compute"), tr("%1 ms").arg(QString::number(computeMs_, 'f', 1)));
         html += QStringLiteral("</table>");
@@ -244,20 +276,20 @@ void AnalysisPanel::rebuildRun() {
 
 void AnalysisPanel::rebuildMap() {
     const Scene& s = *scene_;
-    const Parameters& p = s.parameters;
-    const bool pid = p.control == Control::PID;
     {
         QString html;
-        if (!pid) {
-            html = tr("Only under PID control (the map goes from a stick in S1 to the next).");
-        } else if (!s.map) {
+        if (s.mapStatus == MapStatus::Unavailable) {
+            html = QString::fromStdString(s.mapReason).toHtmlEscaped();
+        } else if (s.mapStatus == MapStatus::NotWanted) {
             html = tr("<i>Show the iteration-map view to compute it.</i>");
+        } else if (!s.map) {
+            html = tr("<i>computing the iteration map\u2026</i>");
         } else {
             const MapResult& m = *s.map;
             int returned = 0;
             for (const MapPoint& pt : m.points)
                 if (pt.returned) ++returned;
-            const bool stale = !sameParameters(m.parameters, p);
+            const bool stale = s.mapStatus == MapStatus::Stale;
             if (stale) html += tr("<i>updating\u2026 (shown: previous parameters)</i><br>");
             html += QStringLiteral("<table>");
             html += row(tr("range"), tr("%1 \u2026 %2 m, %3 of %4 returned")
@@ -283,16 +315,16 @@ void AnalysisPanel::rebuildMap() {
                 for (const FixedPoint& f : m.fixedPoints)
                     fps << tr("x = %1 m, slope %2: <span style='color:%3'>%4</span>")
                                .arg(formatNumber(f.x, 4), formatNumber(f.slope),
-                                    f.stable ? QStringLiteral("#007A4D") : QStringLiteral("#C00000"),
+                                    f.stable ? ink(QColor(0x00, 0x7A, 0x4D)) : ink(QColor(0xC0, 0x00, 0x00)),
                                     f.stable ? tr("stable limit cycle") : tr("unstable"));
                 html += row(tr("map fixed points"), fps.join(QStringLiteral("<br>")));
             }
             if (s.paperCase) {
                 const PaperCase& c = *s.paperCase;
                 html += row(QStringLiteral("<span style='color:%1'>%2</span>")
-                                .arg(style::paperValue().name(), tr("paper (Table %1)").arg(c.table)),
+                                .arg(ink(style::paperValue()), tr("paper (Table %1)").arg(c.table)),
                             QStringLiteral("<span style='color:%1'>a = %2, %3, %4; x = %5 \u00B1 %6 m</span>")
-                                .arg(style::paperValue().name(), formatNumber(c.a0), formatNumber(c.a1),
+                                .arg(ink(style::paperValue()), formatNumber(c.a0), formatNumber(c.a1),
                                      formatNumber(c.a2), formatNumber(c.x), formatNumber(c.epsilon)));
             }
             html += QStringLiteral("</table>");

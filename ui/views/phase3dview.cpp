@@ -1,5 +1,7 @@
 #include "ui/views/phase3dview.h"
 
+#include "ui/views/phase3dgeometry.h"
+
 #include "core/parameters.h"
 #include "core/trajectory.h"
 #include "ui/style.h"
@@ -32,13 +34,15 @@ namespace stickslip::ui {
 namespace {
 
 using Eigen::Vector3d;
+using phase3d::AxisScale;
+using phase3d::fittedProjector;
+using phase3d::clipHalfPlane;
 
 // ---------------------------------------------------------------------------------------------
 // Look: every number that shapes the picture, in one place. Lengths are in pixels at 96 dpi.
 // ---------------------------------------------------------------------------------------------
 namespace look {
 constexpr double referenceDpi = 96.0;
-constexpr double fitRadius = 1.60;          // cube half-widths that fill the cube viewport
 constexpr int depthBins = 4;                // depth cueing: 0 = nearest
 constexpr std::array<double, depthBins> depthWhiten{0.0, 0.12, 0.24, 0.36};
 constexpr std::array<double, depthBins> depthWidth{1.0, 0.92, 0.84, 0.76};
@@ -49,7 +53,6 @@ constexpr double stickMarkerRadius = 3.6;
 constexpr double startMarkerRadius = 6.0;
 constexpr double tickLength = 6.0;
 constexpr double labelGap = 5.0;
-constexpr int targetTicks = 5;
 constexpr int maxStickMarkers = 4000;       // beyond this the markers are thinned
 const QColor background(Qt::white);
 const QColor backPlaneFill(0xF3, 0xF4, 0xF6);
@@ -66,43 +69,6 @@ const QColor noteBorder(0xB8, 0xA8, 0x00);
 const QColor warning(0xB0, 0x30, 0x00);
 }  // namespace look
 
-// ---------------------------------------------------------------------------------------------
-// Axes: a data interval mapped to [-1, 1] with 1-2-5 ticks.
-// ---------------------------------------------------------------------------------------------
-struct AxisScale {
-    double lo = -1.0, hi = 1.0, step = 0.5;
-    int decimals = 1;
-    std::vector<double> ticks;
-    double toUnit(double value) const { return -1.0 + 2.0 * (value - lo) / (hi - lo); }
-    double fromUnit(double unit) const { return lo + (unit + 1.0) * 0.5 * (hi - lo); }
-};
-
-double niceStep(double span, int targetTicks) {
-    const double raw = span / std::max(1, targetTicks);
-    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    const double n = raw / magnitude;
-    const double nice = n < 1.5 ? 1.0 : n < 3.0 ? 2.0 : n < 7.0 ? 5.0 : 10.0;
-    return nice * magnitude;
-}
-
-AxisScale makeScale(double mn, double mx) {
-    AxisScale s;
-    if (!std::isfinite(mn) || !std::isfinite(mx)) mn = -1.0, mx = 1.0;
-    if (mx - mn < 1e-12 * std::max({1.0, std::abs(mn), std::abs(mx)})) {
-        const double pad = std::max(1e-3, 0.1 * std::abs(mx));
-        mn -= pad;
-        mx += pad;
-    }
-    s.step = niceStep(mx - mn, look::targetTicks);
-    s.lo = std::floor(mn / s.step + 1e-9) * s.step;
-    s.hi = std::ceil(mx / s.step - 1e-9) * s.step;
-    if (s.hi <= s.lo) s.hi = s.lo + s.step;
-    s.decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(s.step) - 1e-9)));
-    const int n = static_cast<int>(std::lround((s.hi - s.lo) / s.step));
-    for (int i = 0; i <= n; ++i) s.ticks.push_back(s.lo + i * s.step);
-    return s;
-}
-
 QString formatTick(double value, const AxisScale& s) {
     if (std::abs(value) < 1e-9 * s.step) return QStringLiteral("0");
     QString t = QString::number(value, 'f', s.decimals);
@@ -110,7 +76,6 @@ QString formatTick(double value, const AxisScale& s) {
     return t;
 }
 
-QString fromView(std::string_view sv) { return QString::fromUtf8(sv.data(), static_cast<int>(sv.size())); }
 
 // ---------------------------------------------------------------------------------------------
 // Text with subscripts: "E_{PID}" draws PID as a subscript.
@@ -207,21 +172,6 @@ QFont makeFont(double pointSize, double dpi, bool bold = false) {
     return f;
 }
 
-// Sutherland–Hodgman: keeps the part of a convex polygon with n·p <= c.
-std::vector<Eigen::Vector2d> clipHalfPlane(const std::vector<Eigen::Vector2d>& poly,
-                                           const Eigen::Vector2d& n, double c) {
-    std::vector<Eigen::Vector2d> out;
-    if (poly.empty()) return out;
-    if (n.squaredNorm() == 0.0) return c >= 0.0 ? poly : out;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const Eigen::Vector2d& a = poly[i];
-        const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
-        const double da = n.dot(a) - c, db = n.dot(b) - c;
-        if (da <= 0) out.push_back(a);
-        if ((da < 0 && db > 0) || (da > 0 && db < 0)) out.push_back(a + (b - a) * (da / (da - db)));
-    }
-    return out;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Layout of the view: title, the area the cube is fitted to, the legend.
@@ -245,175 +195,9 @@ struct LegendEntry {
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-// The scene normalised to the cube.
-// ---------------------------------------------------------------------------------------------
-struct Phase3DView::Geometry {
-    struct Orbit {
-        std::vector<Vector3d> p;    // unit-cube coordinates (X = y, Y = x, Z = v)
-        std::vector<double> v;      // data v (sign decides the side of the v = 0 plane)
-        std::vector<Mode> mode;
-        std::vector<Vector3d> stickEntries;
-        Vector3d start = Vector3d::Zero();
-        bool hasStart = false;
-        bool launched = false;
-    };
-    std::array<AxisScale, 3> axis;  // y, x, v
-    std::vector<Orbit> orbits;
-    std::size_t samples = 0;
-    bool pid = true;
-    double planeZ = 0.0;                      // unit Z of v = 0
-    std::vector<Vector3d> band;               // S (PID) or E_PD (PD), in the v = 0 plane
-    std::vector<std::pair<Vector3d, Vector3d>> bandBorders;
-    Vector3d s1Centre, s2Centre;
-    bool hasS1 = false, hasS2 = false;
-    bool hasEquilibrium = false;              // E_PID segment
-    Vector3d eLo, eHi;
-    QString subtitle, warning;
-
-    // Scratch buffers of the paint routine, kept between paints so that a repaint allocates
-    // nothing proportional to the number of samples.
-    struct Scratch {
-        std::vector<QPointF> screen;
-        std::vector<double> depth;
-        std::vector<std::size_t> keep;
-        std::vector<std::uint8_t> coverage;
-    };
-    mutable Scratch scratch;
-
-    Vector3d toUnit(double y, double x, double v) const {
-        return Vector3d(axis[0].toUnit(y), axis[1].toUnit(x), axis[2].toUnit(v));
-    }
-};
 
 namespace {
 
-std::unique_ptr<Phase3DView::Geometry> buildGeometry(const Scene& scene) {
-    auto g = std::make_unique<Phase3DView::Geometry>();
-    const Parameters& p = scene.parameters;
-    g->pid = p.control == Control::PID;
-    const double ki = p.integralGain();
-
-    // Bounds: all orbits, launched starts, the origin and E_PID.
-    std::array<double, 3> mn{0.0, 0.0, 0.0}, mx{0.0, 0.0, 0.0};
-    auto include = [&](double y, double x, double v) {
-        const double c[3] = {y, x, v};
-        if (!std::isfinite(y) || !std::isfinite(x) || !std::isfinite(v)) return;
-        for (int k = 0; k < 3; ++k) mn[k] = std::min(mn[k], c[k]), mx[k] = std::max(mx[k], c[k]);
-    };
-    std::vector<const Trajectory*> trajectories{&scene.main};
-    for (const Trajectory& t : scene.launched) trajectories.push_back(&t);
-    for (const Trajectory* t : trajectories)
-        for (std::size_t i = 0; i < t->size(); ++i) include(t->y[i], t->x[i], t->v[i]);
-    for (const State& z : scene.launchedStarts) include(z[0], z[1], z[2]);
-    double yH = std::numeric_limits<double>::infinity();
-    if (g->pid && ki > 0.0) {
-        yH = p.Fs / ki;
-        include(-yH, 0.0, 0.0);
-        include(yH, 0.0, 0.0);
-    }
-    for (int k = 0; k < 3; ++k) g->axis[k] = makeScale(mn[k], mx[k]);
-    g->planeZ = g->axis[2].toUnit(0.0);
-
-    // Orbits.
-    for (std::size_t o = 0; o < trajectories.size(); ++o) {
-        const Trajectory& t = *trajectories[o];
-        Phase3DView::Geometry::Orbit orbit;
-        orbit.launched = o > 0;
-        orbit.p.reserve(t.size());
-        orbit.v.reserve(t.size());
-        orbit.mode.reserve(t.size());
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            if (!std::isfinite(t.y[i]) || !std::isfinite(t.x[i]) || !std::isfinite(t.v[i])) continue;
-            orbit.p.push_back(g->toUnit(t.y[i], t.x[i], t.v[i]));
-            orbit.v.push_back(t.v[i]);
-            orbit.mode.push_back(i < t.mode.size() ? t.mode[i] : Mode::SlipPositive);
-        }
-        for (const Event& e : t.events)
-            if (e.kind == EventKind::Stick && e.z.allFinite())
-                orbit.stickEntries.push_back(g->toUnit(e.z[0], e.z[1], e.z[2]));
-        if (!orbit.p.empty()) {
-            orbit.start = orbit.p.front();
-            orbit.hasStart = true;
-        } else if (o > 0 && o - 1 < scene.launchedStarts.size()) {
-            const State& z = scene.launchedStarts[o - 1];
-            orbit.start = g->toUnit(z[0], z[1], z[2]);
-            orbit.hasStart = z.allFinite();
-        }
-        g->samples += orbit.p.size();
-        g->orbits.push_back(std::move(orbit));
-    }
-
-    // The strip |K_i y + K_p x| <= F_s of the v = 0 plane (eq. 10; E_PD under PD), in data (y, x).
-    const AxisScale& ay = g->axis[0];
-    const AxisScale& ax = g->axis[1];
-    std::vector<Eigen::Vector2d> box{{ay.lo, ax.lo}, {ay.hi, ax.lo}, {ay.hi, ax.hi}, {ay.lo, ax.hi}};
-    const Eigen::Vector2d n(ki, p.Kp);
-    std::vector<Eigen::Vector2d> band = clipHalfPlane(clipHalfPlane(box, n, p.Fs), -n, p.Fs);
-    auto unit2 = [&](const Eigen::Vector2d& q) { return g->toUnit(q[0], q[1], 0.0); };
-    for (const auto& q : band) g->band.push_back(unit2(q));
-    const double tol = 1e-9 * std::max(1.0, p.Fs);
-    for (std::size_t i = 0; i < band.size() && band.size() > 2; ++i) {
-        const auto& a = band[i];
-        const auto& b = band[(i + 1) % band.size()];
-        const double fa = std::abs(n.dot(a)), fb = std::abs(n.dot(b));
-        if (std::abs(fa - p.Fs) < tol && std::abs(fb - p.Fs) < tol && n.dot(a) * n.dot(b) > 0)
-            g->bandBorders.emplace_back(unit2(a), unit2(b));
-    }
-    auto centreOf = [&](const std::vector<Eigen::Vector2d>& poly, Vector3d* c) {
-        if (poly.size() < 3) return false;
-        double area = 0.0;
-        Eigen::Vector2d m = Eigen::Vector2d::Zero();
-        for (std::size_t i = 0; i < poly.size(); ++i) {
-            const auto& a = poly[i];
-            const auto& b = poly[(i + 1) % poly.size()];
-            const double cr = a[0] * b[1] - b[0] * a[1];
-            area += cr;
-            m += (a + b) * cr;
-        }
-        // Normalised area (fraction of the box) must be visible to deserve a label.
-        const double boxArea = (ay.hi - ay.lo) * (ax.hi - ax.lo);
-        if (std::abs(area) * 0.5 < 0.01 * boxArea) return false;
-        m /= 3.0 * area;
-        *c = unit2(m);
-        return true;
-    };
-    if (g->pid) {
-        g->hasS1 = centreOf(clipHalfPlane(band, Eigen::Vector2d(0, -1), 0.0), &g->s1Centre);
-        g->hasS2 = centreOf(clipHalfPlane(band, Eigen::Vector2d(0, 1), 0.0), &g->s2Centre);
-        // Prefer the outer ends of the strip (near the largest |x| of the box), where orbits seldom
-        // pass, over the centroids, which lie where the stick segments run.
-        auto outer = [&](double xs, Vector3d* c) {
-            const double ys = -p.Kp / ki * xs;  // the strip's centre line, u = 0
-            if (ys < ay.lo + 0.05 * (ay.hi - ay.lo) || ys > ay.hi - 0.05 * (ay.hi - ay.lo)) return;
-            *c = unit2(Eigen::Vector2d(ys, xs));
-        };
-        if (g->hasS1 && ax.hi > 0) outer(ax.hi - 0.06 * (ax.hi - ax.lo), &g->s1Centre);
-        if (g->hasS2 && ax.lo < 0) outer(ax.lo + 0.06 * (ax.hi - ax.lo), &g->s2Centre);
-        if (std::isfinite(yH)) {
-            g->hasEquilibrium = true;
-            g->eLo = g->toUnit(std::max(-yH, ay.lo), 0.0, 0.0);
-            g->eHi = g->toUnit(std::min(yH, ay.hi), 0.0, 0.0);
-        }
-    } else {
-        g->hasS1 = centreOf(band, &g->s1Centre);  // one label, E_PD
-    }
-
-    // Subtitle: the model in one line; a warning when the run did not end normally.
-    QString sub = fromView(title(p.law));
-    sub += QStringLiteral(", b = %1 N\u00b7s/m").arg(p.b, 0, 'g', 4);
-    if (p.law == SlipLaw::Exponential) sub += QStringLiteral(", v\u2080 = %1 m/s").arg(p.v0, 0, 'g', 4);
-    sub += g->pid ? QStringLiteral(" \u00b7 PID") : QStringLiteral(" \u00b7 PD");
-    sub += QStringLiteral(" \u00b7 ") + fromView(title(p.formulation));
-    if (p.formulation == Formulation::KarnoppBand)
-        sub += QStringLiteral(" (\u03b1 = %1 m/s)").arg(p.alpha, 0, 'g', 3);
-    if (!scene.launched.empty()) sub += QStringLiteral(" \u00b7 %1 launched").arg(scene.launched.size());
-    g->subtitle = sub;
-    const StopReason r = scene.main.stopReason;
-    if (r == StopReason::Diverged || r == StopReason::EventLimit || r == StopReason::Cancelled)
-        g->warning = QString::fromStdString(describeStop(scene.main));
-    return g;
-}
 
 // The frame around the cube, as the 2-D views (PlotView) lay theirs out: the title centred on
 // top (a warning in red under it), the legend in compact rows centred at the bottom, above it the
@@ -457,6 +241,7 @@ std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
     }
     return e;
 }
+
 
 QString pdNote() { return QStringLiteral("PD: the phase space is the (x, v) plane; see phase-xv"); }
 
@@ -517,11 +302,12 @@ Layout computeLayout(const QRectF& rect, double u, const Fonts& f, const Phase3D
         area.setBottom(l.note.top() - 4 * u);
     }
 
-    // The cube wants a roughly square area, centred.
-    const double cubeW = std::min(area.width(), area.height() * 1.2);
+    // The whole area, less room for the tick labels and axis titles around the cube (the axis
+    // titles below it): the projection is fitted to it (fittedProjector), so the box fills a
+    // wide dock as well as a square one.
+    const double cubeW = std::min(area.width(), area.height() * 2.0);
     l.cube = QRectF(area.left() + (area.width() - cubeW) / 2, area.top(), cubeW, area.height());
-    // Room for tick labels and axis titles around the cube (the axis titles below it).
-    const double labelRoom = 3.2 * QFontMetricsF(f.tick, device).height();
+    const double labelRoom = 2.8 * QFontMetricsF(f.tick, device).height();
     l.cube = l.cube.adjusted(labelRoom, labelRoom * 0.6, -labelRoom, -1.25 * labelRoom);
     if (l.cube.width() < 10 || l.cube.height() < 10) l.cube = area;
     return l;
@@ -952,10 +738,6 @@ void drawLegend(QPainter* p, const Layout& layout, const std::vector<LegendEntry
     }
 }
 
-bool fail(QString* error, const QString& message) {
-    if (error) *error = message;
-    return false;
-}
 
 }  // namespace
 
@@ -979,7 +761,7 @@ Phase3DView::~Phase3DView() = default;
 
 void Phase3DView::setScene(const ScenePtr& scene) {
     scene_ = scene;
-    geometry_ = scene ? buildGeometry(*scene) : nullptr;
+    geometry_ = scene ? phase3d::buildGeometry(*scene) : nullptr;
     // The model line is the footer of a large view, and the tooltip always.
     const QString tip = geometry_ && !geometry_->subtitle.isEmpty()
                             ? geometry_->subtitle + QStringLiteral("\n") + navigationHelp()
@@ -1002,7 +784,7 @@ void Phase3DView::setCamera(const Camera3D& camera) {
     update();
 }
 
-void Phase3DView::render(QPainter* painter, const QRectF& rect, double dpi) const {
+void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const {
     QElapsedTimer timer;
     timer.start();
     if (!(dpi > 0)) dpi = look::referenceDpi;
@@ -1017,7 +799,7 @@ void Phase3DView::render(QPainter* painter, const QRectF& rect, double dpi) cons
     painter->setRenderHint(QPainter::TextAntialiasing, true);
 
     const Layout layout = computeLayout(rect, u, fonts, g, legendVisible_, painter->device());
-    const Projector pr(camera_, layout.cube, look::fitRadius);
+    const Projector pr = fittedProjector(camera_, layout.cube);
     Painter pt(painter, pr, g, fonts, u);
 
     pt.backPlanes();
@@ -1071,83 +853,6 @@ void Phase3DView::render(QPainter* painter, const QRectF& rect, double dpi) cons
     stats_.milliseconds = timer.nsecsElapsed() / 1e6;
 }
 
-QImage Phase3DView::renderImage(QSize sizePx) const {
-    if (sizePx.isEmpty()) return QImage();
-    QImage image(sizePx, QImage::Format_RGB32);
-    image.fill(look::background);
-    const int dpm = qRound(look::referenceDpi / 0.0254);
-    image.setDotsPerMeterX(dpm);
-    image.setDotsPerMeterY(dpm);
-    QPainter painter(&image);
-    render(&painter, QRectF(QPointF(0, 0), QSizeF(sizePx)), look::referenceDpi);
-    painter.end();
-    return image;
-}
-
-bool Phase3DView::exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const {
-    const QString suffix = QFileInfo(fileName).suffix().toLower();
-    if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") && suffix != QLatin1String("pdf"))
-        return fail(error, tr("cannot export to \"%1\": unknown format \"%2\" (use .png, .svg or .pdf)")
-                               .arg(fileName, suffix.isEmpty() ? tr("no suffix") : suffix));
-    if (sizePx.width() <= 0 || sizePx.height() <= 0 || sizePx.width() > 20000 || sizePx.height() > 20000)
-        return fail(error, tr("cannot export to \"%1\": size %2x%3 px is outside 1..20000")
-                               .arg(fileName).arg(sizePx.width()).arg(sizePx.height()));
-    const double res = dpi > 0 ? dpi : look::referenceDpi;
-
-    QSaveFile file(fileName);  // written to a temporary file, renamed on commit: never partial
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(error, tr("cannot write \"%1\": %2").arg(fileName, file.errorString()));
-    const QRectF target(QPointF(0, 0), QSizeF(sizePx));
-
-    if (suffix == QLatin1String("png")) {
-        QImage image(sizePx, QImage::Format_RGB32);
-        image.fill(look::background);
-        image.setDotsPerMeterX(qRound(res / 0.0254));
-        image.setDotsPerMeterY(qRound(res / 0.0254));
-        QPainter painter(&image);
-        render(&painter, target, res);
-        painter.end();
-        if (!image.save(&file, "PNG")) {
-            file.cancelWriting();
-            return fail(error, tr("cannot encode PNG \"%1\"").arg(fileName));
-        }
-    } else if (suffix == QLatin1String("svg")) {
-        QSvgGenerator svg;
-        svg.setOutputDevice(&file);
-        svg.setSize(sizePx);
-        svg.setViewBox(target);
-        svg.setResolution(qRound(res));
-        svg.setTitle(viewTitle());
-        svg.setDescription(tr("stick-slip explorer: %1").arg(viewName()));
-        QPainter painter;
-        if (!painter.begin(&svg)) {
-            file.cancelWriting();
-            return fail(error, tr("cannot start SVG output \"%1\"").arg(fileName));
-        }
-        render(&painter, target, res);
-        painter.end();
-    } else {
-        QPdfWriter pdf(&file);
-        pdf.setResolution(qRound(res));
-        pdf.setCreator(QStringLiteral("stick-slip explorer"));
-        pdf.setTitle(viewTitle());
-        const QSizeF mm(sizePx.width() * 25.4 / res, sizePx.height() * 25.4 / res);
-        pdf.setPageSize(QPageSize(mm, QPageSize::Millimeter, QString(), QPageSize::ExactMatch));
-        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-        QPainter painter;
-        if (!painter.begin(&pdf)) {
-            file.cancelWriting();
-            return fail(error, tr("cannot start PDF output \"%1\"").arg(fileName));
-        }
-        // The page is sizePx at `res` up to rounding of the page size: map sizePx onto it.
-        painter.scale(pdf.width() / double(sizePx.width()), pdf.height() / double(sizePx.height()));
-        render(&painter, target, res);
-        painter.end();
-    }
-    if (!file.commit())
-        return fail(error, tr("cannot write \"%1\": %2").arg(fileName, file.errorString()));
-    return true;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Interaction
@@ -1161,7 +866,7 @@ constexpr int kClickSlopPx = 4;
 
 void Phase3DView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
-    render(&painter, QRectF(rect()), logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi);
+    paint(&painter, QRectF(rect()), logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi);
 }
 
 void Phase3DView::mousePressEvent(QMouseEvent* event) {
@@ -1235,7 +940,7 @@ void Phase3DView::launchAt(const QPointF& devicePos) {
     const double dpi = logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi;
     const Fonts fonts(dpi);
     const Layout layout = computeLayout(QRectF(rect()), dpi / look::referenceDpi, fonts, geometry_.get(), legendVisible_, this);
-    const Projector pr(camera_, layout.cube, look::fitRadius);
+    const Projector pr = fittedProjector(camera_, layout.cube);
     Vector3d o, d;
     pr.ray(devicePos, &o, &d);
     const double z = geometry_->planeZ;

@@ -41,9 +41,10 @@ QwtPlotCurve* makeCurve(QwtPlot* plot, const QString& title, const QPen& pen, Qw
 
 TimeSeriesView::TimeSeriesView(QWidget* parent) : PlotView(parent) {
     setAxisTitles(QStringLiteral("t (s)"), QStringLiteral("x (m), v (m/s)"));
-    enableRightAxis(QStringLiteral("F (N): friction F<sub>d</sub>, control u"));
+    enableRightAxis(QStringLiteral("F (N): friction, u"));  // plain text: redrawn at every scene
 
-    addModeLegend(plot());
+    // No mode legend here: the ribbon along the bottom is coloured by mode, and the colours are
+    // the toolbar's colour key; the legend keeps to the curves, one row.
 
     QColor fill = style::modeColor(Mode::Stick);
     fill.setAlpha(40);
@@ -85,7 +86,7 @@ QString TimeSeriesView::plotDetails(const Scene&) const {
 
 void TimeSeriesView::updateItems(const Scene& scene) {
     const ScenePtr& keep = this->scene();
-    const Trajectory& t = scene.main;
+    const Trajectory& t = *scene.main;
     x_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::X));
     v_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::V));
     friction_->setData(new TrajectorySeries(keep, &t, Quantity::T, Quantity::Friction));
