@@ -281,7 +281,10 @@ public:
             const Eigen::Array3d sc = atol_ + rtol_ * y.array().abs().max(y1.array().abs());
             const double err = std::sqrt((e.array() / sc).square().mean());
             ++steps;
-            const bool tiny = h <= std::max(hMin_, 1e-14 * std::max(1.0, std::abs(t0_)));
+            // Too small to finish the run, unless the dynamics themselves ask for such steps (the
+            // exponential law's slope bound): then only rounding in t is too small.
+            const bool tiny =
+                h <= std::max(std::min(hMin_, 1e-3 * hMaxHere), 1e-14 * std::max(1.0, std::abs(t0_)));
             if (!std::isfinite(err) || !y1.allFinite() || !k7.allFinite()) {
                 // A stage left the domain where the law is finite: retry shorter, and give up
                 // with its own stop reason rather than accept a non-finite state.
@@ -468,6 +471,11 @@ public:
             running = integrateMode(t, z, mode);
         }
         if (lastSample_ < t && z.allFinite()) sample(t, z, mode);
+        flushSample();
+        // Stuck at v = 0 in the band with nothing that moves u (no integral term, or x = 0).
+        if (tr_.stopReason == StopReason::EndTime && mode == HMode::BandStuck && z[2] == 0.0 &&
+            (p_.integralGain() == 0.0 || z[1] == 0.0))
+            tr_.stopReason = StopReason::Settled;
         tr_.steps = prop_->steps;
         tr_.tStop = t;
         return std::move(tr_);
@@ -487,11 +495,24 @@ private:
 
     double sampleTime(long k) const { return std::min(o_.tEnd, k * o_.step); }
 
+    // Samples go out one behind: a mode that lasts no time (a switch at the instant it starts)
+    // replaces the sample at that instant, so no two samples share a time.
     void sample(double t, const State& z, HMode m) {
         if (!o_.recordSamples) return;
-        if (sink_) sink_(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
-        else tr_.append(t, z, sys_.friction(m, z), sys_.u(z), publicMode(m));
+        if (hasPending_ && pendingT_ != t) flushSample();
+        hasPending_ = true;
+        pendingT_ = t;
+        pendingZ_ = z;
+        pendingMode_ = m;
         lastSample_ = t;
+    }
+
+    void flushSample() {
+        if (!hasPending_) return;
+        hasPending_ = false;
+        const double f = sys_.friction(pendingMode_, pendingZ_), uz = sys_.u(pendingZ_);
+        if (sink_) sink_(pendingT_, pendingZ_, f, uz, publicMode(pendingMode_));
+        else tr_.append(pendingT_, pendingZ_, f, uz, publicMode(pendingMode_));
     }
 
     // Samples strictly before tUpper (or up to and including it when inclusive).
@@ -528,8 +549,9 @@ private:
             return true;
         }
         const double bound = o_.divergenceBound;
-        if (std::abs(z[0]) <= bound && std::abs(z[1]) <= bound && std::abs(z[2]) <= bound)
-            return false;
+        // Under PD y = ∫x dt is not part of the dynamics: it may grow without bound at rest.
+        const bool yOk = p_.integralGain() == 0.0 || std::abs(z[0]) <= bound;
+        if (yOk && std::abs(z[1]) <= bound && std::abs(z[2]) <= bound) return false;
         tr_.stopReason = StopReason::Diverged;
         return true;
     }
@@ -538,7 +560,11 @@ private:
     bool stick(double& t, State& z, HMode& mode) {
         z[2] = 0.0;
         const double uz = sys_.u(z);
-        if (std::abs(uz) > p_.Fs) {  // |u| beyond F_s at v = 0 (rounding at a reversal): it slips
+        // |u| beyond F_s at v = 0 (a reversal or start just past the border): it slips on at once
+        // if u keeps moving outwards (u' = -K_i x while stuck); if u is on its way back into the
+        // band the excursion ends within rounding, and the stick below accounts for it.
+        const double uRate = -p_.integralGain() * z[1];
+        if (std::abs(uz) > p_.Fs && !(uRate * uz < 0)) {
             mode = uz > 0 ? HMode::SlipPos : HMode::SlipNeg;
             dir_ = sign(uz);
             sample(t, z, mode);
@@ -575,7 +601,10 @@ private:
         enum class Arm { Off, Armed, Pending };
         std::array<Arm, 3> arm{};
         const State f = sys_.rhs(mode, z);
-        const double scale = 1e-13 * (1.0 + z.cwiseAbs().maxCoeff() + p_.Fs);
+        // (Under PD y is not part of the dynamics and may be large: it does not set the scale.)
+        const double zScale = p_.integralGain() != 0.0 ? z.cwiseAbs().maxCoeff()
+                                                       : std::max(std::abs(z[1]), std::abs(z[2]));
+        const double scale = 1e-13 * (1.0 + zScale + p_.Fs);
         const double rateScale = 1e-9 * (p_.Fs + std::abs(sys_.u(z)) + 1.0) / p_.m;
         for (int i = 0; i < n; ++i) {
             const Guard& gi = guards[i];
@@ -616,7 +645,19 @@ private:
             for (int i = 0; i < n; ++i) {
                 const Guard& gi = guards[i];
                 if (arm[i] == Arm::Pending) {
-                    if (gi.direction * gi(z1) > 0) { which = i; tHit = t0; break; }
+                    if (gi.direction * gi(z1) <= 0) continue;
+                    // Past after the first step: either the flow leaves through the guard at
+                    // once (fire at the start), or it first moved away and came back (find a
+                    // time on the pre-crossing side, nearest the step's middle, and locate the
+                    // crossing after it).
+                    double tPre = -1.0;
+                    for (int k = 1; k <= 52 && tPre < 0; ++k) {
+                        const double ts = t0 + (t1 - t0) * std::ldexp(1.0, -k);
+                        if (ts <= t0) break;
+                        if (gi.direction * gi(prop_->at(ts)) < 0) tPre = ts;
+                    }
+                    const double th = tPre < 0 ? t0 : locate(gi, mode, sys_, *prop_, tPre, t1);
+                    if (th < tHit) { tHit = th; which = i; }
                     continue;
                 }
                 if (arm[i] != Arm::Armed) continue;
@@ -760,6 +801,10 @@ private:
     long nextSample_ = 1;
     long switches_ = 0;
     int dir_ = 0;
+    bool hasPending_ = false;
+    double pendingT_ = 0.0;
+    State pendingZ_ = State::Zero();
+    HMode pendingMode_ = HMode::Stick;
 };
 
 }  // namespace

@@ -128,6 +128,8 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
     const double h = o.step;
     const long n = std::max<long>(1, static_cast<long>(std::ceil(o.tEnd / h - 1e-9)));
     const double bound = o.divergenceBound;
+    // Under PD y = ∫x dt is not part of the dynamics: it may grow without bound at rest.
+    const double yBound = p.integralGain() != 0.0 ? bound : std::numeric_limits<double>::infinity();
 
     Trajectory tr;
     tr.integrator = Integrator::RK4;
@@ -157,12 +159,13 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
         return true;
     };
 
+    double t = 0.0;
     for (long k = 1; k <= n; ++k) {
         if ((k & 4095) == 0 && cancel.cancelled()) {
             tr.stopReason = StopReason::Cancelled;
             break;
         }
-        const double t = k == n ? o.tEnd : k * h;
+        t = k == n ? o.tEnd : k * h;
         const double hk = t - (k - 1) * h;
         // Classical RK4 on (y, x, v): y' = x, x' = v, v' = (u - F_d)/m. The first stage is the
         // derivative at the previous sample, computed there for its friction, u and mode.
@@ -184,8 +187,9 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
         if (store) tr.append(t, State(y, x, v), f, u, next);
         if (stream) sink(t, State(y, x, v), f, u, next);
 
-        if (!(std::abs(y) <= bound && std::abs(x) <= bound && std::abs(v) <= bound)) {
-            tr.stopReason = StopReason::Diverged;
+        if (!(std::abs(y) <= yBound && std::abs(x) <= bound && std::abs(v) <= bound)) {
+            const bool finite = std::isfinite(y) && std::isfinite(x) && std::isfinite(v);
+            tr.stopReason = finite ? StopReason::Diverged : StopReason::NonFinite;
             break;
         }
         bool go = true;
@@ -207,6 +211,11 @@ Trajectory run(const Parameters& p, const Law& law, const State& z0, const Simul
         mode = next;
         if (!go) break;
     }
+    tr.tStop = t;
+    // Stuck at v = 0 with nothing that moves u (no integral term, or x = 0): stuck for good.
+    if (tr.stopReason == StopReason::EndTime && mode == Mode::Stick && v == 0.0 &&
+        (c.Ki == 0.0 || x == 0.0))
+        tr.stopReason = StopReason::Settled;
     return tr;
 }
 

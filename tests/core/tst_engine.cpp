@@ -27,6 +27,8 @@
 
 using namespace stickslip;
 
+Q_DECLARE_METATYPE(stickslip::State)
+
 namespace {
 
 // Randomized test sizes scale with STICKSLIP_TEST_SCALE (test_scale.h; 0.2 under the sanitizers).
@@ -722,6 +724,117 @@ private slots:
             }
         }
         qInfo("%d runs over %d parameter sets", runs, sets);
+    }
+
+    // Regressions found by review: a mode that starts on a guard with the flow moving away and
+    // coming back within the first step (it looped at one instant until the event limit).
+    void startOnAGuardMovingAwayThenBack_data() {
+        QTest::addColumn<int>("formulation");
+        QTest::addColumn<int>("law");
+        QTest::addColumn<double>("fk");
+        QTest::addColumn<double>("b");
+        QTest::addColumn<State>("z0");
+        QTest::addColumn<QString>("firstEvents");
+        QTest::addColumn<double>("tFirst");
+        // Ideal: v = 0 with u just beyond F_s but falling back into the band: a 2e-8 s slip, then
+        // a stick.
+        QTest::newRow("ideal stiction Fk=Fs") << int(Formulation::Ideal) << int(SlipLaw::Stiction)
+                                              << 4.0 << 0.0 << State(0.14000001, -1, 0)
+                                              << QString("stick") << 2e-8;
+        // Karnopp band, Coulomb b = 0 (F_slip(alpha) = F_s) on the edge with u just above F_s.
+        QTest::newRow("karnopp coulomb b=0 edge") << int(Formulation::KarnoppBand) << int(SlipLaw::Coulomb)
+                                                  << 2.0 << 0.0 << State(-0.14011, 1, 0.001)
+                                                  << QString("stick") << 2e-5;
+        // Karnopp band, stuck with u grazing F_s: it breaks free and re-sticks once.
+        QTest::newRow("karnopp u grazing Fs") << int(Formulation::KarnoppBand) << int(SlipLaw::Stiction)
+                                              << 2.0 << 0.0 << State(-0.04004497996010001, -5.02e-5, 5e-4)
+                                              << QString("breakfree stick") << 3.8e-4;
+    }
+    void startOnAGuardMovingAwayThenBack() {
+        QFETCH(int, formulation);
+        QFETCH(int, law);
+        QFETCH(double, fk);
+        QFETCH(double, b);
+        QFETCH(State, z0);
+        QFETCH(QString, firstEvents);
+        QFETCH(double, tFirst);
+        Parameters p;
+        p.formulation = Formulation(formulation);
+        p.law = SlipLaw(law);
+        p.Fk = fk;
+        p.b = b;
+        for (Integrator i : {Integrator::DormandPrince, Integrator::Exact}) {
+            SimulationOptions o;
+            o.integrator = i;
+            o.tEnd = 0.01;
+            o.step = 1e-4;
+            const Trajectory tr = simulate(p, z0, o);
+            const std::string what = std::string(name(i)) + " " + describe(p) + ": ";
+            QCOMPARE(tr.stopReason, StopReason::EndTime);
+            EXPECT_TRUE_MSG(kinds(tr).rfind(firstEvents.toStdString(), 0) == 0 && tr.events.size() <= 4,
+                            what + "events [" + kinds(tr) + "], expected [" + firstEvents.toStdString() + " ...]");
+            EXPECT_NEAR_MSG(what + "first event time", tr.events.front().t, tFirst, 0.1 * tFirst);
+            EXPECT_TRUE_MSG(tr.size() < 200, what + "samples " + std::to_string(tr.size()));
+            for (std::size_t k = 1; k < tr.size(); ++k)
+                EXPECT_TRUE_MSG(tr.t[k] > tr.t[k - 1], what + "sample times strictly increase at " +
+                                                           std::to_string(tr.t[k]));
+        }
+    }
+
+    // RK4 ends with the time it stopped at, even when it stores no samples.
+    void rk4StopTimeWithoutSamples() {
+        Parameters p;
+        p.Kd = 0;  // K_d K_p < m K_i: the linear loop is unstable
+        SimulationOptions o;
+        o.tEnd = 20;
+        o.recordSamples = false;
+        const Trajectory tr = simulate(p, State(0, 0.2, 0), o);
+        QCOMPARE(tr.stopReason, StopReason::Diverged);
+        o.integrator = Integrator::DormandPrince;
+        const Trajectory ref = simulate(p, State(0, 0.2, 0), o);
+        EXPECT_NEAR_MSG("RK4 stop time against Dormand-Prince", tr.tStop, ref.tStop, 2e-3);
+        EXPECT_TRUE_MSG(describeStop(tr).find("t = 0 s") == std::string::npos, describeStop(tr));
+    }
+
+    // Under PD, y is not part of the dynamics: a mass at rest in E_PD is settled, not diverged.
+    void pdAtRestIsSettled() {
+        for (Formulation f : {Formulation::KarnoppBand, Formulation::Ideal}) {
+            std::vector<Integrator> all{Integrator::DormandPrince, Integrator::Exact};
+            if (f == Formulation::KarnoppBand) all.push_back(Integrator::RK4);
+            for (Integrator i : all) {
+                Parameters p;
+                p.control = Control::PD;
+                p.formulation = f;
+                p.Kp = 0.01;
+                p.Kd = 0.01;
+                SimulationOptions o;
+                o.integrator = i;
+                o.step = 1.0;
+                o.tEnd = 3e6;  // y = 0.39 t passes the bound 1e6 at t = 2.6e6 s
+                const Trajectory tr = simulate(p, State(0, 0.39, 0), o);
+                EXPECT_TRUE_MSG(tr.stopReason == StopReason::Settled,
+                                std::string(name(f)) + " " + std::string(name(i)) + ": " + describeStop(tr));
+            }
+        }
+    }
+
+    // The underflow limit does not depend on t_end when the dynamics ask for small steps.
+    void underflowIndependentOfEndTime() {
+        Parameters p;
+        p.formulation = Formulation::Ideal;
+        p.law = SlipLaw::Exponential;
+        p.v0 = 1e-8;
+        SimulationOptions o;
+        o.integrator = Integrator::DormandPrince;
+        o.recordSamples = false;
+        o.tEnd = 1e4;
+        std::atomic<bool> stop{false};
+        // Stop after 5 s of motion: the question is only whether the first seconds fail.
+        const Trajectory tr = simulate(p, State(0, 0.2, 0), o, CancelToken(&stop), [&](const Event& e) {
+            if (e.t > 5.0) stop = true;
+            return true;
+        });
+        EXPECT_TRUE_MSG(tr.stopReason == StopReason::Cancelled, describeStop(tr));
     }
 };
 
