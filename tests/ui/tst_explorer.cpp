@@ -483,6 +483,29 @@ private slots:
         QCOMPARE(formatEigenvalue({-1.5, 2.0}), QStringLiteral("\u22121.5 + 2i"));
     }
 
+    // An RK4 step too large for the band is a warning beside the stop line; a step beyond RK4's
+    // stability limit is refused where it is typed, naming the largest usable step.
+    void stepWarningAndRefusalReachTheWindow() {
+        ExplorerModel m;
+        QVERIFY(m.setValue(QStringLiteral("alpha"), 1e-5));
+        AnalysisPanel panel;
+        panel.setScene(m.computeNow());
+        QVERIFY(!m.scene()->main->warnings.empty());
+        const QString text = panel.text();
+        QVERIFY2(text.contains(QStringLiteral("warning:")) &&
+                     text.contains(QStringLiteral("too large to resolve the Karnopp band")),
+                 qPrintable(text));
+        ParameterPanel params(&m);
+        QSignalSpy rejected(&m, &ExplorerModel::rejected);
+        QVERIFY(m.setValue(QStringLiteral("Kd"), 100.0));
+        QVERIFY(m.setValue(QStringLiteral("step"), 2e-2));  // fast mode -K_d/m = -100 /s: limit 2.8e-2 s
+        params.spinBox(QStringLiteral("m"))->setValue(0.1);  // the fast mode -K_d/m = -1000 /s
+        QCOMPARE(rejected.count(), 1);
+        QVERIFY2(rejected.first().at(1).toString().contains(QStringLiteral("largest usable step")),
+                 qPrintable(rejected.first().at(1).toString()));
+        QCOMPARE(m.parameters().m, 1.0);
+    }
+
     // K_i = 0 under PID: the map view and the analysis panel give the reason instead of waiting
     // for a map that never comes, and asking for the map again asks the worker for nothing.
     void integralGainZeroGivesTheReason() {

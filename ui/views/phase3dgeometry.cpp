@@ -179,7 +179,7 @@ std::unique_ptr<Geometry> buildGeometry(const Scene& scene) {
     if (!scene.launched.empty()) sub += QStringLiteral(" \u00b7 %1 launched").arg(scene.launched.size());
     g->subtitle = sub;
     const StopReason r = scene.main->stopReason;
-    if (r == StopReason::Diverged || r == StopReason::EventLimit || r == StopReason::Cancelled)
+    if (isFailure(r) || r == StopReason::Cancelled || !scene.main->warnings.empty())
         g->warning = QString::fromStdString(describeStop(*scene.main));
     return g;
 }

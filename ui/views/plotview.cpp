@@ -601,8 +601,9 @@ QString PlotView::num(double value, int digits) {
 QString PlotView::parameterSummary(const Scene& scene) {
     QString s = parameterSummaryHtml(scene.parameters, [](double v) { return num(v); });
     const Trajectory& t = *scene.main;
-    if (t.stopReason == StopReason::Diverged || t.stopReason == StopReason::EventLimit ||
-        t.stopReason == StopReason::Cancelled)
+    // A run that did not finish as the physics would, or carries a numerical caution, says so
+    // under every plot (the stop line carries the warnings).
+    if (isFailure(t.stopReason) || t.stopReason == StopReason::Cancelled || !t.warnings.empty())
         s += QStringLiteral("<br><span style=\"color:#B00000\">%1</span>")
                  .arg(QString::fromStdString(describeStop(t)).toHtmlEscaped());
     return s;
