@@ -145,7 +145,11 @@ StderrCapture startupStderr;
 
 void startupHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
     const QByteArray category(context.category ? context.category : "");
-    if (type == QtFatalMsg && message.contains(QLatin1String("platform plugin"))) {
+    // Installed only while QApplication is constructed: any fatal message there means the display
+    // cannot be used (the platform plugin failed, or an X server that accepted the connection
+    // dropped it), which is the one-line "no display" message and status 2, never an abort.
+    if (type == QtFatalMsg) {
+        (void)message;
         const QString written = QString::fromLocal8Bit(startupStderr.stop(false)).simplified();
         QString detail;
         for (const HeldMessage& m : heldMessages)
