@@ -26,7 +26,7 @@ readonly QWT_STAMP_NAME=.stickslip-qwt-stamp
 
 readonly APT_PACKAGES=(
     qt6-base-dev qt6-base-dev-tools qt6-svg-dev libqt6opengl6-dev
-    libeigen3-dev libbenchmark-dev
+    libeigen3-dev libbenchmark-dev libgif-dev
     cmake g++ make pkg-config
     xvfb xauth
 )

@@ -63,6 +63,7 @@ QStringList ExplorerModel::valueKeys() {
 ExplorerModel::ExplorerModel(QObject* parent) : QObject(parent) {
     qRegisterMetaType<stickslip::ui::ScenePtr>("stickslip::ui::ScenePtr");
     qRegisterMetaType<stickslip::State>("stickslip::State");
+    playback_ = new PlaybackClock(this);
     worker_ = new ComputeWorker(this);
     connect(worker_, &ComputeWorker::sceneReady, this, &ExplorerModel::onSceneReady,
             Qt::QueuedConnection);
@@ -372,6 +373,7 @@ ScenePtr ExplorerModel::computeNow() {
 void ExplorerModel::deliver(const ScenePtr& scene) {
     if (!scene) return;
     scene_ = scene;
+    if (scene_->main->size() > 0) playback_->setSpan(scene_->main->t.front(), scene_->main->t.back());
     const QString reason = QString::fromStdString(describeStop(*scene->main));
     if (reason != stopReason_) {
         stopReason_ = reason;

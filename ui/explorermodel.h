@@ -8,6 +8,7 @@
 #pragma once
 
 #include "ui/computeworker.h"
+#include "ui/playback.h"
 #include "ui/scene.h"
 
 #include "core/presets.h"
@@ -131,6 +132,9 @@ public:
 
     const ComputeWorker& worker() const { return *worker_; }
 
+    // The animation's one clock (ui/playback.h); its span follows the scene's main trajectory.
+    PlaybackClock* playback() const { return playback_; }
+
     // Undo and redo (ui/undo.h): the state as one value, and what the last accepted change was.
     enum class Change { Values, Preset, Session };
     ModelSnapshot snapshot() const;
@@ -180,6 +184,7 @@ private:
     int mapThreads_ = 1;
 
     ComputeWorker* worker_ = nullptr;
+    PlaybackClock* playback_ = nullptr;
     bool submitPosted_ = false;  // a merged request is on its way (see scheduleCompute)
     unsigned long requested_ = 0;         // generation of the newest request
     unsigned long completedGeneration_ = 0;

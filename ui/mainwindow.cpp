@@ -93,6 +93,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
     buildActions();
     buildToolBar();
     buildStatusBar();
+    buildPlayback();
     applyDefaultLayout();
     defaultState_ = saveState();
 
@@ -222,6 +223,7 @@ void MainWindow::pushScene(View* v, bool force) {
     }
     shown.scene = scene;
     shown.complete = complete;
+    v->setPlayhead(model_->playback()->time());
     v->setScene(scene);
 }
 

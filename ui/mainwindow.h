@@ -12,6 +12,7 @@
 // launch requests to the model. Views hidden behind others get the newest scene when shown.
 #pragma once
 
+#include "ui/animation.h"
 #include "ui/scene.h"
 
 #include <QHash>
@@ -33,6 +34,7 @@ class ExplorerModel;
 class ExplorerSettings;
 class UndoController;
 class ParameterPanel;
+class PlaybackBar;
 class View;
 
 class MainWindow : public QMainWindow {
@@ -92,6 +94,13 @@ public:
     ExplorerSettings* settings() const { return settings_; }
     QMenu* recentSessionsMenu() const { return recentMenu_; }
 
+    // The animation's transport (ui/playbackbar.h), bound to the model's clock.
+    PlaybackBar* playbackBar() const { return playbackBar_; }
+    // File ▸ Export animation without its dialogs: `viewSpec` as --view ("mechanism+phase-xv"),
+    // drawn by fresh views of the model's scene (the docked ones are not disturbed).
+    bool exportAnimationTo(const QString& viewSpec, const QString& target, const AnimationSettings& settings,
+                           QString* error, const AnimationProgress& progress = {}, bool* cancelled = nullptr);
+
     // Number of scenes pushed to views (benchmark, tests).
     unsigned long scenesShown() const { return scenesShown_; }
 
@@ -109,6 +118,8 @@ private:
     void buildActions();
     void buildToolBar();
     void buildStatusBar();
+    void buildPlayback();  // the transport bar, the clock to the views, File ▸ Export animation
+    void exportAnimationInteractive();
     void applyDefaultLayout();
     void applyDefaultSizes();
     void showScene(const ScenePtr& scene);
@@ -163,6 +174,7 @@ private:
     UndoController* undo_ = nullptr;
     ExplorerSettings* settings_ = nullptr;
     QMenu* recentMenu_ = nullptr;
+    PlaybackBar* playbackBar_ = nullptr;
 };
 
 }  // namespace stickslip::ui

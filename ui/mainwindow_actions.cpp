@@ -185,6 +185,11 @@ void MainWindow::buildActions() {
     file->addAction(save);
     file->addSeparator();
     file->addAction(exportAct);
+    QAction* exportAnimation = make(QStringLiteral("action_exportAnimation"), tr("Export &animation…"),
+                                    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), QIcon(),
+                                    tr("The current view (or the mechanism beside it) as an animated GIF or PNG frames"));
+    connect(exportAnimation, &QAction::triggered, this, &MainWindow::exportAnimationInteractive);
+    file->addAction(exportAnimation);
     file->addAction(copy);
     file->addSeparator();
     file->addAction(quit);

@@ -90,6 +90,7 @@ void MainWindow::buildDocks() {
                     auto it = dockVisible_.find(view.data());
                     if (it == dockVisible_.end()) return;
                     *it = visible;
+                    if (visible) view->setPlayhead(model_->playback()->time());
                     if (visible) pushScene(view);
                     updateMapWanted();
                 });

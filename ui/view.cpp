@@ -5,6 +5,8 @@
 
 #include "ui/views/frictionlawview.h"
 #include "ui/views/iterationmapview.h"
+#include "ui/views/loopview.h"
+#include "ui/views/mechanismview.h"
 #include "ui/views/phase3dview.h"
 #include "ui/views/phasexvview.h"
 #include "ui/views/phaseyvview.h"
@@ -18,12 +20,19 @@ bool View::exportTo(const QString& fileName, QSize sizePx, int dpi, QString* err
     return exportView(*this, fileName, sizePx, dpi, error);
 }
 
+void View::setPlayhead(double t) {
+    if (t == playhead_ || (t != t && playhead_ != playhead_)) return;
+    playhead_ = t;
+    playheadChanged();
+}
+
 QImage View::renderImage(QSize sizePx) const { return renderViewImage(*this, sizePx); }
 
 QStringList viewNames() {
     return {QStringLiteral("phase-xv"), QStringLiteral("sticking-plane"), QStringLiteral("phase-yv"),
             QStringLiteral("phase-3d"), QStringLiteral("time"), QStringLiteral("friction-law"),
-            QStringLiteral("iteration-map")};
+            QStringLiteral("iteration-map"),
+            QStringLiteral("mechanism"), QStringLiteral("loop")};
 }
 
 View* createView(const QString& name, QWidget* parent) {
@@ -34,6 +43,8 @@ View* createView(const QString& name, QWidget* parent) {
     if (name == QLatin1String("time")) return new TimeSeriesView(parent);
     if (name == QLatin1String("friction-law")) return new FrictionLawView(parent);
     if (name == QLatin1String("iteration-map")) return new IterationMapView(parent);
+    if (name == QLatin1String("mechanism")) return new MechanismView(parent);
+    if (name == QLatin1String("loop")) return new LoopView(parent);
     return nullptr;
 }
 

@@ -11,6 +11,8 @@
 #include <QStringList>
 #include <QWidget>
 
+#include <limits>
+
 class QPainter;
 
 namespace stickslip::ui {
@@ -28,6 +30,13 @@ public:
     virtual bool needsMap() const { return false; }
     virtual void resetZoom() = 0;
 
+    // The playback time (s) at which the view draws its marker on the orbit (ui/playback.h: the
+    // model's clock sets it on every view at once); NaN, the default, draws none. The marker is
+    // read from the scene's main trajectory at t (core/playback.h), never computed.
+    void setPlayhead(double t);
+    double playhead() const { return playhead_; }
+    bool hasPlayhead() const { return playhead_ == playhead_; }
+
     // The one paint entry of every view: draws the whole view (title, plot, legend, notes) into
     // `target` of the painter's device, with text and line widths sized for `dpi` (96: as on
     // screen). Export to files, the clipboard and the headless command line all call it through
@@ -38,9 +47,16 @@ public:
     bool exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const;
     QImage renderImage(QSize sizePx) const;
 
+protected:
+    // The playhead moved: redraw what depends on it (default: update()).
+    virtual void playheadChanged() { update(); }
+
 signals:
     // A click in a phase plane asks for a trajectory from this state.
     void launchRequested(const stickslip::State& z0);
+
+private:
+    double playhead_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // All view names in display order.

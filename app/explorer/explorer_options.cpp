@@ -3,6 +3,7 @@
 #include "model_options.h"
 #include "usage_error.h"
 
+#include "ui/animation.h"
 #include "ui/export.h"
 #include "ui/view.h"
 
@@ -10,6 +11,8 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
+
+#include <cmath>
 
 namespace stickslip::explorer {
 
@@ -20,6 +23,75 @@ QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size()
 struct Fail {
     QString message;
 };
+
+// --size WxH and --dpi N, for both exports.
+void parseSizeAndDpi(const QCommandLineParser& parser, const QCommandLineOption& sizeOpt,
+                     const QCommandLineOption& dpiOpt, ExplorerOptions& r) {
+    if (parser.isSet(sizeOpt)) {
+        static const QRegularExpression re(QStringLiteral("^([0-9]{1,5})x([0-9]{1,5})$"));
+        const QRegularExpressionMatch m = re.match(parser.value(sizeOpt));
+        const int w = m.hasMatch() ? m.captured(1).toInt() : 0;
+        const int h = m.hasMatch() ? m.captured(2).toInt() : 0;
+        if (!m.hasMatch() || w < 16 || h < 16 || w > 16000 || h > 16000 || double(w) * h > 1e8)
+            throw Fail{QStringLiteral("--size expects WxH in pixels, each 16..16000 (e.g. 1600x1000), got '%1'")
+                           .arg(parser.value(sizeOpt))};
+        r.size = QSize(w, h);
+    }
+    if (parser.isSet(dpiOpt)) {
+        bool ok = false;
+        const int dpi = parser.value(dpiOpt).toInt(&ok);
+        if (!ok || dpi < 24 || dpi > 2400)
+            throw Fail{QStringLiteral("--dpi expects a whole number from 24 to 2400, got '%1'")
+                           .arg(parser.value(dpiOpt))};
+        r.dpi = dpi;
+    }
+}
+
+double finiteNumber(const QCommandLineParser& parser, const QCommandLineOption& o, const QString& expected) {
+    bool ok = false;
+    const double value = parser.value(o).toDouble(&ok);
+    if (!ok || !std::isfinite(value))
+        throw Fail{QStringLiteral("--%1 expects %2, got '%3'").arg(o.names().first(), expected, parser.value(o))};
+    return value;
+}
+
+ExplorerOptions parseAnimation(const QCommandLineParser& parser, const QCommandLineOption& animationOpt,
+                               const QCommandLineOption& viewOpt, const QCommandLineOption& sizeOpt,
+                               const QCommandLineOption& dpiOpt, const QCommandLineOption& fpsOpt,
+                               const QCommandLineOption& speedOpt, const QCommandLineOption& durationOpt,
+                               ExplorerOptions r) {
+    r.mode = ExplorerOptions::Mode::ExportAnimation;
+    r.exportFile = parser.value(animationOpt);
+    QString problem;
+    if (!ui::checkAnimationTarget(r.exportFile, &problem)) throw Fail{QStringLiteral("--export-animation: ") + problem};
+    if (!parser.isSet(viewOpt))
+        throw Fail{QStringLiteral("--export-animation needs --view NAME (one of %1, or two joined by +)")
+                       .arg(ui::viewNames().join(QStringLiteral(", ")))};
+    r.view = parser.value(viewOpt);
+    r.animationViews = ui::animationViewNames(r.view, &problem);
+    if (r.animationViews.isEmpty()) throw Fail{problem};
+    ui::AnimationSettings s;
+    r.size = s.size;
+    parseSizeAndDpi(parser, sizeOpt, dpiOpt, r);
+    if (parser.isSet(fpsOpt)) {
+        bool ok = false;
+        r.fps = parser.value(fpsOpt).toInt(&ok);
+        if (!ok || r.fps <= 0 || r.fps > ui::AnimationSettings::maxFps)
+            throw Fail{QStringLiteral("--fps expects a whole number from 1 to %1, got '%2'")
+                           .arg(ui::AnimationSettings::maxFps)
+                           .arg(parser.value(fpsOpt))};
+    }
+    if (parser.isSet(speedOpt)) r.speed = finiteNumber(parser, speedOpt, QStringLiteral("a number from 0.1 to 10"));
+    if (parser.isSet(durationOpt))
+        r.duration = finiteNumber(parser, durationOpt, QStringLiteral("a positive number of seconds"));
+    s.fps = r.fps;
+    s.speed = r.speed;
+    s.duration = r.duration;
+    s.size = r.size;
+    s.dpi = r.dpi;
+    if (const QString bad = ui::checkAnimationSettings(s); !bad.isEmpty()) throw Fail{bad};
+    return r;
+}
 
 }  // namespace
 
@@ -43,7 +115,24 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
     const auto exportOpt = valueOption(QStringLiteral("export"),
                                        QStringLiteral("Render one view headless to FILE (.png, .svg, .pdf) and exit."),
                                        QStringLiteral("FILE"));
-    const auto viewOpt = valueOption(QStringLiteral("view"), QStringLiteral("The view to export (see --list-views)."),
+    const auto animationOpt = valueOption(
+        QStringLiteral("export-animation"),
+        QStringLiteral("Render an animation headless: an animated GIF (FILE.gif) or numbered PNG frames "
+                       "(a FOLDER, created), and exit."),
+        QStringLiteral("FILE"));
+    const auto fpsOpt = valueOption(QStringLiteral("fps"),
+                                    QStringLiteral("Animation frames per second, 1 to 50 (default 15)."),
+                                    QStringLiteral("N"));
+    const auto speedOpt = valueOption(QStringLiteral("speed"),
+                                      QStringLiteral("Animation speed, 0.1 to 10 times real time (default 1)."),
+                                      QStringLiteral("S"));
+    const auto durationOpt = valueOption(
+        QStringLiteral("duration"),
+        QStringLiteral("Animation length in seconds (default: the whole run at that speed, at most 30 s)."),
+        QStringLiteral("T"));
+    const auto viewOpt = valueOption(QStringLiteral("view"),
+                                     QStringLiteral("The view to export (see --list-views); for an animation also "
+                                                    "two or three joined by +, e.g. mechanism+phase-xv."),
                                      QStringLiteral("NAME"));
     const auto sizeOpt = valueOption(QStringLiteral("size"), QStringLiteral("Export size in pixels (default 1600x1000)."),
                                      QStringLiteral("WxH"));
@@ -105,9 +194,10 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
             if (parser.optionNames().count(name) > 1)
                 throw Fail{QStringLiteral("--%1 given more than once").arg(name)};
 
-        const int modes = int(parser.isSet(exportOpt)) + int(parser.isSet(listPresets)) +
-                          int(parser.isSet(listViews));
-        if (modes > 1) throw Fail{QStringLiteral("--export, --list-presets and --list-views exclude each other")};
+        const int modes = int(parser.isSet(exportOpt)) + int(parser.isSet(animationOpt)) +
+                          int(parser.isSet(listPresets)) + int(parser.isSet(listViews));
+        if (modes > 1)
+            throw Fail{QStringLiteral("--export, --export-animation, --list-presets and --list-views exclude each other")};
         r.platformGiven = parser.isSet(platformOpt);
         if (r.platformGiven) r.platform = parser.value(platformOpt);
         if (parser.isSet(displayOpt)) r.display = parser.value(displayOpt);
@@ -143,13 +233,19 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         if (parser.isSet(screenshotOpt)) r.screenshot = parser.value(screenshotOpt);
         r.presentation = parser.isSet(presentationOpt);
 
-        const bool exporting = parser.isSet(exportOpt);
+        const bool animating = parser.isSet(animationOpt);
+        const bool exporting = parser.isSet(exportOpt) || animating;
         if (exporting && r.presentation)
             throw Fail{QStringLiteral("--presentation only applies to the window, not with --export")};
         for (const auto* o : {&viewOpt, &sizeOpt, &dpiOpt})
             if (!exporting && parser.isSet(*o))
                 throw Fail{QStringLiteral("--%1 only applies with --export").arg(o->names().first())};
+        for (const auto* o : {&fpsOpt, &speedOpt, &durationOpt})
+            if (!animating && parser.isSet(*o))
+                throw Fail{QStringLiteral("--%1 only applies with --export-animation").arg(o->names().first())};
         if (!exporting) return r;
+        if (animating) return parseAnimation(parser, animationOpt, viewOpt, sizeOpt, dpiOpt, fpsOpt, speedOpt,
+                                             durationOpt, std::move(r));
 
         r.mode = ExplorerOptions::Mode::Export;
         r.exportFile = parser.value(exportOpt);
@@ -171,24 +267,7 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
             throw Fail{QStringLiteral("unknown --view '%1' (expected one of %2)")
                            .arg(r.view, ui::viewNames().join(QStringLiteral(", ")))};
 
-        if (parser.isSet(sizeOpt)) {
-            static const QRegularExpression re(QStringLiteral("^([0-9]{1,5})x([0-9]{1,5})$"));
-            const QRegularExpressionMatch m = re.match(parser.value(sizeOpt));
-            const int w = m.hasMatch() ? m.captured(1).toInt() : 0;
-            const int h = m.hasMatch() ? m.captured(2).toInt() : 0;
-            if (!m.hasMatch() || w < 16 || h < 16 || w > 16000 || h > 16000 || double(w) * h > 1e8)
-                throw Fail{QStringLiteral("--size expects WxH in pixels, each 16..16000 (e.g. 1600x1000), got '%1'")
-                               .arg(parser.value(sizeOpt))};
-            r.size = QSize(w, h);
-        }
-        if (parser.isSet(dpiOpt)) {
-            bool ok = false;
-            const int dpi = parser.value(dpiOpt).toInt(&ok);
-            if (!ok || dpi < 24 || dpi > 2400)
-                throw Fail{QStringLiteral("--dpi expects a whole number from 24 to 2400, got '%1'")
-                               .arg(parser.value(dpiOpt))};
-            r.dpi = dpi;
-        }
+        parseSizeAndDpi(parser, sizeOpt, dpiOpt, r);
         return r;
     } catch (const Fail& f) {
         if (error) *error = f.message;

@@ -6,6 +6,9 @@
 //   stickslip-explorer [--preset NAME] [--presentation] [model options]     the window
 //   stickslip-explorer --export FILE --view NAME [--preset NAME] [--size WxH] [--dpi N]
 //                      [model options]                                      one view, headless
+//   stickslip-explorer --export-animation FILE.gif|FOLDER --view NAME[+NAME] [--fps N] [--speed S]
+//                      [--duration T] [--size WxH] [--dpi N] [model options]
+//                                                                           an animation, headless
 //   stickslip-explorer --list-presets | --list-views
 //
 // Model options, exactly as the stickslip command line: --model coulomb|stiction|exponential
@@ -21,12 +24,13 @@
 #include <QString>
 #include <QStringList>
 
+#include <limits>
 #include <optional>
 
 namespace stickslip::explorer {
 
 struct ExplorerOptions {
-    enum class Mode { Window, Export, ListPresets, ListViews, Help, Version };
+    enum class Mode { Window, Export, ExportAnimation, ListPresets, ListViews, Help, Version };
     Mode mode = Mode::Window;
 
     QString preset;  // empty: Table 2 ("table2")
@@ -38,6 +42,13 @@ struct ExplorerOptions {
     QString view;
     QSize size = QSize(1600, 1000);
     int dpi = 96;
+
+    // --export-animation (ui/animation.h): the views of --view joined by '+', frames per second,
+    // run seconds per animation second, the animation's length (NaN: the rest of the run).
+    QStringList animationViews;
+    int fps = 15;
+    double speed = 1.0;
+    double duration = std::numeric_limits<double>::quiet_NaN();
 
     bool presentation = false;   // --presentation: open in the presentation layout
     QString screenshot;          // hidden: grab the window after the first scene, then quit

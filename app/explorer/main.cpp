@@ -5,6 +5,7 @@
 #include "display_check.h"
 #include "explorer_options.h"
 
+#include "ui/animation.h"
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/export.h"
@@ -20,6 +21,7 @@
 #include <QImage>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #if defined(__unix__)
@@ -168,16 +170,14 @@ void startupHandler(QtMsgType type, const QMessageLogContext& context, const QSt
     previousHandler(type, context, message);
 }
 
-int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
+// The scene of the model options, computed in this thread; nullptr after a failure (reported).
+stickslip::ui::ScenePtr headlessScene(const stickslip::explorer::ExplorerOptions& o, bool wantMap, int* status) {
     using namespace stickslip;
-    std::unique_ptr<ui::View> view(ui::createView(o.view));
-    if (!view) return fail(QStringLiteral("unknown --view '%1'").arg(o.view));
-
     ui::ComputeRequest request;
     request.parameters = o.parameters;
     request.simulation = o.simulation;
     request.initialState = o.initialState;
-    request.wantMap = view->needsMap();
+    request.wantMap = wantMap;
     request.mapThreads = 2;  // nothing else runs: use the cores
     if (const Preset* p = findPreset(o.preset.toStdString()); p && !p->paperCase.empty())
         if (const PaperCase* c = findPaperCase(p->paperCase);
@@ -189,15 +189,57 @@ int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
     try {
         scene = ui::computeScene(request);
     } catch (const std::exception& e) {
-        return fail(QStringLiteral("computation failed: %1").arg(QString::fromUtf8(e.what())), 1);
+        *status = fail(QStringLiteral("computation failed: %1").arg(QString::fromUtf8(e.what())), 1);
+        return nullptr;
     }
-    if (!scene) return fail(QStringLiteral("computation was cancelled"), 1);
+    if (!scene) *status = fail(QStringLiteral("computation was cancelled"), 1);
+    return scene;
+}
+
+int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
+    using namespace stickslip;
+    std::unique_ptr<ui::View> view(ui::createView(o.view));
+    if (!view) return fail(QStringLiteral("unknown --view '%1'").arg(o.view));
+    int status = 0;
+    const ui::ScenePtr scene = headlessScene(o, view->needsMap(), &status);
+    if (!scene) return status;
 
     view->resize(o.size);
     view->setScene(scene);
     QString error;
     if (!ui::exportView(*view, o.exportFile, o.size, o.dpi, &error))
         return fail(error.isEmpty() ? QStringLiteral("export to %1 failed").arg(o.exportFile) : error, 1);
+    return 0;
+}
+
+int exportAnimationHeadless(const stickslip::explorer::ExplorerOptions& o) {
+    using namespace stickslip;
+    std::vector<std::unique_ptr<ui::View>> owned;
+    std::vector<ui::View*> views;
+    bool wantMap = false;
+    for (const QString& name : o.animationViews) {
+        owned.emplace_back(ui::createView(name));
+        if (!owned.back()) return fail(QStringLiteral("unknown --view '%1'").arg(name));
+        views.push_back(owned.back().get());
+        wantMap = wantMap || owned.back()->needsMap();
+    }
+    int status = 0;
+    const ui::ScenePtr scene = headlessScene(o, wantMap, &status);
+    if (!scene) return status;
+    const QSize cell(std::max(16, o.size.width() / int(views.size())), o.size.height());
+    for (ui::View* v : views) {
+        v->resize(cell);
+        v->setScene(scene);
+    }
+    ui::AnimationSettings settings;
+    settings.fps = o.fps;
+    settings.speed = o.speed;
+    settings.duration = o.duration;
+    settings.size = o.size;
+    settings.dpi = o.dpi;
+    QString error;
+    if (!ui::exportAnimation(views, *scene, settings, o.exportFile, &error))
+        return fail(error.isEmpty() ? QStringLiteral("animation export to %1 failed").arg(o.exportFile) : error, 1);
     return 0;
 }
 
@@ -233,7 +275,7 @@ int main(int argc, char** argv) {
         break;
     }
 
-    const bool headless = o.mode == Mode::Export || o.mode == Mode::ListViews;
+    const bool headless = o.mode == Mode::Export || o.mode == Mode::ExportAnimation || o.mode == Mode::ListViews;
     if (headless) {
         // Before QApplication exists: no display is needed, whatever the environment says.
         qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -258,6 +300,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (o.mode == Mode::Export) return exportHeadless(o);
+    if (o.mode == Mode::ExportAnimation) return exportAnimationHeadless(o);
 
     // The window. Projector-sized text for the panels (the plots size their own fonts).
     QFont font = QApplication::font();

@@ -3,6 +3,8 @@
 #include "ui/style.h"
 #include "ui/views/plotitems.h"
 
+#include "core/playback.h"
+
 
 #include <qwt_interval_symbol.h>
 #include <qwt_plot.h>
@@ -179,6 +181,31 @@ void IterationMapView::showMapItems(bool on) {
              residualBand_, fit_, paperFit_, points_, cobweb_, cobwebStart_, fitFixedBar_,
              fitFixed_, stable_, unstable_, fixedLabel_})
         setItemShown(item, on);
+}
+
+void IterationMapView::updatePlayhead(const Scene& scene) {
+    if (!currentStick_) {
+        currentStickLine_ = new QwtPlotMarker(QStringLiteral("current stick"));
+        currentStickLine_->setLineStyle(QwtPlotMarker::VLine);
+        currentStickLine_->setLinePen(QPen(style::stickMarker(), 1.5, Qt::DashLine));
+        currentStickLine_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+        currentStickLine_->setLabelOrientation(Qt::Horizontal);
+        currentStickLine_->setZ(58);
+        currentStickLine_->attach(plot());
+        currentStick_ = addPlayheadMarker(plot());
+    }
+    const std::optional<CurrentStick> c =
+        hasPlayhead() && scene.mapShown() ? currentStick(*scene.main, playhead()) : std::nullopt;
+    currentStick_->setVisible(bool(c));
+    currentStickLine_->setVisible(bool(c));
+    if (!c) return;
+    placePlayheadMarker(currentStick_, QPointF(c->x, c->next.value_or(c->x)), Mode::Stick);
+    currentStickLine_->setXValue(c->x);
+    QwtText label(c->next ? QStringLiteral("now: x_i = %1 m → x_i+1 = %2 m").arg(num(c->x), num(*c->next))
+                          : QStringLiteral("now: stuck at x_i = %1 m").arg(num(c->x)));
+    label.setColor(style::legibleOn(Qt::white, style::stickMarker()));
+    label.setBackgroundBrush(QColor(255, 255, 255, 210));
+    currentStickLine_->setLabel(label);
 }
 
 void IterationMapView::updateItems(const Scene& scene) {

@@ -38,6 +38,10 @@ protected:
     QRectF dataBounds() const override;
     QString plotTitle(const Scene& scene) const override;
     QString plotDetails(const Scene& scene) const override;
+    // The current stick of the main run at the playhead (core/playback.h currentStick): its
+    // point (x_i, x_{i+1}) ringed, or (x_i, x_i) on the diagonal until the next stick, and a line
+    // at x_i.
+    void updatePlayhead(const Scene& scene) override;
 
 private:
     void showMapItems(bool on);
@@ -55,6 +59,8 @@ private:
     QwtPlotCurve* unstable_ = nullptr;
     QwtPlotMarker* fixedLabel_ = nullptr;
     QwtPlotItem* veil_ = nullptr;
+    QwtPlotMarker* currentStick_ = nullptr;
+    QwtPlotMarker* currentStickLine_ = nullptr;
     QRectF bounds_;
     std::vector<QPointF> avoid_;   // data the numbers box must not cover
     bool cobwebOnPoints_ = true;

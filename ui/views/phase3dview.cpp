@@ -2,6 +2,7 @@
 
 #include "ui/views/phase3dgeometry.h"
 
+#include "core/playback.h"
 #include "core/parameters.h"
 #include "core/trajectory.h"
 #include "ui/style.h"
@@ -815,6 +816,14 @@ void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const
     pt.markers();
     pt.planeLabels();
     pt.axes();
+    // The playhead: the main run's state at t, ringed in its mode's colour.
+    if (g && scene_ && hasPlayhead())
+        if (const std::optional<PlaybackSample> s = sampleAt(*scene_->main, playhead())) {
+            const Vector3d q(g->axis[0].toUnit(s->z[0]), g->axis[1].toUnit(s->z[1]), g->axis[2].toUnit(s->z[2]));
+            painter->setPen(QPen(Qt::black, 2.5 * u));
+            painter->setBrush(style::modeColor(s->mode));
+            painter->drawEllipse(pt.at(q), 9.0 * u, 9.0 * u);
+        }
 
     // Title (and warning), footer, legend, notes: placed as in the 2-D plots.
     painter->setPen(look::text);

@@ -2,8 +2,11 @@
 
 #include "ui/style.h"
 
+#include "core/playback.h"
+
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
 #include <qwt_scale_map.h>
 #include <qwt_symbol.h>
 
@@ -33,6 +36,8 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
     launchedStarts_->setStyle(QwtPlotCurve::NoCurve);
     launchedStarts_->setSymbol(
         makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), Qt::black, 10, 1.5));
+
+    playhead_ = addPlayheadMarker(plot());
 
     setTrackerFormat([this](QPointF p) {
         return QStringLiteral("%1 = %2 %3, %4 = %5 %6<br><i>click to launch</i>")
@@ -146,6 +151,15 @@ void PhasePlaneView::updateItems(const Scene& scene) {
     setItemShown(stickEntries_, !sticks.empty());
 
     updateDecorations(scene);
+}
+
+void PhasePlaneView::updatePlayhead(const Scene& scene) {
+    const std::optional<PlaybackSample> s = hasPlayhead() ? sampleAt(*scene.main, playhead()) : std::nullopt;
+    if (!s) {
+        playhead_->setVisible(false);
+        return;
+    }
+    placePlayheadMarker(playhead_, project(s->z), s->mode);
 }
 
 QRectF PhasePlaneView::dataBounds() const {

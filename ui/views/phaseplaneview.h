@@ -13,6 +13,7 @@
 #include <vector>
 
 class QwtPlotCurve;
+class QwtPlotMarker;
 
 namespace stickslip::ui {
 
@@ -39,6 +40,8 @@ protected:
     virtual void updateDecorations(const Scene& scene) = 0;
     // Size of the stick-entry markers in pixels (0 hides them).
     virtual int stickMarkerSize() const { return 7; }
+    // The marker at the main trajectory's state at the playhead.
+    void updatePlayhead(const Scene& scene) override;
 
     QPointF project(const State& z) const;
     // Whether a box (canvas coordinates) covers none of the trajectories' samples (a test for
@@ -52,6 +55,7 @@ private:
     QwtPlotCurve* mainStart_ = nullptr;
     QwtPlotCurve* launchedStarts_ = nullptr;
     QwtPlotCurve* stickEntries_ = nullptr;
+    QwtPlotMarker* playhead_ = nullptr;
 };
 
 }  // namespace stickslip::ui

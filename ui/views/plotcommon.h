@@ -26,6 +26,8 @@
 class QwtPlot;
 class QPolygonF;
 
+class QwtPlotMarker;
+
 namespace stickslip::ui {
 
 // The quantities a Trajectory stores per sample.
@@ -63,6 +65,13 @@ QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const QPen& pen, dou
 QwtSymbol* makeSymbol(QwtSymbol::Style style, const QColor& fill, const QColor& outline,
                       int sizePx, double outlineWidth = 1.5);
 void setPoints(QwtPlotCurve* curve, const std::vector<QPointF>& points);
+// The playback marker of the 2-D views: a large ring in the mode's colour with a black outline,
+// drawn above every curve; hidden until placed.
+QwtPlotMarker* addPlayheadMarker(QwtPlot* plot);
+// Places it at `p` in the colour of `mode` (the symbol is replaced only when the mode changes).
+void placePlayheadMarker(QwtPlotMarker* marker, QPointF p, Mode mode);
+constexpr int playheadMarkerSize = 18;
+
 // Shows or hides an item together with its legend entry.
 void setItemShown(QwtPlotItem* item, bool shown);
 

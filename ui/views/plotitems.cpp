@@ -8,6 +8,7 @@
 #include <qwt_legend_label.h>
 #include <qwt_painter.h>
 #include <qwt_plot.h>
+#include <qwt_plot_marker.h>
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
 
@@ -101,6 +102,28 @@ void setPoints(QwtPlotCurve* curve, const std::vector<QPointF>& points) {
 void setItemShown(QwtPlotItem* item, bool shown) {
     item->setVisible(shown);
     item->setItemAttribute(QwtPlotItem::Legend, shown && !item->title().isEmpty());
+}
+
+}  // namespace stickslip::ui
+
+namespace stickslip::ui {
+
+QwtPlotMarker* addPlayheadMarker(QwtPlot* plot) {
+    auto* m = new QwtPlotMarker(QStringLiteral("now"));
+    m->setZ(60);
+    m->setItemAttribute(QwtPlotItem::Legend, false);
+    m->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::modeColor(Mode::Stick), Qt::black, playheadMarkerSize, 2.5));
+    m->setVisible(false);
+    m->attach(plot);
+    return m;
+}
+
+void placePlayheadMarker(QwtPlotMarker* marker, QPointF p, Mode mode) {
+    const QColor fill = style::modeColor(mode);
+    if (!marker->symbol() || marker->symbol()->brush().color() != fill)
+        marker->setSymbol(makeSymbol(QwtSymbol::Ellipse, fill, Qt::black, playheadMarkerSize, 2.5));
+    marker->setValue(p);
+    marker->setVisible(true);
 }
 
 }  // namespace stickslip::ui

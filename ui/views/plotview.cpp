@@ -252,7 +252,14 @@ void PlotView::setScene(const ScenePtr& scene) {
     }
 
     updateItems(*scene_);
+    updatePlayhead(*scene_);
     if (!userNavigated_) autoscale();
+    plot_->replot();
+}
+
+void PlotView::playheadChanged() {
+    if (!scene_) return;
+    updatePlayhead(*scene_);
     plot_->replot();
 }
 

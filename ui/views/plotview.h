@@ -110,6 +110,10 @@ protected:
     virtual QString plotTitle(const Scene&) const { return viewTitle(); }
     // What the title leaves out (rich text, may be empty): the first line of the footer.
     virtual QString plotDetails(const Scene&) const { return {}; }
+    // Moves the view's playhead marker to the scene's state at playhead() (no replot, no
+    // physics; hidden when there is no playhead). Called after updateItems and on every move.
+    virtual void updatePlayhead(const Scene&) {}
+    void playheadChanged() override;
 
     // Axis titles, with shorter forms for a small plot (less than 560 x 420 pixels).
     void setAxisTitles(const QString& bottom, const QString& left, const QString& shortBottom = {},

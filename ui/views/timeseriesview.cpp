@@ -3,8 +3,11 @@
 #include "ui/style.h"
 #include "ui/views/plotitems.h"
 
+#include "core/playback.h"
+
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
 #include <qwt_text.h>
 
 #include <algorithm>
@@ -106,6 +109,28 @@ void TimeSeriesView::updateItems(const Scene& scene) {
     bounds_ = QRectF(QPointF(t0, -left), QPointF(t1, left));
     const double right = symmetricExtent({&t.friction, &t.u});
     rightBounds_ = {-right, right};
+}
+
+void TimeSeriesView::updatePlayhead(const Scene& scene) {
+    const std::optional<PlaybackSample> s = hasPlayhead() ? sampleAt(*scene.main, playhead()) : std::nullopt;
+    if (!cursor_) {
+        cursor_ = new QwtPlotMarker(QStringLiteral("now"));
+        cursor_->setLineStyle(QwtPlotMarker::VLine);
+        cursor_->setLinePen(QPen(QColor(0x20, 0x20, 0x20), 2.0, Qt::DashLine));
+        cursor_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+        cursor_->setZ(59);
+        cursor_->attach(plot());
+        cursorX_ = addPlayheadMarker(plot());
+    }
+    cursor_->setVisible(bool(s));
+    cursorX_->setVisible(bool(s));
+    if (!s) return;
+    cursor_->setXValue(s->t);
+    QwtText label(QStringLiteral("t = %1 s").arg(QString::number(s->t, 'f', 2)));
+    label.setColor(QColor(0x20, 0x20, 0x20));
+    label.setBackgroundBrush(QColor(255, 255, 255, 210));
+    cursor_->setLabel(label);
+    placePlayheadMarker(cursorX_, QPointF(s->t, s->z[1]), s->mode);
 }
 
 QRectF TimeSeriesView::dataBounds() const { return bounds_; }

@@ -7,6 +7,7 @@
 #include "ui/views/plotview.h"
 
 class QwtPlotCurve;
+class QwtPlotMarker;
 
 namespace stickslip::ui {
 
@@ -28,6 +29,8 @@ protected:
     bool boundsIncludeMargin() const override { return true; }
     QString plotTitle(const Scene& scene) const override;
     QString plotDetails(const Scene& scene) const override;
+    // A vertical cursor at the playhead and a marker on x(t).
+    void updatePlayhead(const Scene& scene) override;
 
 private:
     QwtPlotCurve* x_ = nullptr;
@@ -36,6 +39,8 @@ private:
     QwtPlotCurve* control_ = nullptr;
     VerticalBandsItem* stick_ = nullptr;
     ModeRibbonItem* ribbon_ = nullptr;
+    QwtPlotMarker* cursor_ = nullptr;
+    QwtPlotMarker* cursorX_ = nullptr;
     QRectF bounds_;
     std::pair<double, double> rightBounds_{-1.0, 1.0};
 };
