@@ -3,6 +3,8 @@
 #include "ui/style.h"
 #include "ui/views/plotitems.h"
 
+#include "core/playback.h"
+
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
@@ -112,6 +114,16 @@ QString FrictionLawView::plotDetails(const Scene& scene) const {
            QStringLiteral(" (v &gt; 0; odd in v). Stuck (eq. 4): F<sub>d</sub> = F<sub>stick</sub>, any "
                           "value in [−F<sub>s</sub>, F<sub>s</sub>]; Karnopp's band drawn a few pixels "
                           "wide however small α is.");
+}
+
+void FrictionLawView::updatePlayhead(const Scene& scene) {
+    if (!playhead_) playhead_ = addPlayheadMarker(plot());
+    const std::optional<PlaybackSample> s = hasPlayhead() ? sampleAt(*scene.main, playhead()) : std::nullopt;
+    if (!s) {
+        playhead_->setVisible(false);
+        return;
+    }
+    placePlayheadMarker(playhead_, QPointF(s->z[2], s->friction), s->mode);
 }
 
 void FrictionLawView::updateItems(const Scene& scene) {

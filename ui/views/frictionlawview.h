@@ -27,6 +27,9 @@ public:
 
 protected:
     void updateItems(const Scene& scene) override;
+    // The main run's (v, F_d) at the playhead: on the slip law while slipping, on the stick
+    // segment (|F_d| <= F_s at v = 0) while stuck.
+    void updatePlayhead(const Scene& scene) override;
     QRectF dataBounds() const override;
     bool boundsIncludeMargin() const override { return true; }
     QString plotTitle(const Scene& scene) const override;
@@ -42,6 +45,7 @@ private:
     QwtPlotMarker* stickLabel_ = nullptr;
     QwtPlotMarker* vStarPos_ = nullptr;
     QwtPlotMarker* vStarNeg_ = nullptr;
+    QwtPlotMarker* playhead_ = nullptr;
     QRectF bounds_;
     std::vector<QPointF> curvePoints_;  // what the verdict box must not cover
 };
