@@ -147,6 +147,12 @@ QByteArray head(const QString& file, int n) {
     return f.read(n);
 }
 
+// The views drawn by a QwtPlot (not the 3-D portrait, the mechanism or the loop diagram).
+bool isQwtPlot(const QString& name) {
+    std::unique_ptr<View> v(createView(name));
+    return qobject_cast<PlotView*>(v.get()) != nullptr;
+}
+
 }  // namespace
 
 class TestViews : public QObject {
@@ -547,7 +553,7 @@ private slots:
     void oneSceneOnePaint_data() {
         QTest::addColumn<QString>("name");
         for (const QString& name : viewNames())
-            if (name != QLatin1String("phase-3d")) QTest::newRow(qPrintable(name)) << name;
+            if (isQwtPlot(name)) QTest::newRow(qPrintable(name)) << name;
     }
 
     void oneSceneOnePaint() {
@@ -572,7 +578,7 @@ private slots:
     void dockSizeLeavesTheCanvasMostOfTheView_data() {
         QTest::addColumn<QString>("name");
         for (const QString& name : viewNames())
-            if (name != QLatin1String("phase-3d")) QTest::newRow(qPrintable(name)) << name;
+            if (isQwtPlot(name)) QTest::newRow(qPrintable(name)) << name;
     }
 
     void dockSizeLeavesTheCanvasMostOfTheView() {
