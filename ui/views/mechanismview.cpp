@@ -162,6 +162,7 @@ void MechanismView::paint(QPainter* painter, const QRectF& target, double dpi) c
     for (double xm = -std::floor(halfSpan / step) * step; xm <= halfSpan + 1e-12; xm += step) {
         const double px = f.targetX + xm * f.metrePx;
         if (px > d.right() - unitWidth) break;  // the unit's place
+        if (px < d.left() + 18 * u) continue;  // a label would be cut by the edge
         painter->setPen(QPen(ink, 1.0 * u));
         painter->drawLine(QPointF(px, f.surfaceY), QPointF(px, f.surfaceY + 6 * u));
         const QString text = std::abs(xm) < 1e-9 * step ? QStringLiteral("0") : PlotView::num(xm);
