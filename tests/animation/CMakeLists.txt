@@ -19,3 +19,7 @@ set_tests_properties(tst_animation PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
   LABELS "ui"
   TIMEOUT 600)
+
+# Not in ctest: timings depend on the machine. Run bin/bench_animation (offscreen).
+add_executable(bench_animation bench_animation.cpp)
+target_link_libraries(bench_animation PRIVATE stickslip_ui)
