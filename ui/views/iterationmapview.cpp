@@ -188,7 +188,7 @@ void IterationMapView::updatePlayhead(const Scene& scene) {
         currentStickLine_ = new QwtPlotMarker(QStringLiteral("current stick"));
         currentStickLine_->setLineStyle(QwtPlotMarker::VLine);
         currentStickLine_->setLinePen(QPen(style::stickMarker(), 1.5, Qt::DashLine));
-        currentStickLine_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+        currentStickLine_->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);  // clear of the numbers box
         currentStickLine_->setLabelOrientation(Qt::Horizontal);
         currentStickLine_->setZ(58);
         currentStickLine_->attach(plot());
@@ -201,8 +201,14 @@ void IterationMapView::updatePlayhead(const Scene& scene) {
     if (!c) return;
     placePlayheadMarker(currentStick_, QPointF(c->x, c->next.value_or(c->x)), Mode::Stick);
     currentStickLine_->setXValue(c->x);
-    QwtText label(c->next ? QStringLiteral("now: x_i = %1 m → x_i+1 = %2 m").arg(num(c->x), num(*c->next))
-                          : QStringLiteral("now: stuck at x_i = %1 m").arg(num(c->x)));
+    QwtText label(c->next ? QStringLiteral("now: x<sub>i</sub> = %1 m \u2192 x<sub>i+1</sub> = %2 m")
+                                .arg(num(c->x), num(*c->next))
+                          : QStringLiteral("now: stuck at x<sub>i</sub> = %1 m").arg(num(c->x)),
+                  QwtText::RichText);
+    QFont font = label.font();
+    font.setPointSize(style::legendPointSize + 1);
+    font.setBold(true);
+    label.setFont(font);
     label.setColor(style::legibleOn(Qt::white, style::stickMarker()));
     label.setBackgroundBrush(QColor(255, 255, 255, 210));
     currentStickLine_->setLabel(label);
