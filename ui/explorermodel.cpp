@@ -438,8 +438,23 @@ bool ExplorerModel::fromJson(const QJsonObject& json, QString* error) {
                      .arg(QLatin1String(sessionFormat));
         return false;
     }
-    if (json.value(QStringLiteral("version")).toInt(-1) != sessionVersion) {
-        *error = QStringLiteral("unsupported session version (expected %1)").arg(sessionVersion);
+    const QJsonValue version = json.value(QStringLiteral("version"));
+    if (!version.isDouble() || version.toDouble() != std::floor(version.toDouble()) ||
+        version.toDouble() < 1) {
+        *error = QStringLiteral("no valid session format version (expected \"version\": %1)").arg(sessionVersion);
+        return false;
+    }
+    if (version.toDouble() > sessionVersion) {
+        *error = QStringLiteral("written by a newer stickslip-explorer (session format version %1; this one "
+                                "reads version %2)")
+                     .arg(version.toDouble())
+                     .arg(sessionVersion);
+        return false;
+    }
+    if (version.toInt() != sessionVersion) {
+        *error = QStringLiteral("unsupported session format version %1 (expected %2)")
+                     .arg(version.toInt())
+                     .arg(sessionVersion);
         return false;
     }
 
@@ -595,8 +610,21 @@ bool ExplorerModel::loadSession(const QString& fileName, QString* error) {
         *error = QStringLiteral("%1 is too large to be a session file").arg(fileName);
         return false;
     }
+    const QByteArray bytes = file.readAll();
+    if (bytes.trimmed().isEmpty()) {
+        *error = QStringLiteral("%1 is empty").arg(fileName);
+        return false;
+    }
     QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
+    // A parse that fails at the very end of the text: the file was cut short.
+    if (parseError.error != QJsonParseError::NoError && parseError.offset >= bytes.trimmed().size() - 1 &&
+        bytes.trimmed().startsWith('{')) {
+        *error = QStringLiteral("%1 is truncated (the JSON text ends at byte %2 before the session is complete)")
+                     .arg(fileName)
+                     .arg(bytes.size());
+        return false;
+    }
     if (parseError.error != QJsonParseError::NoError) {
         *error = QStringLiteral("%1 is not valid JSON: %2 at offset %3")
                      .arg(fileName, parseError.errorString())

@@ -378,6 +378,22 @@ void MainWindow::showHelp() {
     dialog.exec();
 }
 
+void MainWindow::showHtmlPage(const QString& title, const QString& resource) {
+    QFile file(resource);
+    if (!file.open(QIODevice::ReadOnly)) return;
+    QDialog dialog(this);
+    dialog.setWindowTitle(title);
+    auto* layout = new QVBoxLayout(&dialog);
+    auto* text = new QTextBrowser(&dialog);
+    text->setHtml(QString::fromUtf8(file.readAll()));
+    layout->addWidget(text);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    layout->addWidget(buttons);
+    dialog.resize(820, 700);
+    dialog.exec();
+}
+
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if (tearingDown_) return QMainWindow::eventFilter(watched, event);
     if (event->type() == QEvent::ApplicationPaletteChange && watched == this) {

@@ -123,6 +123,7 @@ private:
     void saveInteractive();
     void loadInteractive();
     void showHelp();
+    void showHtmlPage(const QString& title, const QString& resource);  // Help ▸ Theory
     void stepPreset(int direction);  // Presets ▸ Next / Previous
     void setBusyShown(bool busy);    // the status bar's "computing…" / "ready"
     void rememberDirectory(const QString& fileName);  // its directory: the next dialog's start

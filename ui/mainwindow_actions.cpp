@@ -6,6 +6,7 @@
 #include "ui/explorermodel.h"
 #include "ui/export.h"
 #include "ui/exportdialog.h"
+#include "ui/lessons.h"
 #include "ui/parameterpanel.h"
 #include "ui/settings.h"
 #include "ui/style.h"
@@ -174,6 +175,18 @@ void MainWindow::buildActions() {
                          QKeySequence(Qt::Key_F1), st->standardIcon(QStyle::SP_DialogHelpButton),
                          tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
+    QAction* lessonsAction = make(QStringLiteral("action_lessons"), tr("&Lessons\u2026"), QKeySequence(Qt::Key_F2), {},
+                                  tr("Six short lessons: a preset, a question for the class, what to change, the answer"));
+    connect(lessonsAction, &QAction::triggered, this, [this] {
+        auto* dialog = new LessonsDialog(model_, this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->show();  // not modal: the class watches the views while the lesson runs
+    });
+    QAction* theory = make(QStringLiteral("action_theory"), tr("&Theory\u2026"), {}, {},
+                           tr("The equations of the model in the paper's notation"));
+    connect(theory, &QAction::triggered, this, [this] {
+        showHtmlPage(tr("Theory"), QStringLiteral(":/stickslip/theory.html"));
+    });
 
     const auto [undo, redo] = undo_->createActions(this);
 
@@ -245,6 +258,8 @@ void MainWindow::buildActions() {
 
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(help);
+    helpMenu->addAction(lessonsAction);
+    helpMenu->addAction(theory);
 }
 
 void MainWindow::stepPreset(int direction) {

@@ -39,6 +39,15 @@ inline QColor paperValue() { return QColor(0x55, 0x55, 0x55); }
 inline QColor controlForce() { return QColor(0xE6, 0x9F, 0x00); }          // orange
 inline QColor frictionForce() { return QColor(0x44, 0x44, 0x44); }
 inline QColor staticLevel() { return QColor(0xD5, 0x5E, 0x00); }           // ±F_s: the stick level
+// Series compared on one plot (the three slip laws of Fig. 3, the three parameter sets of a
+// table in Figs. 7-9): colours none of the mode colours use, told apart by their markers too.
+inline QColor seriesColor(int i) {
+    switch (((i % 3) + 3) % 3) {
+    case 0: return QColor(0x00, 0x00, 0x00);   // black
+    case 1: return QColor(0xCC, 0x79, 0xA7);   // reddish purple
+    default: return QColor(0x56, 0xB4, 0xE9);  // sky blue
+    }
+}
 
 // Relative luminance (WCAG) and the contrast ratio of two colours (1 to 21).
 inline double luminance(const QColor& c) {
@@ -80,5 +89,8 @@ constexpr int titlePointSize = 13;
 constexpr int legendPointSize = 10;
 constexpr double trajectoryPenWidth = 2.0;
 constexpr double equilibriumPenWidth = 4.0;
+// Presentation (slides, projector): text and lines this many times their normal size at the same
+// picture size (export at this multiple of the resolution).
+constexpr double presentationScale = 1.6;
 
 }  // namespace stickslip::ui::style

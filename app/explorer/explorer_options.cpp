@@ -4,12 +4,15 @@
 #include "usage_error.h"
 
 #include "ui/export.h"
+#include "ui/style.h"
 #include "ui/view.h"
 
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
+
+#include <cmath>
 
 namespace stickslip::explorer {
 
@@ -49,6 +52,23 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
                                      QStringLiteral("WxH"));
     const auto dpiOpt = valueOption(QStringLiteral("dpi"), QStringLiteral("Export resolution (default 96)."),
                                     QStringLiteral("N"));
+    const auto figuresOpt = valueOption(
+        QStringLiteral("export-figures"),
+        QStringLiteral("Write the paper's figures (Figs. 3-9, each with a caption NAME.txt) and tables.md "
+                       "into DIR (created if missing) and exit."),
+        QStringLiteral("DIR"));
+    const auto formatOpt = valueOption(QStringLiteral("format"),
+                                       QStringLiteral("Formats of --export-figures, comma-separated (default png)."),
+                                       QStringLiteral("png,svg,pdf"));
+    const auto sessionOpt = valueOption(
+        QStringLiteral("session"),
+        QStringLiteral("Open the session FILE (instead of --preset and model options), in the window or "
+                       "for --export."),
+        QStringLiteral("FILE"));
+    const auto saveSessionOpt = valueOption(
+        QStringLiteral("save-session"),
+        QStringLiteral("Write --preset and the model options as a session FILE, headless, and exit."),
+        QStringLiteral("FILE"));
     const QCommandLineOption listPresets(QStringLiteral("list-presets"), QStringLiteral("Print the preset names."));
     const QCommandLineOption listViews(QStringLiteral("list-views"), QStringLiteral("Print the view names."));
     parser.addOption(listPresets);
@@ -64,7 +84,8 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
     const QCommandLineOption presentationOpt(
         QStringLiteral("presentation"),
         QStringLiteral("Open in the presentation layout: the phase plane and the iteration map large "
-                       "(F5 in the window)."));
+                       "(F5 in the window); with --export or --export-figures, text and lines at "
+                       "projector size."));
     parser.addOption(presentationOpt);
     QCommandLineOption screenshotOpt(QStringLiteral("screenshot"),
                                      QStringLiteral("Grab the window to FILE after the first scene, then quit."),
@@ -106,8 +127,13 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
                 throw Fail{QStringLiteral("--%1 given more than once").arg(name)};
 
         const int modes = int(parser.isSet(exportOpt)) + int(parser.isSet(listPresets)) +
-                          int(parser.isSet(listViews));
-        if (modes > 1) throw Fail{QStringLiteral("--export, --list-presets and --list-views exclude each other")};
+                          int(parser.isSet(listViews)) + int(parser.isSet(figuresOpt)) +
+                          int(parser.isSet(saveSessionOpt));
+        if (modes > 1)
+            throw Fail{QStringLiteral("--export, --export-figures, --save-session, --list-presets and "
+                                      "--list-views exclude each other")};
+        if (parser.isSet(formatOpt) && !parser.isSet(figuresOpt))
+            throw Fail{QStringLiteral("--format only applies with --export-figures")};
         r.platformGiven = parser.isSet(platformOpt);
         if (r.platformGiven) r.platform = parser.value(platformOpt);
         if (parser.isSet(displayOpt)) r.display = parser.value(displayOpt);
@@ -118,6 +144,30 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         if (parser.isSet(listViews)) {
             r.mode = ExplorerOptions::Mode::ListViews;
             return r;
+        }
+
+        if (parser.isSet(sessionOpt)) {
+            if (parser.isSet(saveSessionOpt) || parser.isSet(figuresOpt))
+                throw Fail{QStringLiteral("--session applies to the window and --export only")};
+            for (const std::string& name : modelOptions)
+                if (parser.isSet(QString::fromStdString(name)))
+                    throw Fail{QStringLiteral("--session and --%1 exclude each other (the session holds the model)")
+                                   .arg(QString::fromStdString(name))};
+            r.sessionFile = parser.value(sessionOpt);
+            const QFileInfo info(r.sessionFile);
+            if (!info.exists()) throw Fail{QStringLiteral("--session: no file '%1'").arg(r.sessionFile)};
+            if (!info.isFile()) throw Fail{QStringLiteral("--session: '%1' is not a file").arg(r.sessionFile)};
+        }
+        if (parser.isSet(saveSessionOpt)) {
+            r.saveSessionFile = parser.value(saveSessionOpt);
+            const QFileInfo info(r.saveSessionFile);
+            if (r.saveSessionFile.isEmpty()) throw Fail{QStringLiteral("--save-session needs a file name")};
+            if (info.isDir()) throw Fail{QStringLiteral("--save-session: '%1' is a directory").arg(r.saveSessionFile)};
+            const QFileInfo dir(info.absolutePath());
+            if (!dir.isDir())
+                throw Fail{QStringLiteral("--save-session: directory '%1' does not exist").arg(info.path())};
+            if (!dir.isWritable())
+                throw Fail{QStringLiteral("--save-session: directory '%1' is not writable").arg(info.path())};
         }
 
         // The model: --preset (Table 2 when none) first, then the explicit options, read by the
@@ -140,36 +190,64 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
             throw Fail{QString::fromUtf8(e.what())};
         }
 
+        if (!r.saveSessionFile.isEmpty()) {
+            for (const QCommandLineOption* o : std::initializer_list<const QCommandLineOption*>{&viewOpt, &sizeOpt, &dpiOpt, &presentationOpt, &screenshotOpt})
+                if (parser.isSet(*o))
+                    throw Fail{QStringLiteral("--%1 does not apply with --save-session").arg(o->names().first())};
+            r.mode = ExplorerOptions::Mode::SaveSession;
+            return r;
+        }
         if (parser.isSet(screenshotOpt)) r.screenshot = parser.value(screenshotOpt);
         r.presentation = parser.isSet(presentationOpt);
 
         const bool exporting = parser.isSet(exportOpt);
-        if (exporting && r.presentation)
-            throw Fail{QStringLiteral("--presentation only applies to the window, not with --export")};
-        for (const auto* o : {&viewOpt, &sizeOpt, &dpiOpt})
-            if (!exporting && parser.isSet(*o))
+        const bool figures = parser.isSet(figuresOpt);
+        for (const auto* o : {&sizeOpt, &dpiOpt})
+            if (!exporting && !figures && parser.isSet(*o))
                 throw Fail{QStringLiteral("--%1 only applies with --export").arg(o->names().first())};
-        if (!exporting) return r;
+        if (!exporting && parser.isSet(viewOpt)) throw Fail{QStringLiteral("--view only applies with --export")};
+        if (!exporting && !figures) return r;
 
-        r.mode = ExplorerOptions::Mode::Export;
-        r.exportFile = parser.value(exportOpt);
-        if (r.exportFile.isEmpty()) throw Fail{QStringLiteral("--export needs a file name")};
-        const QFileInfo info(r.exportFile);
-        const QString suffix = info.suffix().toLower();
-        if (!ui::supportedExportSuffixes().contains(suffix))
-            throw Fail{QStringLiteral("--export: unsupported file type '%1' (expected .png, .svg or .pdf)")
-                           .arg(info.suffix().isEmpty() ? info.fileName() : QStringLiteral(".") + info.suffix())};
-        const QFileInfo dir(info.absolutePath());
-        if (!dir.isDir()) throw Fail{QStringLiteral("--export: directory '%1' does not exist").arg(info.path())};
-        if (!dir.isWritable()) throw Fail{QStringLiteral("--export: directory '%1' is not writable").arg(info.path())};
-        if (info.isDir()) throw Fail{QStringLiteral("--export: '%1' is a directory").arg(r.exportFile)};
+        if (figures) {
+            r.mode = ExplorerOptions::Mode::ExportFigures;
+            r.size = QSize(1200, 900);
+            r.figuresDir = parser.value(figuresOpt);
+            if (r.figuresDir.isEmpty()) throw Fail{QStringLiteral("--export-figures needs a folder name")};
+            // Whether it can be created and written is tried before anything is computed (main).
+            const QFileInfo at(r.figuresDir);
+            if (at.exists() && !at.isDir())
+                throw Fail{QStringLiteral("--export-figures: '%1' is not a folder").arg(r.figuresDir)};
+            if (parser.isSet(formatOpt)) {
+                r.figureFormats.clear();
+                for (const QString& f : parser.value(formatOpt).split(QLatin1Char(','))) {
+                    const QString format = f.trimmed().toLower();
+                    if (!ui::supportedExportSuffixes().contains(format))
+                        throw Fail{QStringLiteral("--format: unknown format '%1' (expected png, svg or pdf, "
+                                                  "comma-separated)").arg(f.trimmed())};
+                    if (!r.figureFormats.contains(format)) r.figureFormats << format;
+                }
+            }
+        } else {
+            r.mode = ExplorerOptions::Mode::Export;
+            r.exportFile = parser.value(exportOpt);
+            if (r.exportFile.isEmpty()) throw Fail{QStringLiteral("--export needs a file name")};
+            const QFileInfo info(r.exportFile);
+            const QString suffix = info.suffix().toLower();
+            if (!ui::supportedExportSuffixes().contains(suffix))
+                throw Fail{QStringLiteral("--export: unsupported file type '%1' (expected .png, .svg or .pdf)")
+                               .arg(info.suffix().isEmpty() ? info.fileName() : QStringLiteral(".") + info.suffix())};
+            const QFileInfo dir(info.absolutePath());
+            if (!dir.isDir()) throw Fail{QStringLiteral("--export: directory '%1' does not exist").arg(info.path())};
+            if (!dir.isWritable()) throw Fail{QStringLiteral("--export: directory '%1' is not writable").arg(info.path())};
+            if (info.isDir()) throw Fail{QStringLiteral("--export: '%1' is a directory").arg(r.exportFile)};
 
-        if (!parser.isSet(viewOpt))
-            throw Fail{QStringLiteral("--export needs --view NAME (one of %1)").arg(ui::viewNames().join(QStringLiteral(", ")))};
-        r.view = parser.value(viewOpt);
-        if (!ui::viewNames().contains(r.view))
-            throw Fail{QStringLiteral("unknown --view '%1' (expected one of %2)")
-                           .arg(r.view, ui::viewNames().join(QStringLiteral(", ")))};
+            if (!parser.isSet(viewOpt))
+                throw Fail{QStringLiteral("--export needs --view NAME (one of %1)").arg(ui::viewNames().join(QStringLiteral(", ")))};
+            r.view = parser.value(viewOpt);
+            if (!ui::viewNames().contains(r.view))
+                throw Fail{QStringLiteral("unknown --view '%1' (expected one of %2)")
+                               .arg(r.view, ui::viewNames().join(QStringLiteral(", ")))};
+        }
 
         if (parser.isSet(sizeOpt)) {
             static const QRegularExpression re(QStringLiteral("^([0-9]{1,5})x([0-9]{1,5})$"));
@@ -189,6 +267,8 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
                                .arg(parser.value(dpiOpt))};
             r.dpi = dpi;
         }
+        // Slides: the same pixels, text and lines at the projector's scale.
+        if (r.presentation) r.dpi = int(std::lround(r.dpi * ui::style::presentationScale));
         return r;
     } catch (const Fail& f) {
         if (error) *error = f.message;

@@ -6,6 +6,11 @@
 //   stickslip-explorer [--preset NAME] [--presentation] [model options]     the window
 //   stickslip-explorer --export FILE --view NAME [--preset NAME] [--size WxH] [--dpi N]
 //                      [model options]                                      one view, headless
+//   stickslip-explorer --export-figures DIR [--format png,svg,pdf] [--size WxH] [--dpi N]
+//                                                                           the paper's figures
+//   stickslip-explorer --save-session FILE [--preset NAME] [model options]  a session, headless
+//   --session FILE opens a session (instead of --preset and model options) in the window or for
+//   --export.
 //   stickslip-explorer --list-presets | --list-views
 //
 // Model options, exactly as the stickslip command line: --model coulomb|stiction|exponential
@@ -26,7 +31,7 @@
 namespace stickslip::explorer {
 
 struct ExplorerOptions {
-    enum class Mode { Window, Export, ListPresets, ListViews, Help, Version };
+    enum class Mode { Window, Export, ExportFigures, SaveSession, ListPresets, ListViews, Help, Version };
     Mode mode = Mode::Window;
 
     QString preset;  // empty: Table 2 ("table2")
@@ -38,6 +43,11 @@ struct ExplorerOptions {
     QString view;
     QSize size = QSize(1600, 1000);
     int dpi = 96;
+
+    QString sessionFile;         // --session FILE: the model from a session (window, --export)
+    QString saveSessionFile;     // --save-session FILE: the model options written as a session
+    QString figuresDir;          // --export-figures DIR
+    QStringList figureFormats = {QStringLiteral("png")};  // --format png,svg,pdf
 
     bool presentation = false;   // --presentation: open in the presentation layout
     QString screenshot;          // hidden: grab the window after the first scene, then quit

@@ -1,4 +1,5 @@
-// stickslip-explorer: the window, or one view rendered headless (--export).
+// stickslip-explorer: the window, one view rendered headless (--export), or the paper's figures
+// (--export-figures).
 //
 // Exit status: 0 done; 2 bad input or no display (exactly one line on stderr,
 // "stickslip-explorer: <problem>", and no file written); 1 the export itself failed.
@@ -8,6 +9,7 @@
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/export.h"
+#include "ui/figures.h"
 #include "ui/mainwindow.h"
 #include "ui/settings.h"
 #include "ui/view.h"
@@ -174,15 +176,23 @@ int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
     if (!view) return fail(QStringLiteral("unknown --view '%1'").arg(o.view));
 
     ui::ComputeRequest request;
-    request.parameters = o.parameters;
-    request.simulation = o.simulation;
-    request.initialState = o.initialState;
+    if (!o.sessionFile.isEmpty()) {
+        // The session's model, launched states and cobweb start, exactly as the window shows them.
+        ui::ExplorerModel model;
+        QString why;
+        if (!model.loadSession(o.sessionFile, &why)) return fail(QStringLiteral("session refused: %1").arg(why));
+        request = model.currentRequest();
+    } else {
+        request.parameters = o.parameters;
+        request.simulation = o.simulation;
+        request.initialState = o.initialState;
+        if (const Preset* p = findPreset(o.preset.toStdString()); p && !p->paperCase.empty())
+            if (const PaperCase* c = findPaperCase(p->paperCase);
+                c && ui::sameParameters(c->parameters(), o.parameters))
+                request.paperCase = *c;
+    }
     request.wantMap = view->needsMap();
     request.mapThreads = 2;  // nothing else runs: use the cores
-    if (const Preset* p = findPreset(o.preset.toStdString()); p && !p->paperCase.empty())
-        if (const PaperCase* c = findPaperCase(p->paperCase);
-            c && ui::sameParameters(c->parameters(), o.parameters))
-            request.paperCase = *c;
     request.generation = 1;
 
     ui::ScenePtr scene;
@@ -198,6 +208,26 @@ int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
     QString error;
     if (!ui::exportView(*view, o.exportFile, o.size, o.dpi, &error))
         return fail(error.isEmpty() ? QStringLiteral("export to %1 failed").arg(o.exportFile) : error, 1);
+    return 0;
+}
+
+// The paper's figures and tables into o.figuresDir (checked writable by the parser).
+int exportFigures(const stickslip::explorer::ExplorerOptions& o) {
+    QString error;
+    if (!stickslip::ui::preparePaperFiguresDir(o.figuresDir, &error)) return fail(error);
+    if (!stickslip::ui::exportPaperFigures(o.figuresDir, o.figureFormats, o.size, o.dpi, &error))
+        return fail(error, 1);
+    return 0;
+}
+
+// --preset and the model options as a session file.
+int saveSession(const stickslip::explorer::ExplorerOptions& o) {
+    stickslip::ui::ExplorerModel model;
+    if (!o.preset.isEmpty()) model.applyPreset(o.preset);
+    if (!model.setAll(o.parameters, o.simulation, o.initialState))
+        return fail(QStringLiteral("the model options were refused"));
+    QString error;
+    if (!model.saveSession(o.saveSessionFile, &error)) return fail(error);
     return 0;
 }
 
@@ -233,7 +263,9 @@ int main(int argc, char** argv) {
         break;
     }
 
-    const bool headless = o.mode == Mode::Export || o.mode == Mode::ListViews;
+    const bool headless =
+        o.mode == Mode::Export || o.mode == Mode::ExportFigures || o.mode == Mode::SaveSession ||
+        o.mode == Mode::ListViews;
     if (headless) {
         // Before QApplication exists: no display is needed, whatever the environment says.
         qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -258,6 +290,8 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (o.mode == Mode::Export) return exportHeadless(o);
+    if (o.mode == Mode::ExportFigures) return exportFigures(o);
+    if (o.mode == Mode::SaveSession) return saveSession(o);
 
     // The window. Projector-sized text for the panels (the plots size their own fonts).
     QFont font = QApplication::font();
@@ -269,6 +303,10 @@ int main(int argc, char** argv) {
     ui::ExplorerModel model;
     if (!o.preset.isEmpty()) model.applyPreset(o.preset);
     model.setAll(o.parameters, o.simulation, o.initialState);
+    if (!o.sessionFile.isEmpty()) {
+        QString why;
+        if (!model.loadSession(o.sessionFile, &why)) return fail(QStringLiteral("session refused: %1").arg(why));
+    }
     // The user's geometry, layout, directory and recent sessions; not for a scripted screenshot,
     // which must look the same on every machine. (Declared first: it outlives the window.)
     ui::ExplorerSettings settings;

@@ -36,6 +36,18 @@ set_tests_properties(tst_table_undo_settings PROPERTIES
   LABELS "ui"
   TIMEOUT 600)
 
+# Lessons and their reveal, damaged sessions refused with the current one kept.
+add_executable(tst_classroom tst_classroom.cpp)
+target_link_libraries(tst_classroom PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_classroom PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_classroom COMMAND tst_classroom)
+set_tests_properties(tst_classroom PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 300)
+
 if(TARGET stickslip-explorer)
   add_executable(tst_explorer_cli tst_explorer_cli.cpp)
   target_link_libraries(tst_explorer_cli PRIVATE stickslip_ui Qt6::Test)

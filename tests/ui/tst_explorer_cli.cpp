@@ -5,6 +5,7 @@
 
 #include "core/presets.h"
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
@@ -197,8 +198,155 @@ private slots:
         QTest::newRow("size without export") << QStringList{QStringLiteral("--size"), QStringLiteral("800x600"),
                                                             QStringLiteral("--platform"), QStringLiteral("offscreen")};
         QTest::newRow("bad model in window mode") << QStringList{QStringLiteral("--model"), QStringLiteral("x")};
-        QTest::newRow("presentation with export")
-            << exportTo(out, view + QStringList{QStringLiteral("--presentation")});
+        // The paper's figures: a folder that cannot be made or written, an unknown format.
+        const QString figures = QStringLiteral("--export-figures");
+        QTest::newRow("figures into a device") << QStringList{figures, QStringLiteral("/dev/null")};
+        QTest::newRow("figures below a device") << QStringList{figures, QStringLiteral("/dev/null/figures")};
+        QTest::newRow("figures where no folder can be made")
+            << QStringList{figures, QStringLiteral("/proc/stickslip-figures")};
+        QTest::newRow("figures unknown format")
+            << QStringList{figures, QStringLiteral("@DIR@/figs"), QStringLiteral("--format"), QStringLiteral("png,gif")};
+        QTest::newRow("format without figures") << QStringList{QStringLiteral("--format"), QStringLiteral("png")};
+        QTest::newRow("figures with export")
+            << exportTo(out, view + QStringList{figures, QStringLiteral("@DIR@/figs")});
+        // Sessions on the command line.
+        QTest::newRow("session missing") << exportTo(out, view + QStringList{QStringLiteral("--session"),
+                                                                             QStringLiteral("@DIR@/none.json")});
+        QTest::newRow("session with model option")
+            << exportTo(out, view + QStringList{QStringLiteral("--session"), QStringLiteral("@DIR@"),
+                                                QStringLiteral("--kp"), QStringLiteral("3")});
+        QTest::newRow("save-session into missing folder")
+            << QStringList{QStringLiteral("--save-session"), QStringLiteral("@DIR@/no/such/s.json")};
+        QTest::newRow("save-session with export")
+            << exportTo(out, view + QStringList{QStringLiteral("--save-session"), QStringLiteral("@DIR@/s.json")});
+    }
+
+    // --presentation applies to headless export: the same pixels, text and lines at projector size
+    // (the title's ink at least 1.6 times as tall).
+    void presentationExportHasLargerText() {
+        QTemporaryDir dir;
+        const QString normal = dir.filePath(QStringLiteral("normal.png"));
+        const QString slide = dir.filePath(QStringLiteral("slide.png"));
+        const QStringList common{QStringLiteral("--view"), QStringLiteral("friction-law"), QStringLiteral("--size"),
+                                 QStringLiteral("1200x800")};
+        Run r = run(QStringList{QStringLiteral("--export"), normal} + common);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        r = run(QStringList{QStringLiteral("--export"), slide, QStringLiteral("--presentation")} + common);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        // The first band of rows with ink from the top: the title.
+        auto titleHeight = [](const QImage& image) {
+            int first = -1;
+            for (int y = 0; y < image.height(); ++y) {
+                bool ink = false;
+                for (int x = 0; x < image.width() && !ink; ++x) ink = qGray(image.pixel(x, y)) < 128;
+                if (ink && first < 0) first = y;
+                if (!ink && first >= 0) return y - first;
+            }
+            return 0;
+        };
+        const QImage a(normal), b(slide);
+        QCOMPARE(a.size(), b.size());
+        const int hn = titleHeight(a), hp = titleHeight(b);
+        QVERIFY2(hn > 0, "expected a title in the normal export");
+        QVERIFY2(hp >= 1.55 * hn,
+                 qPrintable(QStringLiteral("expected the presentation title at least 1.6x as tall: %1 px against %2 px")
+                                .arg(hp).arg(hn)));
+    }
+
+    // --export-figures: every figure in every format, its caption and tables.md, into a folder
+    // that does not exist yet.
+    void exportFigures() {
+        QTemporaryDir dir;
+        const QString figures = dir.filePath(QStringLiteral("slides/figures"));
+        const Run r = run({QStringLiteral("--export-figures"), figures, QStringLiteral("--format"),
+                           QStringLiteral("png,svg,pdf"), QStringLiteral("--size"), QStringLiteral("640x480")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY2(r.err.isEmpty(), r.err.constData());
+        const QStringList names{QStringLiteral("fig3-friction-laws"), QStringLiteral("fig4-pd-portrait"),
+                                QStringLiteral("fig5-sticking-band"), QStringLiteral("fig6-pid-trajectory"),
+                                QStringLiteral("fig7-coulomb-maps"), QStringLiteral("fig8-stiction-maps"),
+                                QStringLiteral("fig9-exponential-maps")};
+        for (const QString& name : names) {
+            const QString base = QDir(figures).filePath(name);
+            QCOMPARE(QImage(base + QStringLiteral(".png")).size(), QSize(640, 480));
+            for (const char* suffix : {".svg", ".pdf", ".txt"})
+                QVERIFY2(QFileInfo(base + QLatin1String(suffix)).size() > 0,
+                         qPrintable(base + QLatin1String(suffix) + QStringLiteral(" expected")));
+        }
+        QVERIFY(QFileInfo(QDir(figures).filePath(QStringLiteral("tables.md"))).size() > 0);
+    }
+
+    // A session written from model options and opened for an export gives the same picture as
+    // the options themselves.
+    void sessionRoundTripGivesTheSameExport() {
+        QTemporaryDir dir;
+        const QStringList model{QStringLiteral("--model"), QStringLiteral("exponential"), QStringLiteral("--kp"),
+                                QStringLiteral("12"), QStringLiteral("--b"), QStringLiteral("0.5"),
+                                QStringLiteral("--ic"), QStringLiteral("0.01,0.3,0")};
+        const QString session = dir.filePath(QStringLiteral("s.json"));
+        Run r = run(QStringList{QStringLiteral("--save-session"), session} + model);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(r.out.isEmpty() && r.err.isEmpty());
+        QFile f(session);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY2(text.contains("\"version\"") && text.contains("\"Kp\": 12"), text.constData());
+
+        const QStringList view{QStringLiteral("--view"), QStringLiteral("phase-xv"), QStringLiteral("--size"),
+                               QStringLiteral("700x500")};
+        const QString direct = dir.filePath(QStringLiteral("direct.png"));
+        const QString viaSession = dir.filePath(QStringLiteral("session.png"));
+        r = run(QStringList{QStringLiteral("--export"), direct} + view + model);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        r = run(QStringList{QStringLiteral("--export"), viaSession, QStringLiteral("--session"), session} + view);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QImage a(direct), b(viaSession);
+        QVERIFY(!a.isNull());
+        QVERIFY2(a == b, "expected the session's export to equal the export of the same options");
+    }
+
+    // Damaged sessions: one line naming what is wrong, exit status 2, no output written.
+    void damagedSessionRefused_data() {
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QString>("expected");
+        const QByteArray good = "{\"format\": \"stickslip-explorer session\", \"version\": 1, "
+                                "\"parameters\": {\"Kp\": 12}}";
+        QTest::newRow("empty") << QByteArray() << QStringLiteral("is empty");
+        QTest::newRow("truncated") << good.left(good.size() - 12) << QStringLiteral("truncated");
+        QTest::newRow("not JSON") << QByteArray("\x89PNG\r\n\x1a\n binary") << QStringLiteral("not valid JSON");
+        QTest::newRow("foreign JSON") << QByteArray("{\"name\": \"package\", \"version\": \"1.0\"}")
+                                      << QStringLiteral("not a stickslip-explorer session");
+        QByteArray newer = good;
+        newer.replace("\"version\": 1", "\"version\": 7");
+        QTest::newRow("newer version") << newer << QStringLiteral("newer");
+        QByteArray noVersion = good;
+        noVersion.replace("\"version\": 1, ", "");
+        QTest::newRow("no version") << noVersion << QStringLiteral("version");
+        QByteArray badValue = good;
+        badValue.replace("12", "\"twelve\"");
+        QTest::newRow("bad value") << badValue << QStringLiteral("Kp");
+        QByteArray invalid = good;
+        invalid.replace("\"Kp\": 12", "\"Fk\": 9");
+        QTest::newRow("invalid parameters") << invalid << QStringLiteral("Fk");
+    }
+    void damagedSessionRefused() {
+        QFETCH(QByteArray, content);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("damaged.json"));
+        QFile f(session);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(content);
+        f.close();
+        const QString out = dir.filePath(QStringLiteral("out.png"));
+        const Run r = run({QStringLiteral("--export"), out, QStringLiteral("--view"), QStringLiteral("phase-xv"),
+                           QStringLiteral("--session"), session});
+        QCOMPARE(r.exitCode, 2);
+        const QStringList err = lines(r.err);
+        QVERIFY2(err.size() == 1, r.err.constData());
+        QVERIFY2(err.first().contains(expected), qPrintable(QStringLiteral("expected '%1' in: %2").arg(expected, err.first())));
+        QVERIFY(r.out.isEmpty());
+        QVERIFY2(!QFileInfo::exists(out), "a refused session must not leave an export behind");
     }
 
     void badInput() {

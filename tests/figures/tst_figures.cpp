@@ -1,0 +1,162 @@
+// The paper's figures (ui/figures.h): each has content beyond its frame, an export writes every
+// file valid in every format with its caption and tables.md, and a folder that cannot be written
+// is refused before anything is computed.
+#include "figure_tolerances.h"
+
+#include "ui/figures.h"
+
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cstdlib>
+
+using namespace stickslip;
+using namespace stickslip::ui;
+
+namespace {
+
+// The share of pixels of two images of one size that differ by more than the tolerance.
+double differingShare(const QImage& a, const QImage& b) {
+    const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
+    if (x.size() != y.size() || x.isNull()) return -1.0;
+    long differing = 0;
+    for (int row = 0; row < x.height(); ++row) {
+        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
+        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
+        for (int col = 0; col < x.width(); ++col)
+            if (std::abs(qRed(p[col]) - qRed(q[col])) > test::pixelChannelTolerance ||
+                std::abs(qGreen(p[col]) - qGreen(q[col])) > test::pixelChannelTolerance ||
+                std::abs(qBlue(p[col]) - qBlue(q[col])) > test::pixelChannelTolerance)
+                ++differing;
+    }
+    return double(differing) / (double(x.width()) * x.height());
+}
+
+}  // namespace
+
+class TestFigures : public QObject {
+    Q_OBJECT
+    PaperFigureData data_;
+
+private slots:
+    void initTestCase() {
+        data_ = computePaperFigureData();
+        QCOMPARE(int(data_.cases.size()), 9);  // three columns in each of Tables 3, 4, 5
+    }
+
+    void contentBeyondFrame_data() {
+        QTest::addColumn<QString>("name");
+        for (const QString& n : paperFigureNames()) QTest::newRow(qPrintable(n)) << n;
+    }
+    // Every figure differs from its frame-only render (same title, axes, legend, grid) by its data;
+    // the frame itself is not blank either.
+    void contentBeyondFrame() {
+        QFETCH(QString, name);
+        const std::unique_ptr<PaperFigure> figure = makePaperFigure(name, data_);
+        QVERIFY2(figure, qPrintable(QStringLiteral("figure %1 was not built").arg(name)));
+        QCOMPARE(figure->name(), name);
+        const QImage full = renderPaintingImage(figure->painting(FigureContent::Full), paperFigureSize());
+        const QImage frame = renderPaintingImage(figure->painting(FigureContent::FrameOnly), paperFigureSize());
+        QImage white(paperFigureSize(), QImage::Format_RGB32);
+        white.fill(Qt::white);
+        QVERIFY2(differingShare(frame, white) > test::figureMinContentShare,
+                 qPrintable(QStringLiteral("%1: the frame (axes, title) should be drawn").arg(name)));
+        const double share = differingShare(full, frame);
+        QVERIFY2(share > test::figureMinContentShare,
+                 qPrintable(QStringLiteral("%1: expected more than %2 of the pixels to differ from the "
+                                           "frame-only render, got %3")
+                                .arg(name).arg(test::figureMinContentShare).arg(share)));
+        // The caption states the parameters in the paper's symbols.
+        const QString caption = figure->caption();
+        for (const char* symbol : {"F_s = ", "F_k = ", "b = ", "K_p = "})
+            QVERIFY2(caption.contains(QLatin1String(symbol)),
+                     qPrintable(QStringLiteral("%1: caption should state %2: %3").arg(name, QLatin1String(symbol), caption)));
+    }
+
+    // The maps of figs. 7-9 carry the three parameter sets of their table, each with a fixed point.
+    void mapsHaveTheirTables() {
+        for (int table : {3, 4, 5}) {
+            int n = 0;
+            for (const RecomputedCase& c : data_.cases)
+                if (c.paper.table == table) {
+                    ++n;
+                    QVERIFY2(c.karnopp.fit.valid, qPrintable(QString::fromStdString(c.paper.id) + ": fit expected"));
+                }
+            QCOMPARE(n, 3);
+        }
+        QVERIFY(makePaperFigure(QStringLiteral("fig99-nothing"), data_) == nullptr);
+    }
+
+    void tablesMarkdown() {
+        const QString md = paperTablesMarkdown(data_);
+        for (const char* heading : {"## Table 1", "## Table 3", "## Table 4", "## Table 5"})
+            QVERIFY2(md.contains(QLatin1String(heading)), heading);
+        // Each of the nine columns appears as paper, Karnopp band and ideal rows.
+        QCOMPARE(md.count(QStringLiteral("| paper |")), 9);
+        QCOMPARE(md.count(QStringLiteral("| Karnopp band |")), 9);
+        QCOMPARE(md.count(QStringLiteral("| ideal |")), 9);
+    }
+
+    // One export in every format into a folder that does not exist yet.
+    void exportWritesEveryFile() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath(QStringLiteral("new/figures"));
+        QString error;
+        QStringList written;
+        const QSize size(800, 600);
+        QVERIFY2(exportPaperFigures(dir, {QStringLiteral("png"), QStringLiteral("svg"), QStringLiteral("pdf")},
+                                    size, 96, &error, &written),
+                 qPrintable(error));
+        QCOMPARE(written.size(), paperFigureNames().size() * 4 + 1);
+        for (const QString& name : paperFigureNames()) {
+            const QString base = QDir(dir).filePath(name);
+            const QImage png(base + QStringLiteral(".png"));
+            QCOMPARE(png.size(), size);
+            const std::unique_ptr<PaperFigure> figure = makePaperFigure(name, data_);
+            const QImage frame = renderPaintingImage(figure->painting(FigureContent::FrameOnly), size);
+            QVERIFY2(differingShare(png, frame) > test::figureMinContentShare,
+                     qPrintable(name + QStringLiteral(".png: expected content beyond the frame")));
+            QFile svg(base + QStringLiteral(".svg"));
+            QVERIFY(svg.open(QIODevice::ReadOnly));
+            const QByteArray svgText = svg.readAll();
+            QVERIFY2(svgText.contains("<svg") && svgText.contains("</svg>"), qPrintable(name + ".svg"));
+            QVERIFY2(svgText.count("<path") + svgText.count("<polyline") > 20,
+                     qPrintable(name + QStringLiteral(".svg: expected drawn paths")));
+            QFile pdf(base + QStringLiteral(".pdf"));
+            QVERIFY(pdf.open(QIODevice::ReadOnly));
+            const QByteArray pdfText = pdf.readAll();
+            QVERIFY2(pdfText.startsWith("%PDF-") && pdfText.contains("%%EOF"), qPrintable(name + ".pdf"));
+            QFile caption(base + QStringLiteral(".txt"));
+            QVERIFY(caption.open(QIODevice::ReadOnly));
+            QVERIFY2(caption.readAll().contains("F_s = "), qPrintable(name + QStringLiteral(".txt: parameters")));
+        }
+        QFile tables(QDir(dir).filePath(QStringLiteral("tables.md")));
+        QVERIFY(tables.open(QIODevice::ReadOnly));
+        QVERIFY(tables.readAll().contains("## Table 5"));
+        QVERIFY2(QDir(dir).entryList({QStringLiteral(".write-test*")}, QDir::Files | QDir::Hidden).isEmpty(),
+                 "the write probe should be removed");
+    }
+
+    void refusesWhatCannotBeWritten() {
+        QTemporaryDir tmp;
+        const QString file = tmp.filePath(QStringLiteral("a-file"));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.close();
+        QString error;
+        QVERIFY(!preparePaperFiguresDir(file, &error));
+        QVERIFY2(error.contains(QStringLiteral("not a folder")), qPrintable(error));
+        QVERIFY(!preparePaperFiguresDir(file + QStringLiteral("/below"), &error));
+        QVERIFY2(error.contains(QStringLiteral("cannot create")), qPrintable(error));
+        QVERIFY(!exportPaperFigures(tmp.path(), {QStringLiteral("gif")}, QSize(400, 300), 96, &error));
+        QVERIFY2(error.contains(QStringLiteral("gif")), qPrintable(error));
+        QVERIFY(preparePaperFiguresDir(tmp.filePath(QStringLiteral("x/y")), &error));
+        QVERIFY(QFileInfo(tmp.filePath(QStringLiteral("x/y"))).isDir());
+    }
+};
+
+QTEST_MAIN(TestFigures)
+#include "tst_figures.moc"

@@ -1,0 +1,130 @@
+// The classroom: the lessons' presets load and their answers stay hidden until revealed; damaged
+// session files of several kinds are refused with the current session kept.
+#include "ui/explorermodel.h"
+#include "ui/lessons.h"
+
+#include "core/presets.h"
+
+#include <QApplication>
+#include <QFile>
+#include <QJsonDocument>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace stickslip;
+using namespace stickslip::ui;
+
+class TstClassroom : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+
+private slots:
+    void lessonsLoad_data() {
+        QTest::addColumn<int>("index");
+        for (int i = 0; i < int(lessons().size()); ++i) QTest::newRow(qPrintable(lessons()[std::size_t(i)].title)) << i;
+    }
+    // Every lesson's preset exists and its values are accepted; the model then holds them.
+    void lessonsLoad() {
+        QFETCH(int, index);
+        const Lesson& lesson = lessons()[std::size_t(index)];
+        QVERIFY(!lesson.question.isEmpty() && !lesson.change.isEmpty() && !lesson.reveal.isEmpty());
+        ExplorerModel model;
+        model.setValue(QStringLiteral("Kp"), 7.0);  // something the lesson must replace
+        QString error;
+        QVERIFY2(applyLesson(model, lesson, &error), qPrintable(error));
+        QCOMPARE(model.presetName(), lesson.preset);
+        const Preset* preset = findPreset(lesson.preset.toStdString());
+        QVERIFY(preset);
+        QCOMPARE(model.parameters().Kp, preset->parameters.Kp);
+        QCOMPARE(model.parameters().law, lesson.law.value_or(preset->parameters.law));
+        QCOMPARE(model.parameters().control, lesson.control.value_or(preset->parameters.control));
+        for (const auto& [key, value] : lesson.values) QCOMPARE(model.value(key), value);
+        // The lesson's starting point computes.
+        QVERIFY(model.computeNow());
+    }
+    void sixLessons() { QCOMPARE(int(lessons().size()), 6); }
+
+    // Predict, then reveal: the answer is not on screen until Reveal (or R), and is hidden again
+    // for the next lesson.
+    void revealHidesAndShows() {
+        ExplorerModel model;
+        LessonsDialog dialog(&model);
+        auto* answer = dialog.findChild<QLabel*>(QStringLiteral("lessonAnswer"));
+        auto* reveal = dialog.findChild<QPushButton*>(QStringLiteral("lessonReveal"));
+        QVERIFY(answer && reveal);
+        const QString secret = lessons()[0].reveal.left(30).toHtmlEscaped();
+        QVERIFY(!dialog.revealed());
+        QVERIFY2(!answer->text().contains(secret), "the answer must be hidden before Reveal");
+        reveal->click();
+        QVERIFY(dialog.revealed());
+        QVERIFY2(answer->text().contains(secret), "Reveal must show the answer");
+        QKeyEvent r(QEvent::KeyPress, Qt::Key_R, Qt::NoModifier, QStringLiteral("r"));
+        QApplication::sendEvent(&dialog, &r);
+        QVERIFY2(!dialog.revealed() && !answer->text().contains(secret), "R again hides it");
+        dialog.setRevealed(true);
+        dialog.selectLesson(3);
+        QVERIFY2(!dialog.revealed(), "a new lesson starts with its answer hidden");
+        QVERIFY(!answer->text().contains(lessons()[3].reveal.left(30).toHtmlEscaped()));
+        QVERIFY(dialog.startLesson());
+        QCOMPARE(model.presetName(), lessons()[3].preset);
+    }
+
+    void damagedSessionKeepsCurrent_data() {
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QString>("expected");
+        ExplorerModel other;
+        other.setValue(QStringLiteral("Kp"), 12.0);
+        const QByteArray good = QJsonDocument(other.toJson()).toJson();
+        QTest::newRow("empty") << QByteArray() << QStringLiteral("empty");
+        QTest::newRow("truncated") << good.left(good.size() / 2) << QStringLiteral("truncated");
+        QTest::newRow("binary") << QByteArray("\x89PNG\r\n\x1a\n\0\0", 10) << QStringLiteral("not valid JSON");
+        QTest::newRow("foreign") << QByteArray("{\"name\": \"x\", \"version\": \"1.0\"}")
+                                 << QStringLiteral("not a stickslip-explorer session");
+        QByteArray newer = good;
+        newer.replace("\"version\": 1", "\"version\": 2");
+        QTest::newRow("newer version") << newer << QStringLiteral("newer");
+        QByteArray array = "[1, 2, 3]";
+        QTest::newRow("array") << array << QStringLiteral("JSON object");
+        QByteArray badKey = good;
+        badKey.replace("\"Kp\"", "\"Kq\"");
+        QTest::newRow("unknown key") << badKey << QStringLiteral("Kq");
+    }
+    void damagedSessionKeepsCurrent() {
+        QFETCH(QByteArray, content);
+        QFETCH(QString, expected);
+        const QString file = dir_.filePath(QStringLiteral("damaged.json"));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(content);
+        f.close();
+        ExplorerModel model;
+        QVERIFY(model.applyPreset(QStringLiteral("table4-b1")));
+        QVERIFY(model.setValue(QStringLiteral("Kd"), 8.0));
+        const ModelSnapshot before = model.snapshot();
+        QString error;
+        QVERIFY2(!model.loadSession(file, &error), "a damaged session must be refused");
+        QVERIFY2(error.contains(expected), qPrintable(QStringLiteral("expected '%1' in: %2").arg(expected, error)));
+        QVERIFY2(error.contains(file), qPrintable(QStringLiteral("the message should name the file: ") + error));
+        QVERIFY2(model.snapshot() == before, "the current session must be kept");
+    }
+
+    // Saved and opened: the same parameters, options, initial state, launched states.
+    void sessionRoundTrip() {
+        ExplorerModel a;
+        QVERIFY(a.applyPreset(QStringLiteral("table5-b1-v0.10")));
+        QVERIFY(a.setValue(QStringLiteral("x0"), 0.25));
+        a.launch(State(0.0, -0.3, 0.0));
+        const QString file = dir_.filePath(QStringLiteral("round.json"));
+        QString error;
+        QVERIFY2(a.saveSession(file, &error), qPrintable(error));
+        ExplorerModel b;
+        QVERIFY2(b.loadSession(file, &error), qPrintable(error));
+        QVERIFY2(b.snapshot() == a.snapshot(), "expected the same state back from the session");
+    }
+};
+
+QTEST_MAIN(TstClassroom)
+#include "tst_classroom.moc"
