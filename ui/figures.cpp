@@ -6,6 +6,7 @@
 #include "ui/style.h"
 #include "ui/view.h"
 
+#include "core/friction.h"
 #include "core/friction_curve.h"
 #include "core/presets.h"
 
@@ -137,6 +138,12 @@ private:
         t.setFont(pointFont(style::titlePointSize + 3, true));
         plot->setTitle(t);
         plot->setCanvasBackground(Qt::white);
+        QPalette palette = plot->palette();
+        palette.setColor(QPalette::Window, Qt::white);
+        palette.setColor(QPalette::WindowText, QColor(0x22, 0x22, 0x22));
+        palette.setColor(QPalette::Text, QColor(0x22, 0x22, 0x22));
+        plot->setPalette(palette);
+        plot->setAutoFillBackground(true);
         plot->setAutoReplot(false);
         plot->setContentsMargins(8, 8, 16, 8);
         if (auto* canvas = qobject_cast<QwtPlotCanvas*>(plot->canvas())) {
@@ -198,16 +205,32 @@ std::unique_ptr<PaperFigure> frictionLawsFigure() {
         "sticking force takes any value in [-F_s, F_s] (eq. 4, the vertical segment).\n");
     caption += parameterLines(base);
     auto build = [base](QwtPlot* plot, bool withData) {
+        // One velocity range for all three: the widest the friction-law view would show.
         double V = 0.5;
-        std::vector<std::pair<SlipLaw, FrictionCurve>> curves;
         for (SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential}) {
             Parameters p = base;
             p.law = law;
-            curves.emplace_back(law, frictionCurve(p, 0.0));
-            V = std::max(V, curves.back().second.velocityRange);
+            V = std::max(V, frictionCurve(p, 0.0).velocityRange);
         }
+        constexpr int samples = 600;
+        struct Curve {
+            SlipLaw law;
+            std::vector<double> v, force;
+        };
+        std::vector<Curve> curves;
         double fMax = base.Fs;
-        for (auto& [law, c] : curves) fMax = std::max(fMax, c.forceMax);
+        for (SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential}) {
+            Parameters p = base;
+            p.law = law;
+            Curve c{law, {}, {}};
+            for (int k = 0; k <= samples; ++k) {
+                const double v = V * k / samples;
+                c.v.push_back(v);
+                c.force.push_back(slipForcePositive(p, v));  // eq. (7), v -> 0+ at k = 0
+                fMax = std::max(fMax, std::abs(c.force.back()));
+            }
+            curves.push_back(std::move(c));
+        }
         plot->setAxisScale(QwtAxis::XBottom, -V, V);
         plot->setAxisScale(QwtAxis::YLeft, -1.25 * fMax, 1.25 * fMax);
         for (double level : {base.Fs, -base.Fs}) {
@@ -223,7 +246,7 @@ std::unique_ptr<PaperFigure> frictionLawsFigure() {
         lineCurve(plot, QStringLiteral("stick: F in [\u2212F_s, F_s] at v = 0 (eq. 4)"),
                   QPen(style::modeColor(Mode::Stick), 4.0), {QPointF(0, -base.Fs), QPointF(0, base.Fs)});
         int i = 0;
-        for (auto& [law, c] : curves) {
+        for (const Curve& c : curves) {
             const QPen pen(style::seriesColor(i), style::trajectoryPenWidth + 0.5,
                            i == 2 ? Qt::DashLine : Qt::SolidLine);
             QVector<QPointF> pos, neg;
@@ -231,7 +254,7 @@ std::unique_ptr<PaperFigure> frictionLawsFigure() {
                 pos.push_back(QPointF(c.v[k], c.force[k]));
                 neg.push_back(QPointF(-c.v[k], -c.force[k]));  // F_slip is odd in v
             }
-            lineCurve(plot, qs(title(law)), pen, pos, true);
+            lineCurve(plot, qs(title(c.law)), pen, pos, true);
             lineCurve(plot, QString(), pen, neg, false);
             ++i;
         }

@@ -90,7 +90,8 @@ constexpr int legendPointSize = 10;
 constexpr double trajectoryPenWidth = 2.0;
 constexpr double equilibriumPenWidth = 4.0;
 // Presentation (slides, projector): text and lines this many times their normal size at the same
-// picture size (export at this multiple of the resolution).
-constexpr double presentationScale = 1.6;
+// picture size (export at this multiple of the resolution); above the 1.6 a projector needs, so
+// that the rounding of glyphs to pixels keeps it above.
+constexpr double presentationScale = 1.75;
 
 }  // namespace stickslip::ui::style

@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -95,7 +96,7 @@ private slots:
         for (const char* heading : {"## Table 1", "## Table 3", "## Table 4", "## Table 5"})
             QVERIFY2(md.contains(QLatin1String(heading)), heading);
         // Each of the nine columns appears as paper, Karnopp band and ideal rows.
-        QCOMPARE(md.count(QStringLiteral("| paper |")), 9);
+        QCOMPARE(md.count(QRegularExpression(QStringLiteral("\\| paper \\| -?[0-9]"))), 9);
         QCOMPARE(md.count(QStringLiteral("| Karnopp band |")), 9);
         QCOMPARE(md.count(QStringLiteral("| ideal |")), 9);
     }

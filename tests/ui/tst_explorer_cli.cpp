@@ -15,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <string>
@@ -222,7 +223,7 @@ private slots:
     }
 
     // --presentation applies to headless export: the same pixels, text and lines at projector size
-    // (the title's ink at least 1.6 times as tall).
+    // (the title's ink at least 1.6 times as wide).
     void presentationExportHasLargerText() {
         QTemporaryDir dir;
         const QString normal = dir.filePath(QStringLiteral("normal.png"));
@@ -233,24 +234,30 @@ private slots:
         QVERIFY2(r.exitCode == 0, r.err.constData());
         r = run(QStringList{QStringLiteral("--export"), slide, QStringLiteral("--presentation")} + common);
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        // The first band of rows with ink from the top: the title.
-        auto titleHeight = [](const QImage& image) {
-            int first = -1;
+        // The title: the first band of rows with ink from the top, and its ink's width (the same
+        // words at both sizes; a width of a few hundred pixels is not blurred by glyph rounding).
+        auto titleWidth = [](const QImage& image) {
+            int first = -1, left = image.width(), right = -1;
             for (int y = 0; y < image.height(); ++y) {
                 bool ink = false;
-                for (int x = 0; x < image.width() && !ink; ++x) ink = qGray(image.pixel(x, y)) < 128;
+                for (int x = 0; x < image.width(); ++x)
+                    if (qGray(image.pixel(x, y)) < 128) {
+                        ink = true;
+                        left = std::min(left, x);
+                        right = std::max(right, x);
+                    }
                 if (ink && first < 0) first = y;
-                if (!ink && first >= 0) return y - first;
+                if (!ink && first >= 0) break;
             }
-            return 0;
+            return right - left + 1;
         };
         const QImage a(normal), b(slide);
         QCOMPARE(a.size(), b.size());
-        const int hn = titleHeight(a), hp = titleHeight(b);
-        QVERIFY2(hn > 0, "expected a title in the normal export");
-        QVERIFY2(hp >= 1.55 * hn,
-                 qPrintable(QStringLiteral("expected the presentation title at least 1.6x as tall: %1 px against %2 px")
-                                .arg(hp).arg(hn)));
+        const int wn = titleWidth(a), wp = titleWidth(b);
+        QVERIFY2(wn > 100, "expected a title in the normal export");
+        QVERIFY2(wp >= 1.6 * wn,
+                 qPrintable(QStringLiteral("expected the presentation title at least 1.6x as wide: %1 px against %2 px")
+                                .arg(wp).arg(wn)));
     }
 
     // --export-figures: every figure in every format, its caption and tables.md, into a folder
