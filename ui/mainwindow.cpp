@@ -7,6 +7,7 @@
 #include "ui/export.h"
 #include "ui/exportdialog.h"
 #include "ui/parameterpanel.h"
+#include "ui/reveal.h"
 #include "ui/settings.h"
 #include "ui/style.h"
 #include "ui/undo.h"
@@ -222,7 +223,45 @@ void MainWindow::pushScene(View* v, bool force) {
     }
     shown.scene = scene;
     shown.complete = complete;
-    v->setScene(scene);
+    v->setScene(revealed() ? scene : concealedScene(scene));
+}
+
+void MainWindow::setRevealed(bool revealed) {
+    if (revealed_ == revealed) return;
+    revealed_ = revealed;
+    if (QAction* a = action(QStringLiteral("action_reveal"))) {
+        const QSignalBlocker block(a);
+        a->setChecked(revealed_);
+    }
+    for (View* v : std::as_const(views_)) {
+        shown_.remove(v);  // redrawn with or without the answer
+        if (!isVisible() || dockVisible_.value(v, true)) pushScene(v, true);
+    }
+    statusBar()->showMessage(revealed_ ? tr("Revealed") : tr("Hidden: let the class predict, then press R"), 4000);
+}
+
+void MainWindow::setPresentationMode(bool on) {
+    if (on == presentationMode_) return;
+    if (on) {
+        fullScreenBeforePresentation_ = isFullScreen();
+        presentationMode_ = true;
+        revealed_ = true;
+        setPresentationLayout(true);
+        setRevealed(false);
+        if (!fullScreenBeforePresentation_) showFullScreen();
+    } else {
+        presentationMode_ = false;
+        revealed_ = false;
+        setRevealed(true);
+        setPresentationLayout(false);
+        if (!fullScreenBeforePresentation_) showNormal();
+    }
+    for (const char* name : {"action_reveal", "action_leavePresentation"})
+        if (QAction* a = action(QLatin1String(name))) a->setEnabled(on);
+    if (QAction* a = action(QStringLiteral("action_presentationMode"))) {
+        const QSignalBlocker block(a);
+        a->setChecked(on);
+    }
 }
 
 void MainWindow::updateMapWanted() {

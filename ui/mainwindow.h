@@ -65,6 +65,13 @@ public:
     // before.
     void setPresentationLayout(bool on);
     bool presentationLayout() const { return presentation_; }
+    // Presentation mode: the presentation layout full screen, and predict-then-reveal: the views
+    // show the scene without its orbit and the map's fixed point (ui/reveal.h) until revealed
+    // (R); Esc leaves. Outside it everything is always revealed.
+    void setPresentationMode(bool on);
+    bool presentationMode() const { return presentationMode_; }
+    void setRevealed(bool revealed);
+    bool revealed() const { return !presentationMode_ || revealed_; }
 
     // Toolbar actions without dialogs (tests and scripting use these).
     bool exportViewTo(const QString& viewName, const QString& fileName, QSize sizePx, int dpi,
@@ -144,6 +151,9 @@ private:
     QString maximised_;
     QByteArray stateBeforeMaximise_;
     bool presentation_ = false;
+    bool presentationMode_ = false;
+    bool revealed_ = true;
+    bool fullScreenBeforePresentation_ = false;
     bool compact_ = false;  // the default layout applied last was the compact one
     QByteArray stateBeforePresentation_;
     QList<QAction*> presetActions_;

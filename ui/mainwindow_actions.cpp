@@ -163,6 +163,21 @@ void MainWindow::buildActions() {
                                 QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), {},
                                 tr("Put every panel and view back where it started"));
     connect(resetLayout, &QAction::triggered, this, &MainWindow::restoreDefaultLayout);
+    QAction* presentationMode = make(QStringLiteral("action_presentationMode"), tr("Presentation &mode"),
+                                     QKeySequence(Qt::SHIFT | Qt::Key_F5), {},
+                                     tr("Full screen, the two views large; the orbit and the map's fixed point "
+                                        "hidden until R reveals them; Esc leaves"));
+    presentationMode->setCheckable(true);
+    connect(presentationMode, &QAction::triggered, this, [this](bool on) { setPresentationMode(on); });
+    QAction* reveal = make(QStringLiteral("action_reveal"), tr("&Reveal"), QKeySequence(Qt::Key_R), {},
+                           tr("Show the orbit and the map's fixed point (presentation mode)"));
+    reveal->setCheckable(true);
+    reveal->setEnabled(false);
+    connect(reveal, &QAction::triggered, this, [this](bool on) { setRevealed(on); });
+    QAction* leave = make(QStringLiteral("action_leavePresentation"), tr("&Leave presentation"),
+                          QKeySequence(Qt::Key_Escape), {}, tr("Back to the normal window"));
+    leave->setEnabled(false);
+    connect(leave, &QAction::triggered, this, [this] { setPresentationMode(false); });
     QAction* fullScreen = make(QStringLiteral("action_fullScreen"), tr("&Full screen"),
                                QKeySequence(Qt::Key_F11), {},
                                tr("Use the whole screen; again to go back"));
@@ -235,6 +250,9 @@ void MainWindow::buildActions() {
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(presentation);
+    viewMenu_->addAction(presentationMode);
+    viewMenu_->addAction(reveal);
+    viewMenu_->addAction(leave);
     viewMenu_->addAction(maximise);
     maximiseMenu_ = viewMenu_->addMenu(tr("Show &alone"));
     for (View* v : std::as_const(views_)) {

@@ -2,9 +2,13 @@
 // session files of several kinds are refused with the current session kept.
 #include "ui/explorermodel.h"
 #include "ui/lessons.h"
+#include "ui/mainwindow.h"
+#include "ui/reveal.h"
+#include "ui/views/plotview.h"
 
 #include "core/presets.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QFile>
 #include <QJsonDocument>
@@ -70,6 +74,51 @@ private slots:
         QVERIFY(!answer->text().contains(lessons()[3].reveal.left(30).toHtmlEscaped()));
         QVERIFY(dialog.startLesson());
         QCOMPARE(model.presetName(), lessons()[3].preset);
+    }
+
+    // Presentation mode hides the orbit and the map's fixed point until revealed (R), and shows
+    // them again when it is left (Esc).
+    void presentationModeRevealHidesAndShows() {
+        ExplorerModel model;
+        QVERIFY(model.applyPreset(QStringLiteral("table4-b2")));
+        model.setMapWanted(true);
+        QVERIFY(model.computeNow());
+        MainWindow window(&model);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto sceneOf = [&window](const char* name) {
+            auto* v = qobject_cast<PlotView*>(window.view(QLatin1String(name)));
+            return v ? v->scene() : ScenePtr();
+        };
+        QVERIFY(sceneOf("phase-xv") && !isConcealed(*sceneOf("phase-xv")));
+        QVERIFY(window.revealed());
+
+        window.setPresentationMode(true);
+        QVERIFY(window.presentationMode() && window.presentationLayout());
+        QVERIFY(!window.revealed());
+        for (const char* name : {"phase-xv", "iteration-map"}) {
+            const ScenePtr s = sceneOf(name);
+            QVERIFY2(s && isConcealed(*s), qPrintable(QStringLiteral("%1 should hide the answer").arg(QLatin1String(name))));
+        }
+        QVERIFY2(sceneOf("iteration-map")->map && !sceneOf("iteration-map")->map->points.empty(),
+                 "the map's points stay: the class predicts from them");
+        QAction* reveal = window.action(QStringLiteral("action_reveal"));
+        QVERIFY(reveal && reveal->isEnabled());
+        QCOMPARE(reveal->shortcut(), QKeySequence(Qt::Key_R));
+        reveal->trigger();
+        QVERIFY(window.revealed());
+        QVERIFY(sceneOf("phase-xv") == model.scene());
+        QVERIFY(sceneOf("iteration-map")->map && !sceneOf("iteration-map")->map->fixedPoints.empty());
+        reveal->trigger();
+        QVERIFY2(isConcealed(*sceneOf("phase-xv")), "R again hides the answer");
+
+        QAction* leave = window.action(QStringLiteral("action_leavePresentation"));
+        QVERIFY(leave && leave->isEnabled());
+        QCOMPARE(leave->shortcut(), QKeySequence(Qt::Key_Escape));
+        leave->trigger();
+        QVERIFY(!window.presentationMode() && !window.presentationLayout());
+        QVERIFY(window.revealed() && !isConcealed(*sceneOf("phase-xv")));
+        QVERIFY(!reveal->isEnabled());
     }
 
     void damagedSessionKeepsCurrent_data() {
