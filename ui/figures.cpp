@@ -76,12 +76,16 @@ QFont pointFont(int pointSize, bool bold = false) {
 // the scene without its trajectories.
 class ViewFigure : public PaperFigure {
 public:
-    ViewFigure(QString name, QString caption, const QString& viewName, ScenePtr scene)
+    // `playhead`: the time the mechanism and the loop show (NaN: none, for the portraits).
+    ViewFigure(QString name, QString caption, const QString& viewName, ScenePtr scene,
+               double playhead = std::numeric_limits<double>::quiet_NaN())
         : name_(std::move(name)), caption_(std::move(caption)) {
         full_.reset(createView(viewName));
         frame_.reset(createView(viewName));
         full_->resize(paperFigureSize());
         frame_->resize(paperFigureSize());
+        full_->setPlayhead(playhead);
+        frame_->setPlayhead(playhead);
         full_->setScene(scene);
         auto empty = std::make_shared<Scene>(*scene);
         empty->main = std::make_shared<const Trajectory>();
@@ -277,7 +281,8 @@ ScenePtr sceneOf(const Preset& preset, const std::vector<State>& launched) {
 }
 
 std::unique_ptr<PaperFigure> viewFigure(const QString& name, const QString& what, const char* presetName,
-                                        const QString& view, const std::vector<State>& launched) {
+                                        const QString& view, const std::vector<State>& launched,
+                                        double playhead = std::numeric_limits<double>::quiet_NaN()) {
     const Preset* preset = findPreset(presetName);
     if (!preset) return nullptr;
     ScenePtr scene = sceneOf(*preset, launched);
@@ -290,8 +295,9 @@ std::unique_ptr<PaperFigure> viewFigure(const QString& name, const QString& what
             starts << QStringLiteral("(%1, %2, %3)").arg(num(z[0]), num(z[1]), num(z[2]));
         caption += QStringLiteral("Further starts (y, x, v): %1\n").arg(starts.join(QStringLiteral(", ")));
     }
+    if (playhead == playhead) caption += QStringLiteral("Shown at t = %1 s\n").arg(num(playhead));
     caption += QStringLiteral("Preset: %1\n").arg(QLatin1String(presetName));
-    return std::make_unique<ViewFigure>(name, caption, view, scene);
+    return std::make_unique<ViewFigure>(name, caption, view, scene, playhead);
 }
 
 std::unique_ptr<PaperFigure> mapsFigure(int table, const PaperFigureData& data) {
@@ -398,7 +404,8 @@ QString md(double v, int digits) { return num(v, digits).replace(QChar(0x2212), 
 }  // namespace
 
 QStringList paperFigureNames() {
-    return {QStringLiteral("fig3-friction-laws"),  QStringLiteral("fig4-pd-portrait"),
+    return {QStringLiteral("fig1-mechanism"),      QStringLiteral("fig2-loop"),
+            QStringLiteral("fig3-friction-laws"),  QStringLiteral("fig4-pd-portrait"),
             QStringLiteral("fig5-sticking-band"),  QStringLiteral("fig6-pid-trajectory"),
             QStringLiteral("fig7-coulomb-maps"),   QStringLiteral("fig8-stiction-maps"),
             QStringLiteral("fig9-exponential-maps")};
@@ -407,6 +414,21 @@ QStringList paperFigureNames() {
 PaperFigureData computePaperFigureData(const CancelToken& cancel) { return {recomputeTables(cancel)}; }
 
 std::unique_ptr<PaperFigure> makePaperFigure(const QString& name, const PaperFigureData& data) {
+    // The moment shown: the block slipping after its first break-free, both forces at work.
+    constexpr double mechanismTime = 0.6;
+    if (name == QLatin1String("fig1-mechanism"))
+        return viewFigure(name,
+                          QStringLiteral("Fig. 1. The mechanism: the block on its surface, displaced by x "
+                                         "from the target x_d = 0, the control force u and the friction "
+                                         "force F_d as arrows to one scale, the static level F_s the "
+                                         "friction cannot exceed while stuck, the mode by colour."),
+                          "fig6-pid", QStringLiteral("mechanism"), {}, mechanismTime);
+    if (name == QLatin1String("fig2-loop"))
+        return viewFigure(name,
+                          QStringLiteral("Fig. 2. The loop: the PID regulator u = -(K_i y + K_p x + K_d v) "
+                                         "(eq. 5) acting on the block m v' = u - F_d through the friction "
+                                         "F_d, with each signal's value at the time shown."),
+                          "fig6-pid", QStringLiteral("loop"), {}, mechanismTime);
     if (name == QLatin1String("fig3-friction-laws")) return frictionLawsFigure();
     if (name == QLatin1String("fig4-pd-portrait"))
         return viewFigure(name,

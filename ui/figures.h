@@ -2,6 +2,8 @@
 // ("fig3-friction-laws"), a caption stating its parameters and a painting of the export path
 // (ui/export.h), so a figure is written to PNG, SVG or PDF exactly as a view is.
 //
+//   fig1-mechanism         the mechanism view at one moment: block, target, u, F_d, F_s  (Fig. 1)
+//   fig2-loop              the loop view: the PID block diagram with its signals' values (Fig. 2)
 //   fig3-friction-laws     the three slip laws F_slip(v) of eq. (7) on one plot, ±F_s, the stick
 //                          segment at v = 0 (eq. 4)                         (Fig. 3)
 //   fig4-pd-portrait       several PD trajectories in (x, v) spiralling clockwise into E_PD (eq. 8)
@@ -11,9 +13,6 @@
 //   fig8-stiction-maps     of Table 4,
 //   fig9-exponential-maps  of Table 5, each with its quadratic fit and the diagonal
 //   tables.md              Tables 1, 3, 4 and 5 recomputed beside the paper's values
-//
-// fig1-mechanism and fig2-loop are the mechanism and loop views; they are not part of this list
-// until those views exist.
 #pragma once
 
 #include "ui/export.h"

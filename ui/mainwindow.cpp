@@ -94,6 +94,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
     buildActions();
     buildToolBar();
     buildStatusBar();
+    buildPlayback();
     applyDefaultLayout();
     defaultState_ = saveState();
 
@@ -223,6 +224,7 @@ void MainWindow::pushScene(View* v, bool force) {
     }
     shown.scene = scene;
     shown.complete = complete;
+    v->setPlayhead(model_->playback()->time());
     v->setScene(revealed() ? scene : concealedScene(scene));
 }
 

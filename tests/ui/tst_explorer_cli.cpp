@@ -269,7 +269,8 @@ private slots:
                            QStringLiteral("png,svg,pdf"), QStringLiteral("--size"), QStringLiteral("640x480")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         QVERIFY2(r.err.isEmpty(), r.err.constData());
-        const QStringList names{QStringLiteral("fig3-friction-laws"), QStringLiteral("fig4-pd-portrait"),
+        const QStringList names{QStringLiteral("fig1-mechanism"), QStringLiteral("fig2-loop"),
+                                QStringLiteral("fig3-friction-laws"), QStringLiteral("fig4-pd-portrait"),
                                 QStringLiteral("fig5-sticking-band"), QStringLiteral("fig6-pid-trajectory"),
                                 QStringLiteral("fig7-coulomb-maps"), QStringLiteral("fig8-stiction-maps"),
                                 QStringLiteral("fig9-exponential-maps")};
