@@ -414,7 +414,7 @@ QStringList paperFigureNames() {
 PaperFigureData computePaperFigureData(const CancelToken& cancel) { return {recomputeTables(cancel)}; }
 
 std::unique_ptr<PaperFigure> makePaperFigure(const QString& name, const PaperFigureData& data) {
-    // The moment shown: the block slipping after its first break-free, both forces at work.
+    // The moment shown: stuck beside the target, the control force held by friction below F_s.
     constexpr double mechanismTime = 0.6;
     if (name == QLatin1String("fig1-mechanism"))
         return viewFigure(name,

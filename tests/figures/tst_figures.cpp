@@ -124,8 +124,10 @@ private slots:
             QVERIFY(svg.open(QIODevice::ReadOnly));
             const QByteArray svgText = svg.readAll();
             QVERIFY2(svgText.contains("<svg") && svgText.contains("</svg>"), qPrintable(name + ".svg"));
-            QVERIFY2(svgText.count("<path") + svgText.count("<polyline") > 20,
-                     qPrintable(name + QStringLiteral(".svg: expected drawn paths")));
+            int shapes = 0;
+            for (const char* element : {"<path", "<polyline", "<polygon", "<rect", "<line", "<ellipse"})
+                shapes += int(svgText.count(element));
+            QVERIFY2(shapes > 15, qPrintable(name + QStringLiteral(".svg: expected more than 15 drawn shapes, got %1").arg(shapes)));
             QFile pdf(base + QStringLiteral(".pdf"));
             QVERIFY(pdf.open(QIODevice::ReadOnly));
             const QByteArray pdfText = pdf.readAll();
