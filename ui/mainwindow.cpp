@@ -7,6 +7,7 @@
 #include "ui/export.h"
 #include "ui/exportdialog.h"
 #include "ui/parameterpanel.h"
+#include "ui/playbackbar.h"
 #include "ui/reveal.h"
 #include "ui/settings.h"
 #include "ui/style.h"
@@ -244,6 +245,22 @@ void MainWindow::setRevealed(bool revealed) {
 
 void MainWindow::setPresentationMode(bool on) {
     if (on == presentationMode_) return;
+    // The lesson keys of the playback clock: Space, Left and Right, only in presentation mode (in
+    // the normal window they belong to the panel's fields; there the bar's own keys work).
+    if (on && !action(QStringLiteral("action_presentationPlay")) && playbackBar_) {
+        auto add = [this](const char* name, const QString& text, const QKeySequence& key, QAction* target) {
+            auto* a = new QAction(text, this);
+            a->setObjectName(QLatin1String(name));
+            a->setShortcut(key);
+            a->setShortcutContext(Qt::WindowShortcut);
+            connect(a, &QAction::triggered, target, &QAction::trigger);
+            addAction(a);
+        };
+        add("action_presentationPlay", tr("Play or pause"), QKeySequence(Qt::Key_Space), playbackBar_->playAction());
+        add("action_presentationBack", tr("Step back"), QKeySequence(Qt::Key_Left), playbackBar_->stepBackAction());
+        add("action_presentationForward", tr("Step forward"), QKeySequence(Qt::Key_Right),
+            playbackBar_->stepForwardAction());
+    }
     if (on) {
         fullScreenBeforePresentation_ = isFullScreen();
         presentationMode_ = true;
@@ -258,7 +275,8 @@ void MainWindow::setPresentationMode(bool on) {
         setPresentationLayout(false);
         if (!fullScreenBeforePresentation_) showNormal();
     }
-    for (const char* name : {"action_reveal", "action_leavePresentation"})
+    for (const char* name : {"action_reveal", "action_leavePresentation", "action_presentationPlay",
+                             "action_presentationBack", "action_presentationForward"})
         if (QAction* a = action(QLatin1String(name))) a->setEnabled(on);
     if (QAction* a = action(QStringLiteral("action_presentationMode"))) {
         const QSignalBlocker block(a);

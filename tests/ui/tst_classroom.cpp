@@ -3,6 +3,7 @@
 #include "ui/explorermodel.h"
 #include "ui/lessons.h"
 #include "ui/mainwindow.h"
+#include "ui/playback.h"
 #include "ui/reveal.h"
 #include "ui/views/plotview.h"
 
@@ -112,6 +113,18 @@ private slots:
         reveal->trigger();
         QVERIFY2(isConcealed(*sceneOf("phase-xv")), "R again hides the answer");
 
+        // Space plays and pauses the clock, Left and Right step it.
+        QAction* play = window.action(QStringLiteral("action_presentationPlay"));
+        QVERIFY(play && play->isEnabled());
+        QCOMPARE(play->shortcut(), QKeySequence(Qt::Key_Space));
+        const bool wasPlaying = model.playback()->playing();
+        play->trigger();
+        QVERIFY2(model.playback()->playing() != wasPlaying, "Space should start or stop the playback");
+        play->trigger();
+        QCOMPARE(model.playback()->playing(), wasPlaying);
+        QCOMPARE(window.action(QStringLiteral("action_presentationForward"))->shortcut(), QKeySequence(Qt::Key_Right));
+        QCOMPARE(window.action(QStringLiteral("action_presentationBack"))->shortcut(), QKeySequence(Qt::Key_Left));
+
         QAction* leave = window.action(QStringLiteral("action_leavePresentation"));
         QVERIFY(leave && leave->isEnabled());
         QCOMPARE(leave->shortcut(), QKeySequence(Qt::Key_Escape));
@@ -119,6 +132,7 @@ private slots:
         QVERIFY(!window.presentationMode() && !window.presentationLayout());
         QVERIFY(window.revealed() && !isConcealed(*sceneOf("phase-xv")));
         QVERIFY(!reveal->isEnabled());
+        QVERIFY(!play->isEnabled());
     }
 
     void damagedSessionKeepsCurrent_data() {
