@@ -7,6 +7,8 @@
 #include "ui/export.h"
 #include "ui/exportdialog.h"
 #include "ui/parameterpanel.h"
+#include "ui/playbackbar.h"
+#include "ui/reveal.h"
 #include "ui/settings.h"
 #include "ui/style.h"
 #include "ui/undo.h"
@@ -224,7 +226,62 @@ void MainWindow::pushScene(View* v, bool force) {
     shown.scene = scene;
     shown.complete = complete;
     v->setPlayhead(model_->playback()->time());
-    v->setScene(scene);
+    v->setScene(revealed() ? scene : concealedScene(scene));
+}
+
+void MainWindow::setRevealed(bool revealed) {
+    if (revealed_ == revealed) return;
+    revealed_ = revealed;
+    if (QAction* a = action(QStringLiteral("action_reveal"))) {
+        const QSignalBlocker block(a);
+        a->setChecked(revealed_);
+    }
+    for (View* v : std::as_const(views_)) {
+        shown_.remove(v);  // redrawn with or without the answer
+        if (!isVisible() || dockVisible_.value(v, true)) pushScene(v, true);
+    }
+    statusBar()->showMessage(revealed_ ? tr("Revealed") : tr("Hidden: let the class predict, then press R"), 4000);
+}
+
+void MainWindow::setPresentationMode(bool on) {
+    if (on == presentationMode_) return;
+    // The lesson keys of the playback clock: Space, Left and Right, only in presentation mode (in
+    // the normal window they belong to the panel's fields; there the bar's own keys work).
+    if (on && !action(QStringLiteral("action_presentationPlay")) && playbackBar_) {
+        auto add = [this](const char* name, const QString& text, const QKeySequence& key, QAction* target) {
+            auto* a = new QAction(text, this);
+            a->setObjectName(QLatin1String(name));
+            a->setShortcut(key);
+            a->setShortcutContext(Qt::WindowShortcut);
+            connect(a, &QAction::triggered, target, &QAction::trigger);
+            addAction(a);
+        };
+        add("action_presentationPlay", tr("Play or pause"), QKeySequence(Qt::Key_Space), playbackBar_->playAction());
+        add("action_presentationBack", tr("Step back"), QKeySequence(Qt::Key_Left), playbackBar_->stepBackAction());
+        add("action_presentationForward", tr("Step forward"), QKeySequence(Qt::Key_Right),
+            playbackBar_->stepForwardAction());
+    }
+    if (on) {
+        fullScreenBeforePresentation_ = isFullScreen();
+        presentationMode_ = true;
+        revealed_ = true;
+        setPresentationLayout(true);
+        setRevealed(false);
+        if (!fullScreenBeforePresentation_) showFullScreen();
+    } else {
+        presentationMode_ = false;
+        revealed_ = false;
+        setRevealed(true);
+        setPresentationLayout(false);
+        if (!fullScreenBeforePresentation_) showNormal();
+    }
+    for (const char* name : {"action_reveal", "action_leavePresentation", "action_presentationPlay",
+                             "action_presentationBack", "action_presentationForward"})
+        if (QAction* a = action(QLatin1String(name))) a->setEnabled(on);
+    if (QAction* a = action(QStringLiteral("action_presentationMode"))) {
+        const QSignalBlocker block(a);
+        a->setChecked(on);
+    }
 }
 
 void MainWindow::updateMapWanted() {
@@ -377,6 +434,22 @@ void MainWindow::showHelp() {
     connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
     layout->addWidget(buttons);
     dialog.resize(760, 640);
+    dialog.exec();
+}
+
+void MainWindow::showHtmlPage(const QString& title, const QString& resource) {
+    QFile file(resource);
+    if (!file.open(QIODevice::ReadOnly)) return;
+    QDialog dialog(this);
+    dialog.setWindowTitle(title);
+    auto* layout = new QVBoxLayout(&dialog);
+    auto* text = new QTextBrowser(&dialog);
+    text->setHtml(QString::fromUtf8(file.readAll()));
+    layout->addWidget(text);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    layout->addWidget(buttons);
+    dialog.resize(820, 700);
     dialog.exec();
 }
 

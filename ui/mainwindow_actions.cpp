@@ -6,6 +6,7 @@
 #include "ui/explorermodel.h"
 #include "ui/export.h"
 #include "ui/exportdialog.h"
+#include "ui/lessons.h"
 #include "ui/parameterpanel.h"
 #include "ui/settings.h"
 #include "ui/style.h"
@@ -162,6 +163,21 @@ void MainWindow::buildActions() {
                                 QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), {},
                                 tr("Put every panel and view back where it started"));
     connect(resetLayout, &QAction::triggered, this, &MainWindow::restoreDefaultLayout);
+    QAction* presentationMode = make(QStringLiteral("action_presentationMode"), tr("Presentation &mode"),
+                                     QKeySequence(Qt::SHIFT | Qt::Key_F5), {},
+                                     tr("Full screen, the two views large; the orbit and the map's fixed point "
+                                        "hidden until R reveals them; Esc leaves"));
+    presentationMode->setCheckable(true);
+    connect(presentationMode, &QAction::triggered, this, [this](bool on) { setPresentationMode(on); });
+    QAction* reveal = make(QStringLiteral("action_reveal"), tr("&Reveal"), QKeySequence(Qt::Key_R), {},
+                           tr("Show the orbit and the map's fixed point (presentation mode)"));
+    reveal->setCheckable(true);
+    reveal->setEnabled(false);
+    connect(reveal, &QAction::triggered, this, [this](bool on) { setRevealed(on); });
+    QAction* leave = make(QStringLiteral("action_leavePresentation"), tr("&Leave presentation"),
+                          QKeySequence(Qt::Key_Escape), {}, tr("Back to the normal window"));
+    leave->setEnabled(false);
+    connect(leave, &QAction::triggered, this, [this] { setPresentationMode(false); });
     QAction* fullScreen = make(QStringLiteral("action_fullScreen"), tr("&Full screen"),
                                QKeySequence(Qt::Key_F11), {},
                                tr("Use the whole screen; again to go back"));
@@ -174,6 +190,18 @@ void MainWindow::buildActions() {
                          QKeySequence(Qt::Key_F1), st->standardIcon(QStyle::SP_DialogHelpButton),
                          tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
+    QAction* lessonsAction = make(QStringLiteral("action_lessons"), tr("&Lessons\u2026"), QKeySequence(Qt::Key_F2), {},
+                                  tr("Six short lessons: a preset, a question for the class, what to change, the answer"));
+    connect(lessonsAction, &QAction::triggered, this, [this] {
+        auto* dialog = new LessonsDialog(model_, this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->show();  // not modal: the class watches the views while the lesson runs
+    });
+    QAction* theory = make(QStringLiteral("action_theory"), tr("&Theory\u2026"), {}, {},
+                           tr("The equations of the model in the paper's notation"));
+    connect(theory, &QAction::triggered, this, [this] {
+        showHtmlPage(tr("Theory"), QStringLiteral(":/stickslip/theory.html"));
+    });
 
     const auto [undo, redo] = undo_->createActions(this);
 
@@ -227,6 +255,9 @@ void MainWindow::buildActions() {
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(presentation);
+    viewMenu_->addAction(presentationMode);
+    viewMenu_->addAction(reveal);
+    viewMenu_->addAction(leave);
     viewMenu_->addAction(maximise);
     maximiseMenu_ = viewMenu_->addMenu(tr("Show &alone"));
     for (View* v : std::as_const(views_)) {
@@ -250,6 +281,8 @@ void MainWindow::buildActions() {
 
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(help);
+    helpMenu->addAction(lessonsAction);
+    helpMenu->addAction(theory);
 }
 
 void MainWindow::stepPreset(int direction) {

@@ -9,6 +9,11 @@
 //   stickslip-explorer --export-animation FILE.gif|FOLDER --view NAME[+NAME] [--fps N] [--speed S]
 //                      [--duration T] [--size WxH] [--dpi N] [model options]
 //                                                                           an animation, headless
+//   stickslip-explorer --export-figures DIR [--format png,svg,pdf] [--size WxH] [--dpi N]
+//                                                                           the paper's figures
+//   stickslip-explorer --save-session FILE [--preset NAME] [model options]  a session, headless
+//   --session FILE opens a session (instead of --preset and model options) in the window or for
+//   --export.
 //   stickslip-explorer --list-presets | --list-views
 //
 // Model options, exactly as the stickslip command line: --model coulomb|stiction|exponential
@@ -30,7 +35,7 @@
 namespace stickslip::explorer {
 
 struct ExplorerOptions {
-    enum class Mode { Window, Export, ExportAnimation, ListPresets, ListViews, Help, Version };
+    enum class Mode { Window, Export, ExportAnimation, ExportFigures, SaveSession, ListPresets, ListViews, Help, Version };
     Mode mode = Mode::Window;
 
     QString preset;  // empty: Table 2 ("table2")
@@ -43,6 +48,10 @@ struct ExplorerOptions {
     QSize size = QSize(1600, 1000);
     int dpi = 96;
 
+    QString sessionFile;         // --session FILE: the model from a session (window, --export)
+    QString saveSessionFile;     // --save-session FILE: the model options written as a session
+    QString figuresDir;          // --export-figures DIR
+    QStringList figureFormats = {QStringLiteral("png")};  // --format png,svg,pdf
     // --export-animation (ui/animation.h): the views of --view joined by '+', frames per second,
     // run seconds per animation second, the animation's length (NaN: the rest of the run).
     QStringList animationViews;
