@@ -1,3 +1,9 @@
+# UI tests: the model, worker, panels and window (tst_explorer), the stickslip-explorer executable
+# (tst_explorer_cli), and a benchmark that is built but not run by ctest (bench_redraw).
+if(NOT STICKSLIP_GUI)
+  return()
+endif()
+
 # The Scene as the worker builds it, without widgets (tst_scene).
 add_executable(tst_scene tst_scene.cpp)
 target_link_libraries(tst_scene PRIVATE stickslip_ui Qt6::Test)
@@ -7,11 +13,6 @@ endif()
 add_test(NAME tst_scene COMMAND tst_scene)
 set_tests_properties(tst_scene PROPERTIES LABELS "ui" TIMEOUT 300)
 
-# UI tests: the model, worker, panels and window (tst_explorer), the stickslip-explorer executable
-# (tst_explorer_cli), and a benchmark that is built but not run by ctest (bench_redraw).
-if(NOT STICKSLIP_GUI)
-  return()
-endif()
 
 add_executable(tst_explorer tst_explorer.cpp)
 target_link_libraries(tst_explorer PRIVATE stickslip_ui Qt6::Test)
