@@ -1,0 +1,506 @@
+#include "core/cycle.h"
+
+#include "core/geometry.h"
+#include "core/iteration_map.h"
+#include "core/simulation.h"
+#include "core/step_limits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace stickslip {
+
+std::string_view name(CycleVerdict v) {
+    switch (v) {
+    case CycleVerdict::Settles: return "settles";
+    case CycleVerdict::LimitCycle: return "limit cycle";
+    case CycleVerdict::Unstable: return "unstable";
+    case CycleVerdict::Undecided: return "undecided";
+    }
+    return "";
+}
+
+std::string_view name(CycleOrigin o) {
+    switch (o) {
+    case CycleOrigin::Physical: return "physical";
+    case CycleOrigin::BandArtefact: return "band artefact";
+    case CycleOrigin::Undetermined: return "undetermined";
+    case CycleOrigin::NoCycle: return "no cycle";
+    }
+    return "";
+}
+
+CycleOptions defaultCycleOptions(const Parameters& p) {
+    CycleOptions o;
+    o.simulation.recordSamples = false;
+    // A fixed-step stick entry in the band is seen with the creep of up to alpha over the dwell:
+    // the section carries noise of order alpha x (a second or so).
+    o.rk4NoiseTolerance = std::max(1e-6, 0.2 * p.alpha);
+    return o;
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+int sgn(double s) { return s > 0 ? 1 : (s < 0 ? -1 : 0); }
+
+std::string fmt(double v, int digits = 4) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    return buffer;
+}
+
+// Which motion an event ends: +1 the end of positive motion (a stick with x > 0, a reversal
+// from v > 0 to v < 0), -1 the end of negative motion, 0 neither.
+int sideOf(const Parameters& p, const Event& e) {
+    if (e.kind == EventKind::Stick) return sgn(e.z[1]);
+    if (e.kind == EventKind::Reversal) {
+        const int after = std::abs(e.z[2]) > 1e-12 ? sgn(e.z[2]) : sgn(p.controlForce(e.z));
+        return -after;
+    }
+    return 0;
+}
+
+// One section point per turn: an end of positive motion after an end of negative motion.
+struct SectionRule {
+    const Parameters& p;
+    bool any = false;
+    bool negativeSince = false;
+    bool operator()(const Event& e) {
+        const int s = sideOf(p, e);
+        if (s < 0) negativeSince = true;
+        if (s <= 0) return false;
+        if (any && !negativeSince) return false;
+        any = true;
+        negativeSince = false;
+        return true;
+    }
+};
+
+enum class Decision { Continue, Converged, Settles, Unstable };
+
+// The verdict rules of the header on the section sequence.
+struct Judge {
+    const CycleOptions& o;
+    double floor;  // least tolerance (the fixed-step noise)
+    int period = 0;
+    std::optional<double> ratio;   // the last reliable d_n / d_{n-1}
+    std::optional<double> growth;
+    std::optional<double> limit;   // the Aitken limit of the last three, when contracting
+
+    double tol(double x) const { return std::max(o.absTolerance + o.relTolerance * std::abs(x), floor); }
+
+    Decision operator()(const std::vector<double>& xs) {
+        const std::size_t n = xs.size();
+        limit.reset();
+        if (n == 0) return Decision::Continue;
+        const double last = xs[n - 1];
+        const double t = tol(last);
+        for (std::size_t k = 1; k <= 4 && n >= k + 2; ++k) {
+            if (std::abs(xs[n - 1] - xs[n - 1 - k]) <= t && std::abs(xs[n - 2] - xs[n - 2 - k]) <= t) {
+                if (k > 1 && std::abs(xs[n - 1] - xs[n - 2]) <= 10 * t) continue;
+                period = static_cast<int>(k);
+                return std::abs(last) <= o.settleAmplitude ? Decision::Settles : Decision::Converged;
+            }
+        }
+        if (std::abs(last) <= o.settleAmplitude) return Decision::Settles;
+        if (n >= 3) {
+            const double d2 = xs[n - 2] - xs[n - 3], d3 = xs[n - 1] - xs[n - 2];
+            if (std::abs(d2) > 10 * t) {
+                const double r = d3 / d2;
+                const std::optional<double> previous = ratio;
+                ratio = r;
+                if (std::abs(r) < 0.98 && previous && std::abs(r - *previous) <= 0.1) {
+                    limit = last + d3 * r / (1.0 - r);
+                    if (std::abs(*limit) <= o.settleAmplitude) return Decision::Settles;
+                }
+            }
+        }
+        // Growing differences, skipping the first turn (the transient from the initial state).
+        if (n >= 5) {
+            const double d1 = xs[n - 3] - xs[n - 4], d2 = xs[n - 2] - xs[n - 3], d3 = xs[n - 1] - xs[n - 2];
+            if (std::abs(d3) > 10 * t && std::abs(d3) > 1.001 * std::abs(d2) &&
+                std::abs(d2) > 1.001 * std::abs(d1)) {
+                growth = d3 / d2;
+                return Decision::Unstable;
+            }
+        }
+        return Decision::Continue;
+    }
+};
+
+bool isFixedStep(const Parameters& p, const SimulationOptions& s) {
+    return resolveIntegrator(p, s.integrator) == Integrator::RK4;
+}
+
+// Fills the period figures from one period's run starting at the section.
+void measurePeriod(const Parameters& p, const CycleOptions& o, const Event& start, int sections,
+                   bool mapRule, CycleReport& r, const CancelToken& cancel) {
+    SimulationOptions s = o.simulation;
+    s.tEnd = std::max(1.0, 4.0 * r.period + 1.0);
+    if (r.period <= 0) s.tEnd = o.maxTime;
+    s.recordSamples = true;
+    if (!isFixedStep(p, s)) s.step = std::max(o.simulation.step, s.tEnd / 1e6);
+    double peakX = std::abs(start.z[1]), peakV = std::abs(start.z[2]);
+    SampleSink sink;
+    if (!o.recordPeriod)
+        sink = [&](double, const State& z, double, double, Mode) {
+            peakX = std::max(peakX, std::abs(z[1]));
+            peakV = std::max(peakV, std::abs(z[2]));
+        };
+    SectionRule rule{p, true, false};
+    bool leftStart = false;
+    int seen = 0;
+    double end = 0.0;
+    std::vector<Event> events;
+    const Trajectory tr = simulate(p, start.z, s, cancel, [&](const Event& e) {
+        events.push_back(e);
+        if (e.kind == EventKind::BreakFree) leftStart = true;
+        const bool section = mapRule ? (e.kind == EventKind::Stick && e.z[1] > 0 && (leftStart || e.t > 0))
+                                     : rule(e);
+        if (section && ++seen == sections) {
+            end = e.t;
+            return false;
+        }
+        return true;
+    }, sink);
+    if (seen < sections) return;  // the run did not close the period (cancelled or a failure)
+    r.period = end;
+    r.sectionState = start.z;
+    // Dwell and slip times from the events, starting stuck when the section is a stick entry.
+    int stuckSide = start.kind == EventKind::Stick ? sgn(start.z[1]) : 0;
+    double stuckSince = 0.0, slipSince = -1.0;
+    int slipFrom = 0;
+    if (stuckSide > 0) { r.sticksPositive = true; r.stickXPositive = start.z[1]; }
+    for (const Event& e : events) {
+        peakX = std::max(peakX, std::abs(e.z[1]));
+        peakV = std::max(peakV, std::abs(e.z[2]));
+        if (e.kind == EventKind::Stick) {
+            if (slipSince >= 0) {
+                (slipFrom > 0 ? r.slipNegative : r.slipPositive) += e.t - slipSince;
+                slipSince = -1.0;
+            }
+            if (e.t >= end) break;
+            stuckSide = sgn(e.z[1]);
+            stuckSince = e.t;
+            if (stuckSide > 0 && !r.sticksPositive) { r.sticksPositive = true; r.stickXPositive = e.z[1]; }
+            if (stuckSide < 0 && !r.sticksNegative) { r.sticksNegative = true; r.stickXNegative = e.z[1]; }
+        } else if (e.kind == EventKind::BreakFree && stuckSide != 0) {
+            (stuckSide > 0 ? r.dwellPositive : r.dwellNegative) += e.t - stuckSince;
+            slipFrom = stuckSide;
+            slipSince = e.t;
+            stuckSide = 0;
+        }
+    }
+    for (std::size_t i = 0; i < tr.size(); ++i) {
+        peakX = std::max(peakX, std::abs(tr.x[i]));
+        peakV = std::max(peakV, std::abs(tr.v[i]));
+    }
+    r.peakX = peakX;
+    r.peakV = peakV;
+    if (o.recordPeriod) r.periodSamples = tr;
+}
+
+std::string stopSentence(StopReason s) { return std::string(name(s)); }
+
+}  // namespace
+
+std::optional<double> mapSlope(const Parameters& p, double x, const SimulationOptions& sim,
+                               const CancelToken& cancel) {
+    if (isFixedStep(p, sim)) {
+        std::vector<double> xs, ys;
+        for (int j = -3; j <= 3; ++j) {
+            const double xi = x * (1.0 + 0.05 * j);
+            const MapStep s = mapNext(p, xi, sim, cancel);
+            if (!s.returned) return std::nullopt;
+            xs.push_back(xi);
+            ys.push_back(s.next);
+        }
+        const QuadraticFit fit = fitQuadratic(xs, ys);
+        if (!fit.valid) return std::nullopt;
+        return fit.a1 + 2 * fit.a2 * x;
+    }
+    const double h = 1e-4 * std::max(std::abs(x), 1e-3);
+    const MapStep a = mapNext(p, x + h, sim, cancel), b = mapNext(p, x - h, sim, cancel);
+    if (!a.returned || !b.returned) return std::nullopt;
+    return (a.next - b.next) / (2 * h);
+}
+
+CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions& o,
+                       const CancelToken& cancel) {
+    CycleReport r;
+    r.warnings = stepWarnings(p, o.simulation);
+    const bool fixedStep = isFixedStep(p, o.simulation);
+    Judge judge{o, fixedStep ? o.rk4NoiseTolerance : 0.0, 0, {}, {}, {}};
+    const bool pid = p.control == Control::PID && p.integralGain() > 0;
+    // The map replaces the trajectory once the motion sticks in S1: exactly for the ideal
+    // formulation, and for the band on the smooth engines when acceleration is asked for.
+    const bool mapMode = pid && (p.formulation == Formulation::Ideal || (o.accelerate && !fixedStep));
+
+    SimulationOptions s = o.simulation;
+    s.recordSamples = false;
+    s.tEnd = o.maxTime;
+    // On the event-located engines the step is only the sample spacing: keep the long search
+    // within the sample limit that validate() sets.
+    if (!fixedStep) s.step = std::max(s.step, o.maxTime / 1e7);
+
+    // Phase 1: the trajectory from z0, watched on the section.
+    SectionRule rule{p};
+    std::vector<Event> sectionEvents;
+    Decision decision = Decision::Continue;
+    bool toMap = false;
+    // Stuck at the start (no stick event then): |v| within the band (ideal: v = 0), |u| <= F_s.
+    const double band = p.formulation == Formulation::KarnoppBand ? p.alpha : 0.0;
+    double lastStuckAt = std::abs(z0[2]) <= band && std::abs(p.controlForce(z0)) <= p.Fs ? 0.0 : -1.0;
+    const Trajectory tr = simulate(p, z0, s, cancel, [&](const Event& e) {
+        if (e.kind == EventKind::Stick) lastStuckAt = e.t;
+        if (e.kind == EventKind::BreakFree) lastStuckAt = -1.0;
+        if (!rule(e)) return true;
+        sectionEvents.push_back(e);
+        r.sections.push_back(e.z[1]);
+        if (mapMode && e.kind == EventKind::Stick && e.z[1] > 0) {
+            toMap = true;
+            return false;
+        }
+        decision = judge(r.sections);
+        return decision == Decision::Continue && static_cast<int>(r.sections.size()) < o.maxCycles;
+    });
+    r.stopReason = tr.stopReason;
+    // Without samples the fixed-step engine leaves tStop unset: a run to the end lasted tEnd.
+    const double tStop = tr.tStop > 0 ? tr.tStop
+                         : tr.stopReason == StopReason::EndTime ? s.tEnd
+                         : tr.events.empty() ? 0.0 : tr.events.back().t;
+    r.timeSimulated = tStop;
+    if (tr.stopReason == StopReason::Cancelled || cancel.cancelled()) {
+        r.cancelled = true;
+        return r;
+    }
+
+    double fixedPoint = kNaN;
+    bool mapRule = false;
+    Event start;
+    if (toMap) {
+        // Phase 2: turns on the map x_i -> x_{i+1} (core/iteration_map.h).
+        mapRule = true;
+        double x = r.sections.back();
+        decision = judge(r.sections);
+        int retryAfter = 0;
+        while (decision == Decision::Continue && static_cast<int>(r.sections.size()) < o.maxCycles) {
+            if (cancel.cancelled()) { r.cancelled = true; return r; }
+            SimulationOptions ms = s;
+            ms.tEnd = std::max(1.0, o.maxTime - r.timeSimulated);
+            const MapStep step = mapNext(p, x, ms, cancel);
+            r.stopReason = step.stopReason;
+            if (!step.returned) break;
+            r.timeSimulated += step.time;
+            x = step.next;
+            r.sections.push_back(x);
+            decision = judge(r.sections);
+            if (decision != Decision::Continue || !o.accelerate || !judge.limit || --retryAfter > 0) continue;
+            // Steffensen from the Aitken limit of the last three turns.
+            double xs = *judge.limit;
+            for (int k = 0; k < 8 && !cancel.cancelled(); ++k) {
+                const MapStep a = mapNext(p, xs, ms, cancel);
+                if (!a.returned) break;
+                if (std::abs(a.next - xs) <= judge.tol(xs)) {
+                    fixedPoint = xs;
+                    break;
+                }
+                const MapStep b = mapNext(p, a.next, ms, cancel);
+                if (!b.returned) break;
+                const double denominator = b.next - 2 * a.next + xs;
+                if (denominator == 0) break;
+                const double next = xs - (a.next - xs) * (a.next - xs) / denominator;
+                if (!std::isfinite(next) || next <= 0) break;
+                xs = next;
+            }
+            if (std::isfinite(fixedPoint)) {
+                const std::optional<double> slope = mapSlope(p, fixedPoint, ms, cancel);
+                if (slope && std::abs(*slope) < 1.0) {
+                    r.multiplier = slope;
+                    judge.period = 1;
+                    decision = std::abs(fixedPoint) <= o.settleAmplitude ? Decision::Settles : Decision::Converged;
+                    const double d0 = std::abs(r.sections.back() - fixedPoint);
+                    const double rate = std::abs(*slope);
+                    const int more = (d0 > judge.tol(fixedPoint) && rate > 0)
+                                         ? static_cast<int>(std::ceil(std::log(judge.tol(fixedPoint) / d0) / std::log(rate)))
+                                         : 0;
+                    r.cyclesToConverge = static_cast<int>(r.sections.size()) + std::max(0, more);
+                    break;
+                }
+                fixedPoint = kNaN;  // an unstable fixed point: the motion does not go there
+            }
+            retryAfter = 4;
+        }
+        if (decision == Decision::Converged && !std::isfinite(fixedPoint)) fixedPoint = r.sections.back();
+        if (decision == Decision::Continue && r.stopReason == StopReason::Settled) decision = Decision::Settles;
+    }
+
+    // The verdict.
+    if (cancel.cancelled()) { r.cancelled = true; return r; }
+    switch (decision) {
+    case Decision::Converged: {
+        r.verdict = CycleVerdict::LimitCycle;
+        r.sectionPeriod = judge.period;
+        r.amplitude = std::isfinite(fixedPoint) ? fixedPoint : r.sections.back();
+        if (r.cyclesToConverge == 0) {
+            const double t = judge.tol(r.amplitude);
+            int n = static_cast<int>(r.sections.size());
+            while (n > 1 && std::abs(r.sections[static_cast<std::size_t>(n - 2)] - r.amplitude) <= t) --n;
+            r.cyclesToConverge = n;
+        }
+        if (mapRule) {
+            // Find the stick entry of the cycle: one turn on from the break-free at the fixed point.
+            SimulationOptions ps = s;
+            Event entry;
+            bool found = false;
+            bool left = false;
+            simulate(p, mapStartState(p, r.amplitude), ps, cancel, [&](const Event& e) {
+                if (e.kind == EventKind::BreakFree) left = true;
+                if (e.kind == EventKind::Stick && e.z[1] > 0 && (left || e.t > 0)) {
+                    entry = e;
+                    found = true;
+                    return false;
+                }
+                return true;
+            });
+            if (!found) { r.verdict = CycleVerdict::Undecided; r.reason = "the cycle's stick entry was not found"; return r; }
+            start = entry;
+        } else {
+            start = sectionEvents.back();
+            r.period = sectionEvents.back().t - sectionEvents[sectionEvents.size() - 1 - static_cast<std::size_t>(judge.period)].t;
+        }
+        measurePeriod(p, o, start, mapRule ? 1 : judge.period, mapRule, r, cancel);
+        if (o.multiplier && !r.multiplier) {
+            if (pid && start.kind == EventKind::Stick && start.z[1] > 0 && judge.period == 1)
+                r.multiplier = mapSlope(p, r.amplitude, s, cancel);
+            else if (judge.ratio)
+                r.multiplier = judge.ratio;
+        }
+        r.reason = "converged to a periodic orbit after " + std::to_string(r.cyclesToConverge) +
+                   " turns: x = " + fmt(r.amplitude, 6) + " m at the section, period " + fmt(r.period) + " s";
+        break;
+    }
+    case Decision::Settles:
+        r.verdict = CycleVerdict::Settles;
+        r.reason = "the section amplitude contracts to 0 (x_n -> 0): the motion comes to rest in E_PID";
+        break;
+    case Decision::Unstable:
+        r.verdict = CycleVerdict::Unstable;
+        r.growthRatio = judge.growth;
+        r.reason = "the oscillation grows (successive amplitude differences grow by a factor " +
+                   fmt(judge.growth.value_or(kNaN), 3) + " per turn)";
+        break;
+    case Decision::Continue:
+        if (r.stopReason == StopReason::Diverged) {
+            r.verdict = CycleVerdict::Unstable;
+            r.reason = "the motion diverged: " + describeStop(tr);
+        } else if (r.stopReason == StopReason::Settled) {
+            r.verdict = CycleVerdict::Settles;
+            r.reason = "the mass sticks for good in an equilibrium set (" +
+                       std::string(p.control == Control::PD ? "E_PD" : "E_PID") + ")";
+        } else if (!mapRule && lastStuckAt >= 0 && tStop - lastStuckAt >= 0.5 * o.maxTime) {
+            r.verdict = CycleVerdict::Settles;
+            r.reason = "the mass sticks at t = " + fmt(lastStuckAt) + " s and stays stuck to the end (" +
+                       fmt(tStop) + " s)";
+        } else if (isFailure(r.stopReason)) {
+            r.verdict = CycleVerdict::Undecided;
+            r.reason = "the run stopped: " + stopSentence(r.stopReason);
+        } else {
+            r.verdict = CycleVerdict::Undecided;
+            r.reason = "no verdict within " + fmt(o.maxTime) + " s and " + std::to_string(o.maxCycles) +
+                       " turns (" + std::to_string(r.sections.size()) + " section points)";
+        }
+        break;
+    }
+    return r;
+}
+
+BandOriginOptions defaultBandOriginOptions(const Parameters& p) {
+    BandOriginOptions o;
+    o.cycle = defaultCycleOptions(p);
+    o.cycle.maxTime = 1e5;  // a small cycle sticks for long: the dwell grows like 1/x
+    o.cycle.recordPeriod = false;
+    o.cycle.multiplier = false;
+    return o;
+}
+
+BandOrigin bandOrigin(const Parameters& p, const State& z0, const BandOriginOptions& o,
+                      const CancelToken& cancel) {
+    BandOrigin out;
+    CycleOptions co = o.cycle;
+    co.simulation.integrator = p.law == SlipLaw::Exponential ? Integrator::DormandPrince : Integrator::Exact;
+    co.recordPeriod = false;
+    co.multiplier = false;
+    co.accelerate = true;
+
+    Parameters ideal = p;
+    ideal.formulation = Formulation::Ideal;
+    const CycleReport ir = limitCycle(ideal, z0, co, cancel);
+    out.ideal = {0.0, ir.verdict, ir.amplitude, ir.period};
+
+    const double factor = std::pow(10.0, 1.0 / std::max(1, o.stepsPerDecade));
+    State z = z0;
+    for (double alpha = p.alpha; alpha >= o.alphaMin * (1 - 1e-9); alpha /= factor) {
+        if (cancel.cancelled()) { out.cancelled = true; return out; }
+        Parameters q = p;
+        q.alpha = alpha;
+        const CycleReport r = limitCycle(q, z, co, cancel);
+        out.sweep.push_back({alpha, r.verdict, r.amplitude, r.period});
+        if (r.verdict != CycleVerdict::LimitCycle) break;
+        z = r.sectionState;
+        if (ir.verdict == CycleVerdict::LimitCycle &&
+            std::abs(r.amplitude - ir.amplitude) <= o.reachedIdeal * std::abs(ir.amplitude))
+            break;
+        if (ir.verdict != CycleVerdict::LimitCycle && r.amplitude <= o.vanished * out.sweep.front().amplitude)
+            break;
+    }
+    if (cancel.cancelled()) { out.cancelled = true; return out; }
+
+    const AlphaPoint& first = out.sweep.front();
+    const AlphaPoint& last = out.sweep.back();
+    const auto at = [](const AlphaPoint& a) {
+        return "x = " + fmt(a.amplitude) + " m at α = " + fmt(a.alpha, 3) + " m/s";
+    };
+    if (first.verdict != CycleVerdict::LimitCycle) {
+        out.origin = CycleOrigin::NoCycle;
+        out.summary = "no cycle: the Karnopp band " + std::string(name(first.verdict)) + " at α = " + fmt(first.alpha, 3) + " m/s";
+        return out;
+    }
+    if (ir.verdict == CycleVerdict::LimitCycle) {
+        const double d0 = std::abs(first.amplitude - ir.amplitude) / ir.amplitude;
+        const double d1 = last.verdict == CycleVerdict::LimitCycle ? std::abs(last.amplitude - ir.amplitude) / ir.amplitude
+                                                                  : std::numeric_limits<double>::infinity();
+        if (d1 <= o.reachedIdeal || (d1 < 0.1 && d1 < 0.5 * d0)) {
+            out.origin = CycleOrigin::Physical;
+            out.summary = "physical: the band's cycle (" + at(first) + ") converges to the ideal model's x = " +
+                          fmt(ir.amplitude) + " m as α -> 0 (" + at(last) + ", " + fmt(100 * d1, 2) + " % away)";
+        } else {
+            out.origin = CycleOrigin::Undetermined;
+            out.summary = "undetermined: the ideal model cycles at x = " + fmt(ir.amplitude) +
+                          " m, but the band's cycle does not approach it (" + at(first) + "; " +
+                          (last.verdict == CycleVerdict::LimitCycle ? at(last) : std::string(name(last.verdict)) + " at α = " + fmt(last.alpha, 3) + " m/s") + ")";
+        }
+        return out;
+    }
+    const std::string idealWords = "the ideal model " + std::string(name(ir.verdict));
+    if (last.verdict == CycleVerdict::Settles) {
+        out.origin = CycleOrigin::BandArtefact;
+        out.summary = "the band's: " + idealWords + ", and the band's cycle (" + at(first) + ") vanishes at α = " +
+                      fmt(last.alpha, 3) + " m/s";
+    } else if (last.verdict == CycleVerdict::LimitCycle && last.amplitude <= o.vanished * first.amplitude) {
+        out.origin = CycleOrigin::BandArtefact;
+        out.summary = "the band's: " + idealWords + ", and the band's cycle shrinks with α (" + at(first) + ", " +
+                      at(last) + ")";
+    } else {
+        out.origin = CycleOrigin::Undetermined;
+        out.summary = "undetermined: " + idealWords + ", but the band's cycle persists down to α = " + fmt(last.alpha, 3) +
+                      " m/s (" + at(first) + ", " + at(last) + ")";
+    }
+    return out;
+}
+
+}  // namespace stickslip
