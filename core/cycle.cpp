@@ -113,7 +113,11 @@ struct Judge {
                 const double r = d3 / d2;
                 const std::optional<double> previous = ratio;
                 ratio = r;
-                if (std::abs(r) < 0.98 && previous && std::abs(r - *previous) <= 0.1) {
+                // Geometric convergence: the ratio steady (or, from three points, a strong
+                // monotone contraction); its Aitken limit is where the sections go.
+                const bool steady = previous && std::abs(r) < 0.999 && std::abs(r - *previous) <= 0.25 * (1.0 - std::abs(r));
+                const bool strong = !previous && r > 0 && r < 0.5;
+                if (steady || strong) {
                     limit = last + d3 * r / (1.0 - r);
                     if (std::abs(*limit) <= o.settleAmplitude) return Decision::Settles;
                 }
@@ -294,7 +298,14 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             ms.tEnd = std::max(1.0, o.maxTime - r.timeSimulated);
             const MapStep step = mapNext(p, x, ms, cancel);
             r.stopReason = step.stopReason;
-            if (!step.returned) break;
+            if (!step.returned) {
+                // Stuck for the rest of the budget after contracting turns: the dwell grows
+                // like 1/x as the sections shrink towards E_PID.
+                const std::size_t m = r.sections.size();
+                if (step.stopReason == StopReason::EndTime && m >= 2 && r.sections[m - 1] < r.sections[m - 2])
+                    decision = Decision::Settles;
+                break;
+            }
             r.timeSimulated += step.time;
             x = step.next;
             r.sections.push_back(x);

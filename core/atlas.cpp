@@ -1,0 +1,207 @@
+#include "core/atlas.h"
+
+#include "core/sweep.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace stickslip {
+
+std::string_view name(CellKind k) {
+    switch (k) {
+    case CellKind::Pending: return "pending";
+    case CellKind::Settles: return "settles";
+    case CellKind::LimitCycle: return "limit cycle";
+    case CellKind::Unstable: return "unstable";
+    case CellKind::Undecided: return "undecided";
+    case CellKind::Invalid: return "invalid";
+    }
+    return "";
+}
+
+double AtlasAxis::value(int i) const {
+    if (cells <= 1) return from;
+    const double f = static_cast<double>(i) / (cells - 1);
+    if (i == cells - 1) return to;
+    return logarithmic ? from * std::pow(to / from, f) : from + f * (to - from);
+}
+
+AtlasOptions defaultAtlasOptions(const Parameters& p) {
+    AtlasOptions o;
+    o.x = {findSweepRow("Kp"), 1.0, 40.0, 32, false};
+    o.y = {findSweepRow("Ki"), 10.0, 400.0, 32, false};
+    o.cycle = defaultCycleOptions(p);
+    o.cycle.recordPeriod = false;
+    o.cycle.multiplier = false;
+    o.cycle.maxTime = 200.0;
+    o.cycle.maxCycles = 120;
+    // An atlas colours amplitudes: a micrometre is plenty.
+    o.cycle.absTolerance = 1e-7;
+    o.cycle.relTolerance = 1e-5;
+    return o;
+}
+
+std::optional<ValidationError> validate(const Parameters& p, const AtlasOptions& o) {
+    if (auto e = validate(p, o.cycle.simulation)) return e;
+    for (const AtlasAxis* a : {&o.x, &o.y}) {
+        const char* which = a == &o.x ? "x" : "y";
+        if (!a->row || !a->row->parameter)
+            return ValidationError{which, std::string("the atlas's ") + which + " axis needs a parameter among " + sweepRowList()};
+        if (!std::isfinite(a->from) || !std::isfinite(a->to))
+            return ValidationError{which, std::string("the ") + which + " range must be finite"};
+        if (!(a->from < a->to))
+            return ValidationError{which, std::string("the ") + which + " range is empty: it needs from < to"};
+        if (a->logarithmic && !(a->from > 0))
+            return ValidationError{which, std::string("a logarithmic ") + which + " axis needs from > 0"};
+        if (a->cells < 1) return ValidationError{which, std::string("the ") + which + " axis needs at least 1 cell"};
+    }
+    if (o.x.row == o.y.row) return ValidationError{"y", "the atlas's two axes must be different parameters"};
+    if (static_cast<long>(o.x.cells) * o.y.cells > kMaxAtlasCells)
+        return ValidationError{"cells", "the atlas takes at most " + std::to_string(kMaxAtlasCells) + " cells (nx × ny)"};
+    return std::nullopt;
+}
+
+std::vector<int> coarseToFineOrder(int nx, int ny, std::vector<int>* strides) {
+    std::vector<int> order;
+    std::vector<char> done(static_cast<std::size_t>(nx * ny), 0);
+    int s = 1;
+    while (2 * s < std::max(nx, ny)) s *= 2;
+    if (strides) strides->assign(static_cast<std::size_t>(nx * ny), 1);
+    for (; s >= 1; s /= 2) {
+        for (int iy = 0; iy < ny; iy += s)
+            for (int ix = 0; ix < nx; ix += s) {
+                const int k = iy * nx + ix;
+                if (done[static_cast<std::size_t>(k)]) continue;
+                done[static_cast<std::size_t>(k)] = 1;
+                order.push_back(k);
+                if (strides) (*strides)[static_cast<std::size_t>(k)] = s;
+            }
+    }
+    return order;
+}
+
+const AtlasCell* coveringCell(const AtlasResult& atlas, int ix, int iy) {
+    const int nx = atlas.options.x.cells, ny = atlas.options.y.cells;
+    for (int s = 1; s < 2 * std::max(nx, ny); s *= 2) {
+        const AtlasCell& c = atlas.cell(ix - ix % s, iy - iy % s);
+        if (c.kind != CellKind::Pending) return &c;
+    }
+    return nullptr;
+}
+
+namespace {
+
+bool inRouthHurwitz(const ParameterRow* row) {
+    return row && (row->key == "m" || row->key == "Kp" || row->key == "Ki" || row->key == "Kd");
+}
+
+// K_d K_p - m K_i: positive on the stable side (eq. 2 without friction).
+double margin(const Parameters& p) { return p.Kd * p.Kp - p.m * p.Ki; }
+
+}  // namespace
+
+std::vector<std::vector<PlanePoint>> routhHurwitzBoundary(const Parameters& p, const AtlasAxis& x,
+                                                          const AtlasAxis& y, int samples) {
+    std::vector<std::vector<PlanePoint>> lines;
+    SimulationOptions unused;
+    const bool onX = inRouthHurwitz(x.row), onY = inRouthHurwitz(y.row);
+    if (!onY && !onX) return lines;
+    // The margin is linear in each of m, K_p, K_i, K_d: solve for one axis along the other.
+    const AtlasAxis& along = onY ? x : y;
+    const AtlasAxis& solved = onY ? y : x;
+    std::vector<PlanePoint> line;
+    for (int i = 0; i < samples; ++i) {
+        const double f = static_cast<double>(i) / (samples - 1);
+        const double a = along.logarithmic ? along.from * std::pow(along.to / along.from, f)
+                                           : along.from + f * (along.to - along.from);
+        Parameters q = p;
+        along.row->set(q, unused, a);
+        solved.row->set(q, unused, 0.0);
+        const double d = margin(q);
+        solved.row->set(q, unused, 1.0);
+        const double c = margin(q) - d;
+        const double b = c != 0.0 ? -d / c : std::nan("");
+        if (std::isfinite(b) && b >= solved.from && b <= solved.to) {
+            line.push_back(onY ? PlanePoint{a, b} : PlanePoint{b, a});
+        } else if (!line.empty()) {
+            lines.push_back(line);
+            line.clear();
+        }
+    }
+    if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
+AtlasResult gainAtlas(const Parameters& p, const AtlasOptions& o, const AtlasProgress& progress,
+                      const CancelToken& cancel) {
+    if (auto e = validate(p, o)) throw std::invalid_argument(e->message);
+    AtlasResult result;
+    result.parameters = p;
+    result.options = o;
+    const int nx = o.x.cells, ny = o.y.cells, total = nx * ny;
+    result.cells.assign(static_cast<std::size_t>(total), AtlasCell{});
+    result.routhHurwitz = routhHurwitzBoundary(p, o.x, o.y);
+    std::vector<int> strides;
+    const std::vector<int> order = coarseToFineOrder(nx, ny, &strides);
+
+    CycleOptions co = o.cycle;
+    co.recordPeriod = false;
+    co.multiplier = false;
+    std::atomic<int> next{0};
+    std::mutex reporting;
+    int done = 0;
+    auto worker = [&] {
+        SimulationOptions unused;
+        for (int k = next++; k < total && !cancel.cancelled(); k = next++) {
+            const int index = order[static_cast<std::size_t>(k)];
+            const int ix = index % nx, iy = index / nx;
+            Parameters q = p;
+            o.x.row->set(q, unused, o.x.value(ix));
+            o.y.row->set(q, unused, o.y.value(iy));
+            AtlasCell cell;
+            cell.stride = strides[static_cast<std::size_t>(index)];
+            if (validate(q) || validate(q, co.simulation)) {
+                cell.kind = CellKind::Invalid;
+            } else {
+                const CycleReport r = limitCycle(q, o.initialState, co, cancel);
+                if (r.cancelled) break;
+                switch (r.verdict) {
+                case CycleVerdict::Settles: cell.kind = CellKind::Settles; break;
+                case CycleVerdict::LimitCycle: cell.kind = CellKind::LimitCycle; break;
+                case CycleVerdict::Unstable: cell.kind = CellKind::Unstable; break;
+                case CycleVerdict::Undecided: cell.kind = CellKind::Undecided; break;
+                }
+                cell.amplitude = r.amplitude;
+                cell.period = r.period;
+                if (cell.kind == CellKind::LimitCycle && o.markBand && q.formulation == Formulation::KarnoppBand) {
+                    Parameters ideal = q;
+                    ideal.formulation = Formulation::Ideal;
+                    CycleOptions io = co;
+                    io.simulation.integrator = Integrator::Automatic;
+                    const CycleReport ir = limitCycle(ideal, o.initialState, io, cancel);
+                    if (ir.cancelled) break;
+                    cell.bandArtefact = ir.verdict == CycleVerdict::Settles;
+                }
+            }
+            std::lock_guard<std::mutex> lock(reporting);
+            result.cells[static_cast<std::size_t>(index)] = cell;
+            ++done;
+            if (progress) progress(index, cell, done, total);
+        }
+    };
+    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, total);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    result.computed = done;
+    result.cancelled = cancel.cancelled() && done < total;
+    return result;
+}
+
+}  // namespace stickslip
