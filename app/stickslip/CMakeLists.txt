@@ -1,10 +1,14 @@
-# stickslip: the command line (simulate, map, tables). Plain C++17 on the core: no Qt, so that
+# stickslip: the command line (simulate, map, tables and the analyses cycle, sweep, atlas). Plain C++17 on the core: no Qt, so that
 # the process starts fast (simulate's 200,000-row CSV has a 40 ms budget).
 add_executable(stickslip
   main.cpp
+  analysis_options.cpp
   arguments.cpp
+  command_atlas.cpp
+  command_cycle.cpp
   command_map.cpp
   command_simulate.cpp
+  command_sweep.cpp
   command_tables.cpp
   csv_export.cpp
   json_writer.cpp

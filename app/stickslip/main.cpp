@@ -1,4 +1,4 @@
-// stickslip: the command line of stick-slip explorer (simulate, map, tables).
+// stickslip: the command line of stick-slip explorer (simulate, map, tables, cycle, sweep, atlas).
 #include "cli_error.h"
 #include "commands.h"
 #include "usage.h"
@@ -27,7 +27,7 @@ int run(const std::vector<std::string>& args) {
             return kExitOk;
         }
     }
-    if (args.empty()) throw UsageError("missing command: simulate, map or tables (see stickslip --help)");
+    if (args.empty()) throw UsageError("missing command: simulate, map, tables, cycle, sweep or atlas (see stickslip --help)");
     const std::string& command = args.front();
     if (command == "--version") {
         if (args.size() > 1) throw UsageError("--version takes no arguments");
@@ -38,9 +38,12 @@ int run(const std::vector<std::string>& args) {
     if (command == "simulate") return runSimulate(rest);
     if (command == "map") return runMap(rest);
     if (command == "tables") return runTables(rest);
+    if (command == "cycle") return runCycle(rest);
+    if (command == "sweep") return runSweep(rest);
+    if (command == "atlas") return runAtlas(rest);
     if (command.rfind("-", 0) == 0)
-        throw UsageError("missing command before '" + command + "': simulate, map or tables (see stickslip --help)");
-    throw UsageError("unknown command '" + command + "': expected simulate, map or tables (see stickslip --help)");
+        throw UsageError("missing command before '" + command + "': simulate, map, tables, cycle, sweep or atlas (see stickslip --help)");
+    throw UsageError("unknown command '" + command + "': expected simulate, map, tables, cycle, sweep or atlas (see stickslip --help)");
 }
 
 }  // namespace

@@ -50,6 +50,10 @@ std::string usageText() {
   stickslip simulate [model options] [--ic Y,X,V] [--t-end T] [--csv FILE] [--events FILE]
   stickslip map      [model options] [--from X] [--to X] [--points N] [--json]
   stickslip tables   [--json]
+  stickslip cycle    [model options] [--ic Y,X,V] [--json]
+  stickslip sweep    [model options] --param NAME --from A --to B [--points N] [--log] [--json]
+  stickslip atlas    [model options] [--ic Y,X,V] [--x NAME] [--y NAME] [--x-range A,B]
+                     [--y-range A,B] [--nx N] [--ny N] [--x-log] [--y-log] [--json|--csv]
   stickslip --help | -h | --version
 
 Stick-slip friction under PD/PID position control (the paper "A Property of Stick-Slip
@@ -74,6 +78,20 @@ Commands:
               --json            one JSON object instead of the table
   tables    Recompute the paper's Tables 1, 3, 4 and 5 for the Karnopp band and the ideal
             formulation, beside the paper's values. --json: one object instead.
+  cycle     From the initial state (--ic, default 0,0.2,0): does the motion settle, converge
+            to a limit cycle, or grow (unstable)? For a cycle: amplitude (x at stick entry),
+            period, dwell and slip times, peak |x| and |v|, the map's multiplier and the
+            turns it took. On the Karnopp band, a sweep of α down to 1e-6 m/s beside the
+            ideal formulation says whether the cycle is physical or the band's.
+  sweep     The map's fixed points continued along one parameter NAME (m, Fs, Fk, b, v0,
+            alpha, Kp, Ki, Kd; key or option name) over --points values (default 50) from
+            A to B, --log for geometric spacing, and the orbit diagram (the map's iterates
+            after 60 transients) beside them.
+  atlas     A plane of two parameters (default --x Kp --x-range 1,40 --y Ki --y-range 10,400,
+            32 × 32 cells, ends included), each cell: settles (.), limit cycle (o), the
+            band's cycle (b: the ideal model settles there), unstable (#), undecided (?);
+            computed on all cores, at most 65536 cells. --csv: one row per cell; --json
+            adds the Routh–Hurwitz boundary K_d K_p = m K_i as polylines.
 
 Model options (defaults: Table 2 of the paper, stiction, PID, Karnopp band), the same for
 stickslip-explorer:
