@@ -123,18 +123,32 @@ struct Judge {
                 }
             }
         }
-        // Growing differences, skipping the first turn (the transient from the initial state).
-        if (n >= 5) {
-            const double d1 = xs[n - 3] - xs[n - 4], d2 = xs[n - 2] - xs[n - 3], d3 = xs[n - 1] - xs[n - 2];
-            if (std::abs(d3) > 10 * t && std::abs(d3) > 1.001 * std::abs(d2) &&
-                std::abs(d2) > 1.001 * std::abs(d1)) {
-                growth = d3 / d2;
+        // Growing differences: six in a row, at a growth rate that is not falling off (a motion on
+        // its way from an unstable small cycle to a stable large one grows for a while too, at a
+        // rate that falls below 1 as it nears the large one).
+        if (n >= 8) {
+            bool growing = true;
+            for (std::size_t k = n - 6; k < n && growing; ++k)
+                growing = std::abs(xs[k] - xs[k - 1]) > 1.001 * std::abs(xs[k - 1] - xs[k - 2]);
+            const double dLast = xs[n - 1] - xs[n - 2];
+            const double rLast = dLast / (xs[n - 2] - xs[n - 3]);
+            const double rBefore = (xs[n - 4] - xs[n - 5]) / (xs[n - 5] - xs[n - 6]);
+            if (growing && std::abs(dLast) > 10 * t && std::abs(rLast) >= 0.98 * std::abs(rBefore)) {
+                growth = rLast;
                 return Decision::Unstable;
             }
         }
         return Decision::Continue;
     }
 };
+
+// The last three differences of the sections grow.
+bool growingAtEnd(const std::vector<double>& xs) {
+    const std::size_t n = xs.size();
+    if (n < 4) return false;
+    const double d1 = xs[n - 3] - xs[n - 4], d2 = xs[n - 2] - xs[n - 3], d3 = xs[n - 1] - xs[n - 2];
+    return d3 > 0 && d2 > 0 && d1 > 0 && d3 > d2 && d2 > d1;
+}
 
 bool isFixedStep(const Parameters& p, const SimulationOptions& s) {
     return resolveIntegrator(p, s.integrator) == Integrator::RK4;
@@ -249,7 +263,7 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     s.tEnd = o.maxTime;
     // On the event-located engines the step is only the sample spacing: keep the long search
     // within the sample limit that validate() sets.
-    if (!fixedStep) s.step = std::max(s.step, o.maxTime / 1e7);
+    if (!fixedStep) s.step = std::max(s.step, o.maxTime / 1e5);
 
     // Phase 1: the trajectory from z0, watched on the section.
     SectionRule rule{p};
@@ -259,7 +273,13 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     // Stuck at the start (no stick event then): |v| within the band (ideal: v = 0), |u| <= F_s.
     const double band = p.formulation == Formulation::KarnoppBand ? p.alpha : 0.0;
     double lastStuckAt = std::abs(z0[2]) <= band && std::abs(p.controlForce(z0)) <= p.Fs ? 0.0 : -1.0;
-    const Trajectory tr = simulate(p, z0, s, cancel, [&](const Event& e) {
+    // Only the last state is kept: a motion that creeps to rest without an event (an overdamped
+    // slip towards v = 0) is told by it.
+    State lastState = z0;
+    SimulationOptions watch = s;
+    watch.recordSamples = true;
+    const SampleSink keepLast = [&](double, const State& z, double, double, Mode) { lastState = z; };
+    const Trajectory tr = simulate(p, z0, watch, cancel, [&](const Event& e) {
         if (e.kind == EventKind::Stick) lastStuckAt = e.t;
         if (e.kind == EventKind::BreakFree) lastStuckAt = -1.0;
         if (!rule(e)) return true;
@@ -271,7 +291,7 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         }
         decision = judge(r.sections);
         return decision == Decision::Continue && static_cast<int>(r.sections.size()) < o.maxCycles;
-    });
+    }, keepLast);
     r.stopReason = tr.stopReason;
     // Without samples the fixed-step engine leaves tStop unset: a run to the end lasted tEnd.
     const double tStop = tr.tStop > 0 ? tr.tStop
@@ -417,6 +437,16 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             r.verdict = CycleVerdict::Settles;
             r.reason = "the mass sticks at t = " + fmt(lastStuckAt) + " s and stays stuck to the end (" +
                        fmt(tStop) + " s)";
+        } else if (!mapRule && tr.stopReason == StopReason::EndTime && std::abs(lastState[2]) <= 1e-6 &&
+                   std::abs(p.controlForce(lastState)) <= p.Fs &&
+                   (tr.events.empty() || tStop - tr.events.back().t >= 0.5 * o.maxTime)) {
+            r.verdict = CycleVerdict::Settles;
+            r.reason = "the motion creeps to rest without sticking (|v| = " + fmt(std::abs(lastState[2]), 2) +
+                       " m/s at " + fmt(tStop) + " s, |u| <= F_s)";
+        } else if (growingAtEnd(r.sections)) {
+            r.verdict = CycleVerdict::Unstable;
+            r.reason = "the oscillation still grows when the budget of " + fmt(o.maxTime) + " s and " +
+                       std::to_string(o.maxCycles) + " turns runs out (x_n = " + fmt(r.sections.back()) + " m)";
         } else if (isFailure(r.stopReason)) {
             r.verdict = CycleVerdict::Undecided;
             r.reason = "the run stopped: " + stopSentence(r.stopReason);

@@ -12,9 +12,11 @@
 // - Settles: the run stops stuck in E_PD or E_PID (StopReason::Settled), stays stuck for the
 //   rest of the time budget, or the section amplitudes contract geometrically towards x = 0 (the
 //   Aitken limit of the last three is below settleAmplitude): the ideal Coulomb loop's x_i -> 0.
-// - Unstable: a state beyond the divergence bound, or successive differences d_n = x_n - x_{n-1}
-//   that grow geometrically (|d_n| > |d_{n-1}| > |d_{n-2}|, same sign): a slowly growing
-//   oscillation that has not yet left the bound is unstable, not settled.
+// - Unstable: a state beyond the divergence bound; or successive differences d_n = x_n - x_{n-1}
+//   that grow six times in a row at a rate d_n/d_{n-1} that does not fall off (a motion heading
+//   from an unstable small cycle to a stable large one grows for a while at a falling rate); or
+//   sections still growing when the budget runs out. A slowly growing oscillation that has not
+//   yet left the bound is unstable, not settled.
 // - Undecided: the time or cycle budget ran out before any of these.
 // - Ideal formulation under PID: once the motion sticks in S1 at x_i, the next motion depends on
 //   x_i alone (the mass slides to break free at y_H - (K_p/K_i) x_i), so further turns are the

@@ -4,8 +4,10 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace tolerance {
 
@@ -26,7 +28,32 @@ constexpr double closedForm = 1e-9;
 // The ideal Coulomb map is linear through the origin: its intercept is rounding noise.
 constexpr double idealCoulombIntercept = 1e-9;
 
+// Analyses (core/cycle.h, core/sweep.h, core/atlas.h).
+// The cycle report against a long run's stick entries: on the event-located engines the two
+// agree to the convergence tolerance; on the fixed-step engine to its stick-entry noise.
+constexpr double cycleSmoothAmplitude = 1e-6;   // m
+constexpr double cycleSmoothTime = 1e-6;        // s (period, dwell, slip)
+constexpr double cycleRk4Amplitude = 2e-3;      // m
+constexpr double cycleRk4Time = 5e-3;           // s (a few steps)
+// The multiplier against the iteration map's own slope at its fixed point.
+constexpr double cycleMultiplier = 1e-3;
+// Continuation against the brute-force map at the same value.
+constexpr double sweepSmooth = 1e-6;            // m (ideal formulation, exact propagator)
+constexpr double sweepRk4 = 3e-3;               // m (the fixed-step map's noise)
+// The orbit diagram's iterates after transients against the stable branch.
+constexpr double orbitSmooth = 1e-4;            // m
+constexpr double orbitRk4 = 5e-3;               // m
+
 }  // namespace tolerance
+
+// STICKSLIP_TEST_SCALE in (0, 1] (default 1) shrinks large and randomised tests.
+inline double testScale() {
+    const char* text = std::getenv("STICKSLIP_TEST_SCALE");
+    if (!text) return 1.0;
+    const double s = std::atof(text);
+    return s > 0 && s <= 1 ? s : 1.0;
+}
+inline int scaled(int n, int least = 1) { return std::max(least, static_cast<int>(n * testScale() + 0.5)); }
 
 // Fails with "<what>: got G, expected E ± T" when |got - expected| > tol.
 #define EXPECT_NEAR_MSG(what, got, expected, tol)                                              \

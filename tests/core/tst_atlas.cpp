@@ -1,0 +1,183 @@
+// The gain atlas (core/atlas.h): cells of known kind, the coarse-to-fine order, progress and
+// cancel, the same cells on one thread and on all, and the Routh–Hurwitz boundary.
+#include "tolerances.h"
+
+#include "core/atlas.h"
+#include "core/cycle.h"
+#include "core/iteration_map.h"
+#include "core/paper_tables.h"
+#include "core/sweep.h"
+
+#include <QTest>
+
+#include <atomic>
+#include <set>
+
+using namespace stickslip;
+
+namespace {
+
+Parameters paperCase(const char* id) {
+    const PaperCase* c = findPaperCase(id);
+    if (!c) qFatal("no paper case %s", id);
+    return c->parameters();
+}
+
+// K_p in {5, 10} × K_i in {100, 300}: (10, 100) is Table 2, (10, 300) an unstable linear loop
+// (K_d K_p = 100 < m K_i = 300).
+AtlasOptions knownPlane(const Parameters& p) {
+    AtlasOptions o = defaultAtlasOptions(p);
+    o.x = {findSweepRow("Kp"), 5.0, 10.0, 2, false};
+    o.y = {findSweepRow("Ki"), 100.0, 300.0, 2, false};
+    return o;
+}
+
+}  // namespace
+
+class TestAtlas : public QObject {
+    Q_OBJECT
+
+private slots:
+    void knownCells() {
+        // Table 4 (stiction, b = 0) on the Karnopp band: a cycle with the core's amplitude.
+        const Parameters t4 = paperCase("table4-b0");
+        const AtlasOptions o = knownPlane(t4);
+        const AtlasResult a = gainAtlas(t4, o);
+        QCOMPARE(a.computed, 4);
+        const AtlasCell& table2 = a.cell(1, 0);
+        QCOMPARE(int(table2.kind), int(CellKind::LimitCycle));
+        QVERIFY(!table2.bandArtefact);  // the ideal model cycles too
+        const CycleReport core = limitCycle(t4, o.initialState, o.cycle);
+        EXPECT_NEAR_MSG("the cell's amplitude against limitCycle", table2.amplitude, core.amplitude, 1e-12);
+        const MapResult map = iterationMap(t4, defaultMapOptions(t4));
+        QCOMPARE(map.fixedPoints.size(), std::size_t(1));
+        EXPECT_NEAR_MSG("the cell's amplitude against the map's fixed point", table2.amplitude, map.fixedPoints[0].x,
+                        tolerance::cycleRk4Amplitude);
+        QCOMPARE(int(a.cell(1, 1).kind), int(CellKind::Unstable));  // unstable linear loop diverges
+
+        // The ideal Coulomb model settles; the Karnopp band's Coulomb cycle is the band's.
+        Parameters coulomb = paperCase("table3-b2");
+        const AtlasResult k = gainAtlas(coulomb, knownPlane(coulomb));
+        QCOMPARE(int(k.cell(1, 0).kind), int(CellKind::LimitCycle));
+        QVERIFY2(k.cell(1, 0).bandArtefact, "the Karnopp Coulomb cycle should be marked as the band's");
+        coulomb.formulation = Formulation::Ideal;
+        const AtlasResult i = gainAtlas(coulomb, knownPlane(coulomb));
+        QCOMPARE(int(i.cell(1, 0).kind), int(CellKind::Settles));
+        QCOMPARE(int(i.cell(1, 1).kind), int(CellKind::Unstable));
+    }
+
+    void refused() {
+        const Parameters p;
+        AtlasOptions o = defaultAtlasOptions(p);
+        QVERIFY(!validate(p, o));
+        AtlasOptions same = o;
+        same.y.row = same.x.row;
+        QVERIFY(validate(p, same));
+        AtlasOptions empty = o;
+        empty.x.to = empty.x.from;
+        QVERIFY(validate(p, empty));
+        AtlasOptions many = o;
+        many.x.cells = many.y.cells = 1000;
+        QVERIFY(validate(p, many));
+        AtlasOptions none = o;
+        none.x.row = findSweepRow("step");
+        QVERIFY(validate(p, none));
+    }
+
+    void coarseToFine() {
+        for (const auto& [nx, ny] : {std::pair{1, 1}, std::pair{5, 3}, std::pair{16, 16}, std::pair{17, 9}}) {
+            std::vector<int> strides;
+            const std::vector<int> order = coarseToFineOrder(nx, ny, &strides);
+            QCOMPARE(int(order.size()), nx * ny);
+            QCOMPARE(int(std::set<int>(order.begin(), order.end()).size()), nx * ny);
+            QCOMPARE(order.front(), 0);
+            for (std::size_t k = 1; k < order.size(); ++k)
+                QVERIFY(strides[std::size_t(order[k])] <= strides[std::size_t(order[k - 1])]);
+        }
+        // While cells are pending, the covering cell is the corner of a computed coarse block.
+        const Parameters p = [] { Parameters q; q.formulation = Formulation::Ideal; return q; }();
+        AtlasOptions o = defaultAtlasOptions(p);
+        o.x.cells = o.y.cells = 8;
+        AtlasResult partial;
+        partial.options = o;
+        partial.cells.assign(64, AtlasCell{});
+        QVERIFY(!coveringCell(partial, 3, 5));
+        partial.cells[0].kind = CellKind::Settles;
+        QCOMPARE(coveringCell(partial, 3, 5), &partial.cells[0]);
+        partial.cells[4 * 8 + 0].kind = CellKind::Unstable;
+        QCOMPARE(coveringCell(partial, 3, 5), &partial.cells[4 * 8 + 0]);
+        partial.cells[5 * 8 + 3].kind = CellKind::LimitCycle;
+        QCOMPARE(coveringCell(partial, 3, 5), &partial.cells[5 * 8 + 3]);
+    }
+
+    // The same cells on one thread and on all of them; progress once per cell, coarse first.
+    void threadsAndProgress() {
+        Parameters p;
+        p.formulation = Formulation::Ideal;
+        AtlasOptions o = defaultAtlasOptions(p);
+        o.x.cells = scaled(12, 3);
+        o.y.cells = scaled(10, 3);
+        o.threads = 1;
+        const AtlasResult one = gainAtlas(p, o);
+        o.threads = 0;
+        std::vector<int> seen;
+        int lastDone = 0;
+        const AtlasResult all = gainAtlas(p, o, [&](int cell, const AtlasCell& c, int done, int total) {
+            QCOMPARE(total, o.x.cells * o.y.cells);
+            QCOMPARE(done, lastDone + 1);
+            lastDone = done;
+            QVERIFY(c.kind != CellKind::Pending);
+            seen.push_back(cell);
+        });
+        QCOMPARE(int(seen.size()), o.x.cells * o.y.cells);
+        // Coarse first: the first cells reported are of a coarser stride than the last.
+        QVERIFY(all.cells[std::size_t(seen.front())].stride > all.cells[std::size_t(seen.back())].stride);
+        for (std::size_t k = 0; k < one.cells.size(); ++k) {
+            QCOMPARE(int(all.cells[k].kind), int(one.cells[k].kind));
+            QCOMPARE(all.cells[k].amplitude, one.cells[k].amplitude);
+        }
+        std::set<int> kinds;
+        for (const AtlasCell& c : one.cells) kinds.insert(int(c.kind));
+        QVERIFY2(kinds.count(int(CellKind::LimitCycle)) && kinds.count(int(CellKind::Unstable)),
+                 "the default plane should hold both cycles and unstable loops");
+    }
+
+    void cancel() {
+        Parameters p;
+        p.formulation = Formulation::Ideal;
+        AtlasOptions o = defaultAtlasOptions(p);
+        o.x.cells = o.y.cells = 16;
+        o.threads = 2;
+        std::atomic<bool> stop{false};
+        const AtlasResult a = gainAtlas(p, o, [&](int, const AtlasCell&, int done, int) {
+            if (done == 5) stop = true;
+        }, CancelToken(&stop));
+        QVERIFY(a.cancelled);
+        QVERIFY(a.computed >= 5 && a.computed < 256);
+    }
+
+    void routhHurwitz() {
+        const Parameters p;  // K_d = 10, m = 1
+        AtlasOptions o = defaultAtlasOptions(p);
+        const auto lines = routhHurwitzBoundary(p, o.x, o.y);
+        QCOMPARE(lines.size(), std::size_t(1));
+        QVERIFY(lines[0].size() > 10);
+        for (const PlanePoint& pt : lines[0]) {
+            EXPECT_NEAR_MSG("K_i on the boundary", pt.y, p.Kd * pt.x / p.m, 1e-9 * pt.y);
+            QVERIFY(pt.y >= o.y.from && pt.y <= o.y.to);
+        }
+        // Kd across, m up: m = K_d K_p / K_i = 0.1 K_d.
+        const AtlasAxis kd{findSweepRow("Kd"), 1.0, 20.0, 8, false};
+        const AtlasAxis m{findSweepRow("m"), 0.1, 3.0, 8, false};
+        const auto l2 = routhHurwitzBoundary(p, kd, m);
+        QCOMPARE(l2.size(), std::size_t(1));
+        for (const PlanePoint& pt : l2[0]) EXPECT_NEAR_MSG("m on the boundary", pt.y, pt.x * p.Kp / p.Ki, 1e-12);
+        // Neither axis in the condition: no boundary.
+        const AtlasAxis b{findSweepRow("b"), 0.0, 2.0, 4, false};
+        const AtlasAxis v0{findSweepRow("v0"), 0.05, 0.2, 4, false};
+        QVERIFY(routhHurwitzBoundary(p, b, v0).empty());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAtlas)
+#include "tst_atlas.moc"
