@@ -4,10 +4,8 @@
 
 #include <QTest>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace tolerance {
 
@@ -44,30 +42,27 @@ constexpr double sweepRk4 = 3e-3;               // m (the fixed-step map's noise
 constexpr double orbitSmooth = 1e-4;            // m
 constexpr double orbitRk4 = 5e-3;               // m
 
+// RK4 on the Karnopp band: events are decided at step boundaries. A run at a fine step resolves
+// the crossing; the coarse run's stick comes at most rk4StickLateSteps steps after it (a stage
+// that straddles the band edge feels the band's force early), give or take rk4EventDrift (s), at
+// the same x to rk4StickX (m); a reversal lies within the step that ends at its event.
+constexpr int rk4StickLateSteps = 2;
+constexpr double rk4EventDrift = 2e-4;
+constexpr double rk4StickX = 2e-3;
+// The exponential law in the RK4 loop (a series of the stage increments) against slipForce(),
+// relative.
+constexpr double rk4SlipLaw = 1e-13;
+// The event-located Karnopp engine against RK4 at h = 1e-5 s (tst_engine). RK4 sees events at
+// step ends (1e-5 s) and holds the velocity it had at that step while stuck, up to |v'| h = 6e-5
+// m/s off the edge, so its mass creeps at a slightly different speed: over a 0.5 s stick x differs
+// by ~3e-5 m and u by ~1e-3 N. A reversal inside the band, driven by |u| - F_s of ~0.5 N, turns
+// that 6e-5 m/s into ~1.2e-4 s; a break-free follows u, whose rate K_i |x| is small near the
+// origin (3 N/s at x = 0.03 m), so its time moves by ~1e-3 N / 3 N/s.
+constexpr double engineEventTime = 3e-4;      // s, stick entries and reversals
+constexpr double engineBreakFreeTime = 1e-3;  // s
+constexpr double engineStickPosition = 1e-4;  // m
+// A decision (stick or pass, slip or edge) within this relative distance of its threshold may
+// legitimately go either way between two integrators.
+constexpr double engineDecisionMargin = 1e-3;
+
 }  // namespace tolerance
-
-// STICKSLIP_TEST_SCALE in (0, 1] (default 1) shrinks large and randomised tests.
-inline double testScale() {
-    const char* text = std::getenv("STICKSLIP_TEST_SCALE");
-    if (!text) return 1.0;
-    const double s = std::atof(text);
-    return s > 0 && s <= 1 ? s : 1.0;
-}
-inline int scaled(int n, int least = 1) { return std::max(least, static_cast<int>(n * testScale() + 0.5)); }
-
-// Fails with "<what>: got G, expected E ± T" when |got - expected| > tol.
-#define EXPECT_NEAR_MSG(what, got, expected, tol)                                              \
-    do {                                                                                       \
-        const double got_ = (got), expected_ = (expected), tol_ = (tol);                       \
-        if (!(std::abs(got_ - expected_) <= tol_)) {                                           \
-            char message_[512];                                                                \
-            std::snprintf(message_, sizeof message_, "%s: got %.10g, expected %.10g ± %.3g",   \
-                          std::string(what).c_str(), got_, expected_, tol_);                   \
-            QFAIL(message_);                                                                   \
-        }                                                                                      \
-    } while (false)
-
-#define EXPECT_TRUE_MSG(cond, what)                                                            \
-    do {                                                                                       \
-        if (!(cond)) QFAIL(std::string(what).c_str());                                         \
-    } while (false)

@@ -1,5 +1,6 @@
 // The gain atlas (core/atlas.h): cells of known kind, the coarse-to-fine order, progress and
 // cancel, the same cells on one thread and on all, and the Routh–Hurwitz boundary.
+#include "test_scale.h"
 #include "tolerances.h"
 
 #include "core/atlas.h"
@@ -115,8 +116,8 @@ private slots:
         Parameters p;
         p.formulation = Formulation::Ideal;
         AtlasOptions o = defaultAtlasOptions(p);
-        o.x.cells = scaled(12, 3);
-        o.y.cells = scaled(10, 3);
+        o.x.cells = testscale::count(12, 3);
+        o.y.cells = testscale::count(10, 3);
         o.threads = 1;
         const AtlasResult one = gainAtlas(p, o);
         o.threads = 0;

@@ -1,6 +1,7 @@
 // Continuation of the map's fixed points (core/sweep.h) against brute force on the paper's cases:
 // the fixed points of Tables 4 and 5 as b varies, each continued value against the iteration map
 // recomputed from scratch at that value, and the orbit diagram against the stable branch.
+#include "test_scale.h"
 #include "tolerances.h"
 
 #include "core/iteration_map.h"
@@ -102,13 +103,13 @@ private slots:
         o.row = findSweepRow("b");
         o.from = 0.0;
         o.to = bTo;
-        o.points = scaled(21, 5);
+        o.points = testscale::count(21, 5);
         const SweepResult r = continueFixedPoints(p, o);
         QVERIFY(r.skipped.empty());
         QCOMPARE(r.branches.size(), std::size_t(1));
         const Branch& branch = r.branches.front();
         QCOMPARE(branch.points.size(), r.values.size());  // continued through every value
-        const int checks = scaled(5, 3);
+        const int checks = testscale::count(5, 3);
         for (int c = 0; c < checks; ++c) {
             const std::size_t j = static_cast<std::size_t>(c * (static_cast<int>(r.values.size()) - 1) / (checks - 1));
             const BranchPoint& bp = branch.points[j];
@@ -145,7 +146,7 @@ private slots:
         o.row = findSweepRow("Ki");
         o.from = 60.0;
         o.to = 100.0;
-        o.points = scaled(9, 3);
+        o.points = testscale::count(9, 3);
         o.rescanEvery = 1000;
         o.orbit = false;
         const SweepResult r = continueFixedPoints(p, o);
