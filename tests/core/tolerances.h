@@ -66,3 +66,20 @@ constexpr double engineStickPosition = 1e-4;  // m
 constexpr double engineDecisionMargin = 1e-3;
 
 }  // namespace tolerance
+
+// Fails with "<what>: got G, expected E ± T" when |got - expected| > tol.
+#define EXPECT_NEAR_MSG(what, got, expected, tol)                                              \
+    do {                                                                                       \
+        const double got_ = (got), expected_ = (expected), tol_ = (tol);                       \
+        if (!(std::abs(got_ - expected_) <= tol_)) {                                           \
+            char message_[512];                                                                \
+            std::snprintf(message_, sizeof message_, "%s: got %.10g, expected %.10g ± %.3g",   \
+                          std::string(what).c_str(), got_, expected_, tol_);                   \
+            QFAIL(message_);                                                                   \
+        }                                                                                      \
+    } while (false)
+
+#define EXPECT_TRUE_MSG(cond, what)                                                            \
+    do {                                                                                       \
+        if (!(cond)) QFAIL(std::string(what).c_str());                                         \
+    } while (false)
