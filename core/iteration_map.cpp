@@ -1,6 +1,7 @@
 #include "core/iteration_map.h"
 
 #include "core/geometry.h"
+#include "core/rk4_batch.h"
 #include "core/simulation.h"
 #include "core/step_limits.h"
 
@@ -198,16 +199,33 @@ MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelTok
     result.points.resize(static_cast<std::size_t>(n));
     const double dx = (o.to - o.from) / (n - 1);
 
+    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, n);
+    const auto xAt = [&](int i) { return i == n - 1 ? o.to : o.from + i * dx; };
+    // On the fixed-step engine the starts go through the lanes of core/rk4_batch.h, one
+    // contiguous share of the points per thread.
+    const bool batch = resolveIntegrator(p, o.simulation.integrator) == Integrator::RK4;
     std::atomic<int> nextIndex{0};
+    std::atomic<int> nextShare{0};
     auto worker = [&] {
+        if (batch) {
+            const int share = nextShare++;
+            const int first = share * n / threads, last = (share + 1) * n / threads;
+            std::vector<double> xs;
+            for (int i = first; i < last; ++i) xs.push_back(xAt(i));
+            const std::vector<MapStep> steps = detail::mapNextBatchRK4(p, xs, o.simulation, cancel);
+            for (int i = first; i < last; ++i) {
+                const MapStep& s = steps[static_cast<std::size_t>(i - first)];
+                result.points[static_cast<std::size_t>(i)] = {xAt(i), s.next, s.returned};
+            }
+            return;
+        }
         for (int i = nextIndex++; i < n && !cancel.cancelled(); i = nextIndex++) {
-            const double xi = i == n - 1 ? o.to : o.from + i * dx;
+            const double xi = xAt(i);
             const MapStep s = mapNext(p, xi, o.simulation, cancel);
             result.points[static_cast<std::size_t>(i)] = {xi, s.next, s.returned};
         }
     };
-    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, n);
     if (threads == 1) {
         worker();
     } else {

@@ -41,6 +41,8 @@ constexpr double sweepRk4 = 3e-3;               // m (the fixed-step map's noise
 // The orbit diagram's iterates after transients against the stable branch.
 constexpr double orbitSmooth = 1e-4;            // m
 constexpr double orbitRk4 = 5e-3;               // m
+// The batched RK4 map (core/rk4_batch.h) against the scalar engine's (m).
+constexpr double rk4Batch = 1e-9;
 
 // RK4 on the Karnopp band: events are decided at step boundaries. A run at a fine step resolves
 // the crossing; the coarse run's stick comes at most rk4StickLateSteps steps after it (a stage

@@ -1,0 +1,75 @@
+// The iteration map's batched RK4 (core/rk4_batch.h) against the scalar engine's mapNext(): the
+// same returns, x_{i+1} within 1e-9 m, for every law, several b and both paper steps.
+#include "test_scale.h"
+#include "tolerances.h"
+
+#include "core/iteration_map.h"
+#include "core/rk4_batch.h"
+
+#include <QTest>
+
+using namespace stickslip;
+
+class TestRk4Batch : public QObject {
+    Q_OBJECT
+
+private slots:
+    void sameAsScalar_data() {
+        QTest::addColumn<int>("law");
+        QTest::addColumn<double>("b");
+        QTest::addColumn<double>("step");
+        for (const SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential})
+            for (const double b : {0.0, 1.0, 2.0})
+                for (const double step : {1e-3, 1e-4}) {
+                    const std::string row = std::string(name(law)) + " b=" + std::to_string(int(b)) +
+                                            " h=" + (step == 1e-3 ? "1e-3" : "1e-4");
+                    QTest::newRow(row.c_str()) << int(law) << b << step;
+                }
+    }
+    void sameAsScalar() {
+        QFETCH(int, law);
+        QFETCH(double, b);
+        QFETCH(double, step);
+        Parameters p;
+        p.law = SlipLaw(law);
+        p.b = b;
+        MapOptions m = defaultMapOptions(p);
+        m.simulation.integrator = Integrator::RK4;
+        m.simulation.step = step;
+        // Starts across and beyond the default range, more than the lanes, so lanes are refilled.
+        const int n = testscale::count(step == 1e-3 ? 40 : 12, 2 * detail::kLanes / 2 + 1);
+        std::vector<double> xs;
+        for (int i = 0; i < n; ++i) xs.push_back(0.01 + 0.6 * i / (n - 1));
+        const std::vector<MapStep> batch = detail::mapNextBatchRK4(p, xs, m.simulation);
+        QCOMPARE(batch.size(), xs.size());
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+            const MapStep scalar = mapNext(p, xs[i], m.simulation);
+            const std::string at = "x_i = " + std::to_string(xs[i]);
+            QVERIFY2(batch[i].returned == scalar.returned, ("returned differs at " + at).c_str());
+            QCOMPARE(int(batch[i].stopReason), int(scalar.stopReason));
+            if (!scalar.returned) continue;
+            EXPECT_NEAR_MSG("x_{i+1} at " + at, batch[i].next, scalar.next, tolerance::rk4Batch);
+            EXPECT_NEAR_MSG("return time at " + at, batch[i].time, scalar.time, 1e-12);
+            EXPECT_NEAR_MSG("x of the stick in S2 at " + at, batch[i].xOpposite, scalar.xOpposite, tolerance::rk4Batch);
+        }
+    }
+
+    // iterationMap uses the batch on RK4: its points are mapNext's.
+    void iterationMapUsesIt() {
+        Parameters p;
+        MapOptions m = defaultMapOptions(p);
+        m.findMapFixedPoints = false;
+        for (const int threads : {1, 2}) {
+            m.threads = threads;
+            const MapResult r = iterationMap(p, m);
+            for (const MapPoint& pt : r.points) {
+                const MapStep s = mapNext(p, pt.x, m.simulation);
+                QCOMPARE(pt.returned, s.returned);
+                EXPECT_NEAR_MSG("map point", pt.next, s.next, tolerance::rk4Batch);
+            }
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestRk4Batch)
+#include "tst_rk4_batch.moc"
