@@ -261,9 +261,9 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     SimulationOptions s = o.simulation;
     s.recordSamples = false;
     s.tEnd = o.maxTime;
-    // On the event-located engines the step is only the sample spacing: keep the long search
-    // within the sample limit that validate() sets.
-    if (!fixedStep) s.step = std::max(s.step, o.maxTime / 1e5);
+    // On the event-located engines the step is only the sample spacing (and a bound on the
+    // integrator's step): the search keeps just the last sample, so a coarse spacing will do.
+    if (!fixedStep) s.step = std::max(s.step, o.maxTime / 200.0);
 
     // Phase 1: the trajectory from z0, watched on the section.
     SectionRule rule{p};
