@@ -87,7 +87,7 @@ struct SweepResult {
     std::vector<Branch> branches;
     std::vector<OrbitColumn> orbit;
     std::vector<std::string> skipped;  // "Kd = 0.5: ..." per value that failed validation
-    long mapEvaluations = 0;
+    long mapEvaluations = 0;  // returns computed; a scan counts its grid plus ~40 per root refined
     bool cancelled = false;
 };
 
