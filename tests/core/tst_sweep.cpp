@@ -146,7 +146,7 @@ private slots:
         o.row = findSweepRow("Ki");
         o.from = 60.0;
         o.to = 100.0;
-        o.points = testscale::count(9, 3);
+        o.points = 9;  // steps of 5 in K_i: continuation needs neighbouring values close
         o.rescanEvery = 1000;
         o.orbit = false;
         const SweepResult r = continueFixedPoints(p, o);
