@@ -2,7 +2,11 @@
 //
 // - A QwtPlot with a white canvas, a light grid, projector-sized fonts (style.h), a short
 //   one-line title, and a compact legend: one or two rows below the canvas, or (setCanvasLegend)
-//   a translucent box in a corner of the canvas that the view keeps free of data. The view's
+//   a translucent box in a corner of the canvas that the view keeps free of data.
+// - Fitted to its size (the widget's, or an export's): a title too wide for the plot is shortened
+//   to the view's title (then set smaller), the legend below the canvas folds away before it
+//   takes more than a tenth of the height (legendMaxShare), the ticks thin out so their labels never meet, and a
+//   small plot gets the short axis titles. The view's
 //   details and the parameters in the paper's symbols form a footer when the plot is at least
 //   footerMinHeight high (a large window or export), and the title's tooltip otherwise.
 // - Navigation: left-drag zooms to the dragged rectangle (QwtPlotZoomer; a rectangle of a few
@@ -15,7 +19,7 @@
 // - setScene() stores the Scene, lets the subclass update its items (no physics), autoscales unless
 //   the user has zoomed or panned, and replots once (autoReplot is off); texts that did not change
 //   are not set again (a rich-text layout costs about a millisecond).
-// - exportTo()/renderImage() go through ui/export.h, like every other export.
+// - paint() renders the plot at any size and resolution (the export path of ui/export.h).
 #pragma once
 
 #include "ui/view.h"
@@ -59,14 +63,17 @@ public:
     // dock neither (they are the title's tooltip there).
     static constexpr int footerMinHeight = 560;
     static constexpr int footerDetailsMinWidth = 1000;
+    // The legend below the canvas folds away when it would take more of the plot's height.
+    static constexpr double legendMaxShare = 0.1;
 
     explicit PlotView(QWidget* parent = nullptr);
     ~PlotView() override;
 
     void setScene(const ScenePtr& scene) final;
     void resetZoom() override;
-    bool exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const override;
-    QImage renderImage(QSize sizePx) const override;
+    // View::paint: renderPlot() into the target (QwtPlotRenderer takes the resolution from the
+    // painter's device).
+    void paint(QPainter* painter, const QRectF& target, double dpi) const override;
     QSize sizeHint() const override { return QSize(800, 600); }
     // Renders the plot into `target` of the painter's device (the export path): the footer and the
     // legend are laid out for the target's size, as the widget would be at that size.
@@ -104,13 +111,21 @@ protected:
     // What the title leaves out (rich text, may be empty): the first line of the footer.
     virtual QString plotDetails(const Scene&) const { return {}; }
 
-    void setAxisTitles(const QString& bottom, const QString& left);
+    // Axis titles, with shorter forms for a small plot (less than 560 x 420 pixels).
+    void setAxisTitles(const QString& bottom, const QString& left, const QString& shortBottom = {},
+                       const QString& shortLeft = {});
     // Moves the legend from below the canvas into its corner at `alignment`, as a translucent box
     // (for views that keep that corner free of data).
     void setCanvasLegend(Qt::Alignment alignment);
     void enableRightAxis(const QString& title);
     // A centred message over the canvas ("computing…"); empty hides it.
     void setMessage(const QString& text);
+
+public:
+    // The message shown over the canvas (rich text; empty when none), for the tests.
+    QString messageText() const;
+
+protected:
     // A boxed rich-text label inside the canvas, placed at `alignment` (its text is always
     // left-aligned); one per id, created on first use. Empty text hides it. Shorter variants are
     // shown when the text does not fit the canvas or fails `test` (AdaptiveTextBox).
@@ -130,6 +145,19 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    // What the plot shows at a size: the title in full or short (and its type size), the legend
+    // below the canvas or folded away, how many ticks, short or full axis titles.
+    struct Fit {
+        bool valid = false;
+        QString title;
+        int titlePointSize = 0;
+        bool legend = true;
+        int xTicks = 0, yTicks = 0;
+        bool shortAxisTitles = false;
+    };
+    Fit fitFor(QSizeF size) const;
+    void applyFit(const Fit& fit) const;
+    void fitTo(QSizeF size);
     void autoscale();
     void updateToolTip();
     void setFooter(Footer footer) const;
@@ -140,9 +168,13 @@ private:
     QHBoxLayout* controlRow_ = nullptr;
     QwtPlot* plot_ = nullptr;
     QwtPlotGrid* grid_ = nullptr;
-    QwtLegend* legend_ = nullptr;
+    mutable QwtLegend* legend_ = nullptr;
+    mutable bool legendFolded_ = false;
+    mutable std::function<int(int)> legendHeightFor_;  // the folded legend's height at a width
+    mutable Fit fit_;
+    QStringList axisTitles_;  // bottom, left, short bottom, short left
     QwtPlotItem* canvasLegend_ = nullptr;
-    QString titleText_, detailsText_, parametersText_;
+    QString titleText_, detailsText_, parametersText_, messageText_;
     mutable Footer footer_ = Footer::Full;  // as the plot's footer is now (exports switch it briefly)
     QwtPlotZoomer* zoomer_ = nullptr;
     QwtPlotZoomer* zoomerRight_ = nullptr;
