@@ -109,6 +109,23 @@ function(stickslip_enable_warnings)
   endforeach()
 endfunction()
 
+# ---- install, package, fuzz: options (the rules are in the block at the end) ------
+# Standard install folders (bin, share, share/man) for the install() rules of every part.
+include(GNUInstallDirs)
+# libFuzzer targets of the parsers (tests/fuzz): needs clang; scripts/fuzz.sh builds them in
+# build-fuzz/. Their corpus is replayed in every build by tests/fuzz (no libFuzzer needed).
+option(STICKSLIP_FUZZ "Build the libFuzzer targets (clang; -fsanitize=fuzzer,address,undefined)" OFF)
+if(STICKSLIP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STICKSLIP_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  # Everything is instrumented for coverage and checked by the sanitizers; the fuzz targets
+  # themselves link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # ---- project parts ------------------------------------------------------------
 enable_testing()
 
@@ -136,3 +153,16 @@ endif()
 if(STICKSLIP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()
+
+# ---- install, package, fuzz ----------------------------------------------------
+# cmake --install build --prefix P: cmake/Install.cmake (executables, private Qwt, desktop entry,
+# icons, metainfo, man pages); cpack -G DEB: cmake/Packaging.cmake (scripts/package.sh).
+include(Install)
+include(Packaging)
+# The fuzz targets and their corpus replay (tests/fuzz), the install tree and the package
+# (tests/install).
+foreach(_stickslip_dir tests/fuzz tests/install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_stickslip_dir}/CMakeLists.txt)
+    add_subdirectory(${_stickslip_dir})
+  endif()
+endforeach()

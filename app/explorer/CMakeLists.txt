@@ -13,8 +13,6 @@ target_link_libraries(stickslip-explorer PRIVATE stickslip_ui stickslip_options)
 if(TARGET stickslip_warnings)
   target_link_libraries(stickslip-explorer PRIVATE stickslip_warnings)
 endif()
-install(TARGETS stickslip-explorer RUNTIME DESTINATION bin)
-install(FILES ${PROJECT_SOURCE_DIR}/resources/stickslip-explorer.desktop
-        DESTINATION share/applications)
-install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/stickslip-explorer.svg
-        DESTINATION share/icons/hicolor/scalable/apps)
+# Installed to <prefix>/bin; its RUNPATH ($ORIGIN/../lib/stickslip) and the desktop entry, icons,
+# metainfo and man page are set up in cmake/Install.cmake and resources/CMakeLists.txt.
+install(TARGETS stickslip-explorer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

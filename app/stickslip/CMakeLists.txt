@@ -31,4 +31,5 @@ if(NOT _stickslip_version)
   set(_stickslip_version "0.0.0")
 endif()
 target_compile_definitions(stickslip PRIVATE STICKSLIP_VERSION="${_stickslip_version}")
-install(TARGETS stickslip RUNTIME DESTINATION bin)
+# No Qt and no Qwt: it needs no RUNPATH. Its man page: resources/man/stickslip.1.
+install(TARGETS stickslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
