@@ -159,6 +159,11 @@ endif()
 # icons, metainfo, man pages); cpack -G DEB: cmake/Packaging.cmake (scripts/package.sh).
 include(Install)
 include(Packaging)
+# The session file's reader (QtCore only): linked by ui/ and read by tests/fuzz, so it exists in
+# every configuration, also without the GUI.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/session/CMakeLists.txt)
+  add_subdirectory(ui/session)
+endif()
 # The fuzz targets and their corpus replay (tests/fuzz), the install tree and the package
 # (tests/install).
 foreach(_stickslip_dir tests/fuzz tests/install)

@@ -29,6 +29,9 @@ readonly APT_PACKAGES=(
     libeigen3-dev libbenchmark-dev libgif-dev
     cmake g++ make pkg-config
     xvfb xauth
+    # tests/install and tests/fuzz: the validators of the desktop entry and the metainfo, the
+    # package tools, clang 14 with libFuzzer's runtime (scripts/fuzz.sh); scripts/bench_report.py
+    desktop-file-utils appstream dpkg-dev file clang-14 libclang-rt-14-dev python3
 )
 # Extra tools needed only when Qwt has to be built from the tarball.
 readonly QWT_BUILD_PACKAGES=(bzip2)

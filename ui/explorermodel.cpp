@@ -1,23 +1,18 @@
 #include "ui/explorermodel.h"
 
+#include "ui/session/session_file.h"
+
 #include "core/parameter_table.h"
 #include "core/trajectory.h"
 
 #include <QCoreApplication>
 #include <QEvent>
-#include <QFile>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QSaveFile>
 
 #include <cmath>
 
 namespace stickslip::ui {
 
 namespace {
-
-constexpr auto sessionFormat = "stickslip-explorer session";
-constexpr int sessionVersion = 1;
 
 QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
 
@@ -32,22 +27,6 @@ int stateIndex(const QString& key) {
     if (key == QLatin1String("x0")) return 1;
     if (key == QLatin1String("vInit")) return 2;
     return -1;
-}
-
-QJsonArray stateToJson(const State& z) { return QJsonArray{z[0], z[1], z[2]}; }
-
-bool stateFromJson(const QJsonValue& v, State* z, const QString& what, QString* error) {
-    const QJsonArray a = v.toArray();
-    if (!v.isArray() || a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble()) {
-        *error = QStringLiteral("%1 must be an array of three numbers [y, x, v]").arg(what);
-        return false;
-    }
-    *z = State(a[0].toDouble(), a[1].toDouble(), a[2].toDouble());
-    if (!finite(*z)) {
-        *error = QStringLiteral("%1 has a non-finite component").arg(what);
-        return false;
-    }
-    return true;
 }
 
 }  // namespace
@@ -409,239 +388,62 @@ void ExplorerModel::setBusy(bool busy) {
 // ---------------------------------------------------------------------------------------------
 // Sessions
 
-QJsonObject ExplorerModel::toJson() const {
-    // Every row of the parameter table, in "parameters" or "simulation" by the field it sets.
-    QJsonObject parameters, simulation;
-    for (const ChoiceRow& row : choiceRows())
-        if (const Choice* c = row.current(parameters_, simulation_))
-            (row.ofSimulation ? simulation : parameters).insert(qs(row.key), qs(c->name));
-    for (const ParameterRow& row : parameterRows())
-        (row.simulation ? simulation : parameters)
-            .insert(qs(row.key), row.value(parameters_, simulation_));
-    QJsonArray launched;
-    for (const State& z : launched_) launched.append(stateToJson(z));
-    return QJsonObject{
-        {QStringLiteral("format"), QLatin1String(sessionFormat)},
-        {QStringLiteral("version"), sessionVersion},
-        {QStringLiteral("preset"), presetName_},
-        {QStringLiteral("parameters"), parameters},
-        {QStringLiteral("simulation"), simulation},
-        {QStringLiteral("initialState"), stateToJson(initialState_)},
-        {QStringLiteral("launched"), launched},
-        {QStringLiteral("cobweb"), cobwebStart_},
-    };
+// The file format and its checks are in ui/session/session_file.h (QtCore only).
+static_assert(ExplorerModel::maxLaunched == sessionMaxLaunched,
+              "a session holds as many launched states as the model keeps");
+
+Session ExplorerModel::currentSession() const {
+    Session s;
+    s.parameters = parameters_;
+    s.simulation = simulation_;
+    s.initialState = initialState_;
+    s.launched = launched_;
+    s.cobwebStart = cobwebStart_;
+    s.preset = presetName_;
+    return s;
 }
 
+QJsonObject ExplorerModel::toJson() const { return sessionToJson(currentSession()); }
+
 bool ExplorerModel::fromJson(const QJsonObject& json, QString* error) {
-    QString dummy;
-    if (!error) error = &dummy;
-    if (json.value(QStringLiteral("format")).toString() != QLatin1String(sessionFormat)) {
-        *error = QStringLiteral("not a stickslip-explorer session (no \"format\": \"%1\")")
-                     .arg(QLatin1String(sessionFormat));
-        return false;
-    }
-    const QJsonValue version = json.value(QStringLiteral("version"));
-    if (!version.isDouble() || version.toDouble() != std::floor(version.toDouble()) ||
-        version.toDouble() < 1) {
-        *error = QStringLiteral("no valid session format version (expected \"version\": %1)").arg(sessionVersion);
-        return false;
-    }
-    if (version.toDouble() > sessionVersion) {
-        *error = QStringLiteral("written by a newer stickslip-explorer (session format version %1; this one "
-                                "reads version %2)")
-                     .arg(version.toDouble())
-                     .arg(sessionVersion);
-        return false;
-    }
-    if (version.toInt() != sessionVersion) {
-        *error = QStringLiteral("unsupported session format version %1 (expected %2)")
-                     .arg(version.toInt())
-                     .arg(sessionVersion);
-        return false;
-    }
+    std::optional<Session> s = sessionFromJson(json, error);
+    if (!s) return false;
+    applySession(std::move(*s));
+    return true;
+}
 
-    // Start from Table 2 defaults: every field present must be valid, absent ones take defaults.
-    Parameters p;
-    SimulationOptions o;
-    const QJsonValue pv = json.value(QStringLiteral("parameters"));
-    if (!pv.isObject()) {
-        *error = QStringLiteral("\"parameters\" must be an object");
-        return false;
-    }
-    // One reader for both objects: a key must be a row of the table that belongs there.
-    auto read = [&p, &o, error](const QJsonObject& object, const QString& where,
-                                bool simulationObject) {
-        for (auto it = object.begin(); it != object.end(); ++it) {
-            const QString key = it.key();
-            const QJsonValue v = it.value();
-            const std::string k = key.toStdString();
-            if (const ChoiceRow* row = findChoiceRow(k); row && row->ofSimulation == simulationObject) {
-                const Choice* c = v.isString() ? row->find(v.toString().toStdString()) : nullptr;
-                if (!c) {
-                    *error = QStringLiteral("%1.%2: unknown value %3 (expected %4)")
-                                 .arg(where, key,
-                                      QString::fromUtf8(QJsonDocument(QJsonArray{v}).toJson(
-                                                            QJsonDocument::Compact))
-                                          .mid(1)
-                                          .chopped(1),
-                                      qs(row->choiceList()));
-                    return false;
-                }
-                row->assign(p, o, c->value);
-                continue;
-            }
-            const ParameterRow* row = findParameterRow(k);
-            if (!row || (row->simulation != nullptr) != simulationObject) {
-                *error = QStringLiteral("%1: unknown key \"%2\"").arg(where, key);
-                return false;
-            }
-            if (!v.isDouble() || !std::isfinite(v.toDouble())) {
-                *error = QStringLiteral("%1.%2 must be a finite number").arg(where, key);
-                return false;
-            }
-            row->set(p, o, v.toDouble());
-        }
-        return true;
-    };
-    if (!read(pv.toObject(), QStringLiteral("parameters"), false)) return false;
-    if (json.contains(QStringLiteral("simulation"))) {
-        const QJsonValue sv = json.value(QStringLiteral("simulation"));
-        if (!sv.isObject()) {
-            *error = QStringLiteral("\"simulation\" must be an object");
-            return false;
-        }
-        if (!read(sv.toObject(), QStringLiteral("simulation"), true)) return false;
-    }
-
-    if (auto e = validate(p); e) {
-        *error = QStringLiteral("invalid parameters: %1").arg(qs(e->message));
-        return false;
-    }
-    if (auto e = validate(p, o); e) {
-        *error = QStringLiteral("invalid simulation options: %1").arg(qs(e->message));
-        return false;
-    }
-
-    State z0(0.0, 0.2, 0.0);
-    if (json.contains(QStringLiteral("initialState")) &&
-        !stateFromJson(json.value(QStringLiteral("initialState")), &z0,
-                       QStringLiteral("initialState"), error))
-        return false;
-
-    std::vector<State> launched;
-    if (json.contains(QStringLiteral("launched"))) {
-        const QJsonValue lv = json.value(QStringLiteral("launched"));
-        if (!lv.isArray()) {
-            *error = QStringLiteral("\"launched\" must be an array of states");
-            return false;
-        }
-        const QJsonArray la = lv.toArray();
-        if (la.size() > maxLaunched) {
-            *error = QStringLiteral("too many launched states (%1, at most %2)")
-                         .arg(la.size())
-                         .arg(maxLaunched);
-            return false;
-        }
-        for (int i = 0; i < la.size(); ++i) {
-            State z;
-            if (!stateFromJson(la[i], &z, QStringLiteral("launched[%1]").arg(i), error))
-                return false;
-            launched.push_back(z);
-        }
-    }
-
-    double cobweb = 0.3;
-    if (json.contains(QStringLiteral("cobweb"))) {
-        const QJsonValue cv = json.value(QStringLiteral("cobweb"));
-        cobweb = cv.toDouble(std::nan(""));
-        if (!cv.isDouble() || !std::isfinite(cobweb) || cobweb <= 0.0 || cobweb > 10.0) {
-            *error = QStringLiteral("cobweb must be a number in (0, 10] m");
-            return false;
-        }
-    }
-
-    QString preset = json.value(QStringLiteral("preset")).toString();
-    if (!preset.isEmpty() && !findPreset(preset.toStdString())) preset.clear();
-
+void ExplorerModel::applySession(Session s) {
     // Everything checked: apply.
     lastChange_ = Change::Session;
-    parameters_ = p;
-    simulation_ = o;
-    initialState_ = z0;
-    launched_ = std::move(launched);
-    cobwebStart_ = cobweb;
-    presetName_ = preset;
+    parameters_ = s.parameters;
+    simulation_ = s.simulation;
+    initialState_ = s.initialState;
+    launched_ = std::move(s.launched);
+    cobwebStart_ = s.cobwebStart;
+    presetName_ = s.preset;
     presetPaperCase_.reset();
     presetModified_ = false;
-    if (const Preset* pr = preset.isEmpty() ? nullptr : findPreset(preset.toStdString())) {
+    if (const Preset* pr = presetName_.isEmpty() ? nullptr : findPreset(presetName_.toStdString())) {
         if (!pr->paperCase.empty())
             if (const PaperCase* c = findPaperCase(pr->paperCase)) presetPaperCase_ = *c;
-        presetModified_ = pr->parameters != p || pr->simulation != o || pr->initialState != z0;
+        presetModified_ = pr->parameters != parameters_ || pr->simulation != simulation_ ||
+                          pr->initialState != initialState_;
     }
     emit accepted();
     emit presetChanged(presetName_);
     emit stateChanged();
     emit launchedCountChanged(int(launched_.size()));
     scheduleCompute();
-    return true;
 }
 
 bool ExplorerModel::saveSession(const QString& fileName, QString* error) const {
-    QSaveFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error) *error = QStringLiteral("cannot write %1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    file.write(QJsonDocument(toJson()).toJson(QJsonDocument::Indented));
-    if (!file.commit()) {
-        if (error) *error = QStringLiteral("cannot write %1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    return true;
+    return saveSessionFile(currentSession(), fileName, error);
 }
 
 bool ExplorerModel::loadSession(const QString& fileName, QString* error) {
-    QString dummy;
-    if (!error) error = &dummy;
-    QFile file(fileName);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("cannot read %1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    if (file.size() > 4 * 1024 * 1024) {
-        *error = QStringLiteral("%1 is too large to be a session file").arg(fileName);
-        return false;
-    }
-    const QByteArray bytes = file.readAll();
-    if (bytes.trimmed().isEmpty()) {
-        *error = QStringLiteral("%1 is empty").arg(fileName);
-        return false;
-    }
-    QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
-    // A parse that fails at the very end of the text: the file was cut short.
-    if (parseError.error != QJsonParseError::NoError && parseError.offset >= bytes.trimmed().size() - 1 &&
-        bytes.trimmed().startsWith('{')) {
-        *error = QStringLiteral("%1 is truncated (the JSON text ends at byte %2 before the session is complete)")
-                     .arg(fileName)
-                     .arg(bytes.size());
-        return false;
-    }
-    if (parseError.error != QJsonParseError::NoError) {
-        *error = QStringLiteral("%1 is not valid JSON: %2 at offset %3")
-                     .arg(fileName, parseError.errorString())
-                     .arg(parseError.offset);
-        return false;
-    }
-    if (!doc.isObject()) {
-        *error = QStringLiteral("%1: a session is a JSON object").arg(fileName);
-        return false;
-    }
-    QString why;
-    if (!fromJson(doc.object(), &why)) {
-        *error = QStringLiteral("%1: %2").arg(fileName, why);
-        return false;
-    }
+    std::optional<Session> s = loadSessionFile(fileName, error);
+    if (!s) return false;
+    applySession(std::move(*s));
     return true;
 }
 

@@ -10,6 +10,7 @@
 #include "ui/computeworker.h"
 #include "ui/playback.h"
 #include "ui/scene.h"
+#include "ui/session/session_file.h"
 
 #include "core/presets.h"
 
@@ -161,6 +162,9 @@ protected:
     bool event(QEvent* event) override;
 
 private:
+    // The session file's view of the state (ui/session/session_file.h), and applying a checked one.
+    Session currentSession() const;
+    void applySession(Session s);
     void scheduleCompute();
     void submitNow();
     void onSceneReady(const ScenePtr& scene, bool complete, double ms);

@@ -99,7 +99,7 @@ std::string atlasCsv(const AtlasResult& r) {
 
 }  // namespace
 
-int runAtlas(const std::vector<std::string>& args) {
+int runAtlas(const std::vector<std::string>& args, Stage stage) {
     const std::vector<Option> options = splitOptions(args, atlasOptionSpecs(), "atlas");
     const ModelSetup setup = readModelOptions(options);
     const Parameters& p = setup.parameters;
@@ -136,6 +136,8 @@ int runAtlas(const std::vector<std::string>& args) {
                          " cells is too many: at most " + std::to_string(kMaxCliCells));
     requireValid(p, ao.cycle.simulation);
     if (const auto error = validate(p, ao)) throwValidationError(*error);
+
+    if (stage == Stage::ParseOnly) return kExitOk;
 
     OutputFile out("-");
     const AtlasResult result = gainAtlas(p, ao);

@@ -107,7 +107,7 @@ std::string cycleText(const Parameters& p, const SimulationOptions& s, const Sta
 
 }  // namespace
 
-int runCycle(const std::vector<std::string>& args) {
+int runCycle(const std::vector<std::string>& args, Stage stage) {
     const std::vector<Option> options = splitOptions(args, cycleOptionSpecs(), "cycle");
     const ModelSetup setup = readModelOptions(options);
     bool json = false;
@@ -118,6 +118,8 @@ int runCycle(const std::vector<std::string>& args) {
     CycleOptions co = defaultCycleOptions(p);
     setup.applyGivenSimulation(co.simulation);
     requireValid(p, co.simulation);
+
+    if (stage == Stage::ParseOnly) return kExitOk;
 
     OutputFile out("-");
     const CycleReport report = limitCycle(p, z0, co);

@@ -24,7 +24,7 @@ std::vector<OptionSpec> mapOptionSpecs() {
 
 }  // namespace
 
-int runMap(const std::vector<std::string>& args) {
+int runMap(const std::vector<std::string>& args, Stage stage) {
     const std::vector<Option> options = splitOptions(args, mapOptionSpecs(), "map");
     const ModelSetup setup = readModelOptions(options);
     requireValid(setup.parameters);
@@ -50,6 +50,8 @@ int runMap(const std::vector<std::string>& args) {
         throw UsageError("--points " + std::to_string(map.points) + " is too few: the fit needs at least 3");
     requireValid(setup.parameters, map.simulation);
     if (const auto error = validate(setup.parameters, map)) throwValidationError(*error);
+
+    if (stage == Stage::ParseOnly) return kExitOk;
 
     OutputFile out("-");
     const MapResult result = iterationMap(setup.parameters, map);

@@ -30,7 +30,7 @@ std::vector<OptionSpec> simulateOptionSpecs() {
 
 }  // namespace
 
-int runSimulate(const std::vector<std::string>& args) {
+int runSimulate(const std::vector<std::string>& args, Stage stage) {
     const std::vector<Option> options = splitOptions(args, simulateOptionSpecs(), "simulate");
     const ModelSetup setup = readModelOptions(options);
 
@@ -54,6 +54,8 @@ int runSimulate(const std::vector<std::string>& args) {
         throw UsageError(csvPath == "-" ? "--csv and --events cannot both write to standard output"
                                         : "--csv and --events name the same file '" + csvPath + "'");
     }
+
+    if (stage == Stage::ParseOnly) return kExitOk;
 
     // Open every output before the run, so that a bad path fails fast and leaves nothing behind.
     OutputFile csv(csvPath);

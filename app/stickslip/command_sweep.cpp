@@ -94,7 +94,7 @@ std::string sweepText(const SweepResult& r) {
 
 }  // namespace
 
-int runSweep(const std::vector<std::string>& args) {
+int runSweep(const std::vector<std::string>& args, Stage stage) {
     const std::vector<Option> options = splitOptions(args, sweepOptionSpecs(), "sweep");
     const ModelSetup setup = readModelOptions(options);
     SweepOptions so = defaultSweepOptions();
@@ -118,6 +118,8 @@ int runSweep(const std::vector<std::string>& args) {
                          std::to_string(kMaxSweepPoints) + " values");
     requireValid(setup.parameters, so.simulation);
     if (const auto error = validate(setup.parameters, so)) throwValidationError(*error);
+
+    if (stage == Stage::ParseOnly) return kExitOk;
 
     OutputFile out("-");
     const SweepResult result = continueFixedPoints(setup.parameters, so);

@@ -165,10 +165,12 @@ std::string tablesJson(const std::vector<Table1Row>& table1Rows,
 
 }  // namespace
 
-int runTables(const std::vector<std::string>& args) {
+int runTables(const std::vector<std::string>& args, Stage stage) {
     bool json = false;
     for (const Option& option : splitOptions(args, {{"json", false}}, "tables"))
         if (option.name == "json") json = true;
+
+    if (stage == Stage::ParseOnly) return kExitOk;
 
     OutputFile out("-");
     const std::vector<Table1Row> table1Rows = table1();
