@@ -21,18 +21,19 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # stickslip-explorer_0.1.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_PRIORITY "optional")
+# The extended description; cpack puts CPACK_PACKAGE_DESCRIPTION_SUMMARY before it as the
+# synopsis and indents it. No double quotes: they would split the text into a list.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-  "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
- An interactive explorer of the paper \"A Property of Stick-Slip Friction
- Models which Promotes Limit Cycle Generation\": a mass with stick-slip
- friction (Karnopp's model; Coulomb, stiction and exponential slip laws with
- viscous damping) under PD or PID position control. Phase planes, a 3-D view,
- time series, the friction law and the iteration map show whether the servo
- settles or hunts in a limit cycle; the paper's tables are recomputed.
- .
- The package holds the explorer (stickslip-explorer, in the desktop menu) and
- the command line (stickslip), and a private copy of Qwt 6.3 for Qt 6 in
- /usr/lib/stickslip, used by the explorer only.")
+"An interactive explorer of the paper “A Property of Stick-Slip Friction
+Models which Promotes Limit Cycle Generation”: a mass with stick-slip
+friction (Karnopp's model; Coulomb, stiction and exponential slip laws with
+viscous damping) under PD or PID position control. Phase planes, a 3-D view,
+time series, the friction law and the iteration map show whether the servo
+settles or hunts in a limit cycle; the paper's tables are recomputed.
+
+The package holds the explorer (stickslip-explorer, in the desktop menu) and
+the command line (stickslip), and a private copy of Qwt 6.3 for Qt 6 in
+/usr/lib/stickslip, used by the explorer only.")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 if(STICKSLIP_PRIVATE_QWT)
   # dpkg-shlibdeps -l: where the explorer's libqwt.so.6 is found inside the package.

@@ -151,13 +151,14 @@ char* writeTenDigits(char* out, std::uint64_t m, int e10) {
 char* formatShortG10(char* out, double v) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &v, sizeof bits);
+    // Before the sign: a NaN with its sign bit set is "nan" as documented, not "-nan".
+    if (((bits >> 52) & 0x7ff) == 0x7ff) return writeNonFinite(out, v);
     if (bits >> 63) {
         *out++ = '-';
         bits &= ~(1ULL << 63);
         std::memcpy(&v, &bits, sizeof v);
     }
     const int biased = static_cast<int>(bits >> 52);
-    if (biased == 0x7ff) return writeNonFinite(out, v);
     if (bits == 0) {
         *out++ = '0';
         return out;

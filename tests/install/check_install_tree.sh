@@ -53,10 +53,11 @@ if [[ $gui == ON ]]; then
     [[ $runpath == '$ORIGIN/../lib/stickslip' ]] ||
         fail "expected the explorer's RUNPATH \$ORIGIN/../lib/stickslip, got '$runpath'"
     qwt=$(ldd "$exe" | awk '/libqwt/ {print $3}')
+    [[ -n $qwt && $qwt != "not" ]] && qwt=$(realpath -m "$qwt")
     if [[ $private_qwt == ON ]]; then
         [[ -f $prefix/lib/stickslip/libqwt.so.6 || -L $prefix/lib/stickslip/libqwt.so.6 ]] ||
             fail "expected the private Qwt <prefix>/lib/stickslip/libqwt.so.6"
-        [[ $qwt == "$prefix/lib/stickslip/"* ]] ||
+        [[ $qwt == "$(realpath "$prefix")/lib/stickslip/"* ]] ||
             fail "expected ldd to resolve libqwt from <prefix>/lib/stickslip, got '${qwt:-not found}'"
         [[ ! -e $prefix/lib/stickslip/libqwt.so ]] ||
             fail "expected no development link libqwt.so in the private folder"

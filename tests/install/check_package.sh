@@ -36,15 +36,21 @@ stray=$(grep -E '^/usr/lib/' <<<"$files" | grep -vE '^/usr/lib/(stickslip/.*|sti
 
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
+# The package names of Depends, without versions: "libc6 (>= 2.35), libqt6core6 (>= 6.4.0)".
+names=$(sed -e 's/([^)]*)//g' -e 's/|/,/g' <<<"$depends" | tr ',' '\n' | tr -d ' ')
 for lib in libqt6core6 libqt6gui6 libqt6widgets6 libqt6svg6 libc6 libstdc++6; do
-    grep -qE "(^|, )$lib( |,|$)" <<<"$depends" ||
+    grep -qxF "$lib" <<<"$names" ||
         fail "expected $lib in Depends (computed by dpkg-shlibdeps), got: $depends"
 done
 grep -q qwt <<<"$depends" && fail "expected no qwt package in Depends (Qwt is private), got: $depends"
 [[ $(dpkg-deb -f "$deb" Section) == science ]] || fail "expected Section: science"
 [[ -n $(dpkg-deb -f "$deb" Maintainer) ]] || fail "expected a Maintainer field"
 [[ $(dpkg-deb -f "$deb" Package) == stickslip-explorer ]] || fail "expected Package: stickslip-explorer"
-dpkg-deb -f "$deb" Description | grep -q 'limit cycle' || fail "expected a Description that says what it is"
+description=$(dpkg-deb -f "$deb" Description)
+grep -q 'limit cycle' <<<"$description" || fail "expected a Description that says what it is, got: $description"
+# Control-file syntax: every continuation line starts with one space, no list separators leaked.
+tail -n +2 <<<"$description" | grep -qv '^ ' && fail "expected every Description continuation line to start with a space"
+grep -q ';A;' <<<"$description" && fail "expected the Description's words separated by spaces, got: $description"
 
 if [[ $failures -gt 0 ]]; then
     echo "package: $failures check(s) failed; dpkg-deb -c:"; printf '%s\n' "$files"; exit 1
