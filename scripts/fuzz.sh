@@ -25,7 +25,10 @@ QWT_PREFIX="$(printf '%s\n' "$deps_out" | sed -n 's/^QWT_PREFIX=//p' | tail -n 1
 
 BUILD_DIR="$ROOT/build-fuzz"
 echo "fuzz.sh: configuring $BUILD_DIR ($(basename "$CXX_FUZZ"), libFuzzer + ASan + UBSan)" >&2
+# -O1 with line tables only: stack traces name file and line, at a fraction of -g's compile time
+# (the ui library the explorer's parser links is large).
 cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CXX_FUZZ" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
     -DSTICKSLIP_FUZZ=ON -DSTICKSLIP_BENCHMARKS=OFF -DQWT_ROOT="$QWT_PREFIX" >/dev/null
 echo "fuzz.sh: building the fuzz targets" >&2
 cmake --build "$BUILD_DIR" -j"$(nproc)" --target stickslip_fuzzers >&2

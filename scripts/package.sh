@@ -7,7 +7,7 @@
 #   scripts/package.sh                 build-package/stickslip-explorer_<version>_<arch>.deb
 #   scripts/package.sh --try-install   and then, as root: apt install it, run the installed
 #                                      programs, check that Qwt loads from /usr/lib/stickslip,
-#                                      and apt remove it again (the machine stays as it was)
+#                                      and apt purge it again (the machine stays as it was)
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -48,23 +48,27 @@ if [[ $try_install -eq 1 ]]; then
     echo "package.sh: apt install $deb" >&2
     # No Recommends: only what the package needs, all of it present where it was built.
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "$deb" >&2
-    rc=0
-    (
-        set -e
-        cd /tmp
-        /usr/bin/stickslip tables | head -n 3
-        QT_QPA_PLATFORM=offscreen /usr/bin/stickslip-explorer --export /tmp/stickslip-package-check.png \
-            --view phase-xv --size 640x400
-        file /tmp/stickslip-package-check.png
-        ldd /usr/bin/stickslip-explorer | grep qwt
-        ldd /usr/bin/stickslip-explorer | grep -q '/usr/lib/stickslip/libqwt.so.6'
-        desktop-file-validate /usr/share/applications/io.github.stickslip.Explorer.desktop
-        appstreamcli validate --no-net /usr/share/metainfo/io.github.stickslip.Explorer.metainfo.xml
-        man -w stickslip stickslip-explorer
-    ) >&2 || rc=$?
+    failures=0
+    check() {  # check DESCRIPTION COMMAND...: runs COMMAND, counts a failure
+        local what=$1; shift
+        if "$@" >&2; then echo "package.sh: ok: $what" >&2
+        else echo "package.sh: FAILED: $what" >&2; failures=$((failures + 1)); fi
+    }
+    png=/tmp/stickslip-package-check.png
+    check "stickslip tables runs from /usr/bin" sh -c '/usr/bin/stickslip tables >/dev/null'
+    check "stickslip-explorer --export works offscreen" env QT_QPA_PLATFORM=offscreen \
+        /usr/bin/stickslip-explorer --export "$png" --view phase-xv --size 640x400
+    check "the export is a 640 x 400 PNG" sh -c "file '$png' | grep -q 'PNG image data, 640 x 400'"
+    check "ldd resolves Qwt from /usr/lib/stickslip" sh -c \
+        "ldd /usr/bin/stickslip-explorer | awk '/libqwt/ {print \$3}' | xargs realpath | grep -q '^/usr/lib/stickslip/libqwt'"
+    check "the desktop entry validates" desktop-file-validate /usr/share/applications/io.github.stickslip.Explorer.desktop
+    check "the metainfo validates" appstreamcli validate --no-net /usr/share/metainfo/io.github.stickslip.Explorer.metainfo.xml
+    check "man finds both pages" man -w stickslip stickslip-explorer
+    rc=$failures
     rm -f /tmp/stickslip-package-check.png
-    echo "package.sh: apt remove $name" >&2
-    DEBIAN_FRONTEND=noninteractive apt-get remove -y "$name" >&2
+    # purge, not remove: no "rc" entry is left in dpkg's database.
+    echo "package.sh: apt purge $name" >&2
+    DEBIAN_FRONTEND=noninteractive apt-get purge -y "$name" >&2
     [[ $rc -eq 0 ]] || { echo "package.sh: the installed package failed a check" >&2; exit 1; }
     echo "package.sh: installed, checked and removed again" >&2
 fi
