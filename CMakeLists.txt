@@ -119,10 +119,13 @@ if(STICKSLIP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "STICKSLIP_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
   endif()
-  # Everything is instrumented for coverage and checked by the sanitizers; the fuzz targets
-  # themselves link libFuzzer's main (tests/fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+  # The code that reads the inputs is instrumented for coverage and checked by the sanitizers
+  # (the block at the end names the libraries; tests/fuzz the targets, which link libFuzzer's
+  # main). The ui library the explorer's parser links for its view names is not: instrumenting
+  # it would double the build and teach the fuzzer nothing about parsing.
+  set(STICKSLIP_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                           -fno-omit-frame-pointer)
+  # Every executable links the sanitizer runtimes (it may link an instrumented library).
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -163,6 +166,14 @@ include(Packaging)
 # every configuration, also without the GUI.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/session/CMakeLists.txt)
   add_subdirectory(ui/session)
+endif()
+# STICKSLIP_FUZZ: the libraries under the parsers get the fuzz instrumentation.
+if(STICKSLIP_FUZZ)
+  foreach(_stickslip_lib stickslip_core stickslip_options stickslip_cli stickslip_session)
+    if(TARGET ${_stickslip_lib})
+      target_compile_options(${_stickslip_lib} PRIVATE ${STICKSLIP_FUZZ_FLAGS})
+    endif()
+  endforeach()
 endif()
 # The fuzz targets and their corpus replay (tests/fuzz), the install tree and the package
 # (tests/install).

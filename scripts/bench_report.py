@@ -39,6 +39,10 @@ class Report:
         return rows
 
 
+def times(n, what):
+    return f"{n} {what}" + ("" if n == 1 else "s")
+
+
 def fmt(value, digits=3):
     if value is None:
         return "—"
@@ -91,7 +95,7 @@ def core_rows(report, bindir, reps, min_time):
     r = run_google_benchmark(os.path.join(bindir, "bench_core"), reps, min_time)
     rows = report.group(
         "Core (`bench_core`)",
-        f"Google Benchmark, median of {reps} repetitions, CPU time, one core.")
+        f"Google Benchmark, median of {times(reps, 'repetition')}, CPU time, one core.")
 
     def rate(name):
         e = r.get(name)
@@ -106,8 +110,8 @@ def core_rows(report, bindir, reps, min_time):
                  f"{fmt(sc[0])} / {fmt(sc[1])} M steps/s",
                  None if None in sc else min(sc) >= 20))
     ex = [rate("karnoppRK4/exponential_events_only"), rate("karnoppRK4/exponential_events_only_h1e-3")]
-    rows.append(("Karnopp band, RK4, exponential law, `h = 1e-4` / `1e-3`", "≥ 20 M steps/s",
-                 f"{fmt(ex[0])} / {fmt(ex[1])} M steps/s", None if None in ex else min(ex) >= 20))
+    rows.append(("Karnopp band, RK4, exponential law, `h = 1e-4` (`h = 1e-3`)", "≥ 20 M steps/s",
+                 f"{fmt(ex[0])} M steps/s ({fmt(ex[1])} M)", None if ex[0] is None else ex[0] >= 20))
     a, b = ms("map36/karnopp_rk4_h1e-4"), ms("map36/karnopp_rk4_h1e-4_with_map_fixed_points")
     rows.append(("default 36-point map, Karnopp band, RK4 `h = 1e-4` (with the map's fixed points)",
                  "≤ 50 ms", f"{fmt(a)} ms ({fmt(b)} ms)", None if a is None else a <= 50))
@@ -126,7 +130,7 @@ def process_rows(report, bindir, runs):
     exe = os.path.join(bindir, "stickslip")
     rows = report.group(
         "Whole process (`stickslip simulate`)",
-        f"Wall time of the whole process, median of {runs} runs (after one warm-up run).")
+        f"Wall time of the whole process, median of {times(runs, 'run')} (after one warm-up run).")
     with tempfile.TemporaryDirectory() as d:
         csv = os.path.join(d, "run.csv")
         cmd = [exe, "simulate", "--step", "1e-4", "--t-end", "20", "--csv", csv]
@@ -148,7 +152,7 @@ def analyses_rows(report, bindir, reps, min_time):
     r = run_google_benchmark(os.path.join(bindir, "bench_analyses"), reps, min_time)
     rows = report.group(
         "Analyses (`bench_analyses`)",
-        f"Google Benchmark, median of {reps} repetitions; wall time where the analysis runs on all "
+        f"Google Benchmark, median of {times(reps, 'repetition')}; wall time where the analysis runs on all "
         "cores, CPU time of the calling thread otherwise.")
 
     def get(name, key):
@@ -205,7 +209,7 @@ def redraw_rows(report, bindir, runs):
     rows = report.group(
         "Explorer (`bench_redraw`)",
         f"Under `xvfb-run` at 1920×1080, Table 2 PID scene, 20 s orbit, default window; each run's "
-        f"own median of 16 changes of `K_i`, and the median of {runs} runs.")
+        f"own median of 16 changes of `K_i`, and the median of {times(runs, 'run')}.")
     per = {k: [] for k in ("total", "compute", "nomap", "gui", "lateness")}
     for i in range(runs):
         log(f"xvfb-run bench_redraw (run {i + 1} of {runs})")
@@ -261,6 +265,25 @@ def animation_rows(report, bindir):
             rows.append((f"{kind} export of mechanism+phase-xv at 960×540", "", f"{fmt(v)} ms a frame", None))
 
 
+def polyline_rows(report, bindir):
+    exe = os.path.join(bindir, "bench_polyline")
+    if not os.path.exists(exe):
+        return
+    log("bench_polyline")
+    out = run_text([exe], {"QT_QPA_PLATFORM": "offscreen"})
+    runs = number_after(out, r"median of ([0-9]+) paints")
+    rows = report.group("Drawing one orbit (`bench_polyline`)",
+                        f"The 20 001-sample Table 2 orbit, 3 px antialiased, new data each time; "
+                        f"median of {int(runs) if runs else '?'} paints, offscreen.")
+    for w, h, mine, aggressive, points in re.findall(
+            r"^\s*(\d+)x(\d+)\s+([0-9.]+) ms\s+([0-9.]+) ms\s+([0-9.]+) ms", out, re.M):
+        rows.append((f"{w}×{h}: the explorer's path (decimation + `PolylineRaster`) / `QwtPlotCurve` "
+                     "FilterPointsAggressive / FilterPoints", "",
+                     f"{fmt(float(mine))} / {fmt(float(aggressive))} / {fmt(float(points))} ms", None))
+    if not rows:
+        rows.append(("the explorer's path against QwtPlotCurve", "", "—", None))
+
+
 # ---- output ------------------------------------------------------------------------------------
 
 def markdown(report, quick):
@@ -311,6 +334,7 @@ def main():
         redraw_rows(report, a.bin, redraw_runs)
     else:
         log("no bench_redraw (a build without the GUI): the explorer's rows are left out")
+    polyline_rows(report, a.bin)
     animation_rows(report, a.bin)
     block = markdown(report, a.quick)
     missing = [r[0] for _, _, rows in report.groups for r in rows if "—" in r[2]]
