@@ -174,6 +174,11 @@ if(STICKSLIP_FUZZ)
       target_compile_options(${_stickslip_lib} PRIVATE ${STICKSLIP_FUZZ_FLAGS})
     endif()
   endforeach()
+  # The explorer's parser only asks the ui library for names (views, export suffixes): built
+  # unoptimized, it compiles in a fraction of the time.
+  if(TARGET stickslip_ui)
+    target_compile_options(stickslip_ui PRIVATE -O0)
+  endif()
 endif()
 # The fuzz targets and their corpus replay (tests/fuzz), the install tree and the package
 # (tests/install).
