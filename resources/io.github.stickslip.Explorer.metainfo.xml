@@ -46,16 +46,16 @@
   <!-- The images are resources/screenshots/*.png (scripts/screenshots.sh), published under this address. -->
   <screenshots>
     <screenshot type="default">
-      <caption>Table 2's stiction case: the orbit hunts in a limit cycle</caption>
+      <caption>Fig. 6 of the paper: the orbit grows into a limit cycle, the map shows its amplitude</caption>
+      <image type="source" width="1600" height="1000">https://stickslip.github.io/explorer/screenshots/presentation.png</image>
+    </screenshot>
+    <screenshot>
+      <caption>Table 4's stiction case in all views, with the parameters and the analysis</caption>
       <image type="source" width="1600" height="1000">https://stickslip.github.io/explorer/screenshots/phase-plane-and-map.png</image>
     </screenshot>
     <screenshot>
       <caption>The iteration map, its fit and the cobweb to the fixed point</caption>
       <image type="source" width="1600" height="1000">https://stickslip.github.io/explorer/screenshots/iteration-map.png</image>
-    </screenshot>
-    <screenshot>
-      <caption>The mechanism: the block, control force and friction as arrows</caption>
-      <image type="source" width="1600" height="1000">https://stickslip.github.io/explorer/screenshots/mechanism.png</image>
     </screenshot>
   </screenshots>
   <content_rating type="oars-1.1"/>

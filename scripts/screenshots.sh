@@ -12,5 +12,5 @@ out=resources/screenshots
 mkdir -p "$out"
 xvfb-run -a -s "-screen 0 1600x1000x24" "$exe" --preset table4-b0 --screenshot "$out/phase-plane-and-map.png"
 QT_QPA_PLATFORM=offscreen "$exe" --export "$out/iteration-map.png" --view iteration-map --preset table4-b0 --size 1600x1000
-QT_QPA_PLATFORM=offscreen "$exe" --export "$out/mechanism.png" --view mechanism --preset fig6-pid --size 1600x1000
+xvfb-run -a -s "-screen 0 1600x1000x24" "$exe" --preset fig6-pid --presentation --screenshot "$out/presentation.png"
 file "$out"/*.png
