@@ -6,11 +6,14 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace stickslip::detail {
 namespace {
 
-using Lanes = Eigen::Array<double, kLanes, 1>;
+// ---- the baseline: kLanes in Eigen arrays, vectorised with the build's instruction set ----
+
+using Lanes = Eigen::Array<double, kLanes, 1>;  // the baseline: Eigen's packets of the build's flags
 using Mask = Eigen::Array<bool, kLanes, 1>;
 
 // The slip law on all lanes at the speeds s = |v|: its part linear in s, and (F_s - F_k)
@@ -78,7 +81,7 @@ struct Lane {
 };
 
 template <class Slip>
-std::vector<MapStep> run(const Parameters& p, Slip slip, const std::vector<double>& xs,
+std::vector<MapStep> runEigen(const Parameters& p, Slip slip, const std::vector<double>& xs,
                          const SimulationOptions& o, const CancelToken& cancel) {
     const Loop c{p.integralGain(), p.Kp, p.Kd, 1.0 / p.m, p.Fs, p.alpha};
     const double h = o.step;
@@ -153,7 +156,10 @@ std::vector<MapStep> run(const Parameters& p, Slip slip, const std::vector<doubl
             MapStep& s = out[static_cast<std::size_t>(l.start)];
             bool done = false;
             if (bad[j]) {
-                s.stopReason = StopReason::Diverged;
+                s.stopReason = std::isfinite(y[j]) && std::isfinite(x[j]) && std::isfinite(v[j]) &&
+                                       std::isfinite(dv[j])
+                                   ? StopReason::Diverged
+                                   : StopReason::NonFinite;
                 done = true;
             } else if (stuckNow[j] != l.stuck) {
                 l.stuck = stuckNow[j];
@@ -196,16 +202,122 @@ std::vector<MapStep> run(const Parameters& p, Slip slip, const std::vector<doubl
     return out;
 }
 
+
+// ---- the AVX-512 kernel (core/rk4_batch_kernel.inc) ----
+#ifdef STICKSLIP_BATCH_X86
+
+bool pollCancel(const void* token) { return static_cast<const CancelToken*>(token)->cancelled(); }
+
+StopReason stopReason(BatchStop s) {
+    switch (s) {
+    case BatchStop::EndTime: return StopReason::EndTime;
+    case BatchStop::Diverged: return StopReason::Diverged;
+    case BatchStop::EventLimit: return StopReason::EventLimit;
+    case BatchStop::Cancelled: return StopReason::Cancelled;
+    case BatchStop::Observer: return StopReason::Observer;
+    case BatchStop::NonFinite: return StopReason::NonFinite;
+    }
+    return StopReason::EndTime;
+}
+#endif
+
 }  // namespace
 
-std::vector<MapStep> mapNextBatchRK4(const Parameters& p, const std::vector<double>& xs,
-                                     const SimulationOptions& o, const CancelToken& cancel) {
-    switch (p.law) {
-    case SlipLaw::Coulomb: return run(p, LinearSlip{p.Fs, p.b}, xs, o, cancel);
-    case SlipLaw::Stiction: return run(p, LinearSlip{p.Fk, p.b}, xs, o, cancel);
-    case SlipLaw::Exponential: return run(p, ExponentialSlip(p), xs, o, cancel);
+bool available(BatchIsa isa) {
+    switch (isa) {
+    case BatchIsa::Best:
+    case BatchIsa::Baseline: return true;
+#ifdef STICKSLIP_BATCH_X86
+    // __builtin_cpu_supports also asks whether the system saves the wide registers (XGETBV).
+    case BatchIsa::Avx512: return __builtin_cpu_supports("avx512f");
+#else
+    case BatchIsa::Avx512: return false;
+#endif
     }
-    return {};
+    return false;
+}
+
+const char* name(BatchIsa isa) {
+    switch (isa) {
+    case BatchIsa::Best: return "best";
+    case BatchIsa::Baseline: return "baseline";
+    case BatchIsa::Avx512: return "avx512f";
+    }
+    return "";
+}
+
+BatchIsa bestBatchIsa() {
+    static const BatchIsa best = available(BatchIsa::Avx512) ? BatchIsa::Avx512 : BatchIsa::Baseline;
+    return best;
+}
+
+std::vector<MapStep> mapNextBatchRK4(const Parameters& p, const std::vector<double>& xs,
+                                     const SimulationOptions& o, const CancelToken& cancel,
+                                     BatchIsa isa) {
+    if (isa == BatchIsa::Best) isa = bestBatchIsa();
+    if (!available(isa)) throw std::invalid_argument("mapNextBatchRK4: this processor cannot run the kernel");
+
+    if (isa == BatchIsa::Baseline) {
+        switch (p.law) {
+        case SlipLaw::Coulomb: return runEigen(p, LinearSlip{p.Fs, p.b}, xs, o, cancel);
+        case SlipLaw::Stiction: return runEigen(p, LinearSlip{p.Fk, p.b}, xs, o, cancel);
+        case SlipLaw::Exponential: return runEigen(p, ExponentialSlip(p), xs, o, cancel);
+        }
+        return {};
+    }
+#ifdef STICKSLIP_BATCH_X86
+    std::vector<double> y0(xs.size()), x0(xs.size()), v0(xs.size());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        const State z = mapStartState(p, xs[i]);
+        y0[i] = z[0];
+        x0[i] = z[1];
+        v0[i] = z[2];
+    }
+    BatchInput in;
+    in.Ki = p.integralGain();
+    in.Kp = p.Kp;
+    in.Kd = p.Kd;
+    in.invM = 1.0 / p.m;
+    in.Fs = p.Fs;
+    in.alpha = p.alpha;
+    in.b = p.b;
+    switch (p.law) {
+    case SlipLaw::Coulomb: in.F0 = p.Fs; break;
+    case SlipLaw::Stiction: in.F0 = p.Fk; break;
+    case SlipLaw::Exponential:
+        in.law = BatchLaw::Exponential;
+        in.Fk = p.Fk;
+        in.dF = p.Fs - p.Fk;
+        in.invV0 = 1.0 / p.v0;
+        break;
+    }
+    in.h = o.step;
+    in.tEnd = o.tEnd;
+    in.steps = std::max<long>(1, static_cast<long>(std::ceil(o.tEnd / o.step - 1e-9)));
+    in.bound = o.divergenceBound;
+    in.maxEvents = o.maxEvents;
+    in.y0 = y0.data();
+    in.x0 = x0.data();
+    in.v0 = v0.data();
+    in.count = xs.size();
+    in.cancelled = pollCancel;
+    in.cancelArg = &cancel;
+
+    std::vector<BatchOutput> raw(xs.size());
+    rk4BatchAvx512(in, raw.data());
+
+    std::vector<MapStep> out(xs.size());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        out[i].returned = raw[i].returned != 0;
+        out[i].next = raw[i].next;
+        out[i].time = raw[i].time;
+        out[i].xOpposite = raw[i].xOpposite;
+        out[i].stopReason = stopReason(raw[i].stop);
+    }
+    return out;
+#else
+    return {};  // not reached: available() is false for AVX-512 here
+#endif
 }
 
 }  // namespace stickslip::detail

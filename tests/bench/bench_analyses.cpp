@@ -6,6 +6,7 @@
 #include "core/atlas.h"
 #include "core/cycle.h"
 #include "core/iteration_map.h"
+#include "core/rk4_batch.h"
 #include "core/sweep.h"
 
 #include <benchmark/benchmark.h>
@@ -63,6 +64,26 @@ void map36(benchmark::State& state, SlipLaw law, double step) {
     }
 }
 
+// The same 36 starts on one instruction set's kernel (core/rk4_batch_kernel.h): what the vector
+// width buys. A kernel this processor lacks is skipped with a message.
+void map36Kernel(benchmark::State& state, detail::BatchIsa isa) {
+    if (!detail::available(isa)) {
+        state.SkipWithError("this processor lacks the instruction set");
+        return;
+    }
+    Parameters p;
+    p.law = SlipLaw::Exponential;
+    MapOptions o = defaultMapOptions(p);
+    o.simulation.integrator = Integrator::RK4;
+    o.simulation.step = 1e-4;
+    std::vector<double> xs;
+    for (int i = 0; i < o.points; ++i) xs.push_back(o.from + (o.to - o.from) * i / (o.points - 1));
+    for (auto _ : state) {
+        const std::vector<MapStep> r = detail::mapNextBatchRK4(p, xs, o.simulation, {}, isa);
+        benchmark::DoNotOptimize(r.data());
+    }
+}
+
 void cycle(benchmark::State& state, Formulation f) {
     Parameters p;
     p.formulation = f;
@@ -93,6 +114,8 @@ BENCHMARK_CAPTURE(sweep, karnopp_rk4_b_200_fixed_points, Formulation::KarnoppBan
 BENCHMARK_CAPTURE(map36, coulomb_rk4_h1e-4_one_core, SlipLaw::Coulomb, 1e-4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(map36, stiction_rk4_h1e-4_one_core, SlipLaw::Stiction, 1e-4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(map36, exponential_rk4_h1e-4_one_core, SlipLaw::Exponential, 1e-4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(map36Kernel, exponential_baseline, detail::BatchIsa::Baseline)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(map36Kernel, exponential_avx512f, detail::BatchIsa::Avx512)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(cycle, table4_karnopp_rk4, Formulation::KarnoppBand)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(cycle, table4_ideal_exact, Formulation::Ideal)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(origin, table4_stiction, SlipLaw::Stiction)->Unit(benchmark::kMillisecond);

@@ -1,5 +1,6 @@
 // The iteration map's batched RK4 (core/rk4_batch.h) against the scalar engine's mapNext(): the
-// same returns, x_{i+1} within 1e-9 m, for every law, several b and both paper steps.
+// same returns, x_{i+1} within 1e-9 m, for every law, several b and both paper steps, on every
+// instruction set's kernel this processor runs (the others are skipped, and say so).
 #include "test_scale.h"
 #include "tolerances.h"
 
@@ -18,21 +19,42 @@ private slots:
         QTest::addColumn<int>("law");
         QTest::addColumn<double>("b");
         QTest::addColumn<double>("step");
-        for (const SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential})
-            for (const double b : {0.0, 1.0, 2.0})
-                for (const double step : {1e-3, 1e-4}) {
-                    const std::string row = std::string(name(law)) + " b=" + std::to_string(int(b)) +
-                                            " h=" + (step == 1e-3 ? "1e-3" : "1e-4");
-                    QTest::newRow(row.c_str()) << int(law) << b << step;
-                }
+        QTest::addColumn<double>("v0");
+        QTest::addColumn<double>("Kd");
+        QTest::addColumn<int>("isa");
+        const Parameters defaults;
+        for (const detail::BatchIsa isa : {detail::BatchIsa::Baseline, detail::BatchIsa::Avx512}) {
+            for (const SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential})
+                for (const double b : {0.0, 1.0, 2.0})
+                    for (const double step : {1e-3, 1e-4}) {
+                        const std::string row = std::string(detail::name(isa)) + " " + std::string(name(law)) +
+                                                " b=" + std::to_string(int(b)) + " h=" + (step == 1e-3 ? "1e-3" : "1e-4");
+                        QTest::newRow(row.c_str()) << int(law) << b << step << defaults.v0 << defaults.Kd << int(isa);
+                    }
+            // The exponential law's exp over a wide range (v_0 small: exp(-|v|/v_0) underflows
+            // to the subnormals and to 0), and a loop that is unstable (K_d = 0: K_d K_p < m K_i, lanes stop
+            // as the scalar engine does).
+            const std::string at = std::string(detail::name(isa));
+            QTest::newRow((at + " exponential v0=1e-3").c_str()) << int(SlipLaw::Exponential) << 0.0 << 1e-4 << 1e-3 << defaults.Kd << int(isa);
+            QTest::newRow((at + " exponential v0=0.5").c_str()) << int(SlipLaw::Exponential) << 1.0 << 1e-4 << 0.5 << defaults.Kd << int(isa);
+            QTest::newRow((at + " stiction unstable Kd=0").c_str()) << int(SlipLaw::Stiction) << 0.0 << 1e-4 << defaults.v0 << 0.0 << int(isa);
+        }
     }
     void sameAsScalar() {
         QFETCH(int, law);
         QFETCH(double, b);
         QFETCH(double, step);
+        QFETCH(double, v0);
+        QFETCH(double, Kd);
+        QFETCH(int, isa);
+        const auto kernel = detail::BatchIsa(isa);
+        if (!detail::available(kernel))
+            QSKIP(qPrintable(QStringLiteral("this processor has no %1").arg(detail::name(kernel))));
         Parameters p;
         p.law = SlipLaw(law);
         p.b = b;
+        p.v0 = v0;
+        p.Kd = Kd;
         MapOptions m = defaultMapOptions(p);
         m.simulation.integrator = Integrator::RK4;
         m.simulation.step = step;
@@ -40,7 +62,7 @@ private slots:
         const int n = testscale::count(step == 1e-3 ? 40 : 12, 2 * detail::kLanes / 2 + 1);
         std::vector<double> xs;
         for (int i = 0; i < n; ++i) xs.push_back(0.01 + 0.6 * i / (n - 1));
-        const std::vector<MapStep> batch = detail::mapNextBatchRK4(p, xs, m.simulation);
+        const std::vector<MapStep> batch = detail::mapNextBatchRK4(p, xs, m.simulation, {}, kernel);
         QCOMPARE(batch.size(), xs.size());
         for (std::size_t i = 0; i < xs.size(); ++i) {
             const MapStep scalar = mapNext(p, xs[i], m.simulation);
