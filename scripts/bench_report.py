@@ -78,6 +78,8 @@ def run_google_benchmark(exe, repetitions, min_time, filt=None):
     for b in data["benchmarks"]:
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
             continue
+        if b.get("error_occurred"):  # skipped, e.g. a kernel this processor lacks
+            continue
         # "atlas/x/iterations:1/real_time" -> "atlas/x": the rows name the benchmark only.
         name = re.sub(r"/(iterations:\d+|real_time|min_time:[0-9.]+|repeats:\d+)", "", b.get("run_name", b["name"]))
         unit = scale[b.get("time_unit", "ns")]
@@ -175,6 +177,9 @@ def analyses_rows(report, bindir, reps, min_time):
     m = [get(f"map36/{law}_rk4_h1e-4_one_core", "cpu_ms") for law in ("coulomb", "stiction", "exponential")]
     rows.append(("36-point Karnopp map, RK4 `h = 1e-4`, one core, Coulomb / stiction / exponential", "≤ 10 ms",
                  " / ".join(fmt(x) for x in m) + " ms", None if None in m else max(m) <= 10))
+    wide, base = get("map36Kernel/exponential_avx512f", "cpu_ms"), get("map36Kernel/exponential_baseline", "cpu_ms")
+    rows.append(("the exponential map's 36 starts on one kernel: AVX-512F lanes / Eigen's SSE2 lanes", "",
+                 f"{fmt(wide) if wide is not None else 'no AVX-512F on this processor'} / {fmt(base)} ms", None))
     a, b = get("cycle/table4_karnopp_rk4", "cpu_ms"), get("cycle/table4_ideal_exact", "cpu_ms")
     rows.append(("`limitCycle` Table 4, Karnopp RK4 / ideal exact", "", f"{fmt(a)} / {fmt(b)} ms", None))
     a, b = get("origin/table4_stiction", "cpu_ms"), get("origin/table3_coulomb", "cpu_ms")
