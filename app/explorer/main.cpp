@@ -333,6 +333,9 @@ int main(int argc, char** argv) {
         replayHeld();
     }
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/stickslip/icons/stickslip-explorer.svg")));
+    // The installed desktop entry's id (resources/, cmake/Install.cmake): desktops match the
+    // window to its menu entry and icon by it (the Wayland app id).
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.github.stickslip.Explorer"));
 
     if (o.mode == Mode::ListViews) {
         for (const QString& name : ui::viewNames()) std::printf("%s\n", name.toLocal8Bit().constData());
