@@ -12,6 +12,7 @@
 #include "ui/settings.h"
 #include "ui/style.h"
 #include "ui/view.h"
+#include "ui/views/analysisplotview.h"
 
 #include "core/presets.h"
 
@@ -82,6 +83,7 @@ void MainWindow::buildDocks() {
         dockVisible_.insert(v, true);
         makeDock(name, v->viewTitle(), v, true);
         connect(v, &View::launchRequested, model_, &ExplorerModel::launch);
+        connectAnalysisView(v, model_);  // the sweep's and the atlas's clicks set parameters
         // `this` as context: disconnected (and the docks deleted) in ~MainWindow before any
         // member goes; the guard covers anything that still gets through.
         connect(docks_.value(name), &QDockWidget::visibilityChanged, this,
@@ -168,18 +170,22 @@ void MainWindow::applyDefaultLayout() {
     if (time && law) tabifyDockWidget(time, law);
     if (stick && yv) tabifyDockWidget(stick, yv);
     if (stick && p3d) tabifyDockWidget(stick, p3d);
-    // A view not placed above (a new one) joins the time series' tab group.
+    // A view not placed above (a new one) joins the time series' tab group; the sweep and the
+    // atlas, which answer questions about the map, the iteration map's.
     for (View* v : std::as_const(views_)) {
         QDockWidget* dock = docks_.value(v->viewName());
         if (!dock || dock == xv || dock == map || dock == time || dock == law || dock == stick ||
             dock == yv || dock == p3d)
             continue;
-        if (time) tabifyDockWidget(time, dock);
+        const bool beside = v->viewName() == QLatin1String("sweep") || v->viewName() == QLatin1String("atlas");
+        if (beside && map) tabifyDockWidget(map, dock);
+        else if (time) tabifyDockWidget(time, dock);
         else addDockWidget(Qt::LeftDockWidgetArea, dock);
     }
     for (QDockWidget* dock : std::as_const(docks_)) dock->show();
     if (stick) stick->raise();
     if (time) time->raise();
+    if (map) map->raise();
     applyDefaultSizes();
 }
 

@@ -94,4 +94,34 @@ constexpr double equilibriumPenWidth = 4.0;
 // that the rounding of glyphs to pixels keeps it above.
 constexpr double presentationScale = 1.75;
 
+// ---- The analysis views: the sweep (bifurcation diagram) and the gain atlas ------------------
+namespace analysis {
+// The map's fixed points along a sweep: black, as the fixed points of the iteration map (solid
+// stable, dashed unstable); the orbit diagram's points are stick positions (stickMarker()).
+inline QColor fixedPointBranch() { return QColor(0x00, 0x00, 0x00); }
+// The model's current value: the sweep's vertical marker, the atlas's cross-hair (drawn on a
+// white halo so it reads over every cell colour).
+inline QColor currentValue() { return QColor(0x22, 0x22, 0x22); }
+// Atlas cells: the two verdicts without a cycle in muted colours none of the amplitude map uses.
+inline QColor settles() { return QColor(0xC6, 0xD0, 0xDA); }    // muted blue-grey
+inline QColor unstable() { return QColor(0xE2, 0xA4, 0x96); }   // muted terracotta
+inline QColor undecided() { return QColor(0x9A, 0x9A, 0x9A); }
+inline QColor pendingCell() { return QColor(0xF2, 0xF2, 0xF2); }
+inline QColor bandArtefactHatch() { return QColor(0x00, 0x00, 0x00, 170); }
+inline QColor routhHurwitz() { return QColor(0x00, 0x00, 0x00); }
+// The cycle amplitude's colour map: viridis (perceptually uniform, readable in grey and with
+// colour-vision deficiencies), t in [0, 1] from small to large.
+inline QColor amplitude(double t) {
+    static const QColor stops[] = {QColor(0x44, 0x01, 0x54), QColor(0x47, 0x2D, 0x7B), QColor(0x3B, 0x52, 0x8B),
+                                   QColor(0x2C, 0x72, 0x8E), QColor(0x21, 0x91, 0x8C), QColor(0x28, 0xAE, 0x80),
+                                   QColor(0x5E, 0xC9, 0x62), QColor(0xAD, 0xDC, 0x30), QColor(0xFD, 0xE7, 0x25)};
+    constexpr int last = int(sizeof stops / sizeof stops[0]) - 1;
+    const double c = std::isfinite(t) ? (t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t) : 0.0;
+    const double s = c * last;
+    const int i = int(s) < last ? int(s) : last - 1;
+    return mix(stops[i], stops[i + 1], s - i);
+}
+constexpr int amplitudeStops = 9;
+}  // namespace analysis
+
 }  // namespace stickslip::ui::style

@@ -3,6 +3,7 @@
 
 #include "ui/export.h"
 
+#include "ui/views/atlasview.h"
 #include "ui/views/frictionlawview.h"
 #include "ui/views/iterationmapview.h"
 #include "ui/views/loopview.h"
@@ -11,6 +12,7 @@
 #include "ui/views/phasexvview.h"
 #include "ui/views/phaseyvview.h"
 #include "ui/views/stickingplaneview.h"
+#include "ui/views/sweepview.h"
 #include "ui/views/timeseriesview.h"
 
 
@@ -32,7 +34,8 @@ QStringList viewNames() {
     return {QStringLiteral("phase-xv"), QStringLiteral("sticking-plane"), QStringLiteral("phase-yv"),
             QStringLiteral("phase-3d"), QStringLiteral("time"), QStringLiteral("friction-law"),
             QStringLiteral("iteration-map"),
-            QStringLiteral("mechanism"), QStringLiteral("loop")};
+            QStringLiteral("mechanism"), QStringLiteral("loop"),
+            QStringLiteral("sweep"), QStringLiteral("atlas")};
 }
 
 View* createView(const QString& name, QWidget* parent) {
@@ -45,6 +48,8 @@ View* createView(const QString& name, QWidget* parent) {
     if (name == QLatin1String("iteration-map")) return new IterationMapView(parent);
     if (name == QLatin1String("mechanism")) return new MechanismView(parent);
     if (name == QLatin1String("loop")) return new LoopView(parent);
+    if (name == QLatin1String("sweep")) return new SweepView(parent);
+    if (name == QLatin1String("atlas")) return new AtlasView(parent);
     return nullptr;
 }
 

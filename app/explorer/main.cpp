@@ -14,6 +14,7 @@
 #include "ui/mainwindow.h"
 #include "ui/settings.h"
 #include "ui/view.h"
+#include "ui/views/analysisplotview.h"
 
 #include "core/presets.h"
 
@@ -223,6 +224,12 @@ int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
 
     view->resize(o.size);
     view->setScene(scene);
+    // The sweep and the atlas draw a job's result: computed here first, with the view's default
+    // settings (a model they cannot sweep is drawn with the reason, as the map view does).
+    if (auto* analysis = qobject_cast<ui::AnalysisPlotView*>(view.get())) {
+        analysis->setAutoRun(false);
+        analysis->runToCompletion();
+    }
     QString error;
     if (!ui::exportView(*view, o.exportFile, o.size, o.dpi, &error))
         return fail(error.isEmpty() ? QStringLiteral("export to %1 failed").arg(o.exportFile) : error, 1);
