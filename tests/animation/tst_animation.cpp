@@ -242,7 +242,9 @@ private slots:
     // ---- the marker in every view -----------------------------------------------------------
     void playheadMovesTheMarkerInEveryView_data() {
         QTest::addColumn<QString>("name");
-        for (const QString& n : viewNames()) QTest::newRow(qPrintable(n)) << n;
+        for (const QString& n : viewNames())
+            // The sweep and the atlas draw parameter planes, not a motion in time: no playhead.
+            if (n != QLatin1String("sweep") && n != QLatin1String("atlas")) QTest::newRow(qPrintable(n)) << n;
     }
     void playheadMovesTheMarkerInEveryView() {
         QFETCH(QString, name);

@@ -61,6 +61,18 @@ if(TARGET stickslip-explorer)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
     LABELS "ui;cli"
     TIMEOUT 600)
+  # The sweep and gain-atlas views with their background jobs, and their headless export.
+  add_executable(tst_sweep_atlas_views tst_sweep_atlas_views.cpp sweep_atlas_tolerances.h)
+  target_link_libraries(tst_sweep_atlas_views PRIVATE stickslip_ui Qt6::Test)
+  if(TARGET stickslip_warnings)
+    target_link_libraries(tst_sweep_atlas_views PRIVATE stickslip_warnings)
+  endif()
+  add_dependencies(tst_sweep_atlas_views stickslip-explorer)
+  add_test(NAME tst_sweep_atlas_views COMMAND tst_sweep_atlas_views $<TARGET_FILE:stickslip-explorer>)
+  set_tests_properties(tst_sweep_atlas_views PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+    LABELS "ui"
+    TIMEOUT 600)
 endif()
 
 # Not in ctest: timings depend on the machine. Run bin/bench_redraw (offscreen or under xvfb).

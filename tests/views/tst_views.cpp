@@ -219,6 +219,9 @@ private slots:
                 // PD has no map: what that view shows is the reason (mapViewSaysWhyThereIsNoMap).
                 if (name == QLatin1String("iteration-map") && QLatin1String(scene) == QLatin1String("pd"))
                     continue;
+                // The sweep and the atlas draw a background job's result, not the scene: their
+                // content against a render without a result is tests/ui/tst_sweep_atlas_views.
+                if (name == QLatin1String("sweep") || name == QLatin1String("atlas")) continue;
                 QTest::addRow("%s-%s", qPrintable(name), scene) << name << QString::fromLatin1(scene);
             }
     }

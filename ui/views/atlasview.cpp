@@ -275,16 +275,17 @@ AtlasAxis AtlasView::defaultAxis(const ParameterRow* row, const Parameters& p) {
     if (!row) return a;
     const AtlasOptions core = defaultAtlasOptions(p);
     if (row == core.x.row || row == core.y.row) {
+        // Core's ranges, within the row's (a click must be able to load every cell).
         const AtlasAxis& d = row == core.x.row ? core.x : core.y;
-        a.from = d.from;
-        a.to = d.to;
+        a.from = std::max(d.from, row->min);
+        a.to = std::min(d.to, row->max);
         return a;
     }
     SimulationOptions unused;
     const double v = row->value(p, unused);
     if (v > 0) {
-        a.from = 0.25 * v;
-        a.to = 4.0 * v;
+        a.from = std::max(0.25 * v, row->min);
+        a.to = std::min(4.0 * v, row->max);
     } else {
         a.from = row->min;
         a.to = row->max;

@@ -13,9 +13,10 @@
 // AnalysisPlotView says (automatic after a model change, or on Run with "auto" off).
 //
 // Settings: for each axis the parameter, from, to, cells (1 to maxCellsPerAxis) and lin/log.
-// Defaults: K_p 1 .. 40 × K_i 10 .. 400, 32 × 32, linear (core's defaultAtlasOptions); another
-// parameter chosen for an axis gets 0.25x .. 4x its current value (its row's range when the
-// value is 0).
+// Defaults: K_p 1 .. 40 × K_i 10 .. 300, 32 × 32, linear (core's defaultAtlasOptions within the
+// rows' ranges, so that every cell can be loaded); another
+// parameter chosen for an axis gets 0.25x .. 4x its current value within its row's range (the
+// row's range when the value is 0).
 #pragma once
 
 #include "ui/analysisjobs.h"

@@ -1,0 +1,488 @@
+// The sweep and gain-atlas views (ui/views/sweepview.h, atlasview.h) with their background jobs
+// (ui/analysisjobs.h), under QT_QPA_PLATFORM=offscreen: what they draw is core's result for the
+// same inputs, clicks set the model's parameters as one undo step (refused outside a row's
+// range), a changed input cancels the job in flight, cancel keeps a partial atlas, and the
+// headless export (stickslip-explorer --export, whose path is the first argument) has content.
+#include "sweep_atlas_tolerances.h"
+
+#include "ui/analysisjobs.h"
+#include "ui/computeworker.h"
+#include "ui/explorermodel.h"
+#include "ui/export.h"
+#include "ui/style.h"
+#include "ui/undo.h"
+#include "ui/views/atlasview.h"
+#include "ui/views/sweepview.h"
+
+#include "core/atlas.h"
+#include "core/sweep.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_curve.h>
+
+#include <QCheckBox>
+#include <QLineEdit>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <cmath>
+#include <memory>
+
+using namespace stickslip;
+using namespace stickslip::ui;
+using T = stickslip::ui::sweepatlas::Tolerances;
+
+namespace {
+
+QString explorerPath;
+
+// Table 2 with stiction, b = 1, ideal stick-slip (exact integrator): quick and with a cycle.
+ComputeRequest quickRequest() {
+    ComputeRequest r;
+    r.parameters.law = SlipLaw::Stiction;
+    r.parameters.b = 1.0;
+    r.parameters.formulation = Formulation::Ideal;
+    r.simulation.integrator = Integrator::Exact;
+    r.generation = 1;
+    return r;
+}
+
+ScenePtr sceneOf(const ComputeRequest& r) {
+    ScenePtr s = computeScene(r);
+    if (!s) qFatal("the test scene was not computed");
+    return s;
+}
+
+SweepView::Settings smallSweep() {
+    SweepView::Settings s;
+    s.row = findSweepRow("Kp");
+    s.from = 6.0;
+    s.to = 40.0;
+    s.points = 12;
+    s.logarithmic = true;
+    return s;
+}
+
+AtlasView::Settings smallAtlas(int nx = 6, int ny = 5) {
+    AtlasView::Settings s;
+    s.x = {findSweepRow("Kp"), 2.0, 40.0, nx, false};
+    s.y = {findSweepRow("Ki"), 20.0, 300.0, ny, false};
+    return s;
+}
+
+double differingFraction(const QImage& a, const QImage& b) {
+    if (a.size() != b.size()) return 1.0;
+    const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
+    long differ = 0;
+    for (int j = 0; j < x.height(); ++j)
+        for (int i = 0; i < x.width(); ++i)
+            if (x.pixel(i, j) != y.pixel(i, j)) ++differ;
+    return double(differ) / (double(x.width()) * x.height());
+}
+
+QColor expectedColour(const AtlasCell& c, double lo, double hi) {
+    switch (c.kind) {
+    case CellKind::Settles: return style::analysis::settles();
+    case CellKind::Unstable: return style::analysis::unstable();
+    case CellKind::Undecided: return style::analysis::undecided();
+    case CellKind::LimitCycle: return style::analysis::amplitude(hi > lo ? (c.amplitude - lo) / (hi - lo) : 1.0);
+    default: return Qt::white;
+    }
+}
+
+}  // namespace
+
+class TestSweepAtlasViews : public QObject {
+    Q_OBJECT
+
+private slots:
+    // ---- the sweep ----------------------------------------------------------------------
+    void sweepDrawsCoreBranches() {
+        const ScenePtr scene = sceneOf(quickRequest());
+        SweepView view;
+        view.setAutoRun(false);
+        view.setScene(scene);
+        QVERIFY(view.setSettings(smallSweep()));
+        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !view.jobRunning(), T::jobTimeoutMs);
+        QVERIFY(view.resultCurrent());
+
+        // Core for the same inputs, written out here: the model's parameters, the sweep's
+        // defaults with the model's integrator and step.
+        SweepOptions o = defaultSweepOptions();
+        o.row = findSweepRow("Kp");
+        o.from = 6.0;
+        o.to = 40.0;
+        o.points = 12;
+        o.logarithmic = true;
+        o.simulation.integrator = scene->simulation.integrator;
+        o.simulation.step = scene->simulation.step;
+        const SweepResult core = continueFixedPoints(scene->parameters, o);
+        const SweepResult& shown = *view.result();
+        QVERIFY2(!core.branches.empty(), "Table 2 with stiction hunts: the sweep has a branch");
+        QCOMPARE(shown.branches.size(), core.branches.size());
+        std::size_t stable = 0, unstable = 0;
+        for (std::size_t b = 0; b < core.branches.size(); ++b) {
+            QCOMPARE(shown.branches[b].points.size(), core.branches[b].points.size());
+            for (std::size_t k = 0; k < core.branches[b].points.size(); ++k) {
+                const BranchPoint& c = core.branches[b].points[k];
+                const BranchPoint& s = shown.branches[b].points[k];
+                QCOMPARE(s.value, c.value);
+                QVERIFY2(std::abs(s.x - c.x) <= T::sameNumber * std::max(1.0, std::abs(c.x)),
+                         qPrintable(QStringLiteral("branch %1 point %2: x %3, core %4").arg(b).arg(k).arg(s.x).arg(c.x)));
+                QCOMPARE(s.stable, c.stable);
+                (c.stable ? stable : unstable) += 1;
+            }
+        }
+        // What is drawn: every branch point lies on a drawn branch curve of its style (solid
+        // for stable, dashed for unstable).
+        int onCurve = 0;
+        for (const Branch& b : core.branches)
+            for (const BranchPoint& p : b.points) {
+                bool found = false;
+                for (QwtPlotItem* item : view.plot()->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+                    auto* c = static_cast<QwtPlotCurve*>(item);
+                    if (!c->isVisible() || c->testItemAttribute(QwtPlotItem::Legend)) continue;
+                    if ((c->pen().style() == Qt::SolidLine) != p.stable) continue;
+                    for (size_t i = 0; i < c->dataSize() && !found; ++i)
+                        found = c->sample(i) == QPointF(p.value, p.x);
+                }
+                onCurve += found ? 1 : 0;
+            }
+        QCOMPARE(std::size_t(onCurve), stable + unstable);
+    }
+
+    void sweepClickSetsTheParameterAndUndoRestoresIt() {
+        ExplorerModel m;
+        UndoController undo(&m);
+        QVERIFY(m.setParameters(quickRequest().parameters));
+        QVERIFY(m.setIntegrator(Integrator::Exact));
+        m.computeNow();
+        undo.stack()->clear();
+        SweepView view;
+        view.setAutoRun(false);
+        connectAnalysisView(&view, &m);
+        view.setScene(m.scene());
+        const double before = m.parameters().Kp;
+        view.clickAt(QPointF(15.2345, 0.1));
+        QCOMPARE(m.parameters().Kp, 15.2);  // 3 significant digits, as a slider gives
+        QCOMPARE(undo.stack()->count(), 1);
+        QVERIFY2(!view.statusIsError(), qPrintable(view.statusText()));
+        undo.stack()->undo();
+        QCOMPARE(m.parameters().Kp, before);
+    }
+
+    void sweepClickOutsideTheRowsRangeIsRefused() {
+        ExplorerModel m;
+        UndoController undo(&m);
+        m.computeNow();
+        undo.stack()->clear();
+        SweepView view;
+        view.setAutoRun(false);
+        connectAnalysisView(&view, &m);
+        view.setScene(m.scene());
+        const ParameterRow* kp = findSweepRow("Kp");
+        QSignalSpy requested(&view, &AnalysisPlotView::valuesRequested);
+        view.clickAt(QPointF(kp->max * 1.5, 0.1));
+        QCOMPARE(requested.count(), 0);
+        QCOMPARE(undo.stack()->count(), 0);
+        QCOMPARE(m.parameters().Kp, Parameters{}.Kp);
+        QVERIFY(view.statusIsError());
+        QVERIFY2(view.statusText().contains(QStringLiteral("outside")), qPrintable(view.statusText()));
+    }
+
+    void sweepChangedInputCancelsTheRunningJob() {
+        ComputeRequest r = quickRequest();
+        const ScenePtr first = sceneOf(r);
+        r.parameters.b = 0.5;
+        const ScenePtr second = sceneOf(r);
+        SweepView view;
+        view.setAutoRun(false);
+        view.setScene(first);
+        SweepView::Settings s = smallSweep();
+        s.points = 200;  // long enough to be in flight
+        QVERIFY(view.setSettings(s));
+        QVERIFY(view.jobRunning());
+        QSignalSpy shown(&view, &AnalysisPlotView::resultShown);
+        view.setScene(second);  // the running job's inputs are stale now
+        QCOMPARE(view.job().replaced(), 1);
+        QVERIFY(!view.jobRunning());
+        QVERIFY(view.run());
+        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !view.jobRunning(), T::jobTimeoutMs);
+        // Only the second job's result was ever drawn.
+        QCOMPARE(shown.count(), 1);
+        QCOMPARE(view.resultsShown(), 1);
+        QCOMPARE(view.result()->parameters.b, 0.5);
+        QVERIFY(view.resultCurrent());
+    }
+
+    void sweepRerunsByItselfAfterAModelChange() {
+        ComputeRequest r = quickRequest();
+        SweepView view;
+        view.resize(T::renderSize);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setScene(sceneOf(r));
+        QVERIFY(view.setSettings(smallSweep()));
+        QTRY_VERIFY_WITH_TIMEOUT(view.resultCurrent(), T::jobTimeoutMs);
+        r.parameters.b = 1.5;
+        view.setScene(sceneOf(r));
+        QVERIFY(!view.resultCurrent());
+        QTRY_VERIFY_WITH_TIMEOUT(view.resultCurrent() && view.result()->parameters.b == 1.5, T::jobTimeoutMs);
+        // Setting the swept parameter (a click) does not invalidate the sweep.
+        r.parameters.Kp = 20.0;
+        view.setScene(sceneOf(r));
+        QVERIFY(view.resultCurrent());
+    }
+
+    void sweepRefusesBadSettingsWhereTyped() {
+        SweepView view;
+        view.setAutoRun(false);
+        view.setScene(sceneOf(quickRequest()));
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        auto* from = view.findChild<QLineEdit*>(QStringLiteral("sweepFrom"));
+        QVERIFY(from);
+        const QString before = from->text();
+        const double accepted = view.settings().from;
+        from->setFocus();
+        from->selectAll();
+        QTest::keyClicks(from, QStringLiteral("abc"));
+        QTest::keyClick(from, Qt::Key_Return);
+        QVERIFY(view.statusIsError());
+        QCOMPARE(from->text(), before);  // the last accepted value back
+        // A logarithmic sweep from a negative value: core's refusal, said in the view.
+        from->selectAll();
+        QTest::keyClicks(from, QStringLiteral("-1"));
+        QTest::keyClick(from, Qt::Key_Return);
+        QVERIFY(view.statusIsError());
+        QVERIFY2(view.statusText().contains(QStringLiteral("log")), qPrintable(view.statusText()));
+        QCOMPARE(view.settings().from, accepted);  // the accepted settings stand
+    }
+
+    void sweepUnderPdSaysWhy() {
+        ComputeRequest r = quickRequest();
+        r.parameters.control = Control::PD;
+        SweepView view;
+        view.setAutoRun(false);
+        view.setScene(sceneOf(r));
+        QVERIFY(!view.run());
+        QVERIFY2(view.messageText().contains(QStringLiteral("PID")), qPrintable(view.messageText()));
+    }
+
+    // ---- the atlas ----------------------------------------------------------------------
+    void atlasFillsEveryCellWithCoresKinds() {
+        const ScenePtr scene = sceneOf(quickRequest());
+        AtlasView view;
+        view.setAutoRun(false);
+        view.resize(T::renderSize);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setScene(scene);
+        QVERIFY(view.setSettings(smallAtlas()));
+        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !view.jobRunning(), T::jobTimeoutMs);
+        const AtlasResult& shown = *view.result();
+        QVERIFY(!shown.cancelled);
+        QCOMPARE(shown.computed, 30);
+
+        AtlasOptions o = defaultAtlasOptions(scene->parameters);
+        o.x = smallAtlas().x;
+        o.y = smallAtlas().y;
+        o.initialState = scene->initialState;
+        o.cycle.simulation.integrator = scene->simulation.integrator;
+        o.cycle.simulation.step = scene->simulation.step;
+        const AtlasResult core = gainAtlas(scene->parameters, o);
+        QCOMPARE(shown.cells.size(), core.cells.size());
+        QSet<int> kinds;
+        for (std::size_t k = 0; k < core.cells.size(); ++k) {
+            QVERIFY2(shown.cells[k].kind != CellKind::Pending, qPrintable(QStringLiteral("cell %1 pending").arg(k)));
+            QCOMPARE(int(shown.cells[k].kind), int(core.cells[k].kind));
+            QVERIFY(std::abs(shown.cells[k].amplitude - core.cells[k].amplitude) <= T::sameNumber);
+            kinds.insert(int(core.cells[k].kind));
+        }
+        QVERIFY2(kinds.size() >= 2, "the small atlas crosses the Routh–Hurwitz line: more than one kind");
+
+        // Painted: the centre pixel of (most) cells is the colour of its kind.
+        view.plot()->replot();
+        const QImage canvas = view.plot()->canvas()->grab().toImage();
+        double lo = 0, hi = 0;
+        bool any = false;
+        for (const AtlasCell& c : core.cells)
+            if (c.kind == CellKind::LimitCycle) {
+                lo = any ? std::min(lo, c.amplitude) : c.amplitude;
+                hi = any ? std::max(hi, c.amplitude) : c.amplitude;
+                any = true;
+            }
+        if (any && lo < 0.25 * hi) lo = 0.0;
+        int right = 0;
+        for (int iy = 0; iy < o.y.cells; ++iy)
+            for (int ix = 0; ix < o.x.cells; ++ix) {
+                const int px = int(std::lround(view.plot()->transform(QwtAxis::XBottom, o.x.value(ix))));
+                const int py = int(std::lround(view.plot()->transform(QwtAxis::YLeft, o.y.value(iy))));
+                const double dpr = canvas.devicePixelRatio();
+                const QColor got = canvas.pixelColor(int(px * dpr), int(py * dpr));
+                const QColor want = expectedColour(core.cell(ix, iy), lo, hi);
+                if (std::abs(got.red() - want.red()) + std::abs(got.green() - want.green()) +
+                        std::abs(got.blue() - want.blue()) <= 6)
+                    ++right;
+            }
+        const double share = double(right) / double(o.x.cells * o.y.cells);
+        QVERIFY2(share >= T::minCellsPaintedTheirColour,
+                 qPrintable(QStringLiteral("%1 of the cells are painted in their kind's colour, expected at least %2")
+                                .arg(share).arg(T::minCellsPaintedTheirColour)));
+    }
+
+    void atlasClickLoadsTheCellsParameters() {
+        ExplorerModel m;
+        UndoController undo(&m);
+        QVERIFY(m.setParameters(quickRequest().parameters));
+        QVERIFY(m.setIntegrator(Integrator::Exact));
+        m.computeNow();
+        undo.stack()->clear();
+        AtlasView view;
+        view.setAutoRun(false);
+        connectAnalysisView(&view, &m);
+        view.setScene(m.scene());
+        QVERIFY(view.setSettings(smallAtlas()));
+        const AtlasAxis x = smallAtlas().x, y = smallAtlas().y;
+        // A point inside cell (4, 1), off its centre.
+        view.clickAt(QPointF(x.value(4) + 0.2 * (x.value(5) - x.value(4)), y.value(1) - 0.1 * (y.value(1) - y.value(0))));
+        QCOMPARE(m.parameters().Kp, x.value(4));
+        QCOMPARE(m.parameters().Ki, y.value(1));
+        QCOMPARE(undo.stack()->count(), 1);  // both values in one step
+        undo.stack()->undo();
+        QCOMPARE(m.parameters().Kp, Parameters{}.Kp);
+        QCOMPARE(m.parameters().Ki, Parameters{}.Ki);
+        // Outside the plane: nothing; outside a row's range: refused.
+        QSignalSpy requested(&view, &AnalysisPlotView::valuesRequested);
+        view.clickAt(QPointF(x.to * 3, y.from));
+        QCOMPARE(requested.count(), 0);
+        AtlasView::Settings wide = smallAtlas();
+        wide.y.to = findSweepRow("Ki")->max * 2;
+        QVERIFY(view.setSettings(wide));
+        view.clickAt(QPointF(wide.x.value(0), wide.y.value(wide.y.cells - 1)));
+        QCOMPARE(requested.count(), 0);
+        QVERIFY(view.statusIsError());
+        QCOMPARE(undo.stack()->count(), 1);
+    }
+
+    void atlasChangedInputCancelsTheRunningJob() {
+        ComputeRequest r = quickRequest();
+        const ScenePtr first = sceneOf(r);
+        r.parameters.b = 0.5;
+        const ScenePtr second = sceneOf(r);
+        AtlasView view;
+        view.setAutoRun(false);
+        view.setScene(first);
+        QVERIFY(view.setSettings(smallAtlas(24, 24)));
+        QVERIFY(view.jobRunning());
+        QSignalSpy shown(&view, &AnalysisPlotView::resultShown);
+        view.setScene(second);
+        QCOMPARE(view.job().replaced(), 1);
+        QVERIFY(view.setSettings(smallAtlas()));
+        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !view.jobRunning(), T::jobTimeoutMs);
+        QCOMPARE(shown.count(), 1);
+        QCOMPARE(view.result()->parameters.b, 0.5);
+        QCOMPARE(view.result()->options.x.cells, 6);
+        // The partial pictures drawn were all of the current job's inputs.
+        QCOMPARE(view.shown()->parameters.b, 0.5);
+    }
+
+    void atlasCancelKeepsAPartialAtlasMarkedCancelled() {
+        ComputeRequest r;  // Table 2: the Karnopp band on the fixed step, slower per cell
+        r.generation = 1;
+        AtlasView view;
+        view.setAutoRun(false);
+        view.setScene(sceneOf(r));
+        QVERIFY(view.setSettings(smallAtlas(40, 40)));
+        // Until the first cell (the corner of the coarsest block, which covers them all) is drawn.
+        QTRY_VERIFY_WITH_TIMEOUT(view.partialsShown() > 0 && view.shown()->cell(0, 0).kind != CellKind::Pending,
+                                 T::jobTimeoutMs);
+        view.cancelRun();
+        QTRY_VERIFY_WITH_TIMEOUT(!view.jobRunning(), T::jobTimeoutMs);
+        QVERIFY(view.result());
+        const AtlasResult& a = *view.result();
+        QVERIFY(a.cancelled);
+        QVERIFY(a.computed > 0);
+        QVERIFY(a.computed < 1600);
+        int computed = 0;
+        for (const AtlasCell& c : a.cells) computed += c.kind != CellKind::Pending ? 1 : 0;
+        QCOMPARE(computed, a.computed);
+        QVERIFY(!view.resultCurrent());
+        QVERIFY2(view.statusText().contains(QStringLiteral("Cancelled")), qPrintable(view.statusText()));
+        // Every pending cell is drawn from a computed coarser one.
+        for (int iy = 0; iy < 40; ++iy)
+            for (int ix = 0; ix < 40; ++ix) QVERIFY(coveringCell(a, ix, iy) != nullptr);
+    }
+
+    // ---- both -----------------------------------------------------------------------------
+    void controlsLeaveTheCanvasRoomAtDockSize_data() {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("sweep") << QStringLiteral("sweep");
+        QTest::newRow("atlas") << QStringLiteral("atlas");
+    }
+    void controlsLeaveTheCanvasRoomAtDockSize() {
+        QFETCH(QString, name);
+        std::unique_ptr<View> v(createView(name));
+        auto* view = qobject_cast<AnalysisPlotView*>(v.get());
+        QVERIFY(view);
+        view->setAutoRun(false);
+        view->resize(T::dockSize);
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view));
+        view->setScene(sceneOf(quickRequest()));
+        QCoreApplication::processEvents();
+        const double share = double(view->plot()->canvas()->height()) / view->height();
+        QVERIFY2(share >= T::minCanvasHeightShare,
+                 qPrintable(QStringLiteral("canvas %1 of the height, expected at least %2").arg(share).arg(T::minCanvasHeightShare)));
+    }
+
+    void headlessExportHasContent_data() {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("sweep") << QStringLiteral("sweep");
+        QTest::newRow("atlas") << QStringLiteral("atlas");
+    }
+    void headlessExportHasContent() {
+        QFETCH(QString, name);
+        if (explorerPath.isEmpty()) QSKIP("no stickslip-explorer path given");
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString file = dir.filePath(name + QStringLiteral(".png"));
+        const QSize size = T::renderSize;
+        QProcess p;
+        p.start(explorerPath, {QStringLiteral("--export"), file, QStringLiteral("--view"), name, QStringLiteral("--size"),
+                               QStringLiteral("%1x%2").arg(size.width()).arg(size.height())});
+        QVERIFY(p.waitForFinished(T::jobTimeoutMs * 2));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        const QImage exported(file);
+        QCOMPARE(exported.size(), size);
+        // The same view of the same model without a result: its frame alone.
+        ComputeRequest table2;
+        table2.generation = 1;
+        std::unique_ptr<View> empty(createView(name));
+        qobject_cast<AnalysisPlotView*>(empty.get())->setAutoRun(false);
+        empty->setScene(sceneOf(table2));
+        const QImage frame = empty->renderImage(size);
+        const double changed = differingFraction(exported, frame);
+        QVERIFY2(changed >= T::minContentFraction,
+                 qPrintable(QStringLiteral("%1 of the pixels differ from the render without a result, expected at least %2")
+                                .arg(changed).arg(T::minContentFraction)));
+    }
+};
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    // The first argument not starting with '-' is stickslip-explorer; the rest go to QtTest.
+    std::vector<char*> rest{argv[0]};
+    for (int i = 1; i < argc; ++i) {
+        if (explorerPath.isEmpty() && argv[i][0] != '-') explorerPath = QString::fromLocal8Bit(argv[i]);
+        else rest.push_back(argv[i]);
+    }
+    TestSweepAtlasViews test;
+    return QTest::qExec(&test, int(rest.size()), rest.data());
+}
+
+#include "tst_sweep_atlas_views.moc"
