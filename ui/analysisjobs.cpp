@@ -120,6 +120,7 @@ void AnalysisJob::abandon() {
 void AnalysisJob::markFinished() {
     running_ = false;
     timer_->stop();
+    emit ended();
 }
 
 // ---- SweepJob ---------------------------------------------------------------------------------

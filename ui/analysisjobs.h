@@ -78,6 +78,8 @@ signals:
     void started();
     // The job in flight ended without delivering (abandon()).
     void abandoned();
+    // The job in flight ended (finished, cancelled or abandoned); running() is false.
+    void ended();
     void progress(int done, int total);
 
 protected:

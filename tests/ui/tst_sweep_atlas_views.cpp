@@ -8,6 +8,7 @@
 #include "ui/analysisjobs.h"
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
+#include "ui/mainwindow.h"
 #include "ui/export.h"
 #include "ui/style.h"
 #include "ui/undo.h"
@@ -22,6 +23,8 @@
 #include <qwt_plot_curve.h>
 
 #include <QCheckBox>
+#include <QDir>
+#include <QDockWidget>
 #include <QLineEdit>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -418,6 +421,50 @@ private slots:
     }
 
     // ---- both -----------------------------------------------------------------------------
+    // In the window: tabs beside the iteration map (the map in front) at 1920x1080 and at
+    // 1280x720; raised, a view computes by itself, and its clicks reach the model. With
+    // STICKSLIP_SCREENSHOT_DIR set, the window is saved there with each view raised.
+    void windowHasThemBesideTheMap_data() {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+        QTest::newRow("1280x720") << QSize(1280, 720);
+    }
+    void windowHasThemBesideTheMap() {
+        QFETCH(QSize, size);
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.resize(size);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(!m.busy() && m.scene(), T::jobTimeoutMs);
+        QDockWidget* map = w.dock(QStringLiteral("iteration-map"));
+        QVERIFY(map);
+        QTRY_VERIFY(w.isViewShown(QStringLiteral("iteration-map")));
+        const QString dir = qEnvironmentVariable("STICKSLIP_SCREENSHOT_DIR");
+        for (const QString& name : {QStringLiteral("sweep"), QStringLiteral("atlas")}) {
+            QDockWidget* dock = w.dock(name);
+            QVERIFY(dock);
+            QVERIFY2(w.tabifiedDockWidgets(map).contains(dock), qPrintable(name + QStringLiteral(" beside the map")));
+            QVERIFY(!w.isViewShown(name));  // the map is in front
+            auto* view = qobject_cast<AnalysisPlotView*>(w.view(name));
+            QVERIFY(view);
+            QVERIFY(!view->hasResult());  // nothing computed behind the tab
+            dock->raise();
+            QTRY_VERIFY_WITH_TIMEOUT(view->resultCurrent(), T::jobTimeoutMs);
+            if (!dir.isEmpty()) {
+                QTest::qWait(200);
+                w.grab().save(QDir(dir).filePath(QStringLiteral("window-%1-%2x%3.png").arg(name).arg(size.width()).arg(size.height())));
+            }
+        }
+        // A click in the raised atlas loads its cell into the model.
+        auto* atlas = qobject_cast<AtlasView*>(w.view(QStringLiteral("atlas")));
+        const AtlasAxis x = atlas->settings().x, y = atlas->settings().y;
+        atlas->clickAt(QPointF(x.value(3), y.value(5)));
+        QCOMPARE(m.parameters().Kp, x.value(3));
+        QCOMPARE(m.parameters().Ki, y.value(5));
+        QVERIFY(w.undoController()->stack()->canUndo());
+    }
+
     void controlsLeaveTheCanvasRoomAtDockSize_data() {
         QTest::addColumn<QString>("name");
         QTest::newRow("sweep") << QStringLiteral("sweep");

@@ -100,10 +100,24 @@ QwtPlotItem* AnalysisPlotView::addVeil() {
 }
 
 AnalysisPlotView::AnalysisPlotView(QWidget* parent) : PlotView(parent) {
+    // The settings' rows on the left, Run / auto over the progress bar on the right, the status
+    // line under both: narrow enough for a dock of 440 px.
     controls_ = new QWidget(this);
-    controlRows_ = new QVBoxLayout(controls_);
+    auto* outer = new QVBoxLayout(controls_);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->setSpacing(2);
+    auto* top = new QHBoxLayout();
+    top->setContentsMargins(0, 0, 0, 0);
+    top->setSpacing(6);
+    controlRows_ = new QVBoxLayout();
     controlRows_->setContentsMargins(0, 0, 0, 0);
     controlRows_->setSpacing(2);
+    top->addLayout(controlRows_, 1);
+    runColumn_ = new QVBoxLayout();
+    runColumn_->setContentsMargins(0, 0, 0, 0);
+    runColumn_->setSpacing(2);
+    top->addLayout(runColumn_, 0);
+    outer->addLayout(top);
     controlRow()->addWidget(controls_, 1);
 
     status_ = new QLabel(controls_);
@@ -111,6 +125,7 @@ AnalysisPlotView::AnalysisPlotView(QWidget* parent) : PlotView(parent) {
     status_->setWordWrap(true);
     status_->setTextFormat(Qt::RichText);
     status_->hide();
+    outer->addWidget(status_);
 
     rerun_ = new QTimer(this);
     rerun_->setSingleShot(true);
@@ -133,17 +148,15 @@ QHBoxLayout* AnalysisPlotView::addControlRow() {
     auto* row = new QHBoxLayout();
     row->setContentsMargins(0, 0, 0, 0);
     row->setSpacing(4);
-    controlRows_->removeWidget(status_);
     controlRows_->addLayout(row);
-    controlRows_->addWidget(status_);  // the status line under all rows
-    lastRow_ = row;
     return row;
 }
 
 void AnalysisPlotView::setJob(AnalysisJob* job) {
     job_ = job;
-    QHBoxLayout* row = lastRow_ ? lastRow_ : addControlRow();
-    row->addStretch(1);
+    auto* row = new QHBoxLayout();
+    row->setSpacing(4);
+    runColumn_->addLayout(row);
     runButton_ = new QPushButton(tr("Run"), controls_);
     runButton_->setObjectName(QStringLiteral("runButton"));
     runButton_->setToolTip(tr("Compute with these settings, or cancel the computation in flight "
@@ -154,8 +167,8 @@ void AnalysisPlotView::setJob(AnalysisJob* job) {
     progress_->setRange(0, 100);
     progress_->setValue(0);
     progress_->setTextVisible(true);
-    progress_->setFixedWidth(90);
-    row->addWidget(progress_);
+    progress_->setFixedHeight(progress_->fontMetrics().height() + 4);
+    runColumn_->addWidget(progress_);
     auto_ = new QCheckBox(tr("auto"), controls_);
     auto_->setObjectName(QStringLiteral("autoRun"));
     auto_->setChecked(true);
@@ -175,7 +188,7 @@ void AnalysisPlotView::setJob(AnalysisJob* job) {
         progress_->setValue(0);
         updateRunButton();
     });
-    connect(job_, &AnalysisJob::abandoned, this, [this] { updateRunButton(); });
+    connect(job_, &AnalysisJob::ended, this, [this] { updateRunButton(); });
     connect(job_, &AnalysisJob::progress, this, [this](int done, int total) {
         progress_->setValue(total > 0 ? int(std::lround(100.0 * done / total)) : 0);
     });
@@ -211,7 +224,7 @@ QLineEdit* AnalysisPlotView::addNumberField(QHBoxLayout* row, const QString& obj
     field->setObjectName(objectName);
     field->setToolTip(tooltip);
     field->setAlignment(Qt::AlignRight);
-    field->setFixedWidth(field->fontMetrics().horizontalAdvance(QLatin1Char('0')) * widthChars + 14);
+    field->setFixedWidth(field->fontMetrics().horizontalAdvance(QLatin1Char('0')) * widthChars + 12);
     row->addWidget(field);
     connect(field, &QLineEdit::editingFinished, this, [this, field] {
         if (field->isModified()) {

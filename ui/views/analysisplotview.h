@@ -84,10 +84,10 @@ signals:
 protected:
     // The job, for the Run button and the progress bar (set once by the subclass).
     void setJob(AnalysisJob* job);
-    // A new row of controls; the last row also gets Run, the progress bar and "auto" (setJob).
+    // A new row of controls (Run, "auto" and the progress bar are a column right of the rows).
     QHBoxLayout* addControlRow();
     QLineEdit* addNumberField(QHBoxLayout* row, const QString& objectName, const QString& tooltip,
-                              int widthChars = 6);
+                              int widthChars = 5);
     QComboBox* addParameterChooser(QHBoxLayout* row, const QString& objectName, const QString& tooltip);
     QCheckBox* addCheck(QHBoxLayout* row, const QString& objectName, const QString& text,
                         const QString& tooltip);
@@ -144,7 +144,7 @@ private:
 
     QWidget* controls_ = nullptr;
     QVBoxLayout* controlRows_ = nullptr;
-    QHBoxLayout* lastRow_ = nullptr;
+    QVBoxLayout* runColumn_ = nullptr;
     QCheckBox* auto_ = nullptr;
     QLabel* status_ = nullptr;
     QString statusPlain_;

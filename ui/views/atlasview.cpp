@@ -219,15 +219,12 @@ AtlasView::AtlasView(QWidget* parent) : AnalysisPlotView(parent) {
     swatch(tr("settles"), style::analysis::settles());
     swatch(tr("unstable"), style::analysis::unstable());
     swatch(tr("undecided"), style::analysis::undecided());
-    swatch(tr("hatched: the band's cycle (the ideal model settles)"), style::analysis::bandArtefactHatch(), Qt::BDiagPattern);
-    swatch(tr("invalid parameters"), style::analysis::undecided(), Qt::DiagCrossPattern);
+    swatch(tr("the band's cycle"), style::analysis::bandArtefactHatch(), Qt::BDiagPattern);
+    swatch(tr("invalid"), style::analysis::undecided(), Qt::DiagCrossPattern);
 
     boundaryLegend_ = addCurve(plot(), QString(), QPen(style::analysis::routhHurwitz(), 2.5, Qt::DashLine), 0);
-    boundaryLegend_->setTitle(QwtText(tr("Routh–Hurwitz K<sub>d</sub>K<sub>p</sub> = m K<sub>i</sub>"), QwtText::RichText));
+    boundaryLegend_->setTitle(QwtText(tr("K<sub>d</sub>K<sub>p</sub> = m K<sub>i</sub>"), QwtText::RichText));
     boundaryLegend_->setItemAttribute(QwtPlotItem::Legend, true);
-    crossLegend_ = addCurve(plot(), tr("current parameters"), QPen(Qt::NoPen), 0);
-    crossLegend_->setStyle(QwtPlotCurve::NoCurve);
-    crossLegend_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::white, style::analysis::currentValue(), 13, 2.5));
 
     veil_ = addVeil();
     // The legend in a corner of the canvas (a legend below the plot folds away in a dock): the
@@ -260,11 +257,12 @@ void AtlasView::addAxisControls(const QString& which, AxisControls& c) {
     c.from = addNumberField(row, which + QStringLiteral("From"), tr("First value on the %1 axis").arg(which));
     addLabel(row, QStringLiteral("–"));
     c.to = addNumberField(row, which + QStringLiteral("To"), tr("Last value on the %1 axis").arg(which));
+    addLabel(row, QStringLiteral("×"));
     c.cells = addNumberField(row, which + QStringLiteral("Cells"),
                              tr("Cells along the %1 axis, 1 to %2").arg(which).arg(maxCellsPerAxis), 3);
-    addLabel(row, tr("cells"));
     c.log = addCheck(row, which + QStringLiteral("Log"), tr("log"),
                      tr("Values spaced geometrically along the %1 axis (from > 0)").arg(which));
+    row->addStretch(1);
 }
 
 AtlasAxis AtlasView::defaultAxis(const ParameterRow* row, const Parameters& p) {
@@ -544,7 +542,6 @@ void AtlasView::updateCrossHair(const Scene& scene) {
     SimulationOptions unused;
     crossHair_->at = QPointF(ax.row->value(scene.parameters, unused), ay.row->value(scene.parameters, unused));
     crossHair_->show();
-    crossLegend_->setTitle(QwtText(tr("current (%1, %2)").arg(rich(*ax.row), rich(*ay.row)), QwtText::RichText));
 }
 
 void AtlasView::redraw() {

@@ -4,7 +4,8 @@
 // bar "cycle amplitude (m)", undecided grey; on the Karnopp band the cells whose cycle the ideal
 // model does not have are hatched (the band's). Over it the Routh–Hurwitz boundary
 // K_d K_p = m K_i of the frictionless loop (when it crosses the plane) and the model's current
-// parameters as a cross-hair. Hovering shows a cell's values; clicking a cell loads its two
+// parameters as a cross-hair. The legend (a box in the upper left corner) names the verdicts
+// present, the band's hatching and the boundary; the colour bar the amplitudes. Hovering shows a cell's values; clicking a cell loads its two
 // values into the model (one undo step).
 //
 // Computed in the background on all cores, coarse first: while cells arrive (at most at frame
@@ -118,7 +119,6 @@ private:
     std::vector<QwtPlotCurve*> boundary_;  // pooled: halo and line per polyline
     QwtPlotCurve* boundaryLegend_ = nullptr;
     std::vector<QwtPlotCurve*> swatches_;  // legend-only: settles, unstable, undecided, the band's
-    QwtPlotCurve* crossLegend_ = nullptr;
     QwtPlotItem* veil_ = nullptr;
 };
 

@@ -32,20 +32,20 @@ QString rich(const ParameterRow& row) { return row.richSymbol.empty() ? qs(row.s
 
 SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
     QHBoxLayout* first = addControlRow();
-    addLabel(first, tr("Sweep"));
+    addLabel(first, tr("sweep"));
     param_ = addParameterChooser(first, QStringLiteral("sweepParameter"),
                                  tr("The parameter swept (the others stay as the panel sets them)"));
-    addLabel(first, tr("from"));
     from_ = addNumberField(first, QStringLiteral("sweepFrom"), tr("First value of the sweep"));
-    addLabel(first, tr("to"));
+    addLabel(first, QStringLiteral("–"));
     to_ = addNumberField(first, QStringLiteral("sweepTo"), tr("Last value of the sweep"));
-    log_ = addCheck(first, QStringLiteral("sweepLog"), tr("log"),
-                    tr("Values spaced geometrically (both ends above 0)"));
     first->addStretch(1);
     QHBoxLayout* second = addControlRow();
-    addLabel(second, tr("points"));
     points_ = addNumberField(second, QStringLiteral("sweepPoints"),
-                             tr("Number of values, 2 to %1").arg(kMaxSweepPoints), 5);
+                             tr("Number of values, 2 to %1").arg(kMaxSweepPoints), 4);
+    addLabel(second, tr("points"));
+    log_ = addCheck(second, QStringLiteral("sweepLog"), tr("log"),
+                    tr("Values spaced geometrically (both ends above 0)"));
+    second->addStretch(1);
     job_ = new SweepJob(this);
     setJob(job_);
     connect(job_, &SweepJob::finished, this, [this](const SweepResultPtr& r) {
@@ -56,7 +56,7 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
         replotNow();
     });
 
-    stableLegend_ = addCurve(plot(), tr("stable fixed point: a limit cycle"),
+    stableLegend_ = addCurve(plot(), tr("stable fixed point (limit cycle)"),
                              QPen(style::analysis::fixedPointBranch(), 3.0), 30);
     unstableLegend_ = addCurve(plot(), tr("unstable fixed point"),
                                QPen(style::analysis::fixedPointBranch(), 2.0, Qt::DashLine), 30);
@@ -64,7 +64,7 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
         c->setItemAttribute(QwtPlotItem::Legend, true);
         c->setItemAttribute(QwtPlotItem::AutoScale, false);
     }
-    orbit_ = addCurve(plot(), tr("orbit diagram: stick x after transients"), QPen(Qt::NoPen), 20);
+    orbit_ = addCurve(plot(), tr("orbit: stick x after transients"), QPen(Qt::NoPen), 20);
     orbit_->setStyle(QwtPlotCurve::NoCurve);
     orbit_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), style::stickMarker().darker(130), 5, 0.5));
     orbit_->setItemAttribute(QwtPlotItem::Legend, true);
@@ -72,7 +72,7 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
     settled_->setStyle(QwtPlotCurve::NoCurve);
     settled_->setSymbol(makeSymbol(QwtSymbol::Triangle, style::analysis::settles().darker(130), Qt::black, 10, 1.0));
     settled_->setItemAttribute(QwtPlotItem::Legend, true);
-    leaves_ = addCurve(plot(), tr("orbit does not return (diverges)"), QPen(Qt::NoPen), 21);
+    leaves_ = addCurve(plot(), tr("orbit diverges"), QPen(Qt::NoPen), 21);
     leaves_->setStyle(QwtPlotCurve::NoCurve);
     leaves_->setSymbol(makeSymbol(QwtSymbol::DTriangle, style::analysis::unstable(), Qt::black, 10, 1.0));
     leaves_->setItemAttribute(QwtPlotItem::Legend, true);
@@ -329,15 +329,9 @@ void SweepView::updateMarker(const Scene& scene) {
     const bool onAxis = !logAxis_ || v > 0;
     marker_->setVisible(onAxis);
     marker_->setXValue(v);
-    marker_->setTitle(QwtText(tr("current %1").arg(rich(*row)), QwtText::RichText));
-    QwtText label(QStringLiteral("%1 = %2%3").arg(rich(*row), num(v), unitSuffix(*row)), QwtText::RichText);
-    QFont f = font();
-    f.setPointSize(style::legendPointSize + 1);
-    f.setBold(true);
-    label.setFont(f);
-    label.setColor(style::analysis::currentValue());
-    label.setBackgroundBrush(QColor(255, 255, 255, 210));
-    marker_->setLabel(label);
+    // The value in the legend (a label at the line would meet the legend box in a corner).
+    const QString title = tr("now %1 = %2%3").arg(rich(*row), num(v), unitSuffix(*row));
+    if (marker_->title().text() != title) marker_->setTitle(QwtText(title, QwtText::RichText));
 }
 
 void SweepView::redraw() {
