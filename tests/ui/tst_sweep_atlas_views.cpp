@@ -177,6 +177,33 @@ private slots:
         QCOMPARE(m.parameters().Kp, before);
     }
 
+    void sweepDraggingTheCurrentValueSetsItOnRelease() {
+        ExplorerModel m;
+        UndoController undo(&m);
+        m.computeNow();
+        undo.stack()->clear();
+        SweepView view;
+        view.setAutoRun(false);
+        connectAnalysisView(&view, &m);
+        view.resize(T::renderSize);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setScene(m.scene());
+        QCoreApplication::processEvents();
+        QWidget* canvas = view.plot()->canvas();
+        const int y = canvas->height() / 2;
+        const int from = int(std::lround(view.plot()->transform(QwtAxis::XBottom, m.parameters().Kp))) + 2;
+        const int to = int(std::lround(view.plot()->transform(QwtAxis::XBottom, 20.0)));
+        QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(from, y));
+        for (int x = from; x <= to; x += 10) QTest::mouseMove(canvas, QPoint(x, y));
+        QCOMPARE(m.parameters().Kp, Parameters{}.Kp);  // a preview until released
+        QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(to, y));
+        QVERIFY2(std::abs(m.parameters().Kp - 20.0) <= 0.02 * 20.0,
+                 qPrintable(QStringLiteral("K_p = %1 after the drag to 20").arg(m.parameters().Kp)));
+        QCOMPARE(undo.stack()->count(), 1);
+        QVERIFY2(!view.userNavigated(), "the drag moved the line, it did not zoom");
+    }
+
     void sweepClickOutsideTheRowsRangeIsRefused() {
         ExplorerModel m;
         UndoController undo(&m);
@@ -306,6 +333,9 @@ private slots:
             kinds.insert(int(core.cells[k].kind));
         }
         QVERIFY2(kinds.size() >= 2, "the small atlas crosses the Routh–Hurwitz line: more than one kind");
+        // Hovering a cell names its verdict.
+        const QString hover = view.describeAt(QPointF(o.x.value(2), o.y.value(3)));
+        QVERIFY2(hover.contains(QString::fromUtf8(name(core.cell(2, 3).kind).data())), qPrintable(hover));
 
         // Painted: the centre pixel of (most) cells is the colour of its kind.
         view.plot()->replot();

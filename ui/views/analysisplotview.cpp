@@ -347,6 +347,32 @@ void AnalysisPlotView::showEvent(QShowEvent* event) {
 
 bool AnalysisPlotView::eventFilter(QObject* watched, QEvent* event) {
     if (watched == plot()->canvas()) {
+        auto plotAt = [this](const QMouseEvent* me) {
+            return QPointF(plot()->invTransform(QwtAxis::XBottom, me->position().x()),
+                           plot()->invTransform(QwtAxis::YLeft, me->position().y()));
+        };
+        // A handle's drag: the view's alone (no rubber band), released as a click.
+        if (event->type() == QEvent::MouseButtonPress) {
+            const auto* me = static_cast<QMouseEvent*>(event);
+            if (me->button() == Qt::LeftButton && me->modifiers() == Qt::NoModifier && grabsAt(me->position())) {
+                dragging_ = true;
+                return true;
+            }
+        } else if (event->type() == QEvent::MouseMove) {
+            const auto* me = static_cast<QMouseEvent*>(event);
+            if (dragging_) {
+                dragTo(plotAt(me));
+                return true;
+            }
+            if (!(me->buttons() & Qt::LeftButton)) {
+                if (grabsAt(me->position())) plot()->canvas()->setCursor(Qt::SizeHorCursor);
+                else plot()->canvas()->unsetCursor();
+            }
+        } else if (event->type() == QEvent::MouseButtonRelease && dragging_) {
+            dragging_ = false;
+            clicked(plotAt(static_cast<QMouseEvent*>(event)));
+            return true;
+        }
         if (event->type() == QEvent::MouseButtonPress) {
             const auto* me = static_cast<QMouseEvent*>(event);
             pressed_ = me->button() == Qt::LeftButton && me->modifiers() == Qt::NoModifier;

@@ -110,6 +110,11 @@ protected:
     // current value); then the inputs are compared with the result's.
     virtual void sceneArrived(const Scene& scene) = 0;
     virtual void clicked(QPointF plotPosition) = 0;
+    // Dragging a handle (the sweep's current-value line): whether a press at canvas pixel `px`
+    // takes it (then the zoomer does not see the drag), each move's plot position (a preview)
+    // and the release's (the request, as a click). Default: no handle.
+    virtual bool grabsAt(QPointF px) const { (void)px; return false; }
+    virtual void dragTo(QPointF plotPosition) { (void)plotPosition; }
     // Whether the job in flight computes the current inputs.
     virtual bool jobCurrent() const = 0;
     // The job in flight no longer matches the inputs: drop it.
@@ -154,6 +159,7 @@ private:
     bool pendingRun_ = false;
     QPoint press_;
     bool pressed_ = false;
+    bool dragging_ = false;
 };
 
 // Connects an analysis view's requests to the model: the values are set together through

@@ -460,6 +460,18 @@ QString SweepView::plotDetails(const Scene&) const {
     return s;
 }
 
+bool SweepView::grabsAt(QPointF px) const {
+    if (!marker_->isVisible() || !scene()) return false;
+    const double x = plot()->transform(QwtAxis::XBottom, marker_->xValue());
+    return std::abs(px.x() - x) <= grabTolerancePx;
+}
+
+void SweepView::dragTo(QPointF p) {
+    if (logAxis_ && !(p.x() > 0)) return;
+    marker_->setXValue(roundClicked(p.x()));
+    replotNow();
+}
+
 void SweepView::clicked(QPointF p) {
     const ParameterRow* row = result_ ? result_->options.row : settings_.row;
     if (!row || !scene()) return;
@@ -467,6 +479,8 @@ void SweepView::clicked(QPointF p) {
     const QString refused = outsideRange(*row, v);
     if (!refused.isEmpty()) {
         setStatus(refused, true);
+        updateMarker(*scene());  // a dragged line goes back
+        replotNow();
         return;
     }
     setStatus(tr("%1 set to %2%3 (Edit ▸ Undo puts it back)")

@@ -3,7 +3,8 @@
 // amplitude), unstable ones dashed; the brute-force orbit diagram as dots (the stick positions
 // x in S1 after the transients), so that what continuation misses still shows; the model's
 // current value of the parameter as a vertical marker. Clicking sets the parameter to the value
-// under the pointer (rounded to 3 significant digits) through the model, one undo step.
+// under the pointer (rounded to 3 significant digits) through the model, one undo step; the
+// marker can be dragged too (previewed while dragged, set on release: one step).
 //
 // Settings (controls above the plot): the parameter (any sweepable row), from, to, points and
 // linear or logarithmic. Defaults follow the current value when the parameter is chosen (and at
@@ -28,6 +29,7 @@ class SweepView : public AnalysisPlotView {
     Q_OBJECT
 public:
     static constexpr int defaultPoints = 40;
+    static constexpr int grabTolerancePx = 6;  // a press this close to the current-value line drags it
 
     explicit SweepView(QWidget* parent = nullptr);
 
@@ -64,6 +66,9 @@ public:
 protected:
     void sceneArrived(const Scene& scene) override;
     void clicked(QPointF plotPosition) override;
+    // The current-value line is a handle: dragged, it previews the value; released, sets it.
+    bool grabsAt(QPointF px) const override;
+    void dragTo(QPointF plotPosition) override;
     bool jobCurrent() const override;
     void settingEdited(QWidget* which) override;
     QRectF dataBounds() const override { return bounds_; }
