@@ -23,6 +23,7 @@
 #include <qwt_plot_curve.h>
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QLineEdit>
@@ -399,6 +400,32 @@ private slots:
         QCOMPARE(requested.count(), 0);
         QVERIFY(view.statusIsError());
         QCOMPARE(undo.stack()->count(), 1);
+    }
+
+    void atlasRefusesBadSettingsWhereTyped() {
+        AtlasView view;
+        view.setAutoRun(false);
+        view.setScene(sceneOf(quickRequest()));
+        // The same parameter on both axes.
+        auto* x = view.findChild<QComboBox*>(QStringLiteral("xParameter"));
+        QVERIFY(x);
+        const int ki = x->findData(QStringLiteral("Ki"));
+        QVERIFY(ki >= 0);
+        x->setCurrentIndex(ki);
+        emit x->activated(ki);
+        QVERIFY(view.statusIsError());
+        QVERIFY2(view.statusText().contains(QStringLiteral("different")), qPrintable(view.statusText()));
+        QCOMPARE(view.settings().x.row, findSweepRow("Kp"));
+        QCOMPARE(x->currentData().toString(), QStringLiteral("Kp"));  // the chooser put back
+        // Too many cells for the view.
+        auto* cells = view.findChild<QLineEdit*>(QStringLiteral("yCells"));
+        QVERIFY(cells);
+        cells->setText(QString::number(AtlasView::maxCellsPerAxis + 1));
+        cells->setModified(true);
+        emit cells->editingFinished();
+        QVERIFY(view.statusIsError());
+        QCOMPARE(view.settings().y.cells, AtlasView::defaultCells);
+        QCOMPARE(cells->text(), QString::number(AtlasView::defaultCells));
     }
 
     void atlasChangedInputCancelsTheRunningJob() {

@@ -317,8 +317,8 @@ double AnalysisPlotView::roundClicked(double value) {
 }
 
 void AnalysisPlotView::updateItems(const Scene& scene) {
+    if (jobRunning() && !jobCurrent()) abandonJob();  // before drawing: it is no longer coming
     sceneArrived(scene);
-    if (jobRunning() && !jobCurrent()) abandonJob();
     maybeSchedule();
 }
 

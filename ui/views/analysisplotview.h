@@ -137,6 +137,8 @@ protected:
     static QwtScaleEngine* readableLogScale();
 
     void updateItems(const Scene& scene) final;
+    // Parameter planes have no time: the playback clock redraws nothing here.
+    void playheadChanged() override {}
     void showEvent(QShowEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
 

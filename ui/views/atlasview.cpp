@@ -469,6 +469,11 @@ void AtlasView::sceneArrived(const Scene& scene) {
         settingsToControls();
         updateAxes();
     }
+    // Why there is no atlas for these parameters and settings, said on the plot.
+    if (const std::optional<AtlasInputs> in = currentInputs()) {
+        const auto e = validate(in->parameters, in->options);
+        reason_ = e ? QString::fromStdString(e->message) : QString();
+    }
     redraw();
 }
 

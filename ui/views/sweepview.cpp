@@ -68,7 +68,9 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
     orbit_->setStyle(QwtPlotCurve::NoCurve);
     orbit_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), style::stickMarker().darker(130), 5, 0.5));
     orbit_->setItemAttribute(QwtPlotItem::Legend, true);
-    settled_ = addCurve(plot(), tr("orbit settles"), QPen(Qt::NoPen), 21);
+    // Core's OrbitEnd::Settles is any end without a return that is not a divergence (stuck for
+    // good, or the time limit of one return): said as what is known.
+    settled_ = addCurve(plot(), tr("orbit stops returning"), QPen(Qt::NoPen), 21);
     settled_->setStyle(QwtPlotCurve::NoCurve);
     settled_->setSymbol(makeSymbol(QwtSymbol::Triangle, style::analysis::settles().darker(130), Qt::black, 10, 1.0));
     settled_->setItemAttribute(QwtPlotItem::Legend, true);
