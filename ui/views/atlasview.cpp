@@ -110,7 +110,6 @@ public:
         painter->save();
         painter->setRenderHint(QPainter::Antialiasing, false);
         painter->setPen(Qt::NoPen);
-        const QBrush hatch(style::analysis::bandArtefactHatch(), Qt::BDiagPattern);
         const QBrush invalid(style::analysis::undecided(), Qt::DiagCrossPattern);
         for (int iy = 0; iy < ay.cells; ++iy) {
             const double top = std::min(py[std::size_t(iy)], py[std::size_t(iy + 1)]);
@@ -135,7 +134,12 @@ public:
                 const double right = std::max(px[std::size_t(ix)], px[std::size_t(end)]);
                 const QRectF r(QPointF(left, top), QPointF(right, bottom));
                 painter->fillRect(r, colour);
-                if (band) painter->fillRect(r, hatch);
+                if (band) {
+                    // Dark on light cells, light on dark ones (the small cycles are dark purple).
+                    QColor ink = style::analysis::bandArtefactHatch();
+                    if (style::luminance(colour) < 0.25) ink = QColor(255, 255, 255, 190);
+                    painter->fillRect(r, QBrush(ink, Qt::BDiagPattern));
+                }
                 if (bad) painter->fillRect(r, invalid);
                 ix = end;
             }
