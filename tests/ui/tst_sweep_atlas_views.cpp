@@ -460,8 +460,11 @@ private slots:
         // Until the first cell (the corner of the coarsest block, which covers them all) is drawn.
         QTRY_VERIFY_WITH_TIMEOUT(view.partialsShown() > 0 && view.shown()->cell(0, 0).kind != CellKind::Pending,
                                  T::jobTimeoutMs);
+        const QString dir = qEnvironmentVariable("STICKSLIP_SCREENSHOT_DIR");
+        if (!dir.isEmpty()) view.renderImage(T::renderSize).save(QDir(dir).filePath(QStringLiteral("atlas-partial.png")));
         view.cancelRun();
         QTRY_VERIFY_WITH_TIMEOUT(!view.jobRunning(), T::jobTimeoutMs);
+        if (!dir.isEmpty()) view.renderImage(T::renderSize).save(QDir(dir).filePath(QStringLiteral("atlas-cancelled.png")));
         QVERIFY(view.result());
         const AtlasResult& a = *view.result();
         QVERIFY(a.cancelled);

@@ -29,6 +29,8 @@
 namespace stickslip::ui {
 
 namespace {
+enum TextBoxId { CancelledNote = 1 };
+
 QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
 QString rich(const ParameterRow& row) { return row.richSymbol.empty() ? qs(row.symbol) : qs(row.richSymbol); }
 QString unitSuffix(const ParameterRow& row) {
@@ -192,8 +194,11 @@ AtlasView::AtlasView(QWidget* parent) : AnalysisPlotView(parent) {
         shown_ = partial;
         shownInputs_ = jobInputs_;
         ++partialsShown_;
+        const QRectF before = bounds_;
         redraw();
-        plot()->replot();
+        // The first cells of new axes: the picture fitted to them.
+        if (bounds_ != before && !userNavigated()) resetZoom();
+        else plot()->replot();
     });
     connect(job_, &AtlasJob::finished, this, [this](const AtlasResultPtr& r) {
         if (!jobInputs_) return;
@@ -373,8 +378,7 @@ void AtlasView::settingEdited(QWidget* which) {
     setStatus(QString());
     updateAxes();
     settingsChanged();
-    redraw();
-    plot()->replot();
+    refresh();  // texts, items and the axes fitted to the new settings
 }
 
 bool AtlasView::setSettings(const Settings& s) {
@@ -392,8 +396,7 @@ bool AtlasView::setSettings(const Settings& s) {
     settingsInitialised_ = true;
     updateAxes();
     settingsChanged();
-    redraw();
-    plot()->replot();
+    refresh();  // texts, items and the axes fitted to the new settings
     return true;
 }
 
@@ -612,15 +615,25 @@ void AtlasView::redraw() {
         setMessage(tr("no atlas yet: press Run"));
     } else if (shown_->cancelled) {
         setMessage(QString());
-        setStatus(tr("Cancelled: %1 of %2 cells computed (the rest drawn from coarser cells)")
-                      .arg(shown_->computed)
-                      .arg(total));
+        const QString note = tr("Cancelled: %1 of %2 cells computed (the rest drawn from coarser cells)")
+                                 .arg(shown_->computed)
+                                 .arg(total);
+        setStatus(note);
     } else if (!shownCurrent) {
         setMessage(autoRun() ? tr("updating…") : tr("the model changed: press Run"));
     } else {
         setMessage(QString());
     }
     if (shown_ && !shown_->cancelled && statusText().startsWith(tr("Cancelled"))) setStatus(QString());
+    // A cancelled atlas says so on the picture too (exports have no status line).
+    const bool cancelled = shown_ && shown_->cancelled && reason_.isEmpty();
+    setTextBox(CancelledNote, Qt::AlignTop | Qt::AlignRight,
+               cancelled ? tr("<b>cancelled</b>: %1 of %2 cells computed,<br>the rest drawn from coarser cells")
+                               .arg(shown_->computed)
+                               .arg(total)
+                         : QString(),
+               {cancelled ? tr("<b>cancelled</b> at %1 of %2 cells").arg(shown_->computed).arg(total) : QString()},
+               {}, {Qt::AlignBottom | Qt::AlignRight});
 }
 
 QString AtlasView::plotTitle(const Scene& scene) const {

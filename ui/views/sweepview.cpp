@@ -204,8 +204,7 @@ void SweepView::settingEdited(QWidget* which) {
     }
     updateAxisTitles();
     settingsChanged();
-    redraw();
-    replotNow();
+    refresh();  // texts, items and the axes fitted to the new settings
 }
 
 bool SweepView::setSettings(const Settings& s) {
@@ -223,8 +222,7 @@ bool SweepView::setSettings(const Settings& s) {
     settingsInitialised_ = true;
     updateAxisTitles();
     settingsChanged();
-    redraw();
-    replotNow();
+    refresh();  // texts, items and the axes fitted to the new settings
     return true;
 }
 
