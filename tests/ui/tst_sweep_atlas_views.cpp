@@ -87,12 +87,23 @@ double differingFraction(const QImage& a, const QImage& b) {
     return double(differ) / (double(x.width()) * x.height());
 }
 
+// The colour a cell should have, by the rule of atlasview.h: amplitudes from the smallest to the
+// largest cycle, logarithmic beyond a ratio of AtlasView::logAbove, else linear from 0 unless the
+// smallest is more than a quarter of the largest.
 QColor expectedColour(const AtlasCell& c, double lo, double hi) {
     switch (c.kind) {
     case CellKind::Settles: return style::analysis::settles();
     case CellKind::Unstable: return style::analysis::unstable();
     case CellKind::Undecided: return style::analysis::undecided();
-    case CellKind::LimitCycle: return style::analysis::amplitude(hi > lo ? (c.amplitude - lo) / (hi - lo) : 1.0);
+    case CellKind::LimitCycle: {
+        double t = 1.0;
+        if (hi > AtlasView::logAbove * lo) t = std::log(c.amplitude / lo) / std::log(hi / lo);
+        else {
+            const double from = lo < 0.25 * hi ? 0.0 : lo;
+            if (hi > from) t = (c.amplitude - from) / (hi - from);
+        }
+        return style::analysis::amplitude(t);
+    }
     default: return Qt::white;
     }
 }
@@ -349,7 +360,6 @@ private slots:
                 hi = any ? std::max(hi, c.amplitude) : c.amplitude;
                 any = true;
             }
-        if (any && lo < 0.25 * hi) lo = 0.0;
         int right = 0;
         for (int iy = 0; iy < o.y.cells; ++iy)
             for (int ix = 0; ix < o.x.cells; ++ix) {

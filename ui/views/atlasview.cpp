@@ -64,7 +64,7 @@ int cellIndex(const std::vector<double>& edges, double v) {
     return std::clamp(int(it - edges.begin()) - 1, 0, int(edges.size()) - 2);
 }
 
-QColor kindColour(const AtlasCell* c, double lo, double hi) {
+QColor kindColour(const AtlasCell* c, const AtlasView::AmplitudeScale& scale) {
     if (!c) return style::analysis::pendingCell();
     switch (c->kind) {
     case CellKind::Settles: return style::analysis::settles();
@@ -72,21 +72,25 @@ QColor kindColour(const AtlasCell* c, double lo, double hi) {
     case CellKind::Undecided: return style::analysis::undecided();
     case CellKind::Invalid: return Qt::white;
     case CellKind::Pending: return style::analysis::pendingCell();
-    case CellKind::LimitCycle:
-        return style::analysis::amplitude(hi > lo ? (c->amplitude - lo) / (hi - lo) : 1.0);
+    case CellKind::LimitCycle: return style::analysis::amplitude(scale.fraction(c->amplitude));
     }
     return style::analysis::pendingCell();
 }
 
-QwtLinearColorMap* amplitudeColorMap() {
-    using style::analysis::amplitude;
-    auto* map = new QwtLinearColorMap(amplitude(0.0), amplitude(1.0));
-    for (int i = 1; i + 1 < style::analysis::amplitudeStops; ++i) {
-        const double t = double(i) / (style::analysis::amplitudeStops - 1);
-        map->addColorStop(t, amplitude(t));
+// The colour bar's map: the cells' colours for the values of the bar.
+class AmplitudeColorMap : public QwtColorMap {
+public:
+    explicit AmplitudeColorMap(const AtlasView::AmplitudeScale& scale) : scale_(scale) {}
+    QRgb rgb(const QwtInterval&, double value) const override {
+        return style::analysis::amplitude(scale_.fraction(value)).rgb();
     }
-    return map;
-}
+    uint colorIndex(int numColors, const QwtInterval&, double value) const override {
+        return uint(std::lround(scale_.fraction(value) * (numColors - 1)));
+    }
+
+private:
+    AtlasView::AmplitudeScale scale_;
+};
 
 }  // namespace
 
@@ -99,7 +103,7 @@ public:
         setItemAttribute(QwtPlotItem::Legend, false);
     }
     AtlasResultPtr atlas;
-    double lo = 0.0, hi = 1.0;
+    AtlasView::AmplitudeScale scale;
 
     void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF&) const override {
         if (!atlas || atlas->cells.empty()) return;
@@ -120,13 +124,13 @@ public:
             while (ix < ax.cells) {
                 // Runs of one colour and marking: one rectangle each.
                 const AtlasCell* c = coveringCell(*atlas, ix, iy);
-                const QColor colour = kindColour(c, lo, hi);
+                const QColor colour = kindColour(c, scale);
                 const bool band = c && c->kind == CellKind::LimitCycle && c->bandArtefact;
                 const bool bad = c && c->kind == CellKind::Invalid;
                 int end = ix + 1;
                 while (end < ax.cells) {
                     const AtlasCell* d = coveringCell(*atlas, end, iy);
-                    if (kindColour(d, lo, hi) != colour ||
+                    if (kindColour(d, scale) != colour ||
                         (d && d->kind == CellKind::LimitCycle && d->bandArtefact) != band ||
                         (d && d->kind == CellKind::Invalid) != bad)
                         break;
@@ -510,28 +514,39 @@ void AtlasView::updateAxes() {
     bounds_ = QRectF(QPointF(ex.front(), ey.front()), QPointF(ex.back(), ey.back()));
 }
 
-void AtlasView::updateColourBar() {
-    // The amplitudes of the cycles shown: from 0 when the smallest is a small share of the largest.
-    double lo = 0.0, hi = 0.0;
+AtlasView::AmplitudeScale AtlasView::amplitudeScaleFor(const AtlasResult& atlas) {
+    AmplitudeScale scale;
     bool any = false;
-    if (shown_)
-        for (const AtlasCell& c : shown_->cells)
-            if (c.kind == CellKind::LimitCycle && std::isfinite(c.amplitude)) {
-                lo = any ? std::min(lo, c.amplitude) : c.amplitude;
-                hi = any ? std::max(hi, c.amplitude) : c.amplitude;
-                any = true;
-            }
-    if (any && lo < 0.25 * hi) lo = 0.0;
-    if (any && !(hi > lo)) {
-        lo = 0.0;
-        hi = hi > 0 ? hi : 1.0;
+    for (const AtlasCell& c : atlas.cells)
+        if (c.kind == CellKind::LimitCycle && std::isfinite(c.amplitude) && c.amplitude > 0) {
+            scale.lo = any ? std::min(scale.lo, c.amplitude) : c.amplitude;
+            scale.hi = any ? std::max(scale.hi, c.amplitude) : c.amplitude;
+            any = true;
+        }
+    if (!any) return AmplitudeScale{};
+    scale.valid = true;
+    if (scale.hi > logAbove * scale.lo) {
+        scale.logarithmic = true;
+    } else {
+        if (scale.lo < 0.25 * scale.hi) scale.lo = 0.0;
+        if (!(scale.hi > scale.lo)) scale.lo = 0.0;
     }
-    cells_->lo = lo;
-    cells_->hi = hi;
-    if (any != colourBar_) {
-        colourBar_ = any;
-        plot()->setAxisVisible(QwtAxis::YRight, any);
-        if (any) {
+    return scale;
+}
+
+double AtlasView::AmplitudeScale::fraction(double a) const {
+    if (!valid || !std::isfinite(a)) return 1.0;
+    if (logarithmic) return a > 0 ? std::clamp(std::log(a / lo) / std::log(hi / lo), 0.0, 1.0) : 0.0;
+    return hi > lo ? std::clamp((a - lo) / (hi - lo), 0.0, 1.0) : 1.0;
+}
+
+void AtlasView::updateColourBar() {
+    const AmplitudeScale scale = shown_ ? amplitudeScaleFor(*shown_) : AmplitudeScale{};
+    cells_->scale = scale;
+    if (scale.valid != colourBar_) {
+        colourBar_ = scale.valid;
+        plot()->setAxisVisible(QwtAxis::YRight, scale.valid);
+        if (scale.valid) {
             QwtText t(tr("cycle amplitude (m)"), QwtText::PlainText);
             QFont f = font();
             f.setPointSize(style::axisTitlePointSize);
@@ -539,11 +554,14 @@ void AtlasView::updateColourBar() {
             plot()->setAxisTitle(QwtAxis::YRight, t);
         }
     }
-    if (any && (lo != ampLo_ || hi != ampHi_)) {
-        ampLo_ = lo;
-        ampHi_ = hi;
-        plot()->axisWidget(QwtAxis::YRight)->setColorMap(QwtInterval(lo, hi), amplitudeColorMap());
-        plot()->setAxisScale(QwtAxis::YRight, lo, hi);
+    if (scale.valid && (scale.lo != barScale_.lo || scale.hi != barScale_.hi || scale.logarithmic != barScale_.logarithmic)) {
+        if (scale.logarithmic != barScale_.logarithmic || !barScale_.valid) {
+            if (scale.logarithmic) plot()->setAxisScaleEngine(QwtAxis::YRight, readableLogScale());
+            else plot()->setAxisScaleEngine(QwtAxis::YRight, new QwtLinearScaleEngine());
+        }
+        barScale_ = scale;
+        plot()->axisWidget(QwtAxis::YRight)->setColorMap(QwtInterval(scale.lo, scale.hi), new AmplitudeColorMap(scale));
+        plot()->setAxisScale(QwtAxis::YRight, scale.lo, scale.hi);
     }
 }
 

@@ -1,6 +1,7 @@
 // atlas: the gain atlas. A plane of two parameters (K_p × K_i by default), each cell classified
 // by core/atlas.h gainAtlas from the model's initial state: settles and unstable in two muted
-// colours, a limit cycle coloured by its amplitude on a perceptual map (viridis) with a colour
+// colours, a limit cycle coloured by its amplitude on a perceptual map (viridis, logarithmic when
+// the amplitudes span more than a decade) with a colour
 // bar "cycle amplitude (m)", undecided grey; on the Karnopp band the cells whose cycle the ideal
 // model does not have are hatched (the band's). Over it the Routh–Hurwitz boundary
 // K_d K_p = m K_i of the frictionless loop (when it crosses the plane) and the model's current
@@ -49,6 +50,19 @@ public:
     struct Settings {
         AtlasAxis x, y;
     };
+    // The amplitudes' colours (viridis) and the colour bar: from the smallest to the largest cycle
+    // of the atlas shown, logarithmic when the largest is more than logAbove times the smallest
+    // (so that one large cycle does not leave the rest one colour), linear otherwise, from 0
+    // unless the smallest is more than a quarter of the largest.
+    static constexpr double logAbove = 10.0;
+    struct AmplitudeScale {
+        bool valid = false;  // false without any cycle: no colour bar
+        double lo = 0.0, hi = 1.0;
+        bool logarithmic = false;
+        double fraction(double amplitude) const;  // 0 .. 1 along the colour map
+    };
+    static AmplitudeScale amplitudeScaleFor(const AtlasResult& atlas);
+    AmplitudeScale amplitudeScale() const { return barScale_; }
     Settings settings() const { return settings_; }
     bool setSettings(const Settings& s);
     static AtlasAxis defaultAxis(const ParameterRow* row, const Parameters& p);
@@ -109,7 +123,7 @@ private:
     int resultsShown_ = 0, partialsShown_ = 0;
     QRectF bounds_;
     bool logX_ = false, logY_ = false;
-    double ampLo_ = 0.0, ampHi_ = 0.0;
+    AmplitudeScale barScale_;
     bool colourBar_ = false;
     QString reason_;
     QString axisTitleX_, axisTitleY_;
