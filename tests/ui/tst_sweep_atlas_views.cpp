@@ -491,6 +491,31 @@ private slots:
     }
 
     // ---- both -----------------------------------------------------------------------------
+    // A view closed while its job runs: the job is cancelled and waited for, nothing is delivered
+    // to the freed view (run under ASan or valgrind to see a regression).
+    void viewDestroyedWhileItsJobRuns() {
+        ComputeRequest r;
+        r.generation = 1;
+        const ScenePtr scene = sceneOf(r);
+        for (int k = 0; k < 2; ++k) {
+            auto* atlas = new AtlasView();
+            atlas->setAutoRun(false);
+            atlas->setScene(scene);
+            QVERIFY(atlas->setSettings(smallAtlas(40, 40)));
+            auto* sweep = new SweepView();
+            sweep->setAutoRun(false);
+            sweep->setScene(scene);
+            SweepView::Settings s = smallSweep();
+            s.points = 400;
+            QVERIFY(sweep->setSettings(s));
+            QVERIFY(atlas->jobRunning() && sweep->jobRunning());
+            if (k == 1) QTRY_VERIFY_WITH_TIMEOUT(atlas->partialsShown() > 0, T::jobTimeoutMs);
+            delete atlas;
+            delete sweep;
+            QCoreApplication::processEvents();  // anything posted by the jobs is dropped with them
+        }
+    }
+
     // In the window: tabs beside the iteration map (the map in front) at 1920x1080 and at
     // 1280x720; raised, a view computes by itself, and its clicks reach the model. With
     // STICKSLIP_SCREENSHOT_DIR set, the window is saved there with each view raised.
