@@ -78,3 +78,6 @@ endif()
 # Not in ctest: timings depend on the machine. Run bin/bench_redraw (offscreen or under xvfb).
 add_executable(bench_redraw bench_redraw.cpp)
 target_link_libraries(bench_redraw PRIVATE stickslip_ui Qt6::Test stickslip_warnings)
+# The sweep and atlas views: a refining atlas's frame, the export render, the jobs (not in ctest).
+add_executable(bench_analysis_views bench_analysis_views.cpp)
+target_link_libraries(bench_analysis_views PRIVATE stickslip_ui Qt6::Test stickslip_warnings)

@@ -194,15 +194,7 @@ AtlasView::AtlasView(QWidget* parent) : AnalysisPlotView(parent) {
     job_ = new AtlasJob(this);
     setJob(job_);
     connect(job_, &AtlasJob::cellsArrived, this, [this](const AtlasResultPtr& partial) {
-        if (!jobInputs_) return;
-        shown_ = partial;
-        shownInputs_ = jobInputs_;
-        ++partialsShown_;
-        const QRectF before = bounds_;
-        redraw();
-        // The first cells of new axes: the picture fitted to them.
-        if (bounds_ != before && !userNavigated()) resetZoom();
-        else plot()->replot();
+        if (jobInputs_) drawPartial(partial);
     });
     connect(job_, &AtlasJob::finished, this, [this](const AtlasResultPtr& r) {
         if (!jobInputs_) return;
@@ -461,6 +453,17 @@ bool AtlasView::runToCompletion() {
     resultInputs_ = in;
     showAtlas(result_);
     return true;
+}
+
+void AtlasView::drawPartial(const AtlasResultPtr& partial) {
+    shown_ = partial;
+    shownInputs_ = jobInputs_ && jobRunning() ? jobInputs_ : currentInputs();
+    ++partialsShown_;
+    const QRectF before = bounds_;
+    redraw();
+    // The first cells of new axes: the picture fitted to them.
+    if (bounds_ != before && !userNavigated()) resetZoom();
+    else plot()->replot();
 }
 
 void AtlasView::showAtlas(const AtlasResultPtr& atlas) {

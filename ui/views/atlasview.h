@@ -76,6 +76,9 @@ public:
     // Partial pictures drawn while the job in flight computed (frame-rate updates).
     int partialsShown() const { return partialsShown_; }
     const AtlasJob& job() const { return *job_; }
+    // One frame of the refining picture: the cells computed so far, the rest drawn from their
+    // covering cells (the job's cellsArrived, at most at frame rate; benchmarks).
+    void drawPartial(const AtlasResultPtr& partial);
 
     // The cell under plot coordinates (false outside the plane).
     bool cellAt(QPointF p, int* ix, int* iy) const;
