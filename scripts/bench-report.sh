@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The benchmark report, one command: builds the benchmarks in build/ (scripts/build.sh), runs
 # every one of them (bench_core; bench_analyses: atlas, sweep, one-core map, cycle; the
-# whole-process `stickslip simulate`; bench_redraw under xvfb-run at 1920x1080; bench_animation)
+# whole-process `stickslip simulate`; bench_redraw under xvfb-run at 1920x1080; bench_polyline,
+# bench_analysis_views, bench_animation offscreen)
 # and writes the Markdown tables (figure, target, median, met or not) into the README between
 # its bench-report markers (scripts/bench_report.py says how each figure is measured).
 #

@@ -250,6 +250,25 @@ def redraw_rows(report, bindir, runs):
                  "responsive (< 16 ms)", f"{fmt(late)} ms", None if late is None else late < 16))
 
 
+def analysis_views_rows(report, bindir):
+    exe = os.path.join(bindir, "bench_analysis_views")
+    if not os.path.exists(exe):
+        return
+    rows = report.group("Sweep and atlas views (`bench_analysis_views`)",
+                        "Offscreen, one run: QBENCHMARK's time per iteration.")
+    log("bench_analysis_views")
+    out = run_text([exe], {"QT_QPA_PLATFORM": "offscreen"})
+    what = {"atlasPartialFrame": "one frame of a refining atlas (partial cells, colour bar, repaint)",
+            "exportRender": "the finished view rendered at 1600×1000 (export)",
+            "jobs": "the default job of Table 2 from Run to the result drawn"}
+    for name, tag, ms in re.findall(
+            r'RESULT : \w+::(\w+)\(\):(?:"([^"]*)")?:\s*\n\s*([0-9.]+) msecs per iteration', out):
+        rows.append((f"{what.get(name, name)}: {tag}" if tag else what.get(name, name), "",
+                     f"{fmt(float(ms))} ms", None))
+    if not rows:
+        rows.append(("the sweep and atlas views", "", "—", None))
+
+
 def animation_rows(report, bindir):
     exe = os.path.join(bindir, "bench_animation")
     if not os.path.exists(exe):
@@ -340,6 +359,7 @@ def main():
     else:
         log("no bench_redraw (a build without the GUI): the explorer's rows are left out")
     polyline_rows(report, a.bin)
+    analysis_views_rows(report, a.bin)
     animation_rows(report, a.bin)
     block = markdown(report, a.quick)
     missing = [r[0] for _, _, rows in report.groups for r in rows if "—" in r[2]]
