@@ -138,14 +138,14 @@ def process_rows(report, bindir, runs):
         cmd = [exe, "simulate", "--step", "1e-4", "--t-end", "20", "--csv", csv]
         log(" ".join(["stickslip"] + cmd[1:]) + f" × {runs}")
         subprocess.run(cmd, check=True)
-        times = []
+        durations = []
         for _ in range(runs):
             t0 = time.perf_counter()
             subprocess.run(cmd, check=True)
-            times.append((time.perf_counter() - t0) * 1e3)
+            durations.append((time.perf_counter() - t0) * 1e3)
         with open(csv) as f:
             n = sum(1 for _ in f) - 1
-    m = statistics.median(times)
+    m = statistics.median(durations)
     rows.append((f"`stickslip simulate --step 1e-4 --t-end 20 --csv FILE` ({n:,} rows)", "≤ 40 ms",
                  f"{fmt(m)} ms", m <= 40))
 
