@@ -53,8 +53,10 @@ MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options
     o.recordSamples = false;
     MapStep step;
     bool leftStart = false;
+    bool stuck = false;
     const Trajectory tr = simulate(p, mapStartState(p, xi), o, cancel, [&](const Event& e) {
         if (e.kind == EventKind::BreakFree) leftStart = true;
+        if (e.kind == EventKind::Stick || e.kind == EventKind::BreakFree) stuck = e.kind == EventKind::Stick;
         if (e.kind != EventKind::Stick) return true;
         if (e.z[1] < 0 && step.xOpposite == 0.0) step.xOpposite = e.z[1];
         if (e.z[1] > 0 && (leftStart || e.t > 0)) {
@@ -66,6 +68,7 @@ MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options
         return true;
     });
     step.stopReason = tr.stopReason;
+    step.endedStuck = !step.returned && stuck;
     return step;
 }
 

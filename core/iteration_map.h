@@ -36,6 +36,7 @@ struct MapStep {
     double time = 0.0;         // s from break-free at x_i to the stick entry at x_{i+1}
     StopReason stopReason = StopReason::Observer;
     double xOpposite = 0.0;    // x of the stick in S2 in between (0 when none)
+    bool endedStuck = false;   // not returned: the run ended stuck (waiting for the integral term)
 };
 // One application of the map. x_{i+1} is the x of the first stick entry with x > 0 after leaving
 // the start (normally after sticking once in S2).

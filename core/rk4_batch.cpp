@@ -179,6 +179,7 @@ std::vector<MapStep> runEigen(const Parameters& p, Slip slip, const std::vector<
             }
             if (!done && l.k >= n) {
                 s.stopReason = StopReason::EndTime;
+                s.endedStuck = l.stuck;
                 done = true;
             }
             if (done) {
@@ -312,6 +313,7 @@ std::vector<MapStep> mapNextBatchRK4(const Parameters& p, const std::vector<doub
         out[i].next = raw[i].next;
         out[i].time = raw[i].time;
         out[i].xOpposite = raw[i].xOpposite;
+        out[i].endedStuck = raw[i].endedStuck != 0;
         out[i].stopReason = stopReason(raw[i].stop);
     }
     return out;

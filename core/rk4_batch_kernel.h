@@ -43,6 +43,7 @@ struct BatchOutput {
     double next = 0.0;    // its x (m)
     double time = 0.0;    // its time (s)
     double xOpposite = 0.0;  // x of the first stick entry with x < 0 (0 when none)
+    int endedStuck = 0;      // ended at the time or event limit stuck
     BatchStop stop = BatchStop::EndTime;
 };
 

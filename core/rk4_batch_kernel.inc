@@ -235,6 +235,7 @@ void run(const BatchInput& in, Slip slip, BatchOutput* out) {
             }
             if (!done && l.k >= n) {
                 s.stop = BatchStop::EndTime;
+                s.endedStuck = l.stuck;
                 done = true;
             }
             if (done) {

@@ -131,7 +131,10 @@ OrbitColumn orbitColumn(const Parameters& p, const SweepOptions& o, int index, d
         const MapStep s = mapNext(p, x, o.simulation, cancel);
         ++count;
         if (!s.returned) {
-            column.end = s.stopReason == StopReason::Diverged ? OrbitEnd::Leaves : OrbitEnd::Settles;
+            column.end = s.stopReason == StopReason::Settled || s.endedStuck ? OrbitEnd::Settles
+                         : s.stopReason == StopReason::Diverged || s.stopReason == StopReason::NonFinite
+                             ? OrbitEnd::Leaves
+                             : OrbitEnd::NoReturn;
             break;
         }
         x = s.next;

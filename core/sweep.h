@@ -72,7 +72,12 @@ struct Branch {
     std::vector<BranchPoint> points;  // consecutive values
 };
 
-enum class OrbitEnd { Returns, Settles, Leaves };
+// How an orbit-diagram column ended: its iterates kept returning; it settled (stuck for good in
+// E_PID, the stick positions went to 0, or the motion came to rest and the integral term did not
+// break it free within the time limit of one return: the stick dwell grows as 1/x_i as x_i -> 0);
+// it left (diverged, or a NaN appeared); or no return within the time or event limit while still
+// moving (what comes next is not known: an unstable loop that has not yet left the bound).
+enum class OrbitEnd { Returns, Settles, Leaves, NoReturn };
 struct OrbitColumn {
     int index = 0;
     double value = 0.0;

@@ -33,13 +33,20 @@ std::string_view endName(OrbitEnd e) {
     case OrbitEnd::Returns: return "returns";
     case OrbitEnd::Settles: return "settles";
     case OrbitEnd::Leaves: return "leaves";
+    case OrbitEnd::NoReturn: return "no return";
     }
     return "";
 }
 
 // The orbit's iterates in words: up to four distinct values, else their span.
 std::string orbitText(const OrbitColumn& c) {
-    if (c.xs.empty()) return c.end == OrbitEnd::Settles ? "settles" : "no return (diverges)";
+    if (c.xs.empty()) {
+        switch (c.end) {
+        case OrbitEnd::Settles: return "settles";
+        case OrbitEnd::Leaves: return "no return (diverges)";
+        default: return "no return within the time limit";
+        }
+    }
     std::vector<double> distinct;
     for (const double x : c.xs) {
         const bool seen = std::any_of(distinct.begin(), distinct.end(),

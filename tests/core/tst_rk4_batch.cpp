@@ -69,6 +69,7 @@ private slots:
             const std::string at = "x_i = " + std::to_string(xs[i]);
             QVERIFY2(batch[i].returned == scalar.returned, ("returned differs at " + at).c_str());
             QCOMPARE(int(batch[i].stopReason), int(scalar.stopReason));
+            QVERIFY2(batch[i].endedStuck == scalar.endedStuck, ("ended stuck differs at " + at).c_str());
             if (!scalar.returned) continue;
             EXPECT_NEAR_MSG("x_{i+1} at " + at, batch[i].next, scalar.next, tolerance::rk4Batch);
             EXPECT_NEAR_MSG("return time at " + at, batch[i].time, scalar.time, 1e-12);

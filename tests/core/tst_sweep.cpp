@@ -175,6 +175,43 @@ private slots:
         QCOMPARE(r.branches[0].points.front().index, 2);
     }
 
+    // An orbit column says what is known of its end: under an unstable loop (K_d K_p < m K_i
+    // with Table 2's other values) the motion never settles, so no column may say it does; the
+    // ideal Coulomb loop's stick positions go to 0: it settles.
+    void orbitEndsAsKnown() {
+        Parameters p;  // Table 2
+        SweepOptions o = defaultSweepOptions();
+        o.row = findSweepRow("Kp");
+        o.from = 5.0;
+        o.to = 9.0;
+        o.points = 3;
+        o.transients = 4;
+        o.orbitSamples = 4;
+        for (const Formulation f : {Formulation::KarnoppBand, Formulation::Ideal}) {
+            p.formulation = f;
+            const SweepResult r = continueFixedPoints(p, o);
+            QCOMPARE(r.orbit.size(), std::size_t(3));
+            for (const OrbitColumn& c : r.orbit) {
+                Parameters q = p;
+                q.Kp = c.value;
+                QVERIFY2((q.Kd + q.b) * q.Kp < q.m * q.integralGain(), "the case is meant to be an unstable loop");
+                QVERIFY2(c.end != OrbitEnd::Settles,
+                         qPrintable(QStringLiteral("K_p = %1 (%2): an unstable loop's orbit was said to settle")
+                                        .arg(c.value).arg(f == Formulation::Ideal ? "ideal" : "Karnopp band")));
+            }
+        }
+        Parameters coulomb = paperCase("table3-b0");
+        coulomb.formulation = Formulation::Ideal;
+        o.row = findSweepRow("b");
+        o.from = 0.0;
+        o.to = 1.0;
+        o.points = 2;
+        o.transients = 60;
+        const SweepResult settles = continueFixedPoints(coulomb, o);
+        for (const OrbitColumn& c : settles.orbit)
+            QVERIFY2(c.end == OrbitEnd::Settles, qPrintable(QStringLiteral("ideal Coulomb, b = %1: expected settles").arg(c.value)));
+    }
+
     void progressAndCancel() {
         Parameters p = paperCase("table4-b0");
         p.formulation = Formulation::Ideal;

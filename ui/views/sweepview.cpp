@@ -68,12 +68,15 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
     orbit_->setStyle(QwtPlotCurve::NoCurve);
     orbit_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), style::stickMarker().darker(130), 5, 0.5));
     orbit_->setItemAttribute(QwtPlotItem::Legend, true);
-    // Core's OrbitEnd::Settles is any end without a return that is not a divergence (stuck for
-    // good, or the time limit of one return): said as what is known.
-    settled_ = addCurve(plot(), tr("orbit stops returning"), QPen(Qt::NoPen), 21);
+    settled_ = addCurve(plot(), tr("orbit settles"), QPen(Qt::NoPen), 21);
     settled_->setStyle(QwtPlotCurve::NoCurve);
     settled_->setSymbol(makeSymbol(QwtSymbol::Triangle, style::analysis::settles().darker(130), Qt::black, 10, 1.0));
     settled_->setItemAttribute(QwtPlotItem::Legend, true);
+    // Core's OrbitEnd::NoReturn: one return not reached within the time limit; said as what is known.
+    noReturn_ = addCurve(plot(), tr("orbit: no return in time"), QPen(Qt::NoPen), 21);
+    noReturn_->setStyle(QwtPlotCurve::NoCurve);
+    noReturn_->setSymbol(makeSymbol(QwtSymbol::Diamond, Qt::white, Qt::black, 9, 1.0));
+    noReturn_->setItemAttribute(QwtPlotItem::Legend, true);
     leaves_ = addCurve(plot(), tr("orbit diverges"), QPen(Qt::NoPen), 21);
     leaves_->setStyle(QwtPlotCurve::NoCurve);
     leaves_->setSymbol(makeSymbol(QwtSymbol::DTriangle, style::analysis::unstable(), Qt::black, 10, 1.0));
@@ -358,7 +361,7 @@ void SweepView::redraw() {
         }
         return branchCurves_[used++];
     };
-    std::vector<QPointF> orbit, settled, leaves;
+    std::vector<QPointF> orbit, settled, noReturn, leaves;
     if (r) {
         for (const Branch& b : r->branches) {
             std::size_t i = 0;
@@ -389,6 +392,7 @@ void SweepView::redraw() {
             }
             if (col.end == OrbitEnd::Settles && col.xs.empty()) settled.emplace_back(col.value, 0.0);
             if (col.end == OrbitEnd::Leaves && col.xs.empty()) leaves.emplace_back(col.value, 0.0);
+            if (col.end == OrbitEnd::NoReturn && col.xs.empty()) noReturn.emplace_back(col.value, 0.0);
         }
     }
     for (std::size_t k = used; k < branchCurves_.size(); ++k) branchCurves_[k]->hide();
@@ -396,6 +400,8 @@ void SweepView::redraw() {
     setPoints(settled_, settled);
     setItemShown(orbit_, !orbit.empty());
     setItemShown(settled_, !settled.empty());
+    setPoints(noReturn_, noReturn);
+    setItemShown(noReturn_, !noReturn.empty());
     setPoints(leaves_, leaves);
     setItemShown(leaves_, !leaves.empty());
     bool anyStable = false, anyUnstable = false;

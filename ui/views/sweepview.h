@@ -105,8 +105,9 @@ private:
     QwtPlotCurve* stableLegend_ = nullptr;
     QwtPlotCurve* unstableLegend_ = nullptr;
     QwtPlotCurve* orbit_ = nullptr;
-    QwtPlotCurve* settled_ = nullptr;  // columns whose orbit settles, and whose does not return
-    QwtPlotCurve* leaves_ = nullptr;
+    QwtPlotCurve* settled_ = nullptr;   // columns whose orbit settles
+    QwtPlotCurve* noReturn_ = nullptr;  // whose orbit does not return within the time limit
+    QwtPlotCurve* leaves_ = nullptr;    // whose orbit diverges
     QwtPlotMarker* marker_ = nullptr;
     QwtPlotItem* veil_ = nullptr;
 };
