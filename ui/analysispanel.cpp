@@ -138,6 +138,11 @@ void AnalysisPanel::setScene(const ScenePtr& scene) {
     rebuild();
 }
 
+void AnalysisPanel::setScene(const ScenePtr& scene, double computeMilliseconds) {
+    computeMs_ = computeMilliseconds;
+    setScene(scene);
+}
+
 void AnalysisPanel::setComputeTime(double ms) {
     if (ms == computeMs_) return;
     computeMs_ = ms;

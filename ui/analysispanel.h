@@ -18,6 +18,9 @@ public:
     explicit AnalysisPanel(QWidget* parent = nullptr);
 
     void setScene(const ScenePtr& scene);
+    // The scene and the compute time it took, laid out once (setScene then setComputeTime would
+    // lay the document out twice).
+    void setScene(const ScenePtr& scene, double computeMilliseconds);
     void setComputeTime(double milliseconds);
     // The whole text shown, as plain text (tests, clipboard).
     QString text() const;

@@ -200,7 +200,7 @@ void MainWindow::showScene(const ScenePtr& scene) {
     // The panel's numbers follow the complete scene (its map section needs the map), or the
     // partial one when the map is slow to come.
     if (model_->sceneComplete() || model_->lastComputeMilliseconds() >= ComputeWorker::slowMapMs)
-        analysis_->setScene(scene);
+        analysis_->setScene(scene, model_->lastComputeMilliseconds());
     ++scenesShown_;
     emit sceneShown(scene);
 }

@@ -18,6 +18,7 @@
 #include "ui/view.h"
 
 #include <QDockWidget>
+#include <QGridLayout>
 #include <QElapsedTimer>
 #include <QTimer>
 #include <QtTest>
@@ -200,6 +201,54 @@ private slots:
             total.push_back(double(clock.nsecsElapsed()) / 1e6);
         }
         qInfo("median change->redraw without the map view %.1f ms over %zu runs", median(total), total.size());
+    }
+
+    // One playback tick with every view visible: the nine views in a 3 x 3 grid of a 1920 x 1080
+    // window, the Table 2 PID scene, the playhead moved by one frame (1/30 s of the orbit) on every
+    // view at once, then the event loop until the paints are done (on screen). Prints the median
+    // per tick and each view's share (its paint events).
+    void playbackTick() {
+        ExplorerModel model;
+        model.setMapWanted(true);
+        QVERIFY(waitIdle(model));
+        const ScenePtr scene = model.scene();
+        QWidget window;
+        auto* grid = new QGridLayout(&window);
+        grid->setContentsMargins(0, 0, 0, 0);
+        grid->setSpacing(2);
+        std::vector<View*> views;
+        for (const QString& name : viewNames()) {
+            View* v = createView(name, &window);
+            grid->addWidget(v, int(views.size()) / 3, int(views.size()) % 3);
+            views.push_back(v);
+        }
+        window.resize(1920, 1080);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        for (View* v : views) v->setScene(scene);
+        QTest::qWait(200);
+
+        const double t0 = scene->main->t.front();
+        auto tick = [&](const std::vector<View*>& moved, int k) {
+            QElapsedTimer clock;
+            clock.start();
+            for (View* v : moved) v->setPlayhead(t0 + k / 30.0);
+            QCoreApplication::sendPostedEvents();
+            QCoreApplication::processEvents();  // the paints and the flush to the screen
+            return double(clock.nsecsElapsed()) / 1e6;
+        };
+        std::vector<double> ticks;
+        for (int k = 0; k < 120; ++k) ticks.push_back(tick(views, k));
+        // Each view's share: its playhead alone moved.
+        QString each;
+        for (View* v : views) {
+            std::vector<double> own;
+            for (int k = 0; k < 40; ++k) own.push_back(tick({v}, 120 + k));
+            each += QStringLiteral("%1 %2; ").arg(v->viewName()).arg(median(own), 0, 'f', 2);
+        }
+        qInfo("median playback tick, all nine views visible at 1920x1080: %.2f ms over %zu ticks "
+              "(one view's tick alone: %s)",
+              median(ticks), ticks.size(), qPrintable(each));
     }
 
     void eventLoopLatencyDuringMap_data() {

@@ -26,3 +26,12 @@ target_link_libraries(bench_views_paint PRIVATE stickslip_ui stickslip_warnings)
 # (QwtPlotCurve with FilterPointsAggressive / FilterPoints) for one trajectory (bench_polyline [runs]).
 add_executable(bench_polyline bench_polyline.cpp viewscenes.h)
 target_link_libraries(bench_polyline PRIVATE stickslip_ui stickslip_warnings)
+
+# A playback tick repaints the marker over the cached picture; renders without layout drift.
+add_executable(tst_playback_layer tst_playback_layer.cpp viewscenes.h)
+target_link_libraries(tst_playback_layer PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_playback_layer PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_playback_layer COMMAND tst_playback_layer)
+set_tests_properties(tst_playback_layer PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 300)

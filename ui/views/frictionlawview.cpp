@@ -117,7 +117,10 @@ QString FrictionLawView::plotDetails(const Scene& scene) const {
 }
 
 void FrictionLawView::updatePlayhead(const Scene& scene) {
-    if (!playhead_) playhead_ = addPlayheadMarker(plot());
+    if (!playhead_) {
+        playhead_ = addPlayheadMarker(plot());
+        addToPlayheadLayer(playhead_);
+    }
     const std::optional<PlaybackSample> s = hasPlayhead() ? sampleAt(*scene.main, playhead()) : std::nullopt;
     if (!s) {
         playhead_->setVisible(false);

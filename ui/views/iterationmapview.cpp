@@ -193,6 +193,8 @@ void IterationMapView::updatePlayhead(const Scene& scene) {
         currentStickLine_->setZ(58);
         currentStickLine_->attach(plot());
         currentStick_ = addPlayheadMarker(plot());
+        addToPlayheadLayer(currentStickLine_);
+        addToPlayheadLayer(currentStick_);
     }
     const std::optional<CurrentStick> c =
         hasPlayhead() && scene.mapShown() ? currentStick(*scene.main, playhead()) : std::nullopt;

@@ -121,13 +121,22 @@ void AdaptiveTextBox::setVariants(const QList<QwtText>& variants, Qt::Alignment 
     if (same) return;
     variants_ = variants;
     alignment_ = alignment;
+    textSizes_.clear();
     cachedVariant_ = -1;
     cached_ = QImage();
     itemChanged();
 }
 
+const QSizeF& AdaptiveTextBox::textSizeOf(int variant) const {
+    if (textSizes_.size() != std::size_t(variants_.size())) {
+        textSizes_.clear();
+        for (const QwtText& t : variants_) textSizes_.push_back(t.textSize());
+    }
+    return textSizes_[std::size_t(variant)];
+}
+
 QRectF AdaptiveTextBox::boxFor(int variant, Qt::Alignment alignment, const QRectF& canvasRect) const {
-    const QSizeF size = variants_[variant].textSize() + QSizeF(2 * padding_, 2 * padding_);
+    const QSizeF size = textSizeOf(variant) + QSizeF(2 * padding_, 2 * padding_);
     const QRectF area = canvasRect.adjusted(margin_, margin_, -margin_, -margin_);
     double x = area.left(), y = area.top();
     if (alignment & Qt::AlignRight) x = area.right() - size.width();

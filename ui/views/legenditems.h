@@ -94,6 +94,9 @@ public:
 
 private:
     QRectF boxFor(int variant, Qt::Alignment alignment, const QRectF& canvasRect) const;
+    // The variants' text sizes, measured once per setVariants (a rich-text layout each: measured
+    // at every paint they cost more than the rest of the canvas).
+    const QSizeF& textSizeOf(int variant) const;
 
     QList<QwtText> variants_;
     Qt::Alignment alignment_ = Qt::AlignTop | Qt::AlignLeft;
@@ -106,6 +109,7 @@ private:
     double radius_ = 0.0, padding_ = 0.0;
     void drawFramed(QPainter* painter, const QwtText& text, const QRectF& box) const;
     mutable int lastVariant_ = -1;
+    mutable std::vector<QSizeF> textSizes_;
     mutable int cachedVariant_ = -1;
     mutable QSizeF cachedSize_;
     mutable QTransform cachedDevice_;

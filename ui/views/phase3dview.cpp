@@ -760,8 +760,15 @@ QString Phase3DView::navigationHelp() {
 
 Phase3DView::~Phase3DView() = default;
 
+void Phase3DView::changeEvent(QEvent* event) {
+    View::changeEvent(event);
+    ++pictureVersion_;  // a palette, font or style change may change the picture
+    update();
+}
+
 void Phase3DView::setScene(const ScenePtr& scene) {
     scene_ = scene;
+    ++pictureVersion_;
     geometry_ = scene ? phase3d::buildGeometry(*scene) : nullptr;
     // The model line is the footer of a large view, and the tooltip always.
     const QString tip = geometry_ && !geometry_->subtitle.isEmpty()
@@ -774,6 +781,7 @@ void Phase3DView::setScene(const ScenePtr& scene) {
 void Phase3DView::setLegendVisible(bool visible) {
     if (visible == legendVisible_) return;
     legendVisible_ = visible;
+    ++pictureVersion_;
     update();
 }
 
@@ -782,10 +790,37 @@ void Phase3DView::resetZoom() { setCamera(Camera3D::defaultView()); }
 void Phase3DView::setCamera(const Camera3D& camera) {
     if (camera == camera_) return;
     camera_ = camera;
+    ++pictureVersion_;
     update();
 }
 
 void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const {
+    paintPicture(painter, rect, dpi);
+    paintPlayhead(painter, rect, dpi);
+}
+
+void Phase3DView::paintPlayhead(QPainter* painter, const QRectF& rect, double dpi) const {
+    const Geometry* g = geometry_.get();
+    if (!g || !scene_ || !hasPlayhead()) return;
+    const std::optional<PlaybackSample> s = sampleAt(*scene_->main, playhead());
+    if (!s) return;
+    if (!(dpi > 0)) dpi = look::referenceDpi;
+    const double u = dpi / look::referenceDpi;
+    const Fonts fonts(dpi);
+    const Layout layout = computeLayout(rect, u, fonts, g, legendVisible_, painter->device());
+    const Projector pr = fittedProjector(camera_, layout.cube);
+    // The main run's state at t, ringed in its mode's colour.
+    const Vector3d q(g->axis[0].toUnit(s->z[0]), g->axis[1].toUnit(s->z[1]), g->axis[2].toUnit(s->z[2]));
+    painter->save();
+    painter->setClipRect(rect);
+    painter->setRenderHint(QPainter::Antialiasing, true);
+    painter->setPen(QPen(Qt::black, 2.5 * u));
+    painter->setBrush(style::modeColor(s->mode));
+    painter->drawEllipse(pr.project(q), 9.0 * u, 9.0 * u);
+    painter->restore();
+}
+
+void Phase3DView::paintPicture(QPainter* painter, const QRectF& rect, double dpi) const {
     QElapsedTimer timer;
     timer.start();
     if (!(dpi > 0)) dpi = look::referenceDpi;
@@ -816,14 +851,6 @@ void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const
     pt.markers();
     pt.planeLabels();
     pt.axes();
-    // The playhead: the main run's state at t, ringed in its mode's colour.
-    if (g && scene_ && hasPlayhead())
-        if (const std::optional<PlaybackSample> s = sampleAt(*scene_->main, playhead())) {
-            const Vector3d q(g->axis[0].toUnit(s->z[0]), g->axis[1].toUnit(s->z[1]), g->axis[2].toUnit(s->z[2]));
-            painter->setPen(QPen(Qt::black, 2.5 * u));
-            painter->setBrush(style::modeColor(s->mode));
-            painter->drawEllipse(pt.at(q), 9.0 * u, 9.0 * u);
-        }
 
     // Title (and warning), footer, legend, notes: placed as in the 2-D plots.
     painter->setPen(look::text);
@@ -874,8 +901,23 @@ constexpr int kClickSlopPx = 4;
 }  // namespace
 
 void Phase3DView::paintEvent(QPaintEvent*) {
+    // The picture is rendered once per scene, size, camera and legend and kept; a playback tick
+    // blits it and draws the marker over it.
+    const double dpi = logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi;
+    const qreal ratio = devicePixelRatioF();
+    const PictureKey key{pictureVersion_, size(), ratio};
+    if (picture_.isNull() || !(pictureKey_ == key)) {
+        picture_ = QImage((QSizeF(size()) * ratio).toSize(), QImage::Format_ARGB32_Premultiplied);
+        picture_.setDevicePixelRatio(ratio);
+        picture_.fill(Qt::transparent);
+        QPainter p(&picture_);
+        paintPicture(&p, QRectF(rect()), dpi);
+        pictureKey_ = key;
+        ++pictureRenders_;
+    }
     QPainter painter(this);
-    paint(&painter, QRectF(rect()), logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi);
+    painter.drawImage(QPointF(0, 0), picture_);
+    paintPlayhead(&painter, QRectF(rect()), dpi);
 }
 
 void Phase3DView::mousePressEvent(QMouseEvent* event) {

@@ -20,6 +20,7 @@
 #include "ui/view.h"
 #include "ui/views/camera3d.h"
 
+#include <QImage>
 #include <QPoint>
 
 #include <memory>
@@ -65,6 +66,9 @@ public:
         double milliseconds = 0.0;  // time of the last paint()
     };
     RenderStats lastRenderStats() const { return stats_; }
+    // How many times the widget rendered its picture (everything but the playhead marker): once
+    // per scene, size, camera or legend change that is painted, never for a playhead move.
+    int pictureRenders() const { return pictureRenders_; }
 
     using Geometry = phase3d::Geometry;  // the scene normalised to the cube (phase3dgeometry.h)
 
@@ -80,7 +84,29 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
 
+protected:
+    void playheadChanged() override { update(); }
+    void changeEvent(QEvent* event) override;
+
 private:
+    // paint() in two parts: the picture, and the playhead marker over it.
+    void paintPicture(QPainter* painter, const QRectF& rect, double dpi) const;
+    void paintPlayhead(QPainter* painter, const QRectF& rect, double dpi) const;
+    // What the picture is drawn from: the scene, camera and legend (a version bumped on any change
+    // of them or of the widget's palette, font or style), the size and the device pixel ratio.
+    struct PictureKey {
+        quint64 version = 0;
+        QSize size;
+        qreal ratio = 1.0;
+        bool operator==(const PictureKey& o) const {
+            return version == o.version && size == o.size && ratio == o.ratio;
+        }
+    };
+    quint64 pictureVersion_ = 1;
+    mutable QImage picture_;
+    mutable PictureKey pictureKey_;
+    mutable int pictureRenders_ = 0;
+
     static QString navigationHelp();
     void launchAt(const QPointF& devicePos);
 

@@ -38,6 +38,7 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
         makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), Qt::black, 10, 1.5));
 
     playhead_ = addPlayheadMarker(plot());
+    addToPlayheadLayer(playhead_);
 
     setTrackerFormat([this](QPointF p) {
         return QStringLiteral("%1 = %2 %3, %4 = %5 %6<br><i>click to launch</i>")

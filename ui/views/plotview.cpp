@@ -17,6 +17,7 @@
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
 #include <qwt_plot_renderer.h>
+#include <qwt_scale_map.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_draw.h>
@@ -27,10 +28,12 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QMouseEvent>
+#include <QPaintEvent>
 #include <QPainter>
 #include <QPen>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -120,6 +123,75 @@ public:
     }
 };
 
+// The plot of a PlotView, its canvas items in two layers: the picture (everything the scene and
+// the scales decide), which the canvas keeps in its backing store and renders again only after a
+// replot or a resize, and the playhead layer (the marker on the orbit, the time-series cursor, the
+// current stick on the map), drawn over that picture at every paint. A playback tick then costs
+// the blit of the picture and the few items of the layer, never a replot. Exports (QwtPlotRenderer
+// calls drawItems directly) draw both layers, the playhead's last, as the widget shows them.
+class LayeredPlot : public QwtPlot {
+public:
+    using QwtPlot::QwtPlot;
+
+    void addPlayheadItem(const QwtPlotItem* item) {
+        if (!isPlayheadItem(item)) playheadItems_.push_back(item);
+    }
+    bool isPlayheadItem(const QwtPlotItem* item) const {
+        return std::find(playheadItems_.begin(), playheadItems_.end(), item) != playheadItems_.end();
+    }
+    // While set, drawItems draws the picture only (the canvas's paint of its backing store).
+    void setPlayheadApart(bool apart) { playheadApart_ = apart; }
+    int canvasRenders() const { return canvasRenders_; }
+
+    void drawItems(QPainter* painter, const QRectF& canvasRect,
+                   const QwtScaleMap maps[QwtAxis::AxisPositions]) const override {
+        if (playheadApart_) ++canvasRenders_;
+        drawLayer(painter, canvasRect, maps, false);
+        if (!playheadApart_) drawLayer(painter, canvasRect, maps, true);
+    }
+    // The playhead layer over the canvas widget's picture (its contents rectangle).
+    void drawPlayhead(QPainter* painter, const QRectF& canvasRect) const {
+        QwtScaleMap maps[QwtAxis::AxisPositions];
+        for (int axis = 0; axis < QwtAxis::AxisPositions; ++axis) maps[axis] = canvasMap(axis);
+        drawLayer(painter, canvasRect, maps, true);
+    }
+
+private:
+    void drawLayer(QPainter* painter, const QRectF& canvasRect,
+                   const QwtScaleMap maps[QwtAxis::AxisPositions], bool playhead) const {
+        for (QwtPlotItem* item : itemList()) {  // in z order
+            if (!item || !item->isVisible() || isPlayheadItem(item) != playhead) continue;
+            painter->save();
+            painter->setRenderHint(QPainter::Antialiasing,
+                                   item->testRenderHint(QwtPlotItem::RenderAntialiased));
+            item->draw(painter, maps[item->xAxis()], maps[item->yAxis()], canvasRect);
+            painter->restore();
+        }
+    }
+
+    std::vector<const QwtPlotItem*> playheadItems_;
+    bool playheadApart_ = false;
+    mutable int canvasRenders_ = 0;
+};
+
+// The canvas of a LayeredPlot: its backing store holds the picture, the playhead layer is painted
+// over it.
+class LayeredCanvas : public QwtPlotCanvas {
+public:
+    using QwtPlotCanvas::QwtPlotCanvas;
+
+protected:
+    void paintEvent(QPaintEvent* event) override {
+        auto* layered = static_cast<LayeredPlot*>(plot());
+        layered->setPlayheadApart(true);
+        QwtPlotCanvas::paintEvent(event);  // the picture: blitted, or rendered after a replot
+        layered->setPlayheadApart(false);
+        QPainter painter(this);
+        painter.setClipRegion(event->region() & contentsRect());
+        layered->drawPlayhead(&painter, QRectF(contentsRect()));
+    }
+};
+
 QRectF withMargin(QRectF r, double margin) {
     // Degenerate extents get a small window of their own.
     auto widen = [](double& lo, double& hi) {
@@ -149,7 +221,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     layout_->setContentsMargins(0, 0, 0, 0);
     layout_->setSpacing(2);
 
-    plot_ = new QwtPlot(this);
+    plot_ = new LayeredPlot(this);
     plot_->setAutoReplot(false);
     // The plot is a white figure with dark ink in any desktop theme (a dark theme's light text
     // would vanish on it: legend labels, tick labels, titles).
@@ -163,7 +235,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     plot_->setContentsMargins(8, 8, 12, 4);
     layout_->addWidget(plot_, 1);
 
-    auto* canvas = new QwtPlotCanvas();
+    auto* canvas = new LayeredCanvas();
     canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
     canvas->setLineWidth(1);
     canvas->setPalette(QColor(Qt::white));
@@ -260,8 +332,15 @@ void PlotView::setScene(const ScenePtr& scene) {
 void PlotView::playheadChanged() {
     if (!scene_) return;
     updatePlayhead(*scene_);
-    plot_->replot();
+    // The picture stays: the canvas blits it and draws the playhead layer over it.
+    plot_->canvas()->update(plot_->canvas()->contentsRect());
 }
+
+void PlotView::addToPlayheadLayer(QwtPlotItem* item) {
+    static_cast<LayeredPlot*>(plot_)->addPlayheadItem(item);
+}
+
+int PlotView::canvasRenders() const { return static_cast<const LayeredPlot*>(plot_)->canvasRenders(); }
 
 QString PlotView::footerText() const {
     if (detailsText_.isEmpty()) return parametersText_;

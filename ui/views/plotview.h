@@ -113,7 +113,12 @@ protected:
     // Moves the view's playhead marker to the scene's state at playhead() (no replot, no
     // physics; hidden when there is no playhead). Called after updateItems and on every move.
     virtual void updatePlayhead(const Scene&) {}
+    // A move of the playhead repaints the canvas from its cached picture with the playhead layer
+    // over it: no replot, no item of the picture drawn again.
     void playheadChanged() override;
+    // Puts an item of the plot into the playhead layer: drawn over the canvas's cached picture at
+    // every paint (and last in exports), so that moving it costs no replot.
+    void addToPlayheadLayer(QwtPlotItem* item);
 
     // Axis titles, with shorter forms for a small plot (less than 560 x 420 pixels).
     void setAxisTitles(const QString& bottom, const QString& left, const QString& shortBottom = {},
@@ -128,6 +133,9 @@ protected:
 public:
     // The message shown over the canvas (rich text; empty when none), for the tests.
     QString messageText() const;
+    // How many times the canvas's picture (every item but the playhead layer) has been rendered
+    // for the widget: once per replot or resize that is painted, never for a playhead move.
+    int canvasRenders() const;
 
 protected:
     // A boxed rich-text label inside the canvas, placed at `alignment` (its text is always

@@ -162,6 +162,7 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
     const double inner = R - 1.0;
     const double inner2 = inner > 0.0 ? inner * inner : -1.0;
     const float alpha255 = ink.alpha255;
+    const int full = int(1.0 * alpha255 + 0.5f);  // a fully covered pixel's (as c8 below)
 
     auto* bits = reinterpret_cast<std::uint32_t*>(image.bits());
     const qsizetype stride = image.bytesPerLine() / 4;
@@ -216,6 +217,11 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
         std::uint32_t* row = bits + qsizetype(j) * stride;
         const std::size_t base = std::size_t(j) * std::size_t(W);
         for (int i = i0; i <= i1; ++i) {
+            // A pixel this stroke already covers fully (most of a stroke's inside: its short
+            // segments overlap) needs no distance: nothing can be added there.
+            const std::size_t k = base + std::size_t(i);
+            const bool mine = stamps[k] == id;
+            if (mine && cover[k] >= full) continue;
             const double px = i + 0.5 - ax;
             double t = point ? 0.0 : (px * dx + py * dy) / L2;
             t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
@@ -231,9 +237,8 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
             }
             const int c8 = int(cov * alpha255 + 0.5f);
             if (c8 <= 0) continue;
-            const std::size_t k = base + std::size_t(i);
             int prev = 0;
-            if (stamps[k] == id) prev = cover[k];
+            if (mine) prev = cover[k];
             else stamps[k] = id;
             if (c8 <= prev) continue;
             cover[k] = std::uint8_t(c8);

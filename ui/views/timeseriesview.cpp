@@ -121,6 +121,8 @@ void TimeSeriesView::updatePlayhead(const Scene& scene) {
         cursor_->setZ(59);
         cursor_->attach(plot());
         cursorX_ = addPlayheadMarker(plot());
+        addToPlayheadLayer(cursor_);
+        addToPlayheadLayer(cursorX_);
     }
     cursor_->setVisible(bool(s));
     cursorX_->setVisible(bool(s));
