@@ -299,26 +299,12 @@ bool exportAnimation(const std::vector<View*>& views, const Scene& scene, const 
     std::vector<const View*> painted(views.begin(), views.end());
     const PaintFunction paint = sideBySide(painted);
     const double restore = views.front()->playhead();
-    // A view never shown has never been laid out, and a plot then lays itself out anew at every
-    // render (its axes drift from frame to frame): show the hidden ones off screen while exporting.
-    std::vector<View*> shownHere;
-    for (View* v : views)
-        if (!v->isVisible()) {
-            v->setAttribute(Qt::WA_DontShowOnScreen, true);
-            v->show();
-            shownHere.push_back(v);
-        }
-    QCoreApplication::sendPostedEvents();
     auto frame = [&](int k) {
         for (View* v : views) v->setPlayhead(times[std::size_t(k)]);
         return renderPaintingImage(paint, settings.size, settings.dpi);
     };
     auto finish = [&](bool ok) {
         for (View* v : views) v->setPlayhead(restore);
-        for (View* v : shownHere) {
-            v->hide();
-            v->setAttribute(Qt::WA_DontShowOnScreen, false);
-        }
         return ok;
     };
     auto cancel = [&]() {

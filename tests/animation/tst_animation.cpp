@@ -265,10 +265,8 @@ private slots:
             b = sticks[sticks.size() / 2] + 0.01;
             QVERIFY(currentStick(*pid_->main, a)->x != currentStick(*pid_->main, b)->x);
         }
-        // Laid out as the animation export lays out the views it renders (shown off screen).
-        v->setAttribute(Qt::WA_DontShowOnScreen);
-        v->show();
-        QCoreApplication::sendPostedEvents();
+        // Never shown: a view renders the same frame for the same time without being laid out on
+        // screen first (tests/views/tst_playback_layer: no drift between renders).
         v->setPlayhead(a);
         const QImage imageA = v->renderImage(size);
         const QImage again = v->renderImage(size);

@@ -4,7 +4,7 @@
 //    yet what the widget shows changes, and the marker sits where the main trajectory is at that
 //    time (the pixel under its centre has its mode's colour);
 //  - a view that was never shown renders the same image every time (no layout drift between
-//    renders), and the same image as once shown.
+//    renders), and the same image as once shown at that size.
 #include "tests/views/viewscenes.h"
 
 #include "ui/style.h"
@@ -198,6 +198,39 @@ private slots:
         v.setCamera(turned);
         QCoreApplication::processEvents();
         QCOMPARE(v.pictureRenders(), renders + 1);  // a new camera: a new picture
+    }
+
+    // A view never shown renders the same picture every time (its axes do not drift between
+    // renders), at a playhead too (as the animation export renders its frames), and the same as
+    // it renders once shown at that size.
+    void neverShownRendersTheSame_data() {
+        QTest::addColumn<QString>("name");
+        for (const QString& name : viewNames()) QTest::newRow(qPrintable(name)) << name;
+    }
+
+    void neverShownRendersTheSame() {
+        QFETCH(QString, name);
+        std::unique_ptr<View> v(createView(name));
+        v->setScene(pid_);
+        const QSize size = Thresholds::renderSize;
+        const QImage first = v->renderImage(size);
+        for (int k = 0; k < 3; ++k)
+            QVERIFY2(v->renderImage(size) == first,
+                     qPrintable(QStringLiteral("render %1 of a view never shown differs from the first").arg(k + 2)));
+        const double t = pid_->main->t[pid_->main->size() / 2];
+        v->setPlayhead(t);
+        const QImage atT = v->renderImage(size);
+        v->setPlayhead(std::nan(""));
+        QVERIFY2(v->renderImage(size) == first, "a playhead moved and taken away leaves the picture as it was");
+        v->setPlayhead(t);
+        QVERIFY2(v->renderImage(size) == atT, "the same playhead renders the same frame");
+
+        // Shown at the size it was rendered at, its layout is the one the hidden view took.
+        v->resize(size);
+        v->show();
+        QVERIFY(QTest::qWaitForWindowExposed(v.get()));
+        v->setPlayhead(std::nan(""));
+        QVERIFY2(v->renderImage(size) == first, "shown and laid out, the view renders what it rendered unshown");
     }
 
 private:

@@ -368,7 +368,7 @@ void PlotView::setFooter(Footer which) const {
     if (plot_->footer() != footer) plot_->setFooter(footer);
 }
 
-void PlotView::updateFooterForSize() {
+void PlotView::updateFooterForSize() const {
     const Footer which = footerFor(QSizeF(plot_->size()));
     if (which != footer_) setFooter(which);
 }
@@ -378,6 +378,13 @@ void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
     const double scale = painter->device() && plot_->logicalDpiY() > 0
                              ? double(painter->device()->logicalDpiY()) / plot_->logicalDpiY()
                              : 1.0;
+    // The renderer's layout takes the axes' border distances from the plot's own scale widgets,
+    // laid out for the widget's size. A view never shown was never laid out (its plot sits at a
+    // default 200 x 200 with a footer taller than that: negative scale lengths), and every footer
+    // or title switch of a render laid it out anew in that state, so that each render started from
+    // the last one's leftovers (axes drifting from frame to frame). A hidden view is laid out
+    // once, as if it had the target's size; a shown one keeps the layout of its size.
+    if (!isVisible()) layOutHiddenFor(target.size() / scale);
     const Footer footer = footerFor(target.size() / scale);
     const Footer widgetFooter = footer_;
     if (footer != widgetFooter) setFooter(footer);
@@ -394,6 +401,15 @@ void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
     renderer.render(plot_, painter, target);
     if (footer != widgetFooter) setFooter(widgetFooter);
     if (widgetFit.valid) applyFit(widgetFit);
+}
+
+void PlotView::layOutHiddenFor(QSizeF size) const {
+    const QSize px = size.toSize();
+    if (px.isEmpty() || (plot_->size() == px && fit_.valid)) return;
+    plot_->resize(px);  // hidden: no resize event until shown, so what one would do, done here
+    updateFooterForSize();
+    fitTo(QSizeF(px));
+    plot_->updateLayout();
 }
 
 void PlotView::resetZoom() {
@@ -528,7 +544,7 @@ void PlotView::applyFit(const Fit& f) const {
     fit_ = f;
 }
 
-void PlotView::fitTo(QSizeF size) {
+void PlotView::fitTo(QSizeF size) const {
     const Fit f = fitFor(size);
     if (fit_.valid && f.title == fit_.title && f.titlePointSize == fit_.titlePointSize &&
         f.legend == fit_.legend && f.xTicks == fit_.xTicks && f.yTicks == fit_.yTicks &&

@@ -169,11 +169,13 @@ private:
     };
     Fit fitFor(QSizeF size) const;
     void applyFit(const Fit& fit) const;
-    void fitTo(QSizeF size);
+    void fitTo(QSizeF size) const;
     void autoscale();
     void updateToolTip();
     void setFooter(Footer footer) const;
-    void updateFooterForSize();
+    void updateFooterForSize() const;
+    // Lays a view that is not shown out as if it had `size` (its plot), once per size.
+    void layOutHiddenFor(QSizeF size) const;
 
     ScenePtr scene_;
     QVBoxLayout* layout_ = nullptr;
