@@ -8,6 +8,7 @@
 
 #include <QElapsedTimer>
 #include <QMutexLocker>
+#include <QTimer>
 
 #include <exception>
 
@@ -365,7 +366,21 @@ ComputeWorker::~ComputeWorker() {
 void ComputeWorker::submit(const ComputeRequest& request) {
     QMutexLocker lock(&mutex_);
     pending_ = request;
-    if (inFlightCancel_) inFlightCancel_->store(true);
+    if (inFlightCancel_) {
+        const qint64 ran = inFlightClock_.elapsed();
+        if (ran >= keepInFlightMs) {
+            inFlightCancel_->store(true);
+        } else {
+            // Still young: it may finish; if it runs on past keepInFlightMs while a newer request
+            // waits, it is cancelled then.
+            std::weak_ptr<std::atomic<bool>> flight = inFlightCancel_;
+            QTimer::singleShot(int(keepInFlightMs - ran), this, [this, flight] {
+                QMutexLocker lock(&mutex_);
+                const auto flag = flight.lock();
+                if (flag && flag == inFlightCancel_ && pending_) flag->store(true);
+            });
+        }
+    }
     wake_.wakeOne();
 }
 
@@ -390,6 +405,7 @@ void ComputeWorker::run() {
             pending_.reset();
             cancelFlag = std::make_shared<std::atomic<bool>>(false);
             inFlightCancel_ = cancelFlag;
+            inFlightClock_.start();
         }
         ++started_;
         const CancelToken cancel(cancelFlag.get());

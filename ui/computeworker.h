@@ -2,8 +2,10 @@
 //
 // The pattern of Qt's Mandelbrot example (examples/corelib/threads/mandelbrot/renderthread.cpp):
 // one long-lived thread, the newest request copied under a mutex, a std::atomic<bool> cancel flag
-// that core checks inside its loops (CancelToken). A new request cancels the one in flight, and
-// requests that arrive while one runs replace each other, so only the newest is ever started.
+// that core checks inside its loops (CancelToken). Requests that arrive while one runs replace
+// each other, so after the one in flight only the newest pending is ever started. The one in
+// flight is let finish when it is quick (a slider drag then shows a scene every compute, not
+// only when the pointer stops): a newer request cancels it once it has run keepInFlightMs.
 //
 // A request is delivered in up to two steps, both carrying the request's generation:
 //   1. sceneReady(scene, complete = false): main and launched trajectories and the linear analysis,
@@ -19,6 +21,7 @@
 
 #include "ui/scene.h"
 
+#include <QElapsedTimer>
 #include <QMutex>
 #include <QObject>
 #include <QThread>
@@ -87,11 +90,15 @@ public:
     // A computation at least this long is slow: the window then also shows the partial scene in
     // the views of the map (the previous map, marked as such) and the analysis panel.
     static constexpr double slowMapMs = 40.0;
+    // A request in flight is cancelled for a newer one once it has run this long (two frames);
+    // before that it runs to the end and is delivered.
+    static constexpr int keepInFlightMs = 32;
 
     explicit ComputeWorker(QObject* parent = nullptr);
     ~ComputeWorker() override;
 
-    // Queue a request; cancels the one in flight and replaces any not yet started.
+    // Queue a request: replaces any not yet started; the one in flight is cancelled now if it has
+    // run keepInFlightMs, else when it reaches that age still running.
     void submit(const ComputeRequest& request);
     // Cancel everything (in flight and pending); nothing more is delivered until the next submit.
     void cancelAll();
@@ -114,6 +121,7 @@ private:
     QWaitCondition wake_;
     std::optional<ComputeRequest> pending_;  // guarded by mutex_
     std::shared_ptr<std::atomic<bool>> inFlightCancel_;  // guarded by mutex_
+    QElapsedTimer inFlightClock_;                        // guarded by mutex_: since it started
     bool quit_ = false;                                  // guarded by mutex_
     std::unique_ptr<QThread> thread_;
 

@@ -383,15 +383,23 @@ void ExplorerModel::deliver(const ScenePtr& scene) {
 }
 
 void ExplorerModel::onSceneReady(const ScenePtr& scene, bool complete, double ms) {
-    // The newest request wins: anything older is stale, however complete.
-    if (!scene || scene->generation != requested_) return;
+    // Scenes go out in the order of their requests: one older than the scene shown (or its
+    // partial delivery once the complete one is shown) is stale. A scene of a request that newer
+    // ones have overtaken is still shown (during a drag the views follow every compute), and the
+    // model stays busy until the newest request is complete.
+    if (!scene || scene->generation > requested_) return;
+    if (scene_) {
+        const unsigned long shown = scene_->generation;
+        if (scene->generation < shown) return;
+        if (scene->generation == shown && (sceneComplete_ || !complete)) return;
+    }
     if (complete) {
         lastComputeMs_ = ms;
         completedGeneration_ = scene->generation;
     }
     sceneComplete_ = complete;
     deliver(scene);
-    if (complete) setBusy(false);
+    if (complete && scene->generation == requested_) setBusy(false);
 }
 
 void ExplorerModel::onFailed(unsigned long generation, const QString& message) {

@@ -1,22 +1,30 @@
 // Benchmarks of the explorer's responsiveness (not part of ctest; run bin/bench_redraw under
-// QT_QPA_PLATFORM=offscreen or a real display):
+// xvfb-run -s "-screen 0 1920x1080x24", or offscreen):
 //
-//  - changeToRedraw: from a parameter change (K_i) to every visible view of the default window
-//    redrawn, for the Table 2 PID scene with its 20 s orbit (the iteration map included, since the
-//    map view is visible by default). Each iteration alternates K_i so that nothing is reused.
+//  - changeToRedraw: from a parameter change (K_i) until every visible view of the default window
+//    has painted the new scene on its canvas and the window is flushed, for the Table 2 PID scene
+//    with its 20 s orbit (the iteration map included: the map view is visible by default). Each
+//    run alternates K_i so that nothing is reused. Breakdown: compute, hand-over, each canvas.
+//  - dragFramesPerSecond: a slider dragged at 60 Hz for two seconds; scenes painted by every
+//    visible view per second.
 //  - sceneDeliveryBreakdown: the GUI thread's share per visible view (setScene, repaint) and the
 //    analysis panel, beside the compute.
+//  - playbackTick: one playback tick with all nine views visible.
 //  - eventLoopLatencyDuringMap: a 5 ms QTimer on the GUI thread while the worker computes a
 //    200-point iteration map; reports the largest lateness of a tick while the map is computed,
 //    and separately once the scene has arrived (the GUI thread then redraws the views).
 //
-// Besides QBENCHMARK's mean, each prints the median over its runs ("median ..." lines).
+// Each prints the median over its runs ("median ..." lines).
 #include "ui/analysispanel.h"
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/mainwindow.h"
 #include "ui/view.h"
+#include "ui/views/plotview.h"
 
+#include <qwt_plot.h>
+
+#include <QCursor>
 #include <QDockWidget>
 #include <QGridLayout>
 #include <QElapsedTimer>
@@ -25,6 +33,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -50,6 +59,47 @@ bool waitIdle(ExplorerModel& m, int timeoutMs = 60000) {
     return !m.busy() && m.scene() && m.scene()->generation == m.requestedGeneration();
 }
 
+// Which scene generation each watched plot last painted on its canvas.
+class PaintWatch : public QObject {
+public:
+    explicit PaintWatch(std::vector<PlotView*> views) : views_(std::move(views)) {
+        for (PlotView* v : views_) canvases_.push_back(v->plot()->canvas());
+        reset();
+    }
+    void reset() {
+        painted_.assign(views_.size(), 0);
+        frames_ = 0;
+        lastFrame_ = 0;
+    }
+    bool allPainted(unsigned long generation) const {
+        return std::all_of(painted_.begin(), painted_.end(), [generation](unsigned long g) { return g >= generation; });
+    }
+    // Generations that every view painted, counted as they complete.
+    int framesAllPainted() const { return frames_; }
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() != QEvent::Paint) return false;
+        for (std::size_t i = 0; i < canvases_.size(); ++i)
+            if (watched == canvases_[i] && views_[i]->scene()) {
+                painted_[i] = views_[i]->scene()->generation;
+                const unsigned long all = *std::min_element(painted_.begin(), painted_.end());
+                if (all > lastFrame_) {
+                    lastFrame_ = all;
+                    ++frames_;
+                }
+            }
+        return false;
+    }
+
+private:
+    std::vector<PlotView*> views_;
+    std::vector<QObject*> canvases_;
+    std::vector<unsigned long> painted_;
+    int frames_ = 0;
+    unsigned long lastFrame_ = 0;
+};
+
 }  // namespace
 
 class BenchRedraw : public QObject {
@@ -59,60 +109,115 @@ private slots:
     void changeToRedraw() {
         ExplorerModel model;
         QElapsedTimer clock;
-        double deliveredAt = 0.0, shownAt = 0.0;
+        double deliveredAt = 0.0;
         // Connected before the window's own connection: runs first, when the scene arrives.
         connect(&model, &ExplorerModel::sceneChanged, this,
                 [&] { deliveredAt = double(clock.nsecsElapsed()) / 1e6; });
-        double submittedAt = 0.0;
-        connect(&model, &ExplorerModel::busyChanged, this, [&](bool busy) {
-            if (busy) submittedAt = double(clock.nsecsElapsed()) / 1e6;
-        });
         std::atomic<qint64> emittedAt{0};
         connect(&model.worker(), &ComputeWorker::sceneReady, this,
                 [&] { emittedAt = clock.nsecsElapsed(); }, Qt::DirectConnection);
         MainWindow window(&model);
+        double handedAt = 0.0;
         connect(&window, &MainWindow::sceneShown, this,
-                [&] { shownAt = double(clock.nsecsElapsed()) / 1e6; });
+                [&] { handedAt = double(clock.nsecsElapsed()) / 1e6; });
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
+        // A slider is dragged with the pointer on the parameter panel, not over a plot (whose
+        // coordinate tracker would repaint with every canvas).
+        QCursor::setPos(window.mapToGlobal(QPoint(20, window.height() - 20)));
         QVERIFY(waitIdle(model));
         QTest::qWait(200);
 
-        std::vector<double> total, compute, redraw, arrive, handle, emitted, setValueMs, submitted;
+        std::vector<PlotView*> visible;
+        for (View* v : window.views())
+            if (window.isViewShown(v->viewName())) {
+                auto* p = qobject_cast<PlotView*>(v);
+                QVERIFY2(p, "the default layout shows plots only");
+                visible.push_back(p);
+            }
+        PaintWatch watch(visible);
+        qApp->installEventFilter(&watch);
+
+        std::vector<double> total, compute, handOver, handling;
+        std::vector<std::vector<double>> paint(visible.size());
         int flip = 0;
-        auto once = [&] {
+        for (int run = 0; run < 21; ++run) {
             // Nothing of the previous change left to paint: each run measures its own change.
-            QTest::qWait(30);
+            QTest::qWait(40);
+            watch.reset();
             clock.start();
             model.setValue(QStringLiteral("Ki"), (flip++ % 2) ? 100.0 : 99.0);
-            setValueMs.push_back(double(clock.nsecsElapsed()) / 1e6);
+            const unsigned long generation = model.requestedGeneration();
+            // Until every visible view has painted its canvas with this generation's scene; the
+            // loop returns once that paint and the window's flush to the screen are done.
+            QElapsedTimer guard;
+            guard.start();
+            while (!watch.allPainted(generation) && guard.elapsed() < 10000)
+                QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+            QVERIFY2(watch.allPainted(generation), "every visible view painted the new scene");
+            total.push_back(double(clock.nsecsElapsed()) / 1e6);
+            compute.push_back(model.lastComputeMilliseconds());
+            handOver.push_back(deliveredAt - double(emittedAt.load()) / 1e6);
+            handling.push_back(handedAt - deliveredAt);
+            for (std::size_t i = 0; i < visible.size(); ++i)
+                paint[i].push_back(visible[i]->lastCanvasPaintMilliseconds());
+        }
+        qApp->removeEventFilter(&watch);
+        QString paints;
+        for (std::size_t i = 0; i < visible.size(); ++i)
+            paints += QStringLiteral("%1 %2; ").arg(visible[i]->viewName()).arg(median(paint[i]), 0, 'f', 1);
+        std::vector<double> sorted = total;
+        std::sort(sorted.begin(), sorted.end());
+        qInfo("median change->redraw %.1f ms (runs %.1f-%.1f ms; until every visible view has painted the new "
+              "scene and the window is flushed) over %zu runs, %zu views visible; breakdown (medians): the worker's "
+              "compute %.1f ms, hand-over of the last scene to the GUI thread %.1f ms, handing it to the views "
+              "and the panel %.1f ms, canvas paint per view: %s",
+              median(total), sorted.front(), sorted.back(), total.size(), visible.size(), median(compute),
+              median(handOver), median(handling), qPrintable(paints));
+    }
+
+    // A slider dragged for two seconds: a new K_i every 16 ms (a 60 Hz pointer), the event loop
+    // running between the steps as in the window. Counts the frames of the drag: how many scenes
+    // every visible view painted (each a newer generation), per second; and the lag of the last one.
+    void dragFramesPerSecond() {
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCursor::setPos(window.mapToGlobal(QPoint(20, window.height() - 20)));
+        QVERIFY(waitIdle(model));
+        QTest::qWait(200);
+        std::vector<PlotView*> visible;
+        for (View* v : window.views())
+            if (window.isViewShown(v->viewName()))
+                if (auto* p = qobject_cast<PlotView*>(v)) visible.push_back(p);
+        PaintWatch watch(visible);
+        qApp->installEventFilter(&watch);
+        std::vector<double> fps;
+        for (int run = 0; run < 3; ++run) {
+            watch.reset();
+            const unsigned long startedBefore = model.worker().startedCount();
+            QElapsedTimer clock;
+            clock.start();
+            int steps = 0;
+            double nextStep = 0.0;
+            while (clock.elapsed() < 2000) {
+                if (clock.elapsed() >= nextStep) {
+                    model.setValue(QStringLiteral("Ki"), 80.0 + 0.25 * (steps % 80));
+                    ++steps;
+                    nextStep += 16.0;
+                }
+                QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+            }
+            const double seconds = double(clock.nsecsElapsed()) / 1e9;
+            const int frames = watch.framesAllPainted();
             QVERIFY(waitIdle(model));
-            QCoreApplication::processEvents();  // the paint events the new scene posted
-            const double computed = double(clock.nsecsElapsed()) / 1e6;
-            // The views got the scene in sceneChanged (setScene + replot); paint what is visible.
-            for (View* v : window.views())
-                if (window.isViewShown(v->viewName())) v->repaint();
-            const double done = double(clock.nsecsElapsed()) / 1e6;
-            total.push_back(done);
-            compute.push_back(computed);
-            redraw.push_back(done - computed);
-            arrive.push_back(deliveredAt);
-            emitted.push_back(double(emittedAt.load()) / 1e6);
-            submitted.push_back(submittedAt);
-            handle.push_back(shownAt - deliveredAt);
-        };
-        QBENCHMARK { once(); }
-        for (int i = 0; i < 15; ++i) once();
-        const QList<View*> views = window.views();
-        const auto visible = std::count_if(views.begin(), views.end(), [&window](View* v) {
-            return window.isViewShown(v->viewName());
-        });
-        qInfo("median change->redraw %.1f ms (until the model is idle and the posted paint events are done: %.1f ms; "
-              "forced repaint of the visible views after that: %.1f ms; the worker's own compute: %.1f ms; "
-              "setValue returns after %.1f ms, the request goes to the worker after %.1f ms, the worker emits the scene after %.1f ms, it arrives after %.1f ms, handing it to the views and the panel takes %.1f ms) "
-              "over %zu runs; visible views: %lld",
-              median(total), median(compute), median(redraw), model.lastComputeMilliseconds(),
-              median(setValueMs), median(submitted), median(emitted), median(arrive), median(handle), total.size(), qlonglong(visible));
+            fps.push_back(frames / seconds);
+            qInfo("drag run %d: %d steps, %d requests computed, %d frames painted by all %zu views in %.2f s",
+                  run, steps, int(model.worker().startedCount() - startedBefore), frames, visible.size(), seconds);
+        }
+        qApp->removeEventFilter(&watch);
+        qInfo("median frames per second while a slider is dragged (60 Hz steps): %.1f", median(fps));
     }
 
     // Where the GUI thread's time goes when a scene arrives: each view's setScene (building its

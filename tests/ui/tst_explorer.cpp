@@ -300,14 +300,19 @@ private slots:
         QVERIFY(requests >= 10);
         QVERIFY(waitIdle(m, 120000));
 
-        // Nothing stale reaches the views: every scene delivered was the newest request then,
-        // and the last one is the last request.
+        // Nothing stale reaches the views: every scene delivered is newer than the one before it
+        // (a partial delivery may precede its complete scene), none newer than the newest request
+        // then, and the last one is the last request.
         QVERIFY(!delivered.empty());
-        for (const auto& [s, newest] : delivered) QCOMPARE(s->generation, newest);
+        for (std::size_t i = 0; i < delivered.size(); ++i) {
+            QVERIFY(delivered[i].first->generation <= delivered[i].second);
+            if (i > 0) QVERIFY(delivered[i].first->generation >= delivered[i - 1].first->generation);
+        }
         QCOMPARE(delivered.back().first->generation, m.requestedGeneration());
         QCOMPARE(delivered.back().first->parameters.Ki, 79.0);
         QCOMPARE(m.scene()->parameters.Ki, 79.0);
-        // Work in flight was cancelled, and fewer scenes were computed than requested.
+        // Work in flight was cancelled (it ran longer than ComputeWorker::keepInFlightMs), and
+        // fewer scenes were computed than requested.
         QVERIFY(m.worker().cancelledCount() > cancelledBefore);
         QVERIFY(m.worker().startedCount() - startedBefore <= 20);
         // Normally only the newest runs to the end (2 million steps rarely finish between two

@@ -25,6 +25,7 @@
 #include <qwt_text.h>
 #include <qwt_text_label.h>
 
+#include <QElapsedTimer>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QMouseEvent>
@@ -142,6 +143,7 @@ public:
     // While set, drawItems draws the picture only (the canvas's paint of its backing store).
     void setPlayheadApart(bool apart) { playheadApart_ = apart; }
     int canvasRenders() const { return canvasRenders_; }
+    double lastPaintMs = 0.0;  // the canvas's last paint event (benchmarks)
 
     void drawItems(QPainter* painter, const QRectF& canvasRect,
                    const QwtScaleMap maps[QwtAxis::AxisPositions]) const override {
@@ -182,6 +184,8 @@ public:
 
 protected:
     void paintEvent(QPaintEvent* event) override {
+        QElapsedTimer clock;
+        clock.start();
         auto* layered = static_cast<LayeredPlot*>(plot());
         layered->setPlayheadApart(true);
         QwtPlotCanvas::paintEvent(event);  // the picture: blitted, or rendered after a replot
@@ -189,6 +193,7 @@ protected:
         QPainter painter(this);
         painter.setClipRegion(event->region() & contentsRect());
         layered->drawPlayhead(&painter, QRectF(contentsRect()));
+        layered->lastPaintMs = double(clock.nsecsElapsed()) / 1e6;
     }
 };
 
@@ -341,6 +346,10 @@ void PlotView::addToPlayheadLayer(QwtPlotItem* item) {
 }
 
 int PlotView::canvasRenders() const { return static_cast<const LayeredPlot*>(plot_)->canvasRenders(); }
+
+double PlotView::lastCanvasPaintMilliseconds() const {
+    return static_cast<const LayeredPlot*>(plot_)->lastPaintMs;
+}
 
 QString PlotView::footerText() const {
     if (detailsText_.isEmpty()) return parametersText_;

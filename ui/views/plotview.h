@@ -136,6 +136,8 @@ public:
     // How many times the canvas's picture (every item but the playhead layer) has been rendered
     // for the widget: once per replot or resize that is painted, never for a playhead move.
     int canvasRenders() const;
+    // How long the canvas's last paint event took (benchmarks).
+    double lastCanvasPaintMilliseconds() const;
 
 protected:
     // A boxed rich-text label inside the canvas, placed at `alignment` (its text is always
