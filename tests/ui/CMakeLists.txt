@@ -37,6 +37,18 @@ set_tests_properties(tst_table_undo_settings PROPERTIES
   LABELS "ui"
   TIMEOUT 600)
 
+# A slider drag: intermediate scenes reach the views, the newest ends it, stale requests dropped.
+add_executable(tst_drag tst_drag.cpp)
+target_link_libraries(tst_drag PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_drag PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_drag COMMAND tst_drag)
+set_tests_properties(tst_drag PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 300)
+
 # Lessons and their reveal, damaged sessions refused with the current one kept.
 add_executable(tst_classroom tst_classroom.cpp)
 target_link_libraries(tst_classroom PRIVATE stickslip_ui Qt6::Test)
