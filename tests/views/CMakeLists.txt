@@ -35,3 +35,8 @@ if(TARGET stickslip_warnings)
 endif()
 add_test(NAME tst_playback_layer COMMAND tst_playback_layer)
 set_tests_properties(tst_playback_layer PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 300)
+
+# Not a test: the time series' stick intervals as one VerticalBandsItem against QwtPlotZoneItems
+# (bench_bands [runs]).
+add_executable(bench_bands bench_bands.cpp viewscenes.h)
+target_link_libraries(bench_bands PRIVATE stickslip_ui stickslip_warnings)

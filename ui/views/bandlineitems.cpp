@@ -9,6 +9,7 @@
 #include <qwt_plot.h>
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
+#include <qwt_interval.h>
 
 #include <QPaintEngine>
 #include <QLayout>
@@ -157,6 +158,47 @@ QwtGraphic VerticalBandsItem::legendIcon(int, const QSizeF& size) const {
     p.fillRect(QRectF(0, 0, size.width(), size.height()), brush_);
     if (pen_.style() != Qt::NoPen) {
         p.setPen(pen_);
+        p.drawRect(QRectF(0, 0, size.width(), size.height()));
+    }
+    return icon;
+}
+
+// ---- BandZoneItem ----------------------------------------------------------------------------
+
+BandZoneItem::BandZoneItem(const QString& title) {
+    setTitle(QwtText(title));
+    setLegendIconSize(legendIconSize());
+    setItemAttribute(QwtPlotItem::Legend, !title.isEmpty());
+    setOrientation(Qt::Vertical);
+    setZ(4);
+}
+
+void BandZoneItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                        const QRectF& canvasRect) const {
+    const QwtInterval band = interval();
+    const QwtScaleMap& map = orientation() == Qt::Vertical ? xMap : yMap;
+    const double a = map.transform(band.minValue()), b = map.transform(band.maxValue());
+    if (!band.isValid() || std::abs(b - a) >= minPixelWidth_) {
+        QwtPlotZoneItem::draw(painter, xMap, yMap, canvasRect);
+        return;
+    }
+    // Narrower than minPixelWidth: the same zone, widened about its centre.
+    const double c = 0.5 * (a + b), half = 0.5 * minPixelWidth_;
+    QwtPlotZoneItem wide;
+    wide.setOrientation(orientation());
+    wide.setBrush(brush());
+    wide.setPen(pen());
+    wide.setInterval(map.invTransform(c - half), map.invTransform(c + half));
+    wide.draw(painter, xMap, yMap, canvasRect);
+}
+
+QwtGraphic BandZoneItem::legendIcon(int, const QSizeF& size) const {
+    QwtGraphic icon;
+    icon.setDefaultSize(size);
+    QPainter p(&icon);
+    p.fillRect(QRectF(0, 0, size.width(), size.height()), brush());
+    if (pen().style() != Qt::NoPen) {
+        p.setPen(pen());
         p.drawRect(QRectF(0, 0, size.width(), size.height()));
     }
     return icon;

@@ -10,6 +10,7 @@
 #include <qwt_plot_item.h>
 #include <qwt_plot_legenditem.h>
 #include <qwt_plot_seriesitem.h>
+#include <qwt_plot_zoneitem.h>
 #include <qwt_series_data.h>
 #include <qwt_series_store.h>
 #include <qwt_symbol.h>
@@ -64,6 +65,22 @@ private:
     std::vector<std::pair<double, double>> intervals_;
     QBrush brush_;
     QPen pen_ = QPen(Qt::NoPen);
+    double minPixelWidth_ = 0.0;
+};
+
+// A band between two values of one axis (vertical: an interval of the horizontal axis, e.g. the
+// Karnopp band |v| <= alpha; horizontal: of the vertical axis): Qwt's own zone item, drawn at
+// least minPixelWidth wide so that a tiny interval stays visible, with a legend swatch of its
+// fill and border.
+class BandZoneItem : public QwtPlotZoneItem {
+public:
+    explicit BandZoneItem(const QString& title = {});
+    void setMinPixelWidth(double px) { minPixelWidth_ = px; }
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override;
+    QwtGraphic legendIcon(int index, const QSizeF& size) const override;
+
+private:
     double minPixelWidth_ = 0.0;
 };
 

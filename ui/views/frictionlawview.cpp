@@ -61,12 +61,12 @@ FrictionLawView::FrictionLawView(QWidget* parent) : PlotView(parent) {
 
     addModeLegend(plot());
 
-    alpha_ = new VerticalBandsItem();
+    // The Karnopp band |v| <= alpha: Qwt's zone item, a few pixels wide however small alpha is.
+    alpha_ = new BandZoneItem(QStringLiteral("|v| ≤ α"));
     QColor fill(0x80, 0x80, 0x80, 70);
     alpha_->setBrush(fill);
-    alpha_->setBorderPen(QPen(QColor(0x80, 0x80, 0x80), 1.0));
+    alpha_->setPen(QPen(QColor(0x80, 0x80, 0x80), 1.0));
     alpha_->setMinPixelWidth(8.0);
-    alpha_->setItemAttribute(QwtPlotItem::Legend, true);
     alpha_->attach(plot());
 
     // The static levels ±F_s: Qwt's own horizontal line markers.
@@ -163,7 +163,7 @@ void FrictionLawView::updateItems(const Scene& scene) {
     staticDown_->setYValue(-p.Fs);
 
     const bool band = p.formulation == Formulation::KarnoppBand;
-    alpha_->setIntervals({{-p.alpha, p.alpha}});
+    alpha_->setInterval(-p.alpha, p.alpha);
     alpha_->setTitle(QwtText(QStringLiteral("|v| ≤ α = %1 m/s (drawn wider)").arg(num(p.alpha)),
                              QwtText::PlainText));
     setItemShown(alpha_, band);

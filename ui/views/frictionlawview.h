@@ -15,7 +15,7 @@ class QwtPlotMarker;
 namespace stickslip::ui {
 
 class InfiniteLineItem;
-class VerticalBandsItem;
+class BandZoneItem;
 
 class FrictionLawView : public PlotView {
     Q_OBJECT
@@ -41,7 +41,7 @@ private:
     QwtPlotCurve* stick_ = nullptr;
     QwtPlotMarker* staticUp_ = nullptr;
     QwtPlotMarker* staticDown_ = nullptr;
-    VerticalBandsItem* alpha_ = nullptr;
+    BandZoneItem* alpha_ = nullptr;
     QwtPlotMarker* stickLabel_ = nullptr;
     QwtPlotMarker* vStarPos_ = nullptr;
     QwtPlotMarker* vStarNeg_ = nullptr;
