@@ -7,6 +7,7 @@
 
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QEvent>
 #include <QScrollBar>
 #include <QTextBrowser>
@@ -133,9 +134,31 @@ void AnalysisPanel::changeEvent(QEvent* event) {
     }
 }
 
+namespace {
+const QEvent::Type rebuildEvent = QEvent::Type(QEvent::registerEventType());
+}
+
 void AnalysisPanel::setScene(const ScenePtr& scene) {
     scene_ = scene;
-    rebuild();
+    if (rebuildPending_) return;
+    rebuildPending_ = true;
+    // Below the priority of the paint requests (Qt::LowEventPriority): the views that got the
+    // same scene paint first, this document is laid out right after.
+    QCoreApplication::postEvent(this, new QEvent(rebuildEvent), Qt::LowEventPriority - 1);
+}
+
+bool AnalysisPanel::event(QEvent* event) {
+    if (event->type() == rebuildEvent) {
+        flushPending();
+        return true;
+    }
+    return QWidget::event(event);
+}
+
+void AnalysisPanel::flushPending() const {
+    if (!rebuildPending_) return;
+    rebuildPending_ = false;
+    const_cast<AnalysisPanel*>(this)->rebuild();
 }
 
 void AnalysisPanel::setScene(const ScenePtr& scene, double computeMilliseconds) {
@@ -146,12 +169,13 @@ void AnalysisPanel::setScene(const ScenePtr& scene, double computeMilliseconds) 
 void AnalysisPanel::setComputeTime(double ms) {
     if (ms == computeMs_) return;
     computeMs_ = ms;
-    if (!scene_) return;
+    if (!scene_ || rebuildPending_) return;  // a pending rebuild shows it
     rebuildRun();  // only the section that shows it
     publish();
 }
 
 QString AnalysisPanel::text() const {
+    flushPending();
     QStringList parts;
     for (const QString* html : {&linear_, &geometry_, &run_, &map_}) {
         QTextDocument doc;
@@ -161,7 +185,10 @@ QString AnalysisPanel::text() const {
     return parts.join(QLatin1Char('\n'));
 }
 
-QString AnalysisPanel::html() const { return published_; }
+QString AnalysisPanel::html() const {
+    flushPending();
+    return published_;
+}
 
 void AnalysisPanel::publish() {
     auto section = [](const QString& title, const QString& body) {

@@ -17,6 +17,8 @@ class AnalysisPanel : public QWidget {
 public:
     explicit AnalysisPanel(QWidget* parent = nullptr);
 
+    // The document is laid out for the new scene after the paints already waiting (the plots' of
+    // the same scene come first; text() and html() lay it out at once when asked before).
     void setScene(const ScenePtr& scene);
     // The scene and the compute time it took, laid out once (setScene then setComputeTime would
     // lay the document out twice).
@@ -29,6 +31,7 @@ public:
 
 protected:
     void changeEvent(QEvent* event) override;
+    bool event(QEvent* event) override;
 
 private:
     void applyPalette();
@@ -37,7 +40,10 @@ private:
     void rebuildMap();
     void publish();     // the sections into the one document, when it changed
 
+    void flushPending() const;  // the posted rebuild, now
+
     ScenePtr scene_;
+    mutable bool rebuildPending_ = false;
     double computeMs_ = -1.0;
     QString linear_, geometry_, run_, map_;  // the sections' HTML
     QString published_;

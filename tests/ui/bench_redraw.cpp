@@ -265,6 +265,7 @@ private slots:
             }
             clock.restart();
             window.analysisPanel()->setScene(scene);
+            (void)window.analysisPanel()->html();  // lays the document out now
             window.analysisPanel()->repaint();
             analysis.push_back(double(clock.nsecsElapsed()) / 1e6);
         }

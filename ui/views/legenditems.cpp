@@ -128,11 +128,13 @@ void AdaptiveTextBox::setVariants(const QList<QwtText>& variants, Qt::Alignment 
 }
 
 const QSizeF& AdaptiveTextBox::textSizeOf(int variant) const {
-    if (textSizes_.size() != std::size_t(variants_.size())) {
-        textSizes_.clear();
-        for (const QwtText& t : variants_) textSizes_.push_back(t.textSize());
-    }
-    return textSizes_[std::size_t(variant)];
+    // Measured when first asked for: a paint tries the variants longest first and stops at the
+    // first that fits.
+    if (textSizes_.size() != std::size_t(variants_.size()))
+        textSizes_.assign(std::size_t(variants_.size()), QSizeF(-1, -1));
+    QSizeF& size = textSizes_[std::size_t(variant)];
+    if (!size.isValid()) size = variants_[variant].textSize();
+    return size;
 }
 
 QRectF AdaptiveTextBox::boxFor(int variant, Qt::Alignment alignment, const QRectF& canvasRect) const {

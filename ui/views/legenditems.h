@@ -94,8 +94,8 @@ public:
 
 private:
     QRectF boxFor(int variant, Qt::Alignment alignment, const QRectF& canvasRect) const;
-    // The variants' text sizes, measured once per setVariants (a rich-text layout each: measured
-    // at every paint they cost more than the rest of the canvas).
+    // The variants' text sizes, each measured once per setVariants when first needed (a rich-text
+    // layout each: measured at every paint they cost more than the rest of the canvas).
     const QSizeF& textSizeOf(int variant) const;
 
     QList<QwtText> variants_;
