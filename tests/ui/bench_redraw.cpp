@@ -9,7 +9,7 @@
 //    visible view per second.
 //  - sceneDeliveryBreakdown: the GUI thread's share per visible view (setScene, repaint) and the
 //    analysis panel, beside the compute.
-//  - playbackTick: one playback tick with all nine views visible.
+//  - playbackTick: one playback tick with all views visible.
 //  - eventLoopLatencyDuringMap: a 5 ms QTimer on the GUI thread while the worker computes a
 //    200-point iteration map; reports the largest lateness of a tick while the map is computed,
 //    and separately once the scene has arrived (the GUI thread then redraws the views).
@@ -309,10 +309,10 @@ private slots:
         qInfo("median change->redraw without the map view %.1f ms over %zu runs", median(total), total.size());
     }
 
-    // One playback tick with every view visible: the nine views in a 3 x 3 grid of a 1920 x 1080
-    // window, the Table 2 PID scene, the playhead moved by one frame (1/30 s of the orbit) on every
-    // view at once, then the event loop until the paints are done (on screen). Prints the median
-    // per tick and each view's share (its paint events).
+    // One playback tick with every view visible: all views in a grid of a 1920 x 1080 window (four
+    // columns), the Table 2 PID scene, the playhead moved by one frame (1/30 s of the orbit) on
+    // every view at once, then the event loop until the paints and the flush are done. Prints the
+    // median per tick and each view's tick alone.
     void playbackTick() {
         ExplorerModel model;
         model.setMapWanted(true);
@@ -325,7 +325,7 @@ private slots:
         std::vector<View*> views;
         for (const QString& name : viewNames()) {
             View* v = createView(name, &window);
-            grid->addWidget(v, int(views.size()) / 3, int(views.size()) % 3);
+            grid->addWidget(v, int(views.size()) / 4, int(views.size()) % 4);
             views.push_back(v);
         }
         window.resize(1920, 1080);
@@ -352,9 +352,9 @@ private slots:
             for (int k = 0; k < 40; ++k) own.push_back(tick({v}, 120 + k));
             each += QStringLiteral("%1 %2; ").arg(v->viewName()).arg(median(own), 0, 'f', 2);
         }
-        qInfo("median playback tick, all nine views visible at 1920x1080: %.2f ms over %zu ticks "
+        qInfo("median playback tick, all %zu views visible at 1920x1080: %.2f ms over %zu ticks "
               "(one view's tick alone: %s)",
-              median(ticks), ticks.size(), qPrintable(each));
+              views.size(), median(ticks), ticks.size(), qPrintable(each));
     }
 
     void eventLoopLatencyDuringMap_data() {

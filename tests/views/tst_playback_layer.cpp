@@ -9,6 +9,7 @@
 
 #include "ui/style.h"
 #include "ui/view.h"
+#include "ui/views/analysisplotview.h"
 #include "ui/views/phase3dview.h"
 #include "ui/views/phaseplaneview.h"
 #include "ui/views/plotview.h"
@@ -225,7 +226,9 @@ private slots:
         v->setPlayhead(t);
         QVERIFY2(v->renderImage(size) == atT, "the same playhead renders the same frame");
 
-        // Shown at the size it was rendered at, its layout is the one the hidden view took.
+        // Shown at the size it was rendered at, its layout is the one the hidden view took. (The
+        // sweep and atlas views start their analysis when shown: they then show its progress.)
+        if (qobject_cast<AnalysisPlotView*>(v.get())) return;
         v->resize(size);
         v->show();
         QVERIFY(QTest::qWaitForWindowExposed(v.get()));
