@@ -17,6 +17,7 @@
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
 #include <qwt_plot_renderer.h>
+#include <qwt_scale_map.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_draw.h>
@@ -24,13 +25,16 @@
 #include <qwt_text.h>
 #include <qwt_text_label.h>
 
+#include <QElapsedTimer>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QMouseEvent>
+#include <QPaintEvent>
 #include <QPainter>
 #include <QPen>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -120,6 +124,79 @@ public:
     }
 };
 
+// The plot of a PlotView, its canvas items in two layers: the picture (everything the scene and
+// the scales decide), which the canvas keeps in its backing store and renders again only after a
+// replot or a resize, and the playhead layer (the marker on the orbit, the time-series cursor, the
+// current stick on the map), drawn over that picture at every paint. A playback tick then costs
+// the blit of the picture and the few items of the layer, never a replot. Exports (QwtPlotRenderer
+// calls drawItems directly) draw both layers, the playhead's last, as the widget shows them.
+class LayeredPlot : public QwtPlot {
+public:
+    using QwtPlot::QwtPlot;
+
+    void addPlayheadItem(const QwtPlotItem* item) {
+        if (!isPlayheadItem(item)) playheadItems_.push_back(item);
+    }
+    bool isPlayheadItem(const QwtPlotItem* item) const {
+        return std::find(playheadItems_.begin(), playheadItems_.end(), item) != playheadItems_.end();
+    }
+    // While set, drawItems draws the picture only (the canvas's paint of its backing store).
+    void setPlayheadApart(bool apart) { playheadApart_ = apart; }
+    int canvasRenders() const { return canvasRenders_; }
+    double lastPaintMs = 0.0;  // the canvas's last paint event (benchmarks)
+
+    void drawItems(QPainter* painter, const QRectF& canvasRect,
+                   const QwtScaleMap maps[QwtAxis::AxisPositions]) const override {
+        if (playheadApart_) ++canvasRenders_;
+        drawLayer(painter, canvasRect, maps, false);
+        if (!playheadApart_) drawLayer(painter, canvasRect, maps, true);
+    }
+    // The playhead layer over the canvas widget's picture (its contents rectangle).
+    void drawPlayhead(QPainter* painter, const QRectF& canvasRect) const {
+        QwtScaleMap maps[QwtAxis::AxisPositions];
+        for (int axis = 0; axis < QwtAxis::AxisPositions; ++axis) maps[axis] = canvasMap(axis);
+        drawLayer(painter, canvasRect, maps, true);
+    }
+
+private:
+    void drawLayer(QPainter* painter, const QRectF& canvasRect,
+                   const QwtScaleMap maps[QwtAxis::AxisPositions], bool playhead) const {
+        for (QwtPlotItem* item : itemList()) {  // in z order
+            if (!item || !item->isVisible() || isPlayheadItem(item) != playhead) continue;
+            painter->save();
+            painter->setRenderHint(QPainter::Antialiasing,
+                                   item->testRenderHint(QwtPlotItem::RenderAntialiased));
+            item->draw(painter, maps[item->xAxis()], maps[item->yAxis()], canvasRect);
+            painter->restore();
+        }
+    }
+
+    std::vector<const QwtPlotItem*> playheadItems_;
+    bool playheadApart_ = false;
+    mutable int canvasRenders_ = 0;
+};
+
+// The canvas of a LayeredPlot: its backing store holds the picture, the playhead layer is painted
+// over it.
+class LayeredCanvas : public QwtPlotCanvas {
+public:
+    using QwtPlotCanvas::QwtPlotCanvas;
+
+protected:
+    void paintEvent(QPaintEvent* event) override {
+        QElapsedTimer clock;
+        clock.start();
+        auto* layered = static_cast<LayeredPlot*>(plot());
+        layered->setPlayheadApart(true);
+        QwtPlotCanvas::paintEvent(event);  // the picture: blitted, or rendered after a replot
+        layered->setPlayheadApart(false);
+        QPainter painter(this);
+        painter.setClipRegion(event->region() & contentsRect());
+        layered->drawPlayhead(&painter, QRectF(contentsRect()));
+        layered->lastPaintMs = double(clock.nsecsElapsed()) / 1e6;
+    }
+};
+
 QRectF withMargin(QRectF r, double margin) {
     // Degenerate extents get a small window of their own.
     auto widen = [](double& lo, double& hi) {
@@ -149,7 +226,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     layout_->setContentsMargins(0, 0, 0, 0);
     layout_->setSpacing(2);
 
-    plot_ = new QwtPlot(this);
+    plot_ = new LayeredPlot(this);
     plot_->setAutoReplot(false);
     // The plot is a white figure with dark ink in any desktop theme (a dark theme's light text
     // would vanish on it: legend labels, tick labels, titles).
@@ -163,7 +240,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     plot_->setContentsMargins(8, 8, 12, 4);
     layout_->addWidget(plot_, 1);
 
-    auto* canvas = new QwtPlotCanvas();
+    auto* canvas = new LayeredCanvas();
     canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
     canvas->setLineWidth(1);
     canvas->setPalette(QColor(Qt::white));
@@ -260,7 +337,18 @@ void PlotView::setScene(const ScenePtr& scene) {
 void PlotView::playheadChanged() {
     if (!scene_) return;
     updatePlayhead(*scene_);
-    plot_->replot();
+    // The picture stays: the canvas blits it and draws the playhead layer over it.
+    plot_->canvas()->update(plot_->canvas()->contentsRect());
+}
+
+void PlotView::addToPlayheadLayer(QwtPlotItem* item) {
+    static_cast<LayeredPlot*>(plot_)->addPlayheadItem(item);
+}
+
+int PlotView::canvasRenders() const { return static_cast<const LayeredPlot*>(plot_)->canvasRenders(); }
+
+double PlotView::lastCanvasPaintMilliseconds() const {
+    return static_cast<const LayeredPlot*>(plot_)->lastPaintMs;
 }
 
 QString PlotView::footerText() const {
@@ -289,7 +377,7 @@ void PlotView::setFooter(Footer which) const {
     if (plot_->footer() != footer) plot_->setFooter(footer);
 }
 
-void PlotView::updateFooterForSize() {
+void PlotView::updateFooterForSize() const {
     const Footer which = footerFor(QSizeF(plot_->size()));
     if (which != footer_) setFooter(which);
 }
@@ -299,6 +387,13 @@ void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
     const double scale = painter->device() && plot_->logicalDpiY() > 0
                              ? double(painter->device()->logicalDpiY()) / plot_->logicalDpiY()
                              : 1.0;
+    // The renderer's layout takes the axes' border distances from the plot's own scale widgets,
+    // laid out for the widget's size. A view never shown was never laid out (its plot sits at a
+    // default 200 x 200 with a footer taller than that: negative scale lengths), and every footer
+    // or title switch of a render laid it out anew in that state, so that each render started from
+    // the last one's leftovers (axes drifting from frame to frame). A hidden view is laid out
+    // once, as if it had the target's size; a shown one keeps the layout of its size.
+    if (!isVisible()) layOutHiddenFor(target.size() / scale);
     const Footer footer = footerFor(target.size() / scale);
     const Footer widgetFooter = footer_;
     if (footer != widgetFooter) setFooter(footer);
@@ -315,6 +410,15 @@ void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
     renderer.render(plot_, painter, target);
     if (footer != widgetFooter) setFooter(widgetFooter);
     if (widgetFit.valid) applyFit(widgetFit);
+}
+
+void PlotView::layOutHiddenFor(QSizeF size) const {
+    const QSize px = size.toSize();
+    if (px.isEmpty() || (plot_->size() == px && fit_.valid)) return;
+    plot_->resize(px);  // hidden: no resize event until shown, so what one would do, done here
+    updateFooterForSize();
+    fitTo(QSizeF(px));
+    plot_->updateLayout();
 }
 
 void PlotView::resetZoom() {
@@ -449,7 +553,7 @@ void PlotView::applyFit(const Fit& f) const {
     fit_ = f;
 }
 
-void PlotView::fitTo(QSizeF size) {
+void PlotView::fitTo(QSizeF size) const {
     const Fit f = fitFor(size);
     if (fit_.valid && f.title == fit_.title && f.titlePointSize == fit_.titlePointSize &&
         f.legend == fit_.legend && f.xTicks == fit_.xTicks && f.yTicks == fit_.yTicks &&
