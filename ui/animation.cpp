@@ -255,6 +255,10 @@ QVector<QRgb> animationPalette() {
         const QRgb rgb = c.rgb();
         if (!p.contains(rgb)) p << rgb;
     };
+    // The theme's background and ink first (white and near-black in the light theme).
+    const QColor paper = style::background();
+    add(paper);
+    add(style::ink());
     add(Qt::white);
     add(Qt::black);
     const QColor bases[] = {style::modeColor(Mode::Stick), style::modeColor(Mode::SlipPositive),
@@ -264,10 +268,11 @@ QVector<QRgb> animationPalette() {
     for (const QColor& c : bases) {
         add(c);
         // The tints antialiasing and translucent fills make of it on white, and darker shades.
-        for (int k = 1; k < 7; ++k) add(style::mix(Qt::white, c, k / 7.0));
+        for (int k = 1; k < 7; ++k) add(style::mix(paper, c, k / 7.0));
         for (double d : {0.3, 0.6}) add(style::mix(c, Qt::black, d));
     }
-    add(style::mix(Qt::white, QColor(0xF0, 0xE4, 0x42), style::stickingBandFill().alphaF()));
+    add(style::mix(paper, QColor(0xF0, 0xE4, 0x42), style::stickingBandFill().alphaF()));
+    for (int k = 1; k < 8; ++k) add(style::mix(paper, style::ink(), k / 8.0));
     for (int g = 0; g < 40; ++g) add(QColor::fromRgb(qRgb(g * 255 / 39, g * 255 / 39, g * 255 / 39)));
     for (int r = 0; r < 5; ++r)
         for (int g = 0; g < 5; ++g)

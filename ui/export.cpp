@@ -1,5 +1,7 @@
 #include "ui/export.h"
 
+#include "ui/style.h"
+
 #include "ui/view.h"
 
 #include <QFileInfo>
@@ -33,10 +35,11 @@ Format formatOf(const QString& fileName) {
     return Format::Unknown;
 }
 
+// The theme's background (white in the light and projector themes).
 void fillWhite(QPainter* painter, const QRectF& target) {
     painter->save();
     painter->setPen(Qt::NoPen);
-    painter->setBrush(Qt::white);
+    painter->setBrush(style::background());
     painter->drawRect(target);
     painter->restore();
 }
@@ -87,7 +90,7 @@ QImage renderPaintingImage(const PaintFunction& paint, QSize sizePx, int dpi) {
     const int dotsPerMeter = int(std::lround(dpi / 0.0254));
     image.setDotsPerMeterX(dotsPerMeter);
     image.setDotsPerMeterY(dotsPerMeter);
-    image.fill(Qt::white);
+    image.fill(style::background());
     QPainter painter(&image);
     paintInto(&painter, paint, QRectF(QPointF(0, 0), QSizeF(sizePx)), dpi);
     painter.end();

@@ -141,11 +141,11 @@ private:
         QwtText t(title);
         t.setFont(pointFont(style::titlePointSize + 3, true));
         plot->setTitle(t);
-        plot->setCanvasBackground(Qt::white);
+        plot->setCanvasBackground(style::background());
         QPalette palette = plot->palette();
-        palette.setColor(QPalette::Window, Qt::white);
-        palette.setColor(QPalette::WindowText, QColor(0x22, 0x22, 0x22));
-        palette.setColor(QPalette::Text, QColor(0x22, 0x22, 0x22));
+        palette.setColor(QPalette::Window, style::background());
+        palette.setColor(QPalette::WindowText, style::ink());
+        palette.setColor(QPalette::Text, style::ink());
         plot->setPalette(palette);
         plot->setAutoFillBackground(true);
         plot->setAutoReplot(false);
@@ -161,15 +161,16 @@ private:
             plot->setAxisFont(axis, pointFont(style::axisLabelPointSize));
         }
         auto* grid = new QwtPlotGrid();
-        grid->setMajorPen(QPen(QColor(0xDD, 0xDD, 0xDD), 1.0));
+        grid->setMajorPen(QPen(style::grid(), 1.0));
         grid->enableXMin(false);
         grid->enableYMin(false);
         grid->attach(plot.get());
         auto* legend = new QwtPlotLegendItem();
         legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignLeft);
         legend->setFont(pointFont(style::legendPointSize + 1));
-        legend->setBackgroundBrush(QColor(255, 255, 255, 230));
-        legend->setBorderPen(QPen(QColor(0x99, 0x99, 0x99)));
+        legend->setBackgroundBrush(style::panel(230));
+        legend->setBorderPen(QPen(style::frame()));
+        legend->setTextPen(QPen(style::ink()));
         legend->setBorderRadius(3);
         legend->setMargin(6);
         legend->setMaxColumns(1);
@@ -248,10 +249,10 @@ std::unique_ptr<PaperFigure> frictionLawsFigure() {
                   QPen(style::staticLevel(), 1.5, Qt::DashLine), {}, true);
         if (!withData) return;
         lineCurve(plot, QStringLiteral("stick: F in [\u2212F_s, F_s] at v = 0 (eq. 4)"),
-                  QPen(style::modeColor(Mode::Stick), 4.0), {QPointF(0, -base.Fs), QPointF(0, base.Fs)});
+                  QPen(style::modeColor(Mode::Stick), 4.0 * style::lineScale()), {QPointF(0, -base.Fs), QPointF(0, base.Fs)});
         int i = 0;
         for (const Curve& c : curves) {
-            const QPen pen(style::seriesColor(i), style::trajectoryPenWidth + 0.5,
+            const QPen pen(style::seriesColor(i), (style::trajectoryPenWidth + 0.5) * style::lineScale(),
                            i == 2 ? Qt::DashLine : Qt::SolidLine);
             QVector<QPointF> pos, neg;
             for (std::size_t k = 0; k < c.v.size(); ++k) {
@@ -368,7 +369,7 @@ std::unique_ptr<PaperFigure> mapsFigure(int table, const PaperFigureData& data) 
             points->setSymbol(new QwtSymbol(seriesSymbol(i), QBrush(colour), QPen(colour.darker(130), 1.0), QSize(9, 9)));
             points->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
             points->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-            points->setPen(QPen(colour, style::trajectoryPenWidth));
+            points->setPen(QPen(colour, style::trajectoryPenWidth * style::lineScale()));
             points->setSamples(pts);
             points->setZ(20);
             points->attach(plot);
@@ -378,13 +379,13 @@ std::unique_ptr<PaperFigure> mapsFigure(int table, const PaperFigureData& data) 
                     const double s = xLo + (xHi - xLo) * k / 100.0;
                     fit.push_back(QPointF(s, r.fit(s)));
                 }
-                lineCurve(plot, QString(), QPen(colour, style::trajectoryPenWidth), fit, false)->setZ(15);
+                lineCurve(plot, QString(), QPen(colour, style::trajectoryPenWidth * style::lineScale()), fit, false)->setZ(15);
             }
             if (r.fitFixed.found) {
                 auto* m = new QwtPlotMarker();
                 m->setValue(r.fitFixed.x, r.fitFixed.x);
                 m->setSymbol(new QwtSymbol(QwtSymbol::Diamond, QBrush(style::equilibriumSet()),
-                                           QPen(Qt::white, 1.0), QSize(13, 13)));
+                                           QPen(style::background(), 1.0), QSize(13, 13)));
                 m->setZ(30);
                 m->attach(plot);
             }

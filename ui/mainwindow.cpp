@@ -1,6 +1,7 @@
 #include "ui/mainwindow.h"
 
 #include "ui/analysispanel.h"
+#include "ui/autosave.h"
 #include "ui/computeworker.h"
 #include "ui/docktitlebar.h"
 #include "ui/explorermodel.h"
@@ -41,6 +42,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 #include <functional>
@@ -88,6 +90,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks |
                    QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
 
+    applyApplicationPalette(currentTheme().name);  // the panels and menus in the theme too
     buildDocks();
     undo_ = new UndoController(model_, this);
     connect(panel_, &ParameterPanel::editStarted, undo_, &UndoController::beginGesture);
@@ -261,6 +264,12 @@ void MainWindow::setPresentationMode(bool on) {
         add("action_presentationForward", tr("Step forward"), QKeySequence(Qt::Key_Right),
             playbackBar_->stepForwardAction());
     }
+    // Text, pens and markers of the views at the projector's scale (style::textScale()); the panel
+    // reduced to the lesson's controls, the lesson's buttons large.
+    setCurrentTextScale(on ? style::presentationScale : 1.0);
+    rebuildViews();
+    panel_->setPresentationMode(on);
+    showPresentationBar(on);
     if (on) {
         fullScreenBeforePresentation_ = isFullScreen();
         presentationMode_ = true;
@@ -282,6 +291,79 @@ void MainWindow::setPresentationMode(bool on) {
         const QSignalBlocker block(a);
         a->setChecked(on);
     }
+}
+
+void MainWindow::showPresentationBar(bool on) {
+    if (on && !presentationBar_) {
+        // The lesson's buttons, large enough to hit on a touch screen or from the lectern
+        // (>= presentationHitTarget pixels): step back, play or pause, step forward, reveal, leave.
+        presentationBar_ = new QToolBar(tr("Presentation"), this);
+        presentationBar_->setObjectName(QStringLiteral("toolbar_presentation"));
+        presentationBar_->setMovable(false);
+        presentationBar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+        presentationBar_->setIconSize(QSize(32, 32));
+        QFont f = presentationBar_->font();
+        f.setPointSizeF(f.pointSizeF() * 1.4);
+        presentationBar_->setFont(f);
+        const QList<QAction*> actions{playbackBar_ ? playbackBar_->stepBackAction() : nullptr,
+                                      playbackBar_ ? playbackBar_->playAction() : nullptr,
+                                      playbackBar_ ? playbackBar_->stepForwardAction() : nullptr,
+                                      action(QStringLiteral("action_reveal")),
+                                      action(QStringLiteral("action_leavePresentation"))};
+        for (QAction* a : actions) {
+            if (!a) continue;
+            presentationBar_->addAction(a);
+            if (QWidget* w = presentationBar_->widgetForAction(a))
+                w->setMinimumSize(presentationHitTarget, presentationHitTarget);
+        }
+        addToolBarBreak(Qt::TopToolBarArea);
+        addToolBar(Qt::TopToolBarArea, presentationBar_);
+    }
+    if (presentationBar_) presentationBar_->setVisible(on);
+    // The main toolbar (presets, export, the colour key) is not what a lesson needs.
+    if (auto* main = findChild<QToolBar*>(QStringLiteral("toolbar_main"))) main->setVisible(!on);
+}
+
+void MainWindow::setTheme(ThemeName theme, bool remember) {
+    setCurrentTheme(theme);
+    applyApplicationPalette(theme);
+    if (remember && settings_) settings_->setTheme(theme);
+    if (QAction* a = action(QStringLiteral("theme_") + themeKey(theme))) {
+        const QSignalBlocker block(a);
+        a->setChecked(true);
+    }
+    rebuildViews();
+    statusBar()->showMessage(tr("Theme: %1").arg(themeKey(theme)), 3000);
+}
+
+void MainWindow::rebuildViews() {
+    const QString currentName = current_ ? current_->viewName() : QString();
+    current_.clear();
+    for (int i = 0; i < views_.size(); ++i) {
+        View* old = views_[i];
+        const QString name = old->viewName();
+        View* v = createView(name, this);
+        if (!v) continue;
+        v->setObjectName(old->objectName());
+        v->setMinimumSize(old->minimumSize());
+        connect(v, &View::launchRequested, model_, &ExplorerModel::launch);
+        dockVisible_.insert(v, dockVisible_.value(old, true));
+        dockVisible_.remove(old);
+        shown_.remove(old);
+        views_[i] = v;
+        if (QDockWidget* d = docks_.value(name)) d->setWidget(v);
+        disconnect(old, nullptr, this, nullptr);
+        disconnect(old, nullptr, model_, nullptr);
+        old->hide();
+        old->deleteLater();  // it may be on the stack (a key event in it)
+    }
+    for (View* v : std::as_const(views_)) {
+        v->setPlayhead(model_->playback()->time());
+        if (!isVisible() || dockVisible_.value(v, true)) pushScene(v, true);
+    }
+    if (View* v = view(currentName)) setCurrentView(v);
+    else if (!views_.isEmpty()) setCurrentView(views_.first());
+    updateMapWanted();
 }
 
 void MainWindow::updateMapWanted() {
@@ -356,7 +438,11 @@ void MainWindow::copyViewToClipboard(const QString& viewName) {
 
 bool MainWindow::saveSessionTo(const QString& fileName, QString* error) {
     const bool ok = model_->saveSession(fileName, error);
-    if (ok) rememberSession(fileName);
+    if (ok) {
+        rememberSession(fileName);
+        sessionFile_ = fileName;
+        if (autosave_) autosave_->setBaseline();  // saved: nothing unsaved any more
+    }
     return ok;
 }
 
@@ -373,6 +459,8 @@ bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool i
         if (settings_ && !QFileInfo::exists(fileName)) settings_->removeRecentSession(fileName);
     } else {
         rememberSession(fileName);
+        sessionFile_ = fileName;
+        if (autosave_) autosave_->setBaseline();
         statusBar()->showMessage(tr("Loaded %1").arg(QDir::toNativeSeparators(fileName)), 4000);
     }
     return ok;

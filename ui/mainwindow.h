@@ -14,11 +14,15 @@
 
 #include "ui/animation.h"
 #include "ui/scene.h"
+#include "ui/theme.h"
 
 #include <QHash>
 #include <QMainWindow>
+#include <QMessageBox>
 #include <QPointer>
 #include <QSize>
+
+#include <functional>
 
 class QAction;
 class QComboBox;
@@ -26,10 +30,12 @@ class QDockWidget;
 class QLabel;
 class QMenu;
 class QTimer;
+class QToolBar;
 
 namespace stickslip::ui {
 
 class AnalysisPanel;
+class Autosave;
 class ExplorerModel;
 class ExplorerSettings;
 class UndoController;
@@ -74,6 +80,37 @@ public:
     bool presentationMode() const { return presentationMode_; }
     void setRevealed(bool revealed);
     bool revealed() const { return !presentationMode_ || revealed_; }
+    // The smallest side of a button or control of presentation mode, in pixels.
+    static constexpr int presentationHitTarget = 44;
+
+    // Themes (ui/theme.h, View ▸ Theme): makes `theme` current, gives the window its palette and
+    // rebuilds the views (they take their colours when built; their zoom starts afresh).
+    // `remember`: kept in the settings for the next start.
+    void setTheme(ThemeName theme, bool remember = true);
+
+    // Sessions that survive (ui/autosave.h). With an autosave file the window writes unsaved work
+    // there a few seconds after each change and removes it on a clean exit; closing with unsaved
+    // changes asks Save / Discard / Cancel. Without one (tests, scripted screenshots) it asks
+    // nothing. "Unsaved": the model differs from the session last saved or opened, or from the
+    // state when useAutosave was called.
+    void useAutosave(const QString& fileName);
+    Autosave* autosave() const { return autosave_; }
+    bool hasUnsavedChanges() const;
+    // At start: if the autosave file exists and is newer than the last saved session, asks
+    // "Restore unsaved work from <time>?" (Restore / Discard). A damaged file is ignored with a
+    // message (and removed). True when work was restored.
+    bool offerRestore();
+    // The session file last saved or opened (empty when none).
+    QString sessionFile() const { return sessionFile_; }
+    // How the window asks (a QMessageBox by default): title, text and the buttons offered, the
+    // answer returned. Restore / Discard is QMessageBox::Yes (shown as "Restore") / Discard; a
+    // notice offers Ok alone. Tests give their own answers here, so that no dialog blocks.
+    using Asker = std::function<QMessageBox::StandardButton(const QString& title, const QString& text,
+                                                            QMessageBox::StandardButtons buttons)>;
+    void setAsker(Asker asker) { asker_ = std::move(asker); }
+    // Where Save (when closing) writes when no session file is known: a file dialog by default; an
+    // empty name cancels the close.
+    void setSaveFileChooser(std::function<QString()> chooser) { saveFileChooser_ = std::move(chooser); }
 
     // Toolbar actions without dialogs (tests and scripting use these).
     bool exportViewTo(const QString& viewName, const QString& fileName, QSize sizePx, int dpi,
@@ -126,6 +163,12 @@ private:
     void buildToolBar();
     void buildStatusBar();
     void buildPlayback();  // the transport bar, the clock to the views, File ▸ Export animation
+    // New views in place of the old ones (a theme or the presentation scale changed).
+    void rebuildViews();
+    void showPresentationBar(bool on);
+    QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);
+    // Closing with unsaved changes: false when the user cancelled (or Save failed).
+    bool confirmClose();
     void exportAnimationInteractive();
     void applyDefaultLayout();
     void applyDefaultSizes();
@@ -186,6 +229,11 @@ private:
     ExplorerSettings* settings_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     PlaybackBar* playbackBar_ = nullptr;
+    QToolBar* presentationBar_ = nullptr;
+    Autosave* autosave_ = nullptr;
+    QString sessionFile_;
+    Asker asker_;
+    std::function<QString()> saveFileChooser_;
 };
 
 }  // namespace stickslip::ui

@@ -270,6 +270,23 @@ void MainWindow::buildActions() {
     viewMenu_->addAction(resetLayout);
     viewMenu_->addAction(fullScreen);
     viewMenu_->addSeparator();
+    // View ▸ Theme: light, dark, projector (remembered in the settings; --theme for one run).
+    QMenu* themeMenu = viewMenu_->addMenu(tr("&Theme"));
+    themeMenu->setObjectName(QStringLiteral("menu_theme"));
+    auto* themeGroup = new QActionGroup(this);
+    const std::pair<ThemeName, QString> themes[] = {
+        {ThemeName::Light, tr("&Light")}, {ThemeName::Dark, tr("&Dark")},
+        {ThemeName::Projector, tr("&Projector (high contrast, thick lines)")}};
+    for (const auto& [name, text] : themes) {
+        QAction* a = themeMenu->addAction(text);
+        a->setObjectName(QStringLiteral("theme_") + themeKey(name));
+        a->setCheckable(true);
+        a->setChecked(name == currentTheme().name);
+        a->setActionGroup(themeGroup);
+        connect(a, &QAction::triggered, this, [this, n = name] { setTheme(n); });
+        addAction(a);  // found by action()
+    }
+    viewMenu_->addSeparator();
     viewMenu_->addAction(resetZoom);
     viewMenu_->addAction(clear);
     viewMenu_->addSeparator();

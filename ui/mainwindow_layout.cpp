@@ -85,9 +85,11 @@ void MainWindow::buildDocks() {
         // `this` as context: disconnected (and the docks deleted) in ~MainWindow before any
         // member goes; the guard covers anything that still gets through.
         connect(docks_.value(name), &QDockWidget::visibilityChanged, this,
-                [this, view = QPointer<View>(v)](bool visible) {
-                    if (tearingDown_ || !view) return;
-                    auto it = dockVisible_.find(view.data());
+                [this, name](bool visible) {
+                    // By name: the view in the dock is replaced when the theme changes.
+                    View* view = tearingDown_ ? nullptr : this->view(name);
+                    if (!view) return;
+                    auto it = dockVisible_.find(view);
                     if (it == dockVisible_.end()) return;
                     *it = visible;
                     if (visible) view->setPlayhead(model_->playback()->time());

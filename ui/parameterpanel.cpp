@@ -16,6 +16,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QSet>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStandardItemModel>
@@ -442,6 +443,64 @@ void ParameterPanel::setQuantityShown(Quantity& q, double value) {
     }
     if (q.spin->value() != value) q.spin->setValue(value);
     q.slider->setValue(sliderPosition(q, value));
+}
+
+QStringList ParameterPanel::presentationKeys() {
+    return {QStringLiteral("law"), QStringLiteral("control"), QStringLiteral("Kp"), QStringLiteral("Ki"),
+            QStringLiteral("Kd")};
+}
+
+void ParameterPanel::setPresentationMode(bool on) {
+    if (on == presentationMode_) return;
+    presentationMode_ = on;
+    constexpr int hitTarget = 44;  // pixels: MainWindow::presentationHitTarget
+    if (!on) {
+        for (const QPointer<QWidget>& w : std::as_const(hiddenForPresentation_))
+            if (w) w->show();
+        hiddenForPresentation_.clear();
+        for (auto it = minimumHeightBefore_.cbegin(); it != minimumHeightBefore_.cend(); ++it)
+            it.key()->setMinimumHeight(it.value());
+        minimumHeightBefore_.clear();
+        return;
+    }
+    // The lesson's controls: the quantities' label, slider and spin box, the choices' combo box
+    // and its label; every error label stays as the rejections set it.
+    QSet<QWidget*> kept, errors;
+    for (const QString& key : presentationKeys()) {
+        if (auto it = quantities_.constFind(key); it != quantities_.cend()) {
+            kept << it->label << it->slider << it->spin;
+        } else if (QComboBox* c = combos_.value(key)) {
+            kept << c;
+            for (QLabel* l : findChildren<QLabel*>())
+                if (l->buddy() == c) kept << l;
+        }
+    }
+    for (const Quantity& q : std::as_const(quantities_)) errors << q.error;
+    for (QLabel* l : std::as_const(comboErrors_)) errors << l;
+    errors << generalError_;
+    auto hide = [this](QWidget* w) {
+        if (!w || w->isHidden()) return;
+        w->hide();
+        hiddenForPresentation_ << w;
+    };
+    for (QGroupBox* box : findChildren<QGroupBox*>()) {
+        bool any = false;
+        for (QWidget* w : box->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly)) {
+            if (kept.contains(w)) {
+                any = true;
+                minimumHeightBefore_.insert(w, w->minimumHeight());
+                w->setMinimumHeight(std::max(w->minimumHeight(), hitTarget));
+            } else if (!errors.contains(w)) {
+                hide(w);
+            }
+        }
+        if (!any) hide(box);
+    }
+    hide(findChild<QLabel*>(QStringLiteral("panel_intro")));
+    if (auto* reset = findChild<QPushButton*>(QStringLiteral("button_reset"))) {
+        minimumHeightBefore_.insert(reset, reset->minimumHeight());
+        reset->setMinimumHeight(hitTarget);
+    }
 }
 
 void ParameterPanel::syncFromModel() {

@@ -12,7 +12,9 @@
 #include "core/parameter_table.h"
 
 #include <QHash>
+#include <QPointer>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 
 #include <functional>
@@ -51,6 +53,12 @@ public:
 
     // Re-read everything from the model (guarded: emits nothing to the model).
     void syncFromModel();
+
+    // Presentation mode: only the controls a lesson needs (presentationKeys()), each at least
+    // hitTarget pixels high; the rest hidden until it is left.
+    void setPresentationMode(bool on);
+    bool presentationMode() const { return presentationMode_; }
+    static QStringList presentationKeys();  // "law", "control", "Kp", "Ki", "Kd"
 
 signals:
     // A slider is held down / let go: the changes in between are one edit (one undo step).
@@ -102,6 +110,9 @@ private:
     QLabel* stepLabel_ = nullptr;
     QLabel* generalError_ = nullptr;
     QLabel* integratorNote_ = nullptr;
+    bool presentationMode_ = false;
+    QList<QPointer<QWidget>> hiddenForPresentation_;
+    QHash<QWidget*, int> minimumHeightBefore_;
 };
 
 }  // namespace stickslip::ui

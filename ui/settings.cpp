@@ -16,6 +16,7 @@ const QString geometryKey = QStringLiteral("window/geometry");
 const QString stateKey = QStringLiteral("window/dockState");
 const QString directoryKey = QStringLiteral("files/lastDirectory");
 const QString recentKey = QStringLiteral("files/recentSessions");
+const QString themeKeyName = QStringLiteral("view/theme");
 
 }  // namespace
 
@@ -42,6 +43,12 @@ QString ExplorerSettings::lastDirectory() const {
 void ExplorerSettings::setLastDirectory(const QString& directory) {
     settings_->setValue(directoryKey, directory);
 }
+
+ThemeName ExplorerSettings::theme() const {
+    return themeFromKey(settings_->value(themeKeyName).toString()).value_or(ThemeName::Light);
+}
+
+void ExplorerSettings::setTheme(ThemeName theme) { settings_->setValue(themeKeyName, themeKey(theme)); }
 
 QStringList ExplorerSettings::recentSessions() const {
     return settings_->value(recentKey).toStringList();

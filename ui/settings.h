@@ -1,8 +1,10 @@
 // What the explorer remembers between runs: window geometry, dock layout, the last directory of a
-// file dialog and the recent sessions (File ▸ Recent sessions). Kept in QSettings: the user's
+// file dialog, the recent sessions (File ▸ Recent sessions) and the theme (View ▸ Theme). Kept in QSettings: the user's
 // (organisation "stickslip", application "stickslip-explorer") or, for tests, an INI file of their
 // own, so that tests never touch the user's settings.
 #pragma once
+
+#include "ui/theme.h"
 
 #include <QByteArray>
 #include <QString>
@@ -35,6 +37,10 @@ public:
     void setDockState(const QByteArray& state);
     QString lastDirectory() const;
     void setLastDirectory(const QString& directory);
+
+    // View ▸ Theme; light when none was saved (or an unknown one).
+    ThemeName theme() const;
+    void setTheme(ThemeName theme);
 
     // Newest first, at most maxRecentSessions, each once.
     QStringList recentSessions() const;

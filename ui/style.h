@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/trajectory.h"
+#include "ui/theme.h"
 
 #include <QColor>
 
@@ -11,13 +12,17 @@
 
 namespace stickslip::ui::style {
 
+// The current theme (ui/theme.h): every colour below is the theme's, so that a colour means the
+// same in every theme.
+inline const Theme& theme() { return currentTheme(); }
+
 inline QColor modeColor(Mode m) {
     switch (m) {
-    case Mode::Stick: return QColor(0xD5, 0x5E, 0x00);         // vermillion: stuck
-    case Mode::SlipPositive: return QColor(0x00, 0x72, 0xB2);  // blue: slipping, v > 0
-    case Mode::SlipNegative: return QColor(0x00, 0x9E, 0x73);  // bluish green: slipping, v < 0
+    case Mode::Stick: return theme().modes[0];         // vermillion: stuck
+    case Mode::SlipPositive: return theme().modes[1];  // blue: slipping, v > 0
+    case Mode::SlipNegative: return theme().modes[2];  // bluish green: slipping, v < 0
     }
-    return Qt::black;
+    return theme().ink;
 }
 inline QString modeLabel(Mode m) {
     switch (m) {
@@ -28,26 +33,38 @@ inline QString modeLabel(Mode m) {
     return {};
 }
 
-inline QColor stickingBandFill() { return QColor(0xF0, 0xE4, 0x42, 90); }   // yellow, translucent
-inline QColor stickingBandBorder() { return QColor(0xB8, 0xA8, 0x00); }
-inline QColor equilibriumSet() { return QColor(0x00, 0x00, 0x00); }        // E_PD, E_PID: black
-inline QColor stickMarker() { return QColor(0xD5, 0x5E, 0x00); }           // same as Stick
-inline QColor launchedAccent() { return QColor(0x56, 0xB4, 0xE9); }        // sky blue
-inline QColor fitCurve() { return QColor(0xCC, 0x79, 0xA7); }              // reddish purple
-inline QColor diagonal() { return QColor(0x80, 0x80, 0x80); }
-inline QColor paperValue() { return QColor(0x55, 0x55, 0x55); }
-inline QColor controlForce() { return QColor(0xE6, 0x9F, 0x00); }          // orange
-inline QColor frictionForce() { return QColor(0x44, 0x44, 0x44); }
-inline QColor staticLevel() { return QColor(0xD5, 0x5E, 0x00); }           // ±F_s: the stick level
+// The figure: background, text and axes, secondary text, grid, box borders, the fill of boxed
+// labels (opaque; callers make it translucent), diagram blocks and 3-D back planes, the ground.
+inline QColor background() { return theme().background; }
+inline QColor ink() { return theme().ink; }
+inline QColor subtleInk() { return theme().subtleInk; }
+inline QColor grid() { return theme().grid; }
+inline QColor frame() { return theme().frame; }
+inline QColor panel(int alpha = 255) {
+    QColor c = theme().panel;
+    c.setAlpha(alpha);
+    return c;
+}
+inline QColor blockFill() { return theme().blockFill; }
+inline QColor ground() { return theme().ground; }
+inline QColor warning() { return theme().warning; }
+inline bool darkBackground() { return theme().background.lightness() < 128; }
+
+inline QColor stickingBandFill() { return theme().bandFill; }   // yellow, translucent
+inline QColor stickingBandBorder() { return theme().bandBorder; }
+inline QColor stickingBandInk() { return theme().bandInk; }     // text about the band
+inline QColor equilibriumSet() { return theme().equilibrium; }  // E_PD, E_PID: black on white
+inline QColor stickMarker() { return theme().modes[0]; }        // same as Stick
+inline QColor launchedAccent() { return theme().launched; }     // sky blue
+inline QColor fitCurve() { return theme().fit; }                // reddish purple
+inline QColor diagonal() { return theme().diagonal; }
+inline QColor paperValue() { return theme().paperValue; }
+inline QColor controlForce() { return theme().controlForce; }   // orange
+inline QColor frictionForce() { return theme().frictionForce; }
+inline QColor staticLevel() { return theme().modes[0]; }        // ±F_s: the stick level
 // Series compared on one plot (the three slip laws of Fig. 3, the three parameter sets of a
 // table in Figs. 7-9): colours none of the mode colours use, told apart by their markers too.
-inline QColor seriesColor(int i) {
-    switch (((i % 3) + 3) % 3) {
-    case 0: return QColor(0x00, 0x00, 0x00);   // black
-    case 1: return QColor(0xCC, 0x79, 0xA7);   // reddish purple
-    default: return QColor(0x56, 0xB4, 0xE9);  // sky blue
-    }
-}
+inline QColor seriesColor(int i) { return theme().series[std::size_t(((i % 3) + 3) % 3)]; }
 
 // Relative luminance (WCAG) and the contrast ratio of two colours (1 to 21).
 inline double luminance(const QColor& c) {
@@ -75,6 +92,29 @@ inline QColor legibleOn(const QColor& background, QColor c, double minContrast =
     return c;
 }
 
+// The CIE76 colour difference (Delta E in CIELAB, D65): about 2.3 is just noticeable; lines of
+// different meaning want far more.
+inline double colourDifference(const QColor& a, const QColor& b) {
+    auto lab = [](const QColor& c, double out[3]) {
+        auto lin = [](double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
+        const double r = lin(c.redF()), g = lin(c.greenF()), bl = lin(c.blueF());
+        const double xyz[3] = {(0.4124 * r + 0.3576 * g + 0.1805 * bl) / 0.95047,
+                               0.2126 * r + 0.7152 * g + 0.0722 * bl,
+                               (0.0193 * r + 0.1192 * g + 0.9505 * bl) / 1.08883};
+        double f[3];
+        for (int i = 0; i < 3; ++i)
+            f[i] = xyz[i] > 0.008856 ? std::cbrt(xyz[i]) : 7.787 * xyz[i] + 16.0 / 116.0;
+        out[0] = 116.0 * f[1] - 16.0;
+        out[1] = 500.0 * (f[0] - f[1]);
+        out[2] = 200.0 * (f[1] - f[2]);
+    };
+    double la[3], lb[3];
+    lab(a, la);
+    lab(b, lb);
+    return std::sqrt((la[0] - lb[0]) * (la[0] - lb[0]) + (la[1] - lb[1]) * (la[1] - lb[1]) +
+                     (la[2] - lb[2]) * (la[2] - lb[2]));
+}
+
 // a + t (b - a), channel by channel.
 inline QColor mix(const QColor& a, const QColor& b, double t) {
     return QColor::fromRgbF(float(a.redF() + t * (b.redF() - a.redF())),
@@ -93,5 +133,19 @@ constexpr double equilibriumPenWidth = 4.0;
 // picture size (export at this multiple of the resolution); above the 1.6 a projector needs, so
 // that the rounding of glyphs to pixels keeps it above.
 constexpr double presentationScale = 1.75;
+
+// The window's presentation mode: text, pens and markers of the views this many times their size
+// (1 elsewhere, and in every export: there the resolution scales them).
+inline double textScale() { return currentTextScale(); }
+// A point size of the views' text at the current text scale.
+inline int points(int pointSize) { return int(std::lround(pointSize * textScale())); }
+// The theme's multiplier of trajectory and equilibrium pens (projector: thicker), and of markers.
+inline double lineScale() { return theme().lineScale; }
+inline double markerScale() { return theme().markerScale; }
+// A pen of the Qwt plots (trajectories, equilibrium sets, legend swatches) of `width` at 96 dpi:
+// the theme's line scale and the window's text scale applied.
+inline double plotPenWidth(double width) { return width * lineScale() * textScale(); }
+// A marker of `sizePx` at 96 dpi in the Qwt plots.
+inline int plotMarkerSize(int sizePx) { return int(std::lround(sizePx * markerScale() * textScale())); }
 
 }  // namespace stickslip::ui::style

@@ -174,6 +174,15 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
                        "(F5 in the window); with --export or --export-figures, text and lines at "
                        "projector size."));
     parser.addOption(presentationOpt);
+    const auto themeOpt = valueOption(
+        QStringLiteral("theme"),
+        QStringLiteral("Colours and lines: light (default), dark or projector (high contrast, thick lines); "
+                       "for the window and every export."),
+        QStringLiteral("light|dark|projector"));
+    QCommandLineOption presentationModeOpt(QStringLiteral("presentation-mode"),
+                                           QStringLiteral("Open the window in presentation mode."));
+    presentationModeOpt.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOption(presentationModeOpt);
     QCommandLineOption screenshotOpt(QStringLiteral("screenshot"),
                                      QStringLiteral("Grab the window to FILE after the first scene, then quit."),
                                      QStringLiteral("FILE"));
@@ -224,6 +233,12 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         r.platformGiven = parser.isSet(platformOpt);
         if (r.platformGiven) r.platform = parser.value(platformOpt);
         if (parser.isSet(displayOpt)) r.display = parser.value(displayOpt);
+        if (parser.isSet(themeOpt)) {
+            r.theme = ui::themeFromKey(parser.value(themeOpt));
+            if (!r.theme)
+                throw Fail{QStringLiteral("unknown --theme '%1' (expected light, dark or projector)")
+                               .arg(parser.value(themeOpt))};
+        }
         if (parser.isSet(listPresets)) {
             r.mode = ExplorerOptions::Mode::ListPresets;
             return r;
@@ -278,7 +293,7 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         }
 
         if (!r.saveSessionFile.isEmpty()) {
-            for (const QCommandLineOption* o : std::initializer_list<const QCommandLineOption*>{&viewOpt, &sizeOpt, &dpiOpt, &presentationOpt, &screenshotOpt})
+            for (const QCommandLineOption* o : std::initializer_list<const QCommandLineOption*>{&viewOpt, &sizeOpt, &dpiOpt, &presentationOpt, &screenshotOpt, &themeOpt})
                 if (parser.isSet(*o))
                     throw Fail{QStringLiteral("--%1 does not apply with --save-session").arg(o->names().first())};
             r.mode = ExplorerOptions::Mode::SaveSession;
@@ -286,6 +301,7 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         }
         if (parser.isSet(screenshotOpt)) r.screenshot = parser.value(screenshotOpt);
         r.presentation = parser.isSet(presentationOpt);
+        r.presentationMode = parser.isSet(presentationModeOpt);
 
         const bool animating = parser.isSet(animationOpt);
         const bool exporting = parser.isSet(exportOpt) || animating;

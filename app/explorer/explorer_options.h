@@ -15,6 +15,7 @@
 //   --session FILE opens a session (instead of --preset and model options) in the window or for
 //   --export.
 //   stickslip-explorer --list-presets | --list-views
+//   --theme light|dark|projector applies to the window and to every export.
 //
 // Model options, exactly as the stickslip command line: --model coulomb|stiction|exponential
 // --control pid|pd --formulation karnopp|ideal --integrator auto|rk4|dopri5|exact --step H --m
@@ -24,6 +25,7 @@
 
 #include "core/parameters.h"
 #include "core/presets.h"
+#include "ui/theme.h"
 
 #include <QSize>
 #include <QString>
@@ -59,7 +61,9 @@ struct ExplorerOptions {
     double speed = 1.0;
     double duration = std::numeric_limits<double>::quiet_NaN();
 
+    std::optional<ui::ThemeName> theme;  // --theme light|dark|projector (window: else the saved one)
     bool presentation = false;   // --presentation: open in the presentation layout
+    bool presentationMode = false;  // hidden --presentation-mode: open in presentation mode
     QString screenshot;          // hidden: grab the window after the first scene, then quit
     bool platformGiven = false;  // -platform NAME on the command line
     QString platform;            // its NAME

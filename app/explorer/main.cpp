@@ -7,6 +7,7 @@
 #include "explorer_options.h"
 
 #include "ui/animation.h"
+#include "ui/autosave.h"
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/export.h"
@@ -334,6 +335,10 @@ int main(int argc, char** argv) {
     }
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/stickslip/icons/stickslip-explorer.svg")));
 
+    // Every view and export takes its colours from the current theme (the window may take the
+    // saved one instead, below).
+    if (o.theme) ui::setCurrentTheme(*o.theme);
+
     if (o.mode == Mode::ListViews) {
         for (const QString& name : ui::viewNames()) std::printf("%s\n", name.toLocal8Bit().constData());
         return 0;
@@ -360,13 +365,22 @@ int main(int argc, char** argv) {
     // The user's geometry, layout, directory and recent sessions; not for a scripted screenshot,
     // which must look the same on every machine. (Declared first: it outlives the window.)
     ui::ExplorerSettings settings;
+    // The theme before the window builds its views: --theme for this run, else the saved one.
+    if (!o.theme && o.screenshot.isEmpty()) ui::setCurrentTheme(settings.theme());
     ui::MainWindow window(&model);
     if (o.screenshot.isEmpty()) window.useSettings(&settings);
+    if (o.screenshot.isEmpty()) {
+        // A crash-safe copy of unsaved work (ui/autosave.h); offered back at the next start.
+        window.useAutosave(ui::Autosave::defaultFile());
+    }
     window.show();
+    if (o.screenshot.isEmpty()) QTimer::singleShot(0, &window, [&window] { window.offerRestore(); });
     // After the window's first layout pass has sized the docks (queued by its show event), so
     // that leaving the presentation layout returns to the sized default.
     if (o.presentation)
         QTimer::singleShot(0, &window, [&window] { window.setPresentationLayout(true); });
+    if (o.presentationMode)
+        QTimer::singleShot(0, &window, [&window] { window.setPresentationMode(true); });
 
     if (!o.screenshot.isEmpty()) {
         // Grab once the first complete scene is drawn (a short settle for the layout), then quit.

@@ -49,6 +49,19 @@ set_tests_properties(tst_classroom PROPERTIES
   LABELS "ui"
   TIMEOUT 300)
 
+# Themes: every view in each theme (contrast, background, mode colours), the window's theme, the
+# mechanism figure's layout.
+add_executable(tst_themes tst_themes.cpp ui_tolerances.h)
+target_link_libraries(tst_themes PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_themes PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_themes COMMAND tst_themes)
+set_tests_properties(tst_themes PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 300)
+
 if(TARGET stickslip-explorer)
   add_executable(tst_explorer_cli tst_explorer_cli.cpp)
   target_link_libraries(tst_explorer_cli PRIVATE stickslip_ui Qt6::Test)

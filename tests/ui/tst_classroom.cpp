@@ -1,15 +1,38 @@
 // The classroom: the lessons' presets load and their answers stay hidden until revealed; damaged
-// session files of several kinds are refused with the current session kept.
+// session files of several kinds are refused with the current session kept. Presentation mode in
+// the window: text and pens at least 1.6x, the panel reduced to a lesson's controls with large
+// hit targets, all back on Esc. Sessions that survive: the autosave appears after a change, is
+// offered back after a crash, is gone after a clean close; closing with unsaved changes asks, and
+// Cancel keeps the window open; a damaged autosave is ignored with a message. The window's
+// questions are answered by the test (MainWindow::setAsker), so no dialog blocks.
+#include "tests/ui/ui_tolerances.h"
+
+#include "ui/autosave.h"
 #include "ui/explorermodel.h"
 #include "ui/lessons.h"
 #include "ui/mainwindow.h"
 #include "ui/playback.h"
 #include "ui/reveal.h"
+#include "ui/parameterpanel.h"
+#include "ui/settings.h"
+#include "ui/style.h"
 #include "ui/views/plotview.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_scale_widget.h>
+#include <qwt_text.h>
 
 #include "core/presets.h"
 
+#include <QAbstractSpinBox>
 #include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QDir>
+#include <QFileInfo>
+#include <QSlider>
+#include <QToolBar>
 #include <QApplication>
 #include <QFile>
 #include <QJsonDocument>
@@ -19,8 +42,51 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <memory>
+
 using namespace stickslip;
 using namespace stickslip::ui;
+using T = stickslip::ui::testing::UiTolerances;
+
+namespace {
+// The pixel size of a font on the screen.
+int pixels(const QFont& f) { return QFontInfo(f).pixelSize(); }
+
+QwtPlotCurve* curveTitled(QwtPlot* plot, const QString& part) {
+    for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotCurve))
+        if (item->title().text().contains(part)) return static_cast<QwtPlotCurve*>(item);
+    return nullptr;
+}
+
+// What a view's text and pens measure: tick labels, axis title, title, legend curve pen.
+struct Sizes {
+    int tick = 0, axisTitle = 0, title = 0;
+    double pen = 0;
+};
+Sizes sizesOf(View* v) {
+    Sizes s;
+    auto* pv = qobject_cast<PlotView*>(v);
+    if (!pv) return s;
+    QwtPlot* plot = pv->plot();
+    s.tick = pixels(plot->axisWidget(QwtAxis::XBottom)->font());
+    s.axisTitle = pixels(plot->axisTitle(QwtAxis::XBottom).font());
+    s.title = pixels(plot->title().font());
+    if (QwtPlotCurve* c = curveTitled(plot, QStringLiteral("E<sub>PD"))) s.pen = c->pen().widthF();
+    return s;
+}
+
+// The window's questions answered by the test; every question asked is kept.
+struct Answers {
+    QMessageBox::StandardButton answer = QMessageBox::Cancel;
+    QStringList asked;
+    MainWindow::Asker asker() {
+        return [this](const QString&, const QString& text, QMessageBox::StandardButtons) {
+            asked << text;
+            return answer;
+        };
+    }
+};
+}  // namespace
 
 class TstClassroom : public QObject {
     Q_OBJECT
@@ -133,6 +199,204 @@ private slots:
         QVERIFY(window.revealed() && !isConcealed(*sceneOf("phase-xv")));
         QVERIFY(!reveal->isEnabled());
         QVERIFY(!play->isEnabled());
+    }
+
+    // In the window's presentation mode text and pens are at least 1.6x their normal size at the
+    // same window size, the panel shows only a lesson's controls, each at least 44 px high, the
+    // lesson's buttons too; Esc brings everything back.
+    void presentationModeScalesAndReduces() {
+        ExplorerModel model;
+        QVERIFY(model.computeNow());
+        MainWindow window(&model);
+        window.resize(1600, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const Sizes normal = sizesOf(window.view(QStringLiteral("phase-xv")));
+        QVERIFY(normal.tick > 0 && normal.pen > 0);
+        ParameterPanel* panel = window.parameterPanel();
+        QVERIFY(panel->spinBox(QStringLiteral("m"))->isVisibleTo(panel));
+
+        window.setPresentationMode(true);
+        const Sizes big = sizesOf(window.view(QStringLiteral("phase-xv")));
+        auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+        const std::pair<const char*, double> measured[] = {
+            {"tick labels", ratio(big.tick, normal.tick)},
+            {"axis title", ratio(big.axisTitle, normal.axisTitle)},
+            {"equilibrium pen", ratio(big.pen, normal.pen)}};
+        for (const auto& [what, r] : measured)
+            QVERIFY2(r >= T::minPresentationScale,
+                     qPrintable(QStringLiteral("%1: %2x the normal size, expected >= %3x")
+                                    .arg(QLatin1String(what))
+                                    .arg(r)
+                                    .arg(T::minPresentationScale)));
+        // The lesson's controls stay, large; the others are hidden.
+        for (const QString& key : {QStringLiteral("Kp"), QStringLiteral("Ki"), QStringLiteral("Kd")}) {
+            QDoubleSpinBox* spin = panel->spinBox(key);
+            QVERIFY2(spin->isVisibleTo(panel), qPrintable(key + QStringLiteral(" stays in presentation mode")));
+            QVERIFY2(spin->minimumHeight() >= T::minHitTarget && panel->slider(key)->minimumHeight() >= T::minHitTarget,
+                     qPrintable(key + QStringLiteral(": expected controls at least 44 px high")));
+        }
+        QVERIFY(panel->lawCombo()->isVisibleTo(panel));
+        QVERIFY(panel->lawCombo()->minimumHeight() >= T::minHitTarget);
+        for (const QString& key : {QStringLiteral("m"), QStringLiteral("Fs"), QStringLiteral("alpha"), QStringLiteral("x0"),
+                                   QStringLiteral("cobweb")})
+            QVERIFY2(!panel->spinBox(key)->isVisibleTo(panel), qPrintable(key + QStringLiteral(" is hidden")));
+        QVERIFY2(!panel->integratorCombo()->isVisibleTo(panel), "the integrator is hidden");
+        auto* bar = window.findChild<QToolBar*>(QStringLiteral("toolbar_presentation"));
+        QVERIFY(bar && bar->isVisible());
+        int buttons = 0;
+        for (QAction* a : bar->actions())
+            if (QWidget* w = bar->widgetForAction(a)) {
+                ++buttons;
+                QVERIFY2(w->width() >= T::minHitTarget && w->height() >= T::minHitTarget,
+                         qPrintable(QStringLiteral("%1: %2 x %3 px, expected >= 44").arg(a->text()).arg(w->width()).arg(w->height())));
+            }
+        QCOMPARE(buttons, 5);  // step back, play, step forward, reveal, leave
+        // The painted views take the scale too (their text is sized at paint time).
+        QCOMPARE(style::textScale(), style::presentationScale);
+
+        // Esc: back to normal.
+        QApplication::setActiveWindow(&window);
+        QTest::keyClick(&window, Qt::Key_Escape);
+        QVERIFY2(!window.presentationMode(), "Esc leaves presentation mode");
+        const Sizes back = sizesOf(window.view(QStringLiteral("phase-xv")));
+        QCOMPARE(back.tick, normal.tick);
+        QCOMPARE(back.pen, normal.pen);
+        QCOMPARE(style::textScale(), 1.0);
+        QVERIFY(panel->spinBox(QStringLiteral("m"))->isVisibleTo(panel));
+        QVERIFY(panel->integratorCombo()->isVisibleTo(panel));
+        QVERIFY(panel->spinBox(QStringLiteral("Kp"))->minimumHeight() < T::minHitTarget);
+        QVERIFY(!bar->isVisible());
+    }
+
+    // The autosave appears a few seconds after a change, is offered back after a crash (a new
+    // window with the file left behind), and is gone after a clean close.
+    void autosaveSurvivesACrash() {
+        const QString file = dir_.filePath(QStringLiteral("data/autosave.json"));
+        QFile::remove(file);
+        ExplorerModel model;
+        auto window = std::make_unique<MainWindow>(&model);
+        window->useAutosave(file);
+        QVERIFY(!window->hasUnsavedChanges());
+        QVERIFY(model.setValue(QStringLiteral("Kp"), 7.5));
+        QVERIFY(window->hasUnsavedChanges());
+        QVERIFY2(!QFileInfo::exists(file), "not written at once: a burst of changes is one write");
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(file), Autosave::delayMs + 3000);
+        // Back to the saved values: nothing unsaved, nothing to restore.
+        QVERIFY(model.setValue(QStringLiteral("Kp"), ExplorerModel().value(QStringLiteral("Kp"))));
+        QVERIFY(!window->hasUnsavedChanges());
+        QVERIFY2(!QFileInfo::exists(file), "back at the baseline the autosave goes");
+        QVERIFY(model.setValue(QStringLiteral("Kp"), 7.5));
+        QVERIFY(window->autosave()->writeNow());
+        // The crash: the window goes without closing.
+        window.reset();
+        QVERIFY(QFileInfo::exists(file));
+
+        ExplorerModel fresh;
+        QVERIFY(fresh.value(QStringLiteral("Kp")) != 7.5);
+        MainWindow again(&fresh);
+        again.useAutosave(file);
+        Answers answers;
+        answers.answer = QMessageBox::Yes;  // Restore
+        again.setAsker(answers.asker());
+        QVERIFY(again.offerRestore());
+        QCOMPARE(answers.asked.size(), 1);
+        QVERIFY2(answers.asked.first().startsWith(QStringLiteral("Restore unsaved work from")), qPrintable(answers.asked.first()));
+        QCOMPARE(fresh.value(QStringLiteral("Kp")), 7.5);
+        QVERIFY2(again.hasUnsavedChanges(), "restored work is still unsaved");
+        // A clean close (Discard the unsaved work): the autosave is gone.
+        answers.answer = QMessageBox::Discard;
+        again.show();
+        QVERIFY(again.close());
+        QVERIFY2(!QFileInfo::exists(file), "a clean exit removes the autosave");
+    }
+
+    // Discard at the restore question removes the file; Cancel at the close question keeps the
+    // window open; Save writes the session and closes.
+    void closingAsks() {
+        const QString file = dir_.filePath(QStringLiteral("data/autosave2.json"));
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.useAutosave(file);
+        Answers answers;
+        window.setAsker(answers.asker());
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        // Nothing changed: closing asks nothing.
+        QVERIFY(model.setValue(QStringLiteral("Ki"), 3.0));
+        answers.answer = QMessageBox::Cancel;
+        QVERIFY2(!window.close(), "Cancel keeps the window open");
+        QVERIFY(window.isVisible());
+        QCOMPARE(answers.asked.size(), 1);
+        QVERIFY(answers.asked.first().contains(QStringLiteral("Save")));
+        const QString saved = dir_.filePath(QStringLiteral("closing.json"));
+        window.setSaveFileChooser([saved] { return saved; });
+        answers.answer = QMessageBox::Save;
+        QVERIFY(window.close());
+        QVERIFY(QFileInfo::exists(saved));
+        QCOMPARE(window.sessionFile(), saved);
+        ExplorerModel check;
+        QVERIFY(check.loadSession(saved, nullptr));
+        QCOMPARE(check.value(QStringLiteral("Ki")), 3.0);
+
+        // A window with no changes closes without a question.
+        ExplorerModel quiet;
+        MainWindow plain(&quiet);
+        plain.useAutosave(dir_.filePath(QStringLiteral("data/autosave3.json")));
+        Answers none;
+        plain.setAsker(none.asker());
+        plain.show();
+        QVERIFY(plain.close());
+        QVERIFY(none.asked.isEmpty());
+
+        // Discard at the start: the autosave goes, the model is untouched.
+        ExplorerModel other;
+        other.setValue(QStringLiteral("Kd"), 4.0);
+        QVERIFY(other.saveSession(file, nullptr));
+        ExplorerModel start;
+        MainWindow w(&start);
+        w.useAutosave(file);
+        Answers discard;
+        discard.answer = QMessageBox::Discard;
+        w.setAsker(discard.asker());
+        QVERIFY(!w.offerRestore());
+        QCOMPARE(discard.asked.size(), 1);
+        QVERIFY(!QFileInfo::exists(file));
+        QVERIFY(start.value(QStringLiteral("Kd")) != 4.0);
+    }
+
+    // A damaged autosave is ignored with a message naming the problem, never a crash.
+    void damagedAutosaveIgnored() {
+        const QString file = dir_.filePath(QStringLiteral("data/autosave-damaged.json"));
+        QDir().mkpath(QFileInfo(file).absolutePath());
+        ExplorerModel other;
+        const QByteArray good = QJsonDocument(other.toJson()).toJson();
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(good.left(good.size() / 3));  // cut short by the crash
+        f.close();
+        ExplorerModel model;
+        const ModelSnapshot before = model.snapshot();
+        MainWindow window(&model);
+        window.useAutosave(file);
+        Answers answers;
+        answers.answer = QMessageBox::Yes;
+        window.setAsker(answers.asker());
+        QVERIFY(!window.offerRestore());
+        QCOMPARE(answers.asked.size(), 2);  // the question, then the message
+        QVERIFY2(answers.asked.last().contains(QStringLiteral("truncated")), qPrintable(answers.asked.last()));
+        QVERIFY(model.snapshot() == before);
+        QVERIFY2(!QFileInfo::exists(file), "the damaged autosave is not offered again");
+    }
+
+    // The theme remembered in the settings.
+    void themeRemembered() {
+        ExplorerSettings settings(dir_.filePath(QStringLiteral("theme.ini")));
+        QCOMPARE(settings.theme(), ThemeName::Light);
+        settings.setTheme(ThemeName::Projector);
+        settings.sync();
+        ExplorerSettings again(dir_.filePath(QStringLiteral("theme.ini")));
+        QCOMPARE(again.theme(), ThemeName::Projector);
     }
 
     void damagedSessionKeepsCurrent_data() {

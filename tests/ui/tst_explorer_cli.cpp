@@ -218,8 +218,38 @@ private slots:
                                                 QStringLiteral("--kp"), QStringLiteral("3")});
         QTest::newRow("save-session into missing folder")
             << QStringList{QStringLiteral("--save-session"), QStringLiteral("@DIR@/no/such/s.json")};
+        QTest::newRow("unknown theme") << exportTo(out, view + QStringList{QStringLiteral("--theme"), QStringLiteral("sepia")});
+        QTest::newRow("unknown theme for figures")
+            << QStringList{figures, QStringLiteral("@DIR@/figs"), QStringLiteral("--theme"), QStringLiteral("")};
         QTest::newRow("save-session with export")
             << exportTo(out, view + QStringList{QStringLiteral("--save-session"), QStringLiteral("@DIR@/s.json")});
+    }
+
+    // --theme for export: the dark export is dark, the light one light (the same view and size).
+    void themeExport() {
+        QTemporaryDir dir;
+        auto mean = [](const QImage& image) {
+            double sum = 0;
+            for (int y = 0; y < image.height(); y += 3)
+                for (int x = 0; x < image.width(); x += 3) sum += qGray(image.pixel(x, y)) / 255.0;
+            return sum / ((image.height() + 2) / 3 * ((image.width() + 2) / 3));
+        };
+        double grey[2] = {};
+        int i = 0;
+        for (const char* theme : {"light", "dark"}) {
+            const QString file = dir.filePath(QStringLiteral("%1.png").arg(QLatin1String(theme)));
+            const Run r = run({QStringLiteral("--export"), file, QStringLiteral("--view"), QStringLiteral("phase-xv"),
+                               QStringLiteral("--size"), QStringLiteral("800x600"), QStringLiteral("--theme"),
+                               QLatin1String(theme)});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            const QImage image(file);
+            QCOMPARE(image.size(), QSize(800, 600));
+            grey[i++] = mean(image);
+        }
+        QVERIFY2(grey[0] > 0.7 && grey[1] < 0.25,
+                 qPrintable(QStringLiteral("mean grey light %1, dark %2: expected above 0.7 and below 0.25")
+                                .arg(grey[0])
+                                .arg(grey[1])));
     }
 
     // --presentation applies to headless export: the same pixels, text and lines at projector size

@@ -1,5 +1,7 @@
 #include "ui/views/directionfielditem.h"
 
+#include "ui/style.h"
+
 #include "core/direction_field.h"
 
 #include <qwt_scale_map.h>
@@ -17,7 +19,7 @@ DirectionFieldItem::DirectionFieldItem(const QString& title) : QwtPlotVectorFiel
     setRenderHint(QwtPlotItem::RenderAntialiased, true);
     setLegendIconSize(QSize(22, 12));
     setSymbol(new QwtVectorFieldArrow(5.0, 1.2));
-    const QColor grey(0xA8, 0xA8, 0xA8);
+    const QColor grey = style::mix(style::background(), style::ink(), 0.4);  // light grey on white
     setPen(QPen(grey, 1.0));
     setBrush(grey);
     setIndicatorOrigin(OriginCenter);

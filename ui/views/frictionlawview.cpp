@@ -47,7 +47,7 @@ QString lawFormula(const Parameters& p) {
 QwtPlotMarker* makeVLine(QwtPlot* plot) {
     auto* m = new QwtPlotMarker();
     m->setLineStyle(QwtPlotMarker::VLine);
-    m->setLinePen(QPen(QColor(0x66, 0x66, 0x66), 1.5, Qt::DotLine));
+    m->setLinePen(QPen(style::subtleInk(), 1.5, Qt::DotLine));
     m->setLabelAlignment(Qt::AlignTop | Qt::AlignRight);
     m->setLabelOrientation(Qt::Horizontal);
     m->setZ(9);
@@ -62,15 +62,16 @@ FrictionLawView::FrictionLawView(QWidget* parent) : PlotView(parent) {
     addModeLegend(plot());
 
     alpha_ = new VerticalBandsItem();
-    QColor fill(0x80, 0x80, 0x80, 70);
+    QColor fill = style::diagonal();
+    fill.setAlpha(70);
     alpha_->setBrush(fill);
-    alpha_->setBorderPen(QPen(QColor(0x80, 0x80, 0x80), 1.0));
+    alpha_->setBorderPen(QPen(style::diagonal(), 1.0));
     alpha_->setMinPixelWidth(8.0);
     alpha_->setItemAttribute(QwtPlotItem::Legend, true);
     alpha_->attach(plot());
 
     // The static levels ±F_s: Qwt's own horizontal line markers.
-    QPen levelPen(style::staticLevel(), 2.0, Qt::DashLine);
+    QPen levelPen(style::staticLevel(), style::plotPenWidth(2.0), Qt::DashLine);
     staticUp_ = new QwtPlotMarker(QwtText(QStringLiteral("±F<sub>s</sub> (static level)"), QwtText::RichText));
     staticDown_ = new QwtPlotMarker();
     for (QwtPlotMarker* m : {staticUp_, staticDown_}) {
@@ -82,13 +83,13 @@ FrictionLawView::FrictionLawView(QWidget* parent) : PlotView(parent) {
     }
     staticUp_->setItemAttribute(QwtPlotItem::Legend, true);
 
-    QPen stickPen(style::modeColor(Mode::Stick), style::equilibriumPenWidth + 1.0);
+    QPen stickPen(style::modeColor(Mode::Stick), style::plotPenWidth(style::equilibriumPenWidth + 1.0));
     stickPen.setCapStyle(Qt::FlatCap);
     stick_ = addCurve(plot(), QString(), stickPen, 15);
 
     // The two branches in the colours of the modes they belong to (slip+ is v > 0).
-    positive_ = addCurve(plot(), QString(), QPen(style::modeColor(Mode::SlipPositive), 3.0), 20);
-    negative_ = addCurve(plot(), QString(), QPen(style::modeColor(Mode::SlipNegative), 3.0), 20);
+    positive_ = addCurve(plot(), QString(), QPen(style::modeColor(Mode::SlipPositive), style::plotPenWidth(3.0)), 20);
+    negative_ = addCurve(plot(), QString(), QPen(style::modeColor(Mode::SlipNegative), style::plotPenWidth(3.0)), 20);
 
     stickLabel_ = new QwtPlotMarker();
     stickLabel_->setLineStyle(QwtPlotMarker::NoLine);
@@ -147,12 +148,10 @@ void FrictionLawView::updateItems(const Scene& scene) {
         QwtText t(QStringLiteral("stuck: any F<sub>d</sub> in [−F<sub>s</sub>, F<sub>s</sub>]"),
                   QwtText::RichText);
         QFont f = font();
-        f.setPointSize(style::axisLabelPointSize);
+        f.setPointSize(style::points(style::axisLabelPointSize));
         t.setFont(f);
-        t.setColor(style::modeColor(Mode::Stick).darker(130));
-        QColor bg(Qt::white);
-        bg.setAlpha(200);
-        t.setBackgroundBrush(bg);
+        t.setColor(style::legibleOn(style::background(), style::modeColor(Mode::Stick)));
+        t.setBackgroundBrush(style::panel(200));
         stickLabel_->setLabel(t);
         stickLabel_->setValue(0.0, -0.45 * p.Fs);
     }
@@ -173,13 +172,15 @@ void FrictionLawView::updateItems(const Scene& scene) {
     if (showVStar) {
         QwtText label(QStringLiteral("v* = %1 m/s").arg(num(u.vStar)), QwtText::RichText);
         QFont f = font();
-        f.setPointSize(style::axisLabelPointSize);
+        f.setPointSize(style::points(style::axisLabelPointSize));
         label.setFont(f);
+        label.setColor(style::ink());
         vStarPos_->setValue(u.vStar, 0.0);
         vStarPos_->setLabel(label);
         vStarPos_->setLabelAlignment(Qt::AlignBottom | Qt::AlignLeft);
         QwtText labelNeg(QStringLiteral("−v*"), QwtText::RichText);
         labelNeg.setFont(f);
+        labelNeg.setColor(style::ink());
         vStarNeg_->setValue(-u.vStar, 0.0);
         vStarNeg_->setLabel(labelNeg);
         vStarNeg_->setLabelAlignment(Qt::AlignBottom | Qt::AlignRight);

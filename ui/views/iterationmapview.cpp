@@ -27,7 +27,7 @@ namespace {
 enum TextBoxId { Numbers = 1 };
 
 constexpr int fitSamples = 200;
-const QColor cobwebColor(0x33, 0x33, 0x33);
+QColor cobwebColor() { return style::ink(); }
 
 QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
 
@@ -54,7 +54,7 @@ public:
     void draw(QPainter* painter, const QwtScaleMap&, const QwtScaleMap&,
               const QRectF& canvasRect) const override {
         QColor c = plot() && plot()->canvas() ? plot()->canvas()->palette().color(QPalette::Window)
-                                              : QColor(Qt::white);
+                                              : style::background();
         c.setAlpha(165);
         painter->fillRect(canvasRect, c);
     }
@@ -90,24 +90,24 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     residualBand_->setLegendIconSize(legendIconSize());
     residualBand_->attach(plot());
 
-    fit_ = addCurve(plot(), QString(), QPen(style::fitCurve(), 2.5), 12);
+    fit_ = addCurve(plot(), QString(), QPen(style::fitCurve(), style::plotPenWidth(2.5)), 12);
     fit_->setTitle(QwtText(QStringLiteral("quadratic fit"), QwtText::PlainText));
     fit_->setItemAttribute(QwtPlotItem::Legend, true);
 
     QPen paperPen(style::paperValue(), 2.0, Qt::DashLine);
     paperFit_ = addCurve(plot(), QStringLiteral("paper's fit"), paperPen, 11);
 
-    QPen webPen(cobwebColor, 1.3);
+    QPen webPen(cobwebColor(), 1.3);
     cobweb_ = addCurve(plot(), QStringLiteral("cobweb"), webPen, 14);
     cobwebStart_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 15);
     cobwebStart_->setStyle(QwtPlotCurve::NoCurve);
-    cobwebStart_->setSymbol(makeSymbol(QwtSymbol::Rect, cobwebColor, cobwebColor, 7));
+    cobwebStart_->setSymbol(makeSymbol(QwtSymbol::Rect, cobwebColor(), cobwebColor(), 7));
 
     points_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 20);
     points_->setStyle(QwtPlotCurve::NoCurve);
     // Each point is a pair of stick entries in S1: drawn like the stick-entry markers of the
     // phase planes (blue and green mean slip+ and slip- in every view).
-    points_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, 9, 1.0));
+    points_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), style::ink(), 9, 1.0));
     points_->setTitle(QwtText(QStringLiteral("computed (x<sub>i</sub>, x<sub>i+1</sub>)"),
                               QwtText::RichText));
     points_->setItemAttribute(QwtPlotItem::Legend, true);
@@ -117,7 +117,7 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     fitFixedBar_->setStyle(QwtPlotIntervalCurve::NoCurve);
     auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
     bar->setWidth(16);
-    bar->setPen(QPen(style::fitCurve().darker(140), 2.5));
+    bar->setPen(QPen(style::darkBackground() ? style::fitCurve().lighter(130) : style::fitCurve().darker(140), 2.5));
     fitFixedBar_->setSymbol(bar);
     fitFixedBar_->setItemAttribute(QwtPlotItem::AutoScale, false);
     fitFixedBar_->setZ(24);
@@ -126,16 +126,16 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     fitFixed_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 27);
     fitFixed_->setStyle(QwtPlotCurve::NoCurve);
     // Small enough to show inside a map fixed point's circle when the two agree.
-    fitFixed_->setSymbol(makeSymbol(QwtSymbol::Diamond, style::fitCurve(), Qt::white, 10, 1.2));
+    fitFixed_->setSymbol(makeSymbol(QwtSymbol::Diamond, style::fitCurve(), style::background(), 10, 1.2));
     fitFixed_->setTitle(QwtText(QStringLiteral("fit's fixed point x ± ε"), QwtText::RichText));
     fitFixed_->setItemAttribute(QwtPlotItem::Legend, true);
 
     stable_ = addCurve(plot(), QStringLiteral("fixed point, stable"), QPen(Qt::NoPen), 26);
     stable_->setStyle(QwtPlotCurve::NoCurve);
-    stable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::black, Qt::black, 16));
+    stable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::ink(), style::ink(), 16));
     unstable_ = addCurve(plot(), QStringLiteral("fixed point, unstable"), QPen(Qt::NoPen), 26);
     unstable_->setStyle(QwtPlotCurve::NoCurve);
-    unstable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::white, Qt::black, 16, 2.5));
+    unstable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::background(), style::ink(), 16, 2.5));
 
     fixedLabel_ = new LargeCanvasMarker();
     fixedLabel_->setLineStyle(QwtPlotMarker::NoLine);
@@ -206,11 +206,11 @@ void IterationMapView::updatePlayhead(const Scene& scene) {
                           : QStringLiteral("now: stuck at x<sub>i</sub> = %1 m").arg(num(c->x)),
                   QwtText::RichText);
     QFont font = label.font();
-    font.setPointSize(style::legendPointSize + 1);
+    font.setPointSize(style::points(style::legendPointSize + 1));
     font.setBold(true);
     label.setFont(font);
-    label.setColor(style::legibleOn(Qt::white, style::stickMarker()));
-    label.setBackgroundBrush(QColor(255, 255, 255, 210));
+    label.setColor(style::legibleOn(style::background(), style::stickMarker()));
+    label.setBackgroundBrush(style::panel(210));
     currentStickLine_->setLabel(label);
 }
 
@@ -325,12 +325,11 @@ void IterationMapView::updateItems(const Scene& scene) {
         if (!text.isEmpty()) {
             QwtText t(text, QwtText::RichText);
             QFont f = font();
-            f.setPointSize(style::axisLabelPointSize);
+            f.setPointSize(style::points(style::axisLabelPointSize));
             f.setBold(true);
             t.setFont(f);
-            QColor bg(Qt::white);
-            bg.setAlpha(220);
-            t.setBackgroundBrush(bg);
+            t.setColor(style::ink());
+            t.setBackgroundBrush(style::panel(220));
             fixedLabel_->setLabel(t);
             fixedLabel_->setValue(at, at);
         }

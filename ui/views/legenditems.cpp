@@ -52,10 +52,10 @@ CanvasLegendItem::CanvasLegendItem(const QFont& font, Qt::Alignment alignment) {
     setItemMargin(0);
     setItemSpacing(5);
     setBorderRadius(4);
-    setBorderPen(QPen(QColor(0xBB, 0xBB, 0xBB), 1.0));
-    setBackgroundBrush(QColor(255, 255, 255, 215));
+    setBorderPen(QPen(style::frame(), 1.0));
+    setBackgroundBrush(style::panel(215));
     setBackgroundMode(QwtPlotLegendItem::LegendBackground);
-    setTextPen(QPen(QColor(0x22, 0x22, 0x22)));
+    setTextPen(QPen(style::ink()));
     setOffsetInCanvas(Qt::Horizontal | Qt::Vertical, 8);
     setZ(95);
 }

@@ -15,9 +15,9 @@ namespace {
 // The diagram is laid out on a canvas of these units, scaled uniformly into the view.
 constexpr double canvasWidth = 1020.0;
 constexpr double canvasHeight = 410.0;
-const QColor ink(0x20, 0x20, 0x20);
-const QColor subtle(0x55, 0x55, 0x55);
-const QColor blockFill(0xF3, 0xF4, 0xF6);
+QColor ink() { return style::ink(); }
+QColor subtle() { return style::subtleInk(); }
+QColor blockFill() { return style::blockFill(); }
 
 
 }  // namespace
@@ -54,13 +54,13 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
     const double ud = dpi / 96.0;
     painter->save();
     painter->setClipRect(target);
-    painter->fillRect(target, Qt::white);
+    painter->fillRect(target, style::background());
     painter->setRenderHint(QPainter::Antialiasing, true);
     painter->setRenderHint(QPainter::TextAntialiasing, true);
 
     const QFont titleFont = font(style::titlePointSize, dpi, true);
     const QFontMetricsF ft(titleFont, painter->device());
-    painter->setPen(ink);
+    painter->setPen(ink());
     painter->setFont(titleFont);
     const QRectF titleRect(target.left(), target.top() + 12 * ud, target.width(), ft.height());
     const std::optional<PlaybackSample> s = currentSample();
@@ -68,7 +68,7 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
                       s ? QStringLiteral("%1  \u00b7  t = %2 s").arg(viewTitle(), QString::number(s->t, 'f', 2))
                         : viewTitle());
     if (!s) {
-        painter->setPen(subtle);
+        painter->setPen(subtle());
         painter->drawText(target, Qt::AlignCenter, tr("No trajectory to show yet"));
         painter->restore();
         return;
@@ -91,7 +91,7 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
     sign.setBold(true);
     const double lw = 2.0;
 
-    auto wire = [&](QPointF a, QPointF b, bool head, const QColor& c = ink, Qt::PenStyle st = Qt::SolidLine) {
+    auto wire = [&](QPointF a, QPointF b, bool head, const QColor& c = ink(), Qt::PenStyle st = Qt::SolidLine) {
         painter->setPen(QPen(c, lw, st, Qt::FlatCap));
         painter->drawLine(a, b);
         if (!head) return;
@@ -102,12 +102,12 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
         painter->setBrush(c);
         painter->drawPolygon(QPolygonF{b, b - d * 12 + n * 5, b - d * 12 - n * 5});
     };
-    auto block = [&](const QRectF& r, const QStringList& lines, const QColor& border = ink,
-                     const QColor& fill = blockFill) {
-        painter->setPen(QPen(border, lw + (border == ink ? 0 : 1.5)));
+    auto block = [&](const QRectF& r, const QStringList& lines, const QColor& border = ink(),
+                     const QColor& fill = blockFill()) {
+        painter->setPen(QPen(border, lw + (border == ink() ? 0 : 1.5)));
         painter->setBrush(fill);
         painter->drawRoundedRect(r, 6, 6);
-        painter->setPen(ink);
+        painter->setPen(ink());
         const double lineH = r.height() / std::max<qsizetype>(1, lines.size());
         for (int i = 0; i < lines.size(); ++i) {
             painter->setFont(i == 0 ? bold : text);
@@ -116,8 +116,8 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
         }
     };
     auto junction = [&](QPointF c, const QString& left, const QString& below) {
-        painter->setPen(QPen(ink, lw));
-        painter->setBrush(Qt::white);
+        painter->setPen(QPen(ink(), lw));
+        painter->setBrush(style::background());
         painter->drawEllipse(c, 17, 17);
         painter->drawText(QRectF(c.x() - 17, c.y() - 17, 34, 34), Qt::AlignCenter, QStringLiteral("\u03a3"));
         painter->setFont(sign);
@@ -126,7 +126,7 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
         painter->setFont(text);
     };
     auto tag = [&](QPointF at, const QString& t, Qt::Alignment align = Qt::AlignHCenter | Qt::AlignBottom,
-                   const QColor& c = ink) {
+                   const QColor& c = ink()) {
         painter->setFont(text);
         painter->setPen(c);
         QRectF r(at.x() - 110, at.y() - 26, 220, 24);
@@ -140,7 +140,7 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
     const QColor mode = style::modeColor(s->mode);
     // x_d = 0 → Σ1 → e → PID → u → Σ2 → 1/(m s) → v → 1/s → x
     painter->setFont(bold);
-    painter->setPen(ink);
+    painter->setPen(ink());
     painter->drawText(QRectF(0, row - 14, 72, 28), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("x_d = 0"));
     const QPointF s1(125, row), s2(590, row);
     wire(QPointF(74, row), QPointF(s1.x() - 17, row), true);
@@ -151,16 +151,16 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
     block(pid, {tr("PID controller"), label.value(QStringLiteral("proportional")),
                 label.value(QStringLiteral("integralTerm")), label.value(QStringLiteral("derivative"))});
     tag(QPointF(pid.center().x(), pid.top()), label.value(QStringLiteral("integral")), Qt::AlignHCenter | Qt::AlignBottom,
-        subtle);
+        subtle());
     wire(QPointF(pid.right(), row), QPointF(s2.x() - 17, row), true);
     tag(QPointF((pid.right() + s2.x() - 40) / 2, row), label.value(QStringLiteral("u")), Qt::AlignHCenter | Qt::AlignBottom,
-        style::legibleOn(Qt::white, style::controlForce()));
+        style::legibleOn(style::background(), style::controlForce()));
     junction(s2, QStringLiteral("+"), QStringLiteral("\u2212"));
     const QRectF plant(650, row - 30, 90, 60);
     wire(QPointF(s2.x() + 17, row), QPointF(plant.left(), row), true);
     block(plant, {QStringLiteral("1/(m s)")});
     tag(QPointF(plant.center().x(), plant.top() - 4), label.value(QStringLiteral("net")), Qt::AlignHCenter | Qt::AlignBottom,
-        subtle);
+        subtle());
     const QRectF integ(840, row - 30, 60, 60);
     wire(QPointF(plant.right(), row), QPointF(integ.left(), row), true);
     tag(QPointF((plant.right() + integ.left()) / 2, row), label.value(QStringLiteral("v")));
@@ -180,20 +180,20 @@ void LoopView::paint(QPainter* painter, const QRectF& target, double dpi) const 
     wire(QPointF(vTap, row), QPointF(vTap, fr.top()), true);
     const QString modeText = s->mode == Mode::Stick ? tr("stuck: F_d = clamp(u, \u00b1F_s)")
                                                     : tr("slipping: F_d = F_slip(v)");
-    block(fr, {tr("friction F_d (eqs. 3\u20137)"), modeText}, mode, style::mix(Qt::white, mode, 0.18));
+    block(fr, {tr("friction F_d (eqs. 3\u20137)"), modeText}, mode, style::mix(style::background(), mode, 0.18));
     wire(QPointF(fr.left(), fr.top() + 24), QPointF(s2.x(), fr.top() + 24), false);
     wire(QPointF(s2.x(), fr.top() + 24), QPointF(s2.x(), row + 17), true);
     tag(QPointF(s2.x(), (row + 17 + fr.top() + 24) / 2 + 12), label.value(QStringLiteral("Fd")),
-        Qt::AlignRight | Qt::AlignBottom, style::legibleOn(Qt::white, style::frictionForce()));
+        Qt::AlignRight | Qt::AlignBottom, style::legibleOn(style::background(), style::frictionForce()));
     const double uTap = 478, uRow = 330;
-    painter->setBrush(ink);
+    painter->setBrush(ink());
     painter->setPen(Qt::NoPen);
     painter->drawEllipse(QPointF(uTap, row), 4, 4);
     painter->drawEllipse(QPointF(vTap, row), 4, 4);
     painter->drawEllipse(QPointF(xTap, row), 4, 4);
-    wire(QPointF(uTap, row), QPointF(uTap, uRow), false, subtle, Qt::DashLine);
-    wire(QPointF(uTap, uRow), QPointF(fr.center().x(), uRow), false, subtle, Qt::DashLine);
-    wire(QPointF(fr.center().x(), uRow), QPointF(fr.center().x(), fr.bottom()), true, subtle, Qt::DashLine);
+    wire(QPointF(uTap, row), QPointF(uTap, uRow), false, subtle(), Qt::DashLine);
+    wire(QPointF(uTap, uRow), QPointF(fr.center().x(), uRow), false, subtle(), Qt::DashLine);
+    wire(QPointF(fr.center().x(), uRow), QPointF(fr.center().x(), fr.bottom()), true, subtle(), Qt::DashLine);
     painter->restore();
 }
 

@@ -6,12 +6,16 @@
 //
 // Scales are fixed per scene (the largest |x|, |u|, |F_d| and F_s of the main run), so that the
 // picture does not breathe during playback: a force twice as large is an arrow twice as long.
+// The block, the arrows and the surface grow with the view (at 16:9 and at 4:3 they span most of
+// it); the picture and its legend are centred in the height together.
 #pragma once
 
 #include "ui/views/paintedview.h"
 
 #include <QLineF>
+#include <QList>
 #include <QRectF>
+#include <QStringList>
 
 namespace stickslip::ui {
 
@@ -38,6 +42,12 @@ public:
         QLineF frictionArrow;  // -F_d, along the contact
         double staticLimitPx = 0;  // F_s in pixels: the limit marks at block centre ± this
         bool stuck = false;
+        double arrowWidth = 0;     // the arrows' shaft, pixels
+        // Every text of the picture and where it goes (they never overlap; the tests check).
+        QList<QRectF> labels;
+        QStringList labelNames;    // "title", "status", "target", "displacement", "-Fs", "+Fs",
+                                   // "ruler 0.1", "unit", "legend 1" ...
+        QStringList labelTexts;
     };
     Figure figure(const QRectF& target, double dpi) const;
 };

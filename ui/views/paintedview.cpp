@@ -1,5 +1,7 @@
 #include "ui/views/paintedview.h"
 
+#include "ui/style.h"
+
 #include <QApplication>
 #include <QPainter>
 
@@ -16,7 +18,8 @@ QFont PaintedView::font(double pointSize, double dpi, bool bold) {
 
 void PaintedView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
-    paint(&painter, QRectF(rect()), logicalDpiY() > 0 ? logicalDpiY() : 96.0);
+    // The window's presentation mode: text and lines larger (style::textScale()).
+    paint(&painter, QRectF(rect()), (logicalDpiY() > 0 ? logicalDpiY() : 96.0) * style::textScale());
 }
 
 }  // namespace stickslip::ui

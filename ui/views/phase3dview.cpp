@@ -55,19 +55,25 @@ constexpr double startMarkerRadius = 6.0;
 constexpr double tickLength = 6.0;
 constexpr double labelGap = 5.0;
 constexpr int maxStickMarkers = 4000;       // beyond this the markers are thinned
-const QColor background(Qt::white);
-const QColor backPlaneFill(0xF3, 0xF4, 0xF6);
-const QColor gridLine(0xD9, 0xDC, 0xE0);
-const QColor backEdge(0x8C, 0x90, 0x96);
-const QColor frontEdge(0xC4, 0xC8, 0xCC);
-const QColor planeOutline(0x9A, 0x8C, 0x00);
-const QColor planeTint(0xF0, 0xE4, 0x42, 22);   // the whole v = 0 plane, fainter than the strip
-const QColor text(0x20, 0x20, 0x20);
-const QColor subtleText(0x55, 0x55, 0x55);
-const QColor bandLabel(0x6E, 0x62, 0x00);
-const QColor noteFill(0xFF, 0xF8, 0xD6);
-const QColor noteBorder(0xB8, 0xA8, 0x00);
-const QColor warning(0xB0, 0x30, 0x00);
+// Colours of the current theme (ui/style.h): the figure's background and ink, the planes and
+// edges as mixtures of the two, the band's colours.
+inline QColor background() { return style::background(); }
+inline QColor backPlaneFill() { return style::blockFill(); }
+inline QColor gridLine() { return style::mix(style::background(), style::ink(), 0.15); }
+inline QColor backEdge() { return style::mix(style::background(), style::ink(), 0.5); }
+inline QColor frontEdge() { return style::mix(style::background(), style::ink(), 0.25); }
+inline QColor planeOutline() { return style::stickingBandBorder(); }
+inline QColor planeTint() {   // the whole v = 0 plane, fainter than the strip
+    QColor c = style::stickingBandFill();
+    c.setAlpha(22);
+    return c;
+}
+inline QColor text() { return style::ink(); }
+inline QColor subtleText() { return style::subtleInk(); }
+inline QColor bandLabel() { return style::stickingBandInk(); }
+inline QColor noteFill() { return style::mix(style::background(), QColor(0xFF, 0xF0, 0x80), 0.3); }
+inline QColor noteBorder() { return style::stickingBandBorder(); }
+inline QColor warning() { return style::warning(); }
 }  // namespace look
 
 QString formatTick(double value, const AxisScale& s) {
@@ -143,7 +149,7 @@ void drawLabelBoxed(QPainter* p, const QPointF& centre, const QString& label, co
                     const QColor& colour, double u) {
     const QRectF r = centredRect(centre, measure(label, font, p->device())).adjusted(-3 * u, 0, 3 * u, 0);
     p->setPen(Qt::NoPen);
-    p->setBrush(QColor(255, 255, 255, 170));
+    p->setBrush(style::panel(170));
     p->drawRoundedRect(r, 3 * u, 3 * u);
     p->setBrush(Qt::NoBrush);
     p->setPen(colour);
@@ -160,10 +166,12 @@ QPointF unit(const QPointF& d) {
     return n > 1e-12 ? d / n : QPointF(0, 1);
 }
 
+// Towards the background (depth cueing: far things fade into it).
 QColor whiten(const QColor& c, double amount) {
-    return QColor::fromRgbF(static_cast<float>(c.redF() + (1.0 - c.redF()) * amount),
-                            static_cast<float>(c.greenF() + (1.0 - c.greenF()) * amount),
-                            static_cast<float>(c.blueF() + (1.0 - c.blueF()) * amount), c.alphaF());
+    const QColor b = style::background();
+    return QColor::fromRgbF(static_cast<float>(c.redF() + (b.redF() - c.redF()) * amount),
+                            static_cast<float>(c.greenF() + (b.greenF() - c.greenF()) * amount),
+                            static_cast<float>(c.blueF() + (b.blueF() - c.blueF()) * amount), c.alphaF());
 }
 
 QFont makeFont(double pointSize, double dpi, bool bold = false) {
@@ -227,7 +235,7 @@ std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
         {LegendEntry::Line, style::modeColor(Mode::SlipPositive), style::modeLabel(Mode::SlipPositive)},
         {LegendEntry::Line, style::modeColor(Mode::SlipNegative), style::modeLabel(Mode::SlipNegative)},
         {LegendEntry::Dot, style::stickMarker(), QStringLiteral("stick entry")},
-        {LegendEntry::Ring, Qt::black, QStringLiteral("start")},
+        {LegendEntry::Ring, style::ink(), QStringLiteral("start")},
     };
     if (!g) return e;
     if (g->orbits.size() > 1)
@@ -367,10 +375,10 @@ public:
             };
             QPolygonF face{pt(-1, -1), pt(1, -1), pt(1, 1), pt(-1, 1)};
             p_->setPen(Qt::NoPen);
-            p_->setBrush(look::backPlaneFill);
+            p_->setBrush(look::backPlaneFill());
             p_->drawPolygon(face);
             if (!g_) continue;
-            p_->setPen(QPen(look::gridLine, 1.0 * u_));
+            p_->setPen(QPen(look::gridLine(), 1.0 * u_));
             for (double tv : g_->axis[i].ticks) {
                 const double t = g_->axis[i].toUnit(tv);
                 if (std::abs(std::abs(t) - 1.0) < 1e-9) continue;
@@ -391,7 +399,7 @@ public:
                 for (int sc : {-1, 1}) {
                     const int b = (a + 1) % 3, c = (a + 2) % 3;
                     const bool onBack = sb == back_[b] || sc == back_[c];
-                    p_->setPen(onBack ? QPen(look::backEdge, 1.2 * u_) : QPen(look::frontEdge, 1.0 * u_));
+                    p_->setPen(onBack ? QPen(look::backEdge(), 1.2 * u_) : QPen(look::frontEdge(), 1.0 * u_));
                     p_->drawLine(at(edgePoint(a, -1, sb, sc)), at(edgePoint(a, 1, sb, sc)));
                 }
     }
@@ -402,10 +410,10 @@ public:
         const double z = g_->planeZ;
         const bool inside = z > -1.0 + 1e-9 && z < 1.0 - 1e-9;
         if (inside) {
-            QPen pen(look::planeOutline, 1.1 * u_, Qt::DashLine);
+            QPen pen(look::planeOutline(), 1.1 * u_, Qt::DashLine);
             pen.setDashPattern({6, 4});
             p_->setPen(pen);
-            p_->setBrush(look::planeTint);
+            p_->setBrush(look::planeTint());
             p_->drawPolygon(QPolygonF{at({-1, -1, z}), at({1, -1, z}), at({1, 1, z}), at({-1, 1, z})});
         }
         if (g_->band.size() >= 3) {
@@ -426,7 +434,7 @@ public:
                     const QPointF q = at({double(sx), double(sy), z});
                     if (q.x() > best.x()) best = q;
                 }
-            p_->setPen(look::bandLabel);
+            p_->setPen(look::bandLabel());
             const QSizeF s = measure(QStringLiteral("v = 0"), f_.tick, p_->device());
             drawLabelCentred(p_, best + QPointF(s.width() / 2 + 6 * u_, 0), QStringLiteral("v = 0"), f_.tick);
         }
@@ -446,16 +454,16 @@ public:
             if (clear) drawLabelBoxed(p_, *equilibriumLabel_, e, f_.band, style::equilibriumSet(), u_);
         }
         if (g_->pid) {
-            if (g_->hasS1) drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("S_{1}"), f_.band, look::bandLabel, u_);
-            if (g_->hasS2) drawLabelBoxed(p_, at(g_->s2Centre), QStringLiteral("S_{2}"), f_.band, look::bandLabel, u_);
+            if (g_->hasS1) drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("S_{1}"), f_.band, look::bandLabel(), u_);
+            if (g_->hasS2) drawLabelBoxed(p_, at(g_->s2Centre), QStringLiteral("S_{2}"), f_.band, look::bandLabel(), u_);
         } else if (g_->hasS1) {
-            drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("E_{PD}"), f_.band, look::bandLabel, u_);
+            drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("E_{PD}"), f_.band, look::bandLabel(), u_);
         }
     }
 
     void equilibrium() {
         if (!g_ || !g_->hasEquilibrium) return;
-        QPen pen(style::equilibriumSet(), style::equilibriumPenWidth * u_);
+        QPen pen(style::equilibriumSet(), style::equilibriumPenWidth * style::lineScale() * u_);
         pen.setCapStyle(Qt::FlatCap);
         p_->setPen(pen);
         const QPointF a = at(g_->eLo), b = at(g_->eHi);
@@ -574,7 +582,7 @@ public:
                     const auto& polys = b.polys[side][bin][launched][m];
                     if (polys.empty()) continue;
                     const QColor c = whiten(style::modeColor(static_cast<Mode>(m)), look::depthWhiten[bin]);
-                    const double w = style::trajectoryPenWidth * look::depthWidth[bin] *
+                    const double w = style::trajectoryPenWidth * style::lineScale() * look::depthWidth[bin] *
                                      (launched ? look::launchedWidth : look::mainWidth) * u_;
                     QPen pen(c, w);
                     pen.setCapStyle(Qt::FlatCap);
@@ -586,7 +594,7 @@ public:
 
     void markers() {
         if (!g_) return;
-        p_->setPen(QPen(Qt::white, 1.0 * u_));
+        p_->setPen(QPen(style::background(), 1.0 * u_));
         p_->setBrush(style::stickMarker());
         const double r = look::stickMarkerRadius * u_;
         // One marker per spot: a converged limit cycle sticks at the same place every period.
@@ -608,9 +616,9 @@ public:
             if (!o.hasStart) continue;
             const QPointF c = at(o.start);
             p_->setBrush(Qt::NoBrush);
-            p_->setPen(QPen(Qt::white, 4.0 * u_));
+            p_->setPen(QPen(style::background(), 4.0 * u_));
             p_->drawEllipse(c, rs, rs);
-            p_->setPen(QPen(o.launched ? style::launchedAccent() : QColor(Qt::black), 2.0 * u_));
+            p_->setPen(QPen(o.launched ? style::launchedAccent() : style::ink(), 2.0 * u_));
             p_->drawEllipse(c, rs, rs);
         }
         p_->setBrush(Qt::NoBrush);
@@ -650,12 +658,12 @@ public:
             // Keep the labels off the box: the direction must also point away from its centre.
             if (QPointF::dotProduct(dir, mid - centre) < 0) dir = unit(mid - centre);
 
-            p_->setPen(QPen(look::backEdge, 1.2 * u_));
+            p_->setPen(QPen(look::backEdge(), 1.2 * u_));
             double maxExtent = 0.0;
             for (double tv : ticks) {
                 const double t = g_ ? s.toUnit(tv) : tv;
                 const QPointF q = at(edgePoint(a, t, bestB, bestC));
-                p_->setPen(QPen(look::backEdge, 1.2 * u_));
+                p_->setPen(QPen(look::backEdge(), 1.2 * u_));
                 p_->drawLine(q, q + dir * look::tickLength * u_);
                 if (!g_) continue;
                 const QString label = formatTick(tv, s);
@@ -668,13 +676,13 @@ public:
                 if (overlaps) continue;
                 placed.push_back(r);
                 maxExtent = std::max(maxExtent, 2 * ext);
-                p_->setPen(look::text);
+                p_->setPen(look::text());
                 drawLabelCentred(p_, lc, label, f_.tick);
             }
             const QSizeF ts = measure(titles[a], f_.axisTitle, p_->device());
             const QPointF tc = mid + dir * ((look::tickLength + 2 * look::labelGap + 4) * u_ + maxExtent +
                                             extentAlong(ts, dir));
-            p_->setPen(look::text);
+            p_->setPen(look::text());
             drawLabelCentred(p_, tc, titles[a], f_.axisTitle);
         }
     }
@@ -715,7 +723,7 @@ void drawLegend(QPainter* p, const Layout& layout, const std::vector<LegendEntry
             break;
         }
         case LegendEntry::Dot:
-            p->setPen(QPen(Qt::white, 1.0 * u));
+            p->setPen(QPen(style::background(), 1.0 * u));
             p->setBrush(e.color);
             p->drawEllipse(c, look::stickMarkerRadius * u, look::stickMarkerRadius * u);
             break;
@@ -734,7 +742,7 @@ void drawLegend(QPainter* p, const Layout& layout, const std::vector<LegendEntry
             break;
         }
         p->setBrush(Qt::NoBrush);
-        p->setPen(look::text);
+        p->setPen(look::text());
         drawLabelCentred(p, placed.labelCentre, e.label, font);
     }
 }
@@ -795,7 +803,7 @@ void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const
 
     painter->save();
     painter->setClipRect(rect);
-    painter->fillRect(rect, look::background);
+    painter->fillRect(rect, look::background());
     painter->setRenderHint(QPainter::Antialiasing, true);
     painter->setRenderHint(QPainter::TextAntialiasing, true);
 
@@ -820,39 +828,39 @@ void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const
     if (g && scene_ && hasPlayhead())
         if (const std::optional<PlaybackSample> s = sampleAt(*scene_->main, playhead())) {
             const Vector3d q(g->axis[0].toUnit(s->z[0]), g->axis[1].toUnit(s->z[1]), g->axis[2].toUnit(s->z[2]));
-            painter->setPen(QPen(Qt::black, 2.5 * u));
+            painter->setPen(QPen(style::ink(), 2.5 * u));
             painter->setBrush(style::modeColor(s->mode));
             painter->drawEllipse(pt.at(q), 9.0 * u, 9.0 * u);
         }
 
     // Title (and warning), footer, legend, notes: placed as in the 2-D plots.
-    painter->setPen(look::text);
+    painter->setPen(look::text());
     painter->setFont(fonts.title);
     const QFontMetricsF ft(fonts.title, painter->device()), fs(fonts.subtitle, painter->device());
     painter->drawText(QRectF(layout.title.left(), layout.title.top(), layout.title.width(), ft.height()),
                       Qt::AlignHCenter | Qt::AlignVCenter, viewTitle());
     if (g && !g->warning.isEmpty()) {
         painter->setFont(fonts.subtitle);
-        painter->setPen(look::warning);
+        painter->setPen(look::warning());
         painter->drawText(QRectF(layout.title.left(), layout.title.top() + ft.height(), layout.title.width(),
                                  fs.height()),
                           Qt::AlignHCenter | Qt::AlignVCenter, g->warning);
     }
     if (g && !layout.footer.isEmpty()) {
         painter->setFont(fonts.subtitle);
-        painter->setPen(look::subtleText);
+        painter->setPen(look::subtleText());
         painter->drawText(layout.footer, Qt::AlignHCenter | Qt::AlignVCenter, g->subtitle);
     }
     if (legendVisible_) drawLegend(painter, layout, legendEntries(g), fonts.legend, u);
     if (!layout.note.isEmpty()) {
-        painter->setPen(QPen(look::noteBorder, 1.0 * u));
-        painter->setBrush(look::noteFill);
+        painter->setPen(QPen(look::noteBorder(), 1.0 * u));
+        painter->setBrush(look::noteFill());
         painter->drawRoundedRect(layout.note, 4 * u, 4 * u);
-        painter->setPen(look::text);
+        painter->setPen(look::text());
         drawLabelCentred(painter, layout.note.center(), pdNote(), fonts.legend);
     }
     if (!g || g->samples == 0) {
-        painter->setPen(look::subtleText);
+        painter->setPen(look::subtleText());
         drawLabelCentred(painter, layout.cube.center(), tr("No trajectory to show yet"), fonts.axisTitle);
     }
     painter->restore();
@@ -875,7 +883,8 @@ constexpr int kClickSlopPx = 4;
 
 void Phase3DView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
-    paint(&painter, QRectF(rect()), logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi);
+    // The window's presentation mode: text and lines larger (style::textScale()).
+    paint(&painter, QRectF(rect()), (logicalDpiY() > 0 ? logicalDpiY() : look::referenceDpi) * style::textScale());
 }
 
 void Phase3DView::mousePressEvent(QMouseEvent* event) {

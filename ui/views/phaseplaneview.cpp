@@ -22,7 +22,7 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
     addModeLegend(plot());
 
     main_ = new ModeTrajectoryItem(QStringLiteral("trajectory"));
-    main_->setPenWidth(style::trajectoryPenWidth + 0.5);
+    main_->setPenWidth(style::plotPenWidth(style::trajectoryPenWidth + 0.5));
     main_->attach(plot());
 
     stickEntries_ = addCurve(plot(), QStringLiteral("stick entry"), QPen(Qt::NoPen), 30);
@@ -30,12 +30,12 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
 
     mainStart_ = addCurve(plot(), QStringLiteral("start"), QPen(Qt::NoPen), 32);
     mainStart_->setStyle(QwtPlotCurve::NoCurve);
-    mainStart_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::black, Qt::white, 12, 2.0));
+    mainStart_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::ink(), style::background(), 12, 2.0));
 
     launchedStarts_ = addCurve(plot(), QStringLiteral("launched"), QPen(Qt::NoPen), 31);
     launchedStarts_->setStyle(QwtPlotCurve::NoCurve);
     launchedStarts_->setSymbol(
-        makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), Qt::black, 10, 1.5));
+        makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), style::ink(), 10, 1.5));
 
     playhead_ = addPlayheadMarker(plot());
 
@@ -113,7 +113,7 @@ void PhasePlaneView::updateItems(const Scene& scene) {
     // One item per launched trajectory, reused across scenes.
     while (launched_.size() < scene.launched.size()) {
         auto* item = new ModeTrajectoryItem(QStringLiteral("launched"));
-        item->setPenWidth(style::trajectoryPenWidth - 0.5);
+        item->setPenWidth(style::plotPenWidth(style::trajectoryPenWidth - 0.5));
         item->setZ(19);
         item->attach(plot());
         launched_.push_back(item);
@@ -143,9 +143,9 @@ void PhasePlaneView::updateItems(const Scene& scene) {
         };
         for (const Trajectory* t : scene.trajectories()) collect(*t);
         // Set once: a new symbol is a legend change (a relayout) at every scene.
-        if (!stickEntries_->symbol() || stickEntries_->symbol()->size().width() != markerSize)
+        if (!stickEntries_->symbol() || stickEntries_->symbol()->size().width() != style::plotMarkerSize(markerSize))
             stickEntries_->setSymbol(
-                makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, markerSize, 1.2));
+                makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), style::ink(), markerSize, 1.2));
     }
     setPoints(stickEntries_, sticks);
     setItemShown(stickEntries_, !sticks.empty());

@@ -17,7 +17,7 @@
 namespace stickslip::ui {
 
 PhaseXVView::PhaseXVView(QWidget* parent) : PhasePlaneView(Quantity::X, Quantity::V, parent) {
-    QPen eqPen(style::equilibriumSet(), style::equilibriumPenWidth);
+    QPen eqPen(style::equilibriumSet(), style::plotPenWidth(style::equilibriumPenWidth));
     eqPen.setCapStyle(Qt::FlatCap);
     equilibriumPD_ = addCurve(plot(), QString(), eqPen, 10);
     equilibriumPD_->setTitle(QwtText(
@@ -27,7 +27,7 @@ PhaseXVView::PhaseXVView(QWidget* parent) : PhasePlaneView(Quantity::X, Quantity
     equilibriumPID_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 33);
     equilibriumPID_->setStyle(QwtPlotCurve::NoCurve);
     equilibriumPID_->setSymbol(
-        makeSymbol(QwtSymbol::Diamond, style::equilibriumSet(), Qt::white, 14, 1.5));
+        makeSymbol(QwtSymbol::Diamond, style::equilibriumSet(), style::background(), 14, 1.5));
     equilibriumPID_->setTitle(
         QwtText(QStringLiteral("E<sub>PID</sub> (x = v = 0)"), QwtText::RichText));
     equilibriumPID_->setItemAttribute(QwtPlotItem::Legend, true);

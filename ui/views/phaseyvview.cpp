@@ -14,7 +14,7 @@ enum TextBoxId { PdNote = 1 };
 }
 
 PhaseYVView::PhaseYVView(QWidget* parent) : PhasePlaneView(Quantity::Y, Quantity::V, parent) {
-    QPen eqPen(style::equilibriumSet(), style::equilibriumPenWidth);
+    QPen eqPen(style::equilibriumSet(), style::plotPenWidth(style::equilibriumPenWidth));
     eqPen.setCapStyle(Qt::FlatCap);
     equilibriumPID_ = addCurve(plot(), QString(), eqPen, 25);
     equilibriumPID_->setTitle(QwtText(QStringLiteral("E<sub>PID</sub> (v = 0)"), QwtText::RichText));

@@ -65,7 +65,7 @@ std::vector<QwtPlotCurve*> addModeLegend(QwtPlot* plot) {
     std::vector<QwtPlotCurve*> curves;
     for (Mode m : {Mode::Stick, Mode::SlipPositive, Mode::SlipNegative}) {
         auto* c = new QwtPlotCurve(style::modeLabel(m));
-        c->setPen(QPen(style::modeColor(m), 3.0));
+        c->setPen(QPen(style::modeColor(m), style::plotPenWidth(3.0)));
         c->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
         c->setItemAttribute(QwtPlotItem::AutoScale, false);
         c->setLegendIconSize(legendIconSize());
@@ -91,8 +91,10 @@ QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const QPen& pen, dou
 
 QwtSymbol* makeSymbol(QwtSymbol::Style s, const QColor& fill, const QColor& outline, int sizePx,
                       double outlineWidth) {
+    // The theme's marker scale (projector: larger) and the window's presentation scale.
+    const int size = style::plotMarkerSize(sizePx);
     return new QwtSymbol(s, fill.isValid() ? QBrush(fill) : QBrush(Qt::NoBrush),
-                         QPen(outline, outlineWidth), QSize(sizePx, sizePx));
+                         QPen(outline, outlineWidth * style::textScale()), QSize(size, size));
 }
 
 void setPoints(QwtPlotCurve* curve, const std::vector<QPointF>& points) {
@@ -112,7 +114,7 @@ QwtPlotMarker* addPlayheadMarker(QwtPlot* plot) {
     auto* m = new QwtPlotMarker(QStringLiteral("now"));
     m->setZ(60);
     m->setItemAttribute(QwtPlotItem::Legend, false);
-    m->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::modeColor(Mode::Stick), Qt::black, playheadMarkerSize, 2.5));
+    m->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::modeColor(Mode::Stick), style::ink(), playheadMarkerSize, 2.5));
     m->setVisible(false);
     m->attach(plot);
     return m;
@@ -121,7 +123,7 @@ QwtPlotMarker* addPlayheadMarker(QwtPlot* plot) {
 void placePlayheadMarker(QwtPlotMarker* marker, QPointF p, Mode mode) {
     const QColor fill = style::modeColor(mode);
     if (!marker->symbol() || marker->symbol()->brush().color() != fill)
-        marker->setSymbol(makeSymbol(QwtSymbol::Ellipse, fill, Qt::black, playheadMarkerSize, 2.5));
+        marker->setSymbol(makeSymbol(QwtSymbol::Ellipse, fill, style::ink(), playheadMarkerSize, 2.5));
     marker->setValue(p);
     marker->setVisible(true);
 }

@@ -40,7 +40,7 @@ namespace {
 
 QFont pointFont(const QFont& base, int pointSize, bool bold = false) {
     QFont f = base;
-    f.setPointSize(pointSize);
+    f.setPointSize(style::points(pointSize));  // the window's presentation mode: larger
     f.setBold(bold);
     return f;
 }
@@ -103,10 +103,8 @@ protected:
                             : QStringLiteral("%1, %2").arg(PlotView::num(pos.x()),
                                                            PlotView::num(pos.y())),
                      QwtText::RichText);
-        QColor bg(Qt::white);
-        bg.setAlpha(220);
-        text.setBackgroundBrush(bg);
-        text.setColor(QColor(0x22, 0x22, 0x22));
+        text.setBackgroundBrush(style::panel(220));
+        text.setColor(style::ink());
         return text;
     }
 };
@@ -151,13 +149,13 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
 
     plot_ = new QwtPlot(this);
     plot_->setAutoReplot(false);
-    // The plot is a white figure with dark ink in any desktop theme (a dark theme's light text
-    // would vanish on it: legend labels, tick labels, titles).
+    // The plot is a figure in the explorer's theme (ui/theme.h) whatever the desktop's: a desktop
+    // theme's light text would vanish on a white figure (legend labels, tick labels, titles).
     QPalette pal = plot_->palette();
-    pal.setColor(QPalette::Window, Qt::white);
-    pal.setColor(QPalette::Base, Qt::white);
+    pal.setColor(QPalette::Window, style::background());
+    pal.setColor(QPalette::Base, style::background());
     for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
-        pal.setColor(role, QColor(0x22, 0x22, 0x22));
+        pal.setColor(role, style::ink());
     plot_->setPalette(pal);
     plot_->setAutoFillBackground(true);
     plot_->setContentsMargins(8, 8, 12, 4);
@@ -166,10 +164,10 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     auto* canvas = new QwtPlotCanvas();
     canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
     canvas->setLineWidth(1);
-    canvas->setPalette(QColor(Qt::white));
+    canvas->setPalette(style::background());
     canvas->setFocusPolicy(Qt::StrongFocus);
     plot_->setCanvas(canvas);
-    plot_->setCanvasBackground(Qt::white);
+    plot_->setCanvasBackground(style::background());
 
     const QFont base = font();
     for (QwtAxisId axis : {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::YRight}) {
@@ -180,7 +178,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     plot_->setAxisVisible(QwtAxis::YRight, false);
 
     grid_ = new QwtPlotGrid();
-    grid_->setMajorPen(QPen(QColor(0xDD, 0xDD, 0xDD), 1.0, Qt::SolidLine));
+    grid_->setMajorPen(QPen(style::grid(), 1.0, Qt::SolidLine));
     grid_->enableXMin(false);
     grid_->enableYMin(false);
     grid_->setZ(0);
@@ -195,7 +193,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     // (those buttons pan), so its other mouse patterns are switched off.
     zoomer_ = new QwtPlotZoomer(QwtAxis::XBottom, QwtAxis::YLeft, canvas, false);
     zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
-    zoomer_->setRubberBandPen(QPen(QColor(0x33, 0x33, 0x33), 1.0, Qt::DashLine));
+    zoomer_->setRubberBandPen(QPen(style::ink(), 1.0, Qt::DashLine));
     for (auto code : {QwtEventPattern::MouseSelect2, QwtEventPattern::MouseSelect3,
                       QwtEventPattern::MouseSelect6})
         zoomer_->setMousePattern(code, Qt::NoButton);
@@ -284,7 +282,7 @@ void PlotView::setFooter(Footer which) const {
     }
     QwtText footer(text, QwtText::RichText);
     footer.setFont(pointFont(font(), style::axisLabelPointSize - 1));
-    footer.setColor(QColor(0x44, 0x44, 0x44));
+    footer.setColor(style::subtleInk());
     footer.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
     if (plot_->footer() != footer) plot_->setFooter(footer);
 }
@@ -488,12 +486,10 @@ void PlotView::setMessage(const QString& text) {
                   text + QStringLiteral("</td></tr></table>"),
               QwtText::RichText);
     t.setFont(pointFont(font(), style::titlePointSize + 3));
-    t.setColor(QColor(0x33, 0x33, 0x33));
+    t.setColor(style::ink());
     t.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
-    QColor bg(Qt::white);
-    bg.setAlpha(235);
-    t.setBackgroundBrush(bg);
-    t.setBorderPen(QPen(QColor(0x99, 0x99, 0x99), 1.0));
+    t.setBackgroundBrush(style::panel(235));
+    t.setBorderPen(QPen(style::frame(), 1.0));
     t.setBorderRadius(6);
     message_->setText(t);
     message_->show();
@@ -524,13 +520,11 @@ void PlotView::setTextBox(int id, Qt::Alignment alignment, const QString& richTe
     for (const QString& text : QStringList{richText} + shorter) {
         QwtText t(text, QwtText::RichText);
         t.setFont(pointFont(font(), style::axisLabelPointSize));
-        t.setColor(QColor(0x22, 0x22, 0x22));
+        t.setColor(style::ink());
         t.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
         variants << t;
     }
-    QColor bg(Qt::white);
-    bg.setAlpha(225);
-    box->setFrame(bg, QPen(QColor(0xAA, 0xAA, 0xAA), 1.0), 4.0, 4.0);
+    box->setFrame(style::panel(225), QPen(style::frame(), 1.0), 4.0, 4.0);
     box->setVariants(variants, alignment);
     box->setTest(std::move(test));
     box->setAlternativeAlignments(otherCorners);
@@ -611,8 +605,8 @@ QString PlotView::parameterSummary(const Scene& scene) {
     // A run that did not finish as the physics would, or carries a numerical caution, says so
     // under every plot (the stop line carries the warnings).
     if (isFailure(t.stopReason) || t.stopReason == StopReason::Cancelled || !t.warnings.empty())
-        s += QStringLiteral("<br><span style=\"color:#B00000\">%1</span>")
-                 .arg(QString::fromStdString(describeStop(t)).toHtmlEscaped());
+        s += QStringLiteral("<br><span style=\"color:%1\">%2</span>")
+                 .arg(style::warning().name(), QString::fromStdString(describeStop(t)).toHtmlEscaped());
     return s;
 }
 

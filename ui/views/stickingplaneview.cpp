@@ -32,7 +32,7 @@ StickingPlaneView::StickingPlaneView(QWidget* parent)
     band_->setTitle(QwtText(QStringLiteral("sticking band S"), QwtText::PlainText));
     band_->attach(plot());
 
-    QPen eqPen(style::equilibriumSet(), style::equilibriumPenWidth);
+    QPen eqPen(style::equilibriumSet(), style::plotPenWidth(style::equilibriumPenWidth));
     eqPen.setCapStyle(Qt::FlatCap);
     equilibriumPID_ = addCurve(plot(), QString(), eqPen, 25);
     equilibriumPID_->setTitle(QwtText(QStringLiteral("E<sub>PID</sub> (x = 0)"), QwtText::RichText));
@@ -108,18 +108,16 @@ void StickingPlaneView::updateDecorations(const Scene& scene) {
     // places them), so they do not sit on the orbits.
     const double xl = g.labelX;
     QFont f = font();
-    f.setPointSize(style::axisTitlePointSize);
+    f.setPointSize(style::points(style::axisTitlePointSize));
     f.setBold(true);
-    const QColor ink(0x6B, 0x60, 0x00);
+    const QColor ink = style::stickingBandInk();
     // Plain text with Unicode subscripts: the labels are drawn at every paint of the canvas.
     QwtText s1(QStringLiteral("S\u2081 (x > 0): stuck, y grows \u2192"), QwtText::PlainText);
     QwtText s2(QStringLiteral("\u2190 S\u2082 (x < 0): stuck, y falls"), QwtText::PlainText);
     for (QwtText* t : {&s1, &s2}) {
         t->setFont(f);
         t->setColor(ink);
-        QColor bg(Qt::white);
-        bg.setAlpha(225);
-        t->setBackgroundBrush(bg);
+        t->setBackgroundBrush(style::panel(225));
     }
     labelS1_->setLabel(s1);
     labelS1_->setValue(-r * xl, xl);

@@ -16,10 +16,10 @@
 namespace stickslip::ui {
 
 namespace {
-// Colours of the two kinematic curves: black and Okabe–Ito reddish purple, apart from the mode
-// colours (which appear as the ribbon and the stick shading).
-const QColor positionColor(0x00, 0x00, 0x00);
-const QColor velocityColor(0xCC, 0x79, 0xA7);
+// Colours of the two kinematic curves: the ink (black on white) and Okabe–Ito reddish purple, apart
+// from the mode colours (which appear as the ribbon and the stick shading).
+QColor positionColor() { return style::seriesColor(0); }
+QColor velocityColor() { return style::seriesColor(1); }
 
 // Symmetric half-range: the largest |value| plus a margin.
 double symmetricExtent(std::initializer_list<const std::vector<double>*> columns) {
@@ -59,12 +59,12 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : PlotView(parent) {
     ribbon_->attach(plot());
 
     x_ = makeCurve(plot(), QStringLiteral("x (m)"),
-                   QPen(positionColor, style::trajectoryPenWidth + 0.5), QwtAxis::YLeft, 22);
+                   QPen(positionColor(), style::plotPenWidth(style::trajectoryPenWidth + 0.5)), QwtAxis::YLeft, 22);
     v_ = makeCurve(plot(), QStringLiteral("v (m/s)"),
-                   QPen(velocityColor, style::trajectoryPenWidth + 0.5), QwtAxis::YLeft, 21);
+                   QPen(velocityColor(), style::plotPenWidth(style::trajectoryPenWidth + 0.5)), QwtAxis::YLeft, 21);
     control_ = makeCurve(plot(), QStringLiteral("control u (N)"),
-                         QPen(style::controlForce(), style::trajectoryPenWidth), QwtAxis::YRight, 18);
-    QPen fd(style::frictionForce(), style::trajectoryPenWidth, Qt::DashLine);
+                         QPen(style::controlForce(), style::plotPenWidth(style::trajectoryPenWidth)), QwtAxis::YRight, 18);
+    QPen fd(style::frictionForce(), style::plotPenWidth(style::trajectoryPenWidth), Qt::DashLine);
     fd.setDashPattern({4.0, 2.5});
     friction_ = makeCurve(plot(), QStringLiteral("friction F<sub>d</sub> (N)"), fd,
                           QwtAxis::YRight, 19);
@@ -116,7 +116,7 @@ void TimeSeriesView::updatePlayhead(const Scene& scene) {
     if (!cursor_) {
         cursor_ = new QwtPlotMarker(QStringLiteral("now"));
         cursor_->setLineStyle(QwtPlotMarker::VLine);
-        cursor_->setLinePen(QPen(QColor(0x20, 0x20, 0x20), 2.0, Qt::DashLine));
+        cursor_->setLinePen(QPen(style::ink(), 2.0, Qt::DashLine));
         cursor_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
         cursor_->setZ(59);
         cursor_->attach(plot());
@@ -127,8 +127,8 @@ void TimeSeriesView::updatePlayhead(const Scene& scene) {
     if (!s) return;
     cursor_->setXValue(s->t);
     QwtText label(QStringLiteral("t = %1 s").arg(QString::number(s->t, 'f', 2)));
-    label.setColor(QColor(0x20, 0x20, 0x20));
-    label.setBackgroundBrush(QColor(255, 255, 255, 210));
+    label.setColor(style::ink());
+    label.setBackgroundBrush(style::panel(210));
     cursor_->setLabel(label);
     placePlayheadMarker(cursorX_, QPointF(s->t, s->z[1]), s->mode);
 }
