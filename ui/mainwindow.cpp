@@ -91,6 +91,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
                    QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
 
     applyApplicationPalette(currentTheme().name);  // the panels and menus in the theme too
+    setPalette(QApplication::palette());
     buildDocks();
     undo_ = new UndoController(model_, this);
     connect(panel_, &ParameterPanel::editStarted, undo_, &UndoController::beginGesture);
@@ -269,7 +270,6 @@ void MainWindow::setPresentationMode(bool on) {
     setCurrentTextScale(on ? style::presentationScale : 1.0);
     rebuildViews();
     panel_->setPresentationMode(on);
-    showPresentationBar(on);
     if (on) {
         fullScreenBeforePresentation_ = isFullScreen();
         presentationMode_ = true;
@@ -284,6 +284,7 @@ void MainWindow::setPresentationMode(bool on) {
         setPresentationLayout(false);
         if (!fullScreenBeforePresentation_) showNormal();
     }
+    showPresentationBar(on);  // after the layout: leaving it restores the toolbars it had
     for (const char* name : {"action_reveal", "action_leavePresentation", "action_presentationPlay",
                              "action_presentationBack", "action_presentationForward"})
         if (QAction* a = action(QLatin1String(name))) a->setEnabled(on);
@@ -327,6 +328,9 @@ void MainWindow::showPresentationBar(bool on) {
 void MainWindow::setTheme(ThemeName theme, bool remember) {
     setCurrentTheme(theme);
     applyApplicationPalette(theme);
+    // The window's own too: its panels, docks and dialogs inherit it whatever the platform
+    // theme does with the application's.
+    setPalette(QApplication::palette());
     if (remember && settings_) settings_->setTheme(theme);
     if (QAction* a = action(QStringLiteral("theme_") + themeKey(theme))) {
         const QSignalBlocker block(a);

@@ -31,9 +31,17 @@ namespace {
 
 // A style sheet colour legible on the window colour of the application's palette (a dark desktop
 // theme lightens the greys), with the rest of the style.
-QString inkStyle(const QColor& c, const QString& rest) {
-    const QColor ink = style::legibleOn(QApplication::palette().color(QPalette::Window), c);
+QString inkStyle(const QColor& c, const QString& rest, const QColor& window) {
+    const QColor ink = style::legibleOn(window, c);
     return QStringLiteral("color: %1; %2").arg(ink.name(), rest);
+}
+
+// Sets the style and remembers what it was made of: a theme's palette makes it again
+// (ParameterPanel::changeEvent).
+void setInk(QWidget* w, const QColor& c, const QString& rest) {
+    w->setProperty("inkColour", c);
+    w->setProperty("inkRest", rest);
+    w->setStyleSheet(inkStyle(c, rest, QApplication::palette().color(QPalette::Window)));
 }
 
 }  // namespace
@@ -192,13 +200,13 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
                              content);
     intro->setObjectName(QStringLiteral("panel_intro"));
     intro->setWordWrap(true);
-    intro->setStyleSheet(inkStyle(QColor(0x33, 0x33, 0x33), QStringLiteral("font-style: italic;")));
+    setInk(intro, QColor(0x33, 0x33, 0x33), QStringLiteral("font-style: italic;"));
     column->addWidget(intro);
 
     generalError_ = new QLabel(content);
     generalError_->setObjectName(QStringLiteral("error_general"));
     generalError_->setWordWrap(true);
-    generalError_->setStyleSheet(inkStyle(QColor(0xC0, 0x00, 0x00), QStringLiteral("font-weight: bold;")));
+    setInk(generalError_, QColor(0xC0, 0x00, 0x00), QStringLiteral("font-weight: bold;"));
     generalError_->hide();
     column->addWidget(generalError_);
 
@@ -235,7 +243,7 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
                 integrator_ = combo;
                 integratorNote_ = new QLabel(content);
                 integratorNote_->setWordWrap(true);
-                integratorNote_->setStyleSheet(inkStyle(QColor(0x55, 0x55, 0x55), QStringLiteral("")));
+                setInk(integratorNote_, QColor(0x55, 0x55, 0x55), QStringLiteral(""));
                 grid->addWidget(integratorNote_, grid->rowCount(), 0, 1, 3);
             }
         }
@@ -258,7 +266,7 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
     for (const ParameterRow& row : initialStateRows()) addQuantity(ic, row);
     auto* hint = new QLabel(tr("Click in a phase plane to launch more trajectories."), content);
     hint->setWordWrap(true);
-    hint->setStyleSheet(inkStyle(QColor(0x55, 0x55, 0x55), QStringLiteral("")));
+    setInk(hint, QColor(0x55, 0x55, 0x55), QStringLiteral(""));
     ic->addWidget(hint, ic->rowCount(), 0, 1, 3);
 
     QGridLayout* map = makeGroup(tr("Iteration map"));
@@ -302,7 +310,7 @@ QLabel* ParameterPanel::addCombo(QGridLayout* grid, QComboBox* combo, const QStr
     auto* error = new QLabel(combo->parentWidget());
     error->setObjectName(QStringLiteral("error_") + errorKey);
     error->setWordWrap(true);
-    error->setStyleSheet(inkStyle(QColor(0xC0, 0x00, 0x00), QStringLiteral("")));
+    setInk(error, QColor(0xC0, 0x00, 0x00), QStringLiteral(""));
     error->hide();
     grid->addWidget(error, row + 1, 0, 1, 3);
     comboErrors_.insert(errorKey, error);
@@ -363,7 +371,7 @@ void ParameterPanel::addQuantity(QGridLayout* grid, const ParameterRow& row) {
     q.error = new QLabel(parent);
     q.error->setObjectName(QStringLiteral("error_") + key);
     q.error->setWordWrap(true);
-    q.error->setStyleSheet(inkStyle(QColor(0xC0, 0x00, 0x00), QStringLiteral("")));
+    setInk(q.error, QColor(0xC0, 0x00, 0x00), QStringLiteral(""));
     q.error->hide();
 
     const int at = grid->rowCount();
@@ -443,6 +451,19 @@ void ParameterPanel::setQuantityShown(Quantity& q, double value) {
     }
     if (q.spin->value() != value) q.spin->setValue(value);
     q.slider->setValue(sliderPosition(q, value));
+}
+
+void ParameterPanel::changeEvent(QEvent* event) {
+    // A new theme: the coloured notes made legible on its window colour again.
+    if (event->type() == QEvent::PaletteChange) {
+        const QColor window = palette().color(QPalette::Window);
+        for (QWidget* w : findChildren<QWidget*>()) {
+            const QVariant c = w->property("inkColour");
+            if (c.isValid())
+                w->setStyleSheet(inkStyle(c.value<QColor>(), w->property("inkRest").toString(), window));
+        }
+    }
+    QWidget::changeEvent(event);
 }
 
 QStringList ParameterPanel::presentationKeys() {

@@ -65,6 +65,9 @@ signals:
     void editStarted(const QString& key);
     void editFinished(const QString& key);
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     struct Quantity {
         QString key;

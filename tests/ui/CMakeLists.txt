@@ -51,7 +51,7 @@ set_tests_properties(tst_classroom PROPERTIES
 
 # Themes: every view in each theme (contrast, background, mode colours), the window's theme, the
 # mechanism figure's layout.
-add_executable(tst_themes tst_themes.cpp ui_tolerances.h)
+add_executable(tst_themes tst_themes.cpp classroom_tolerances.h)
 target_link_libraries(tst_themes PRIVATE stickslip_ui Qt6::Test)
 if(TARGET stickslip_warnings)
   target_link_libraries(tst_themes PRIVATE stickslip_warnings)

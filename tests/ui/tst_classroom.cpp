@@ -5,7 +5,7 @@
 // offered back after a crash, is gone after a clean close; closing with unsaved changes asks, and
 // Cancel keeps the window open; a damaged autosave is ignored with a message. The window's
 // questions are answered by the test (MainWindow::setAsker), so no dialog blocks.
-#include "tests/ui/ui_tolerances.h"
+#include "tests/ui/classroom_tolerances.h"
 
 #include "ui/autosave.h"
 #include "ui/explorermodel.h"
@@ -38,6 +38,7 @@
 #include <QJsonDocument>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QPen>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QtTest>

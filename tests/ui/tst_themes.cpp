@@ -3,7 +3,7 @@
 // told apart from each other; the dark render is dark; the projector's pens and markers are
 // thicker. The window follows a theme chosen in View ▸ Theme and remembers it. The mechanism figure
 // fills its view at 16:9 and 4:3 without overlapping labels.
-#include "tests/ui/ui_tolerances.h"
+#include "tests/ui/classroom_tolerances.h"
 #include "tests/views/viewscenes.h"
 
 #include "ui/explorermodel.h"
@@ -18,6 +18,7 @@
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_scale_widget.h>
+#include <qwt_symbol.h>
 #include <qwt_text.h>
 #include <qwt_text_label.h>
 
@@ -25,6 +26,7 @@
 #include <QApplication>
 #include <QImage>
 #include <QLabel>
+#include <QPen>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -292,8 +294,11 @@ private slots:
         QVERIFY2(p.color(QPalette::Window).lightness() < 80, "dark window background");
         QVERIFY2(style::contrast(p.color(QPalette::WindowText), p.color(QPalette::Window)) >= T::minTextContrast,
                  "panel text readable on the dark window");
+
         // The whole window grabbed is dark.
         const QImage grab = window.grab().toImage();
+        if (qEnvironmentVariableIsSet("STICKSLIP_THEME_RENDERS"))
+            grab.save(qEnvironmentVariable("STICKSLIP_THEME_RENDERS") + QStringLiteral("/window-dark.png"));
         const double mean = meanLuminance(grab);
         QVERIFY2(mean <= 0.2, qPrintable(QStringLiteral("dark window's mean luminance %1").arg(mean)));
         window.action(QStringLiteral("theme_light"))->trigger();

@@ -49,6 +49,14 @@ void drawArrow(QPainter* p, const QLineF& line, const QColor& color, double u, d
     p->drawPolygon(QPolygonF{line.p2(), base + normal * head * 0.55, base - normal * head * 0.55});
 }
 
+// A large view draws the whole figure larger, text and lines with it (the picture of an 820 x 520
+// view at 96 dpi, up to 2.2 times): on a projector's full screen it fills the view instead of
+// sitting small in its middle.
+double fillScale(const QRectF& target, double dpi) {
+    const double u = dpi / 96.0;
+    return std::clamp(std::min(target.width() / (820.0 * u), target.height() / (520.0 * u)), 1.0, 2.2);
+}
+
 }  // namespace
 
 MechanismView::MechanismView(QWidget* parent) : PaintedView(parent) {
@@ -59,6 +67,8 @@ MechanismView::MechanismView(QWidget* parent) : PaintedView(parent) {
 
 MechanismView::Figure MechanismView::figure(const QRectF& target, double dpi) const {
     Figure f;
+    if (!(dpi > 0)) dpi = 96.0;
+    dpi *= fillScale(target, dpi);
     const double u = dpi / 96.0;
     const QFontMetricsF title(font(style::titlePointSize, dpi, true));
     const QFontMetricsF label(font(style::axisLabelPointSize, dpi));
@@ -193,6 +203,8 @@ MechanismView::Figure MechanismView::figure(const QRectF& target, double dpi) co
 
 void MechanismView::paint(QPainter* painter, const QRectF& target, double dpi) const {
     if (!(dpi > 0)) dpi = 96.0;
+    const Figure f = figure(target, dpi);
+    dpi *= fillScale(target, dpi);  // as figure() laid it out
     const double u = dpi / 96.0;
     const QFont titleFont = font(style::titlePointSize, dpi, true);
     const QFont labelFont = font(style::axisLabelPointSize, dpi);
@@ -204,7 +216,6 @@ void MechanismView::paint(QPainter* painter, const QRectF& target, double dpi) c
     painter->setRenderHint(QPainter::Antialiasing, true);
     painter->setRenderHint(QPainter::TextAntialiasing, true);
 
-    const Figure f = figure(target, dpi);
     auto text = [&](const QString& name, int flags = Qt::AlignCenter) {
         const int i = f.labelNames.indexOf(name);
         if (i >= 0) painter->drawText(f.labels[i], flags, f.labelTexts[i]);
