@@ -2,7 +2,8 @@
 // text and axes that read on it (WCAG contrast >= 4.5), the colours of meaning against it (>= 3) and
 // told apart from each other; the dark render is dark; the projector's pens and markers are
 // thicker. The window follows a theme chosen in View ▸ Theme and remembers it. The mechanism figure
-// fills its view at 16:9 and 4:3 without overlapping labels.
+// fills its view at 16:9 and 4:3 without overlapping labels. With STICKSLIP_THEME_RENDERS=DIR the
+// renders are written there to be looked at.
 #include "tests/ui/classroom_tolerances.h"
 #include "tests/views/viewscenes.h"
 

@@ -49,12 +49,12 @@ void drawArrow(QPainter* p, const QLineF& line, const QColor& color, double u, d
     p->drawPolygon(QPolygonF{line.p2(), base + normal * head * 0.55, base - normal * head * 0.55});
 }
 
-// A large view draws the whole figure larger, text and lines with it (the picture of an 820 x 520
-// view at 96 dpi, up to 2.2 times): on a projector's full screen it fills the view instead of
-// sitting small in its middle.
+// A large view draws the whole figure larger, text and lines with it: the picture of a view 430
+// pixels high at 96 dpi (660 wide, so that the legend's rows and the status line fit), up to 2.4
+// times. On a projector's full screen it fills the view instead of sitting small in its middle.
 double fillScale(const QRectF& target, double dpi) {
     const double u = dpi / 96.0;
-    return std::clamp(std::min(target.width() / (820.0 * u), target.height() / (520.0 * u)), 1.0, 2.2);
+    return std::clamp(std::min(target.height() / (430.0 * u), target.width() / (660.0 * u)), 1.0, 2.4);
 }
 
 }  // namespace
@@ -114,16 +114,16 @@ MechanismView::Figure MechanismView::figure(const QRectF& target, double dpi) co
     f.staticLimitPx = sc.parameters.Fs * f.newtonPx;
 
     // The picture from top to bottom: the target's label, the displacement's label and its
-    // dimension line, the block, the surface and the ground, the ruler's numbers. Text keeps its
-    // size; the block takes the room (a sixth of the width, at most 0.8 of that high, at most
-    // half the height left for it), and the picture with the legend below it is centred.
+    // dimension line, the block, the surface and the ground, the ruler's numbers. The block takes
+    // the room (at most 0.22 of the width, 0.85 to 1.25 times as high as wide, at most 0.8 of
+    // the height left for it), and the picture with the legend below it is centred.
     const double groundDepth = std::max(22.0 * u, std::min(40.0 * u, avail * 0.05));
     const double above = rowH * 2.3;           // target and displacement labels
     const double below = groundDepth + 2 * u + sh;  // ground and ruler numbers
     const double gap = lh * 1.2;                // picture to legend
     const double room = avail - legendH - gap - above - below;
-    const double bw = std::max(60.0 * u, std::min(width * 0.17, room * 0.7 / 0.8));
-    const double bh = std::max(30.0 * u, std::min(bw * 0.8, room * 0.7));
+    const double bw = std::max(60.0 * u, std::min(width * 0.22, room * 0.9 / 0.85));
+    const double bh = std::max(30.0 * u, std::min({std::max(bw * 0.85, room * 0.5), bw * 1.25, room * 0.8}));
     const double picture = above + bh + below;
     const double spare = std::max(0.0, avail - legendH - gap - picture);
     const double pictureTop = top + spare * 0.5;
