@@ -90,8 +90,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks |
                    QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
 
-    applyApplicationPalette(currentTheme().name);  // the panels and menus in the theme too
-    setPalette(QApplication::palette());
+    applyWindowPalette();  // the panels and menus in the theme too
     buildDocks();
     undo_ = new UndoController(model_, this);
     connect(panel_, &ParameterPanel::editStarted, undo_, &UndoController::beginGesture);
@@ -327,10 +326,7 @@ void MainWindow::showPresentationBar(bool on) {
 
 void MainWindow::setTheme(ThemeName theme, bool remember) {
     setCurrentTheme(theme);
-    applyApplicationPalette(theme);
-    // The window's own too: its panels, docks and dialogs inherit it whatever the platform
-    // theme does with the application's.
-    setPalette(QApplication::palette());
+    applyWindowPalette();
     if (remember && settings_) settings_->setTheme(theme);
     if (QAction* a = action(QStringLiteral("theme_") + themeKey(theme))) {
         const QSignalBlocker block(a);
@@ -338,6 +334,22 @@ void MainWindow::setTheme(ThemeName theme, bool remember) {
     }
     rebuildViews();
     statusBar()->showMessage(tr("Theme: %1").arg(themeKey(theme)), 3000);
+}
+
+void MainWindow::applyWindowPalette() {
+    const ThemeName theme = currentTheme().name;
+    applyApplicationPalette(theme);
+    if (theme == ThemeName::Dark) {
+        // The window's own too: its panels, docks and dialogs inherit it whatever the platform
+        // theme does with the application's.
+        setPalette(QApplication::palette());
+    } else if (testAttribute(Qt::WA_SetPalette)) {
+        // Back to the desktop's, following it again.
+        setPalette(QPalette());
+        setAttribute(Qt::WA_SetPalette, false);
+        QEvent change(QEvent::ApplicationPaletteChange);
+        QApplication::sendEvent(this, &change);
+    }
 }
 
 void MainWindow::rebuildViews() {

@@ -166,6 +166,7 @@ private:
     // New views in place of the old ones (a theme or the presentation scale changed).
     void rebuildViews();
     void showPresentationBar(bool on);
+    void applyWindowPalette();  // the theme's palette (dark), or the desktop's
     QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);
     // Closing with unsaved changes: false when the user cancelled (or Save failed).
     bool confirmClose();

@@ -164,9 +164,16 @@ QPalette themePalette(ThemeName name, const QPalette& light) {
 }
 
 void applyApplicationPalette(ThemeName name) {
-    static const QPalette desktop = QApplication::palette();
-    const QPalette wanted = themePalette(name, desktop);
-    if (QApplication::palette() != wanted) QApplication::setPalette(wanted);
+    // The light themes leave the desktop's palette as it is (a dark desktop stays dark); the dark
+    // theme replaces it and gives it back when left.
+    static std::optional<QPalette> desktop;
+    if (name == ThemeName::Dark) {
+        if (!desktop) desktop = QApplication::palette();
+        QApplication::setPalette(themePalette(name, *desktop));
+    } else if (desktop) {
+        QApplication::setPalette(*desktop);
+        desktop.reset();
+    }
 }
 
 const Theme& currentTheme() { return themeFor(current); }

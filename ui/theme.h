@@ -49,8 +49,8 @@ QStringList themeKeys();
 std::optional<ThemeName> themeFromKey(const QString& key);
 // A widget palette in the theme's colours (the window's panels and menus): the system's for light.
 QPalette themePalette(ThemeName name, const QPalette& light);
-// Gives the application that palette (the light one: the desktop's palette from before the first
-// call). Needs a QApplication.
+// Gives the application the dark palette for the dark theme, and back the desktop's it had before
+// for the others. Needs a QApplication.
 void applyApplicationPalette(ThemeName name);
 
 // The process's current theme (light until set) and the window's text scale (1, or
