@@ -99,6 +99,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
     buildToolBar();
     buildStatusBar();
     buildPlayback();
+    applyWindowPalette();  // again: the transport bar now exists
     applyDefaultLayout();
     defaultState_ = saveState();
 
@@ -319,7 +320,12 @@ void MainWindow::showPresentationBar(bool on) {
         addToolBarBreak(Qt::TopToolBarArea);
         addToolBar(Qt::TopToolBarArea, presentationBar_);
     }
-    if (presentationBar_) presentationBar_->setVisible(on);
+    if (presentationBar_) {
+        // The standard transport icons are dark glyphs: on the dark theme's panels, words alone.
+        presentationBar_->setToolButtonStyle(style::darkBackground() ? Qt::ToolButtonTextOnly
+                                                                     : Qt::ToolButtonTextBesideIcon);
+        presentationBar_->setVisible(on);
+    }
     // The main toolbar (presets, export, the colour key) is not what a lesson needs.
     if (auto* main = findChild<QToolBar*>(QStringLiteral("toolbar_main"))) main->setVisible(!on);
 }
@@ -350,6 +356,9 @@ void MainWindow::applyWindowPalette() {
         QEvent change(QEvent::ApplicationPaletteChange);
         QApplication::sendEvent(this, &change);
     }
+    // The standard transport icons are dark glyphs: on the dark theme's panels, words instead.
+    if (playbackBar_)
+        playbackBar_->setToolButtonStyle(theme == ThemeName::Dark ? Qt::ToolButtonTextOnly : Qt::ToolButtonIconOnly);
 }
 
 void MainWindow::rebuildViews() {

@@ -475,15 +475,29 @@ void ParameterPanel::setPresentationMode(bool on) {
     if (on == presentationMode_) return;
     presentationMode_ = on;
     constexpr int hitTarget = 44;  // pixels: MainWindow::presentationHitTarget
+    constexpr double textScale = 1.3;  // the panel's text, read from the back of the room
+    auto* scroll = findChild<QScrollArea*>();
+    auto fitWidth = [scroll] {
+        // Never clip the controls: the panel as wide as its content needs at this text size.
+        if (scroll && scroll->widget())
+            scroll->setMinimumWidth(scroll->widget()->minimumSizeHint().width() +
+                                    scroll->verticalScrollBar()->sizeHint().width() + 4);
+    };
     if (!on) {
+        setFont(QFont());  // the application's again
+        setAttribute(Qt::WA_SetFont, false);
         for (const QPointer<QWidget>& w : std::as_const(hiddenForPresentation_))
             if (w) w->show();
         hiddenForPresentation_.clear();
         for (auto it = minimumHeightBefore_.cbegin(); it != minimumHeightBefore_.cend(); ++it)
             it.key()->setMinimumHeight(it.value());
         minimumHeightBefore_.clear();
+        fitWidth();
         return;
     }
+    QFont large = font();
+    large.setPointSizeF(large.pointSizeF() * textScale);
+    setFont(large);
     // The lesson's controls: the quantities' label, slider and spin box, the choices' combo box
     // and its label; every error label stays as the rejections set it.
     QSet<QWidget*> kept, errors;
@@ -522,6 +536,7 @@ void ParameterPanel::setPresentationMode(bool on) {
         minimumHeightBefore_.insert(reset, reset->minimumHeight());
         reset->setMinimumHeight(hitTarget);
     }
+    fitWidth();
 }
 
 void ParameterPanel::syncFromModel() {

@@ -29,6 +29,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 #include <QSlider>
@@ -216,6 +217,7 @@ private slots:
         QVERIFY(normal.tick > 0 && normal.pen > 0);
         ParameterPanel* panel = window.parameterPanel();
         QVERIFY(panel->spinBox(QStringLiteral("m"))->isVisibleTo(panel));
+        const int panelText = pixels(panel->spinBox(QStringLiteral("Kp"))->font());
 
         window.setPresentationMode(true);
         const Sizes big = sizesOf(window.view(QStringLiteral("phase-xv")));
@@ -239,6 +241,7 @@ private slots:
         }
         QVERIFY(panel->lawCombo()->isVisibleTo(panel));
         QVERIFY(panel->lawCombo()->minimumHeight() >= T::minHitTarget);
+        QVERIFY2(pixels(panel->spinBox(QStringLiteral("Kp"))->font()) > panelText, "the panel's text is larger");
         for (const QString& key : {QStringLiteral("m"), QStringLiteral("Fs"), QStringLiteral("alpha"), QStringLiteral("x0"),
                                    QStringLiteral("cobweb")})
             QVERIFY2(!panel->spinBox(key)->isVisibleTo(panel), qPrintable(key + QStringLiteral(" is hidden")));
@@ -267,6 +270,7 @@ private slots:
         QVERIFY(panel->spinBox(QStringLiteral("m"))->isVisibleTo(panel));
         QVERIFY(panel->integratorCombo()->isVisibleTo(panel));
         QVERIFY(panel->spinBox(QStringLiteral("Kp"))->minimumHeight() < T::minHitTarget);
+        QCOMPARE(pixels(panel->spinBox(QStringLiteral("Kp"))->font()), panelText);
         QVERIFY(!bar->isVisible());
     }
 
@@ -364,6 +368,31 @@ private slots:
         QCOMPARE(discard.asked.size(), 1);
         QVERIFY(!QFileInfo::exists(file));
         QVERIFY(start.value(QStringLiteral("Kd")) != 4.0);
+    }
+
+    // An autosave older than the session saved last is not offered: that session is newer work.
+    void olderAutosaveNotOffered() {
+        const QString file = dir_.filePath(QStringLiteral("data/autosave-old.json"));
+        const QString session = dir_.filePath(QStringLiteral("newer-session.json"));
+        ExplorerModel other;
+        QVERIFY(other.saveSession(file, nullptr));
+        QVERIFY(other.saveSession(session, nullptr));
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            QVERIFY(f.setFileTime(QDateTime::currentDateTime().addSecs(-3600), QFileDevice::FileModificationTime));
+        }
+        ExplorerSettings settings(dir_.filePath(QStringLiteral("older.ini")));
+        settings.addRecentSession(session);
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.useSettings(&settings);
+        window.useAutosave(file);
+        Answers answers;
+        answers.answer = QMessageBox::Yes;
+        window.setAsker(answers.asker());
+        QVERIFY(!window.offerRestore());
+        QVERIFY2(answers.asked.isEmpty(), "no question for an autosave older than the last saved session");
     }
 
     // A damaged autosave is ignored with a message naming the problem, never a crash.
