@@ -315,6 +315,7 @@ private slots:
         QTest::newRow("16:9 960x540") << QSize(960, 540);
         QTest::newRow("4:3 1200x900") << QSize(1200, 900);
         QTest::newRow("4:3 800x600") << QSize(800, 600);
+        QTest::newRow("dock 16:10 640x400") << QSize(640, 400);
     }
     void mechanismFills() {
         QFETCH(QSize, size);
