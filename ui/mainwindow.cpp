@@ -339,6 +339,9 @@ void MainWindow::setTheme(ThemeName theme, bool remember) {
         a->setChecked(true);
     }
     rebuildViews();
+    // The colour key and the analysis panel's coloured verdicts in the theme's colours.
+    if (auto* key = findChild<QLabel*>(QStringLiteral("modeLegend"))) key->setText(legendHtml());
+    if (model_->scene()) analysis_->setScene(model_->scene());
     statusBar()->showMessage(tr("Theme: %1").arg(themeKey(theme)), 3000);
 }
 

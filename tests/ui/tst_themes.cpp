@@ -290,6 +290,9 @@ private slots:
         auto* pv = qobject_cast<PlotView*>(after);
         QCOMPARE(pv->plot()->canvasBackground().color(), themeFor(ThemeName::Dark).background);
         QVERIFY2(pv->scene(), "the rebuilt view shows the scene");
+        auto* key = window.findChild<QLabel*>(QStringLiteral("modeLegend"));
+        QVERIFY2(key && key->text().contains(themeFor(ThemeName::Dark).modes[0].name(), Qt::CaseInsensitive),
+                 "the toolbar's colour key shows the dark theme's stick colour");
         // The panels: the application's palette is the dark one, its text readable.
         const QPalette p = QApplication::palette();
         QVERIFY2(p.color(QPalette::Window).lightness() < 80, "dark window background");
