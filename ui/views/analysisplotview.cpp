@@ -1,5 +1,7 @@
 #include "ui/views/analysisplotview.h"
 
+#include "ui/style.h"
+
 #include "ui/analysisjobs.h"
 #include "ui/explorermodel.h"
 
@@ -43,7 +45,7 @@ public:
         setItemAttribute(QwtPlotItem::Legend, false);
     }
     void draw(QPainter* painter, const QwtScaleMap&, const QwtScaleMap&, const QRectF& canvasRect) const override {
-        QColor c(Qt::white);
+        QColor c = style::background();  // the canvas's colour, translucent
         c.setAlpha(170);
         painter->fillRect(canvasRect, c);
     }

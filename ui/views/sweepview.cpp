@@ -70,7 +70,7 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
     orbit_->setItemAttribute(QwtPlotItem::Legend, true);
     settled_ = addCurve(plot(), tr("orbit settles"), QPen(Qt::NoPen), 21);
     settled_->setStyle(QwtPlotCurve::NoCurve);
-    settled_->setSymbol(makeSymbol(QwtSymbol::Triangle, style::analysis::settles().darker(130), Qt::black, 10, 1.0));
+    settled_->setSymbol(makeSymbol(QwtSymbol::Triangle, style::analysis::settles().darker(130), style::ink(), 10, 1.0));
     settled_->setItemAttribute(QwtPlotItem::Legend, true);
     // Core's OrbitEnd::NoReturn: one return not reached within the time limit; said as what is known.
     noReturn_ = addCurve(plot(), tr("orbit: no return in time"), QPen(Qt::NoPen), 21);
@@ -79,7 +79,7 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
     noReturn_->setItemAttribute(QwtPlotItem::Legend, true);
     leaves_ = addCurve(plot(), tr("orbit diverges"), QPen(Qt::NoPen), 21);
     leaves_->setStyle(QwtPlotCurve::NoCurve);
-    leaves_->setSymbol(makeSymbol(QwtSymbol::DTriangle, style::analysis::unstable(), Qt::black, 10, 1.0));
+    leaves_->setSymbol(makeSymbol(QwtSymbol::DTriangle, style::analysis::unstable(), style::ink(), 10, 1.0));
     leaves_->setItemAttribute(QwtPlotItem::Legend, true);
     // The legend in the upper right corner of the canvas (a legend below the plot folds away in
     // a dock); the fixed points fall with the gain there in most sweeps.
@@ -87,7 +87,7 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
 
     marker_ = new QwtPlotMarker();
     marker_->setLineStyle(QwtPlotMarker::VLine);
-    marker_->setLinePen(QPen(style::analysis::currentValue(), 2.0, Qt::DashDotLine));
+    marker_->setLinePen(QPen(style::ink(), 2.0, Qt::DashDotLine));
     marker_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
     marker_->setLabelOrientation(Qt::Horizontal);
     marker_->setZ(50);
@@ -377,8 +377,8 @@ void SweepView::redraw() {
                 c->setPen(stable ? QPen(style::analysis::fixedPointBranch(), 3.0)
                                  : QPen(style::analysis::fixedPointBranch(), 2.0, Qt::DashLine));
                 // A single point: drawn as a dot.
-                c->setSymbol(run.size() == 1 ? makeSymbol(QwtSymbol::Ellipse, stable ? Qt::black : Qt::white,
-                                                          Qt::black, 8, 1.5)
+                c->setSymbol(run.size() == 1 ? makeSymbol(QwtSymbol::Ellipse, stable ? style::equilibriumSet() : style::background(),
+                                                          style::equilibriumSet(), 8, 1.5)
                                              : nullptr);
                 setPoints(c, run);
                 c->show();
