@@ -474,6 +474,12 @@ bool MainWindow::saveSessionTo(const QString& fileName, QString* error) {
     return ok;
 }
 
+void MainWindow::adoptSessionFile(const QString& fileName) {
+    rememberSession(fileName);
+    sessionFile_ = fileName;
+    if (autosave_) autosave_->setBaseline();
+}
+
 bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool interactive) {
     QString why;
     const bool ok = model_->loadSession(fileName, &why);

@@ -102,6 +102,9 @@ public:
     bool offerRestore();
     // The session file last saved or opened (empty when none).
     QString sessionFile() const { return sessionFile_; }
+    // The model was loaded from this session file before the window existed (--session): Save
+    // writes back to it, and it is a recent session.
+    void adoptSessionFile(const QString& fileName);
     // How the window asks (a QMessageBox by default): title, text and the buttons offered, the
     // answer returned. Restore / Discard is QMessageBox::Yes (shown as "Restore") / Discard; a
     // notice offers Ok alone. Tests give their own answers here, so that no dialog blocks.

@@ -20,6 +20,7 @@
 #include "core/presets.h"
 
 #include <QApplication>
+#include <QFileInfo>
 #include <QFont>
 #include <QIcon>
 #include <QImage>
@@ -380,6 +381,7 @@ int main(int argc, char** argv) {
         // A crash-safe copy of unsaved work (ui/autosave.h); offered back at the next start.
         window.useAutosave(ui::Autosave::defaultFile());
     }
+    if (!o.sessionFile.isEmpty()) window.adoptSessionFile(QFileInfo(o.sessionFile).absoluteFilePath());
     window.show();
     if (o.screenshot.isEmpty()) QTimer::singleShot(0, &window, [&window] { window.offerRestore(); });
     // After the window's first layout pass has sized the docks (queued by its show event), so

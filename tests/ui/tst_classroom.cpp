@@ -370,6 +370,34 @@ private slots:
         QVERIFY(start.value(QStringLiteral("Kd")) != 4.0);
     }
 
+    // A session the model was loaded from before the window existed (--session) is the
+    // window's session file: Save on close writes back to it without asking for a name.
+    void adoptedSessionSavedInPlace() {
+        const QString file = dir_.filePath(QStringLiteral("adopted.json"));
+        ExplorerModel seed;
+        QVERIFY(seed.setValue(QStringLiteral("Kp"), 12.0));
+        QVERIFY(seed.saveSession(file, nullptr));
+        ExplorerModel model;
+        QVERIFY(model.loadSession(file, nullptr));
+        MainWindow window(&model);
+        window.useAutosave(dir_.filePath(QStringLiteral("data/autosave-adopted.json")));
+        window.adoptSessionFile(file);
+        QCOMPARE(window.sessionFile(), file);
+        QVERIFY2(!window.hasUnsavedChanges(), "the adopted session is the saved state");
+        Answers answers;
+        window.setAsker(answers.asker());
+        bool chooserAsked = false;
+        window.setSaveFileChooser([&chooserAsked] { chooserAsked = true; return QString(); });
+        window.show();
+        QVERIFY(model.setValue(QStringLiteral("Kp"), 14.0));
+        answers.answer = QMessageBox::Save;
+        QVERIFY(window.close());
+        QVERIFY2(!chooserAsked, "Save asked for a file name although the session came from a file");
+        ExplorerModel check;
+        QVERIFY(check.loadSession(file, nullptr));
+        QCOMPARE(check.value(QStringLiteral("Kp")), 14.0);
+    }
+
     // An autosave older than the session saved last is not offered: that session is newer work.
     void olderAutosaveNotOffered() {
         const QString file = dir_.filePath(QStringLiteral("data/autosave-old.json"));
