@@ -1,5 +1,6 @@
 #include "ui/analysispanel.h"
 
+#include "ui/compare.h"
 #include "ui/computeworker.h"
 #include "ui/style.h"
 
@@ -147,13 +148,10 @@ void AnalysisPanel::setComputeTime(double ms) {
 }
 
 QString AnalysisPanel::text() const {
-    QStringList parts;
-    for (const QString* html : {&linear_, &geometry_, &run_, &map_}) {
-        QTextDocument doc;
-        doc.setHtml(*html);
-        parts << doc.toPlainText();
-    }
-    return parts.join(QLatin1Char('\n'));
+    // The whole document, the sections' titles included.
+    QTextDocument doc;
+    doc.setHtml(published_);
+    return doc.toPlainText();
 }
 
 QString AnalysisPanel::html() const { return published_; }
@@ -164,7 +162,11 @@ void AnalysisPanel::publish() {
                               "<div style='margin-left:8px'>%2</div>")
             .arg(title, body);
     };
-    const QString html =
+    QString answers = section(tr("Motion from the initial state"), cycle_);
+    if (!origin_.isEmpty()) answers += section(tr("Physical or the band's?"), origin_);
+    if (!compare_.isEmpty())
+        answers += section(tr("Compare: now vs reference (Δ = now − reference)"), compare_);
+    const QString html = answers +
         section(tr("Frictionless loop (eq. 2)"), linear_) +
         section(tr("Sticking and equilibrium"), geometry_) + section(tr("Last run"), run_) +
         section(tr("Iteration map x\u1D62 \u2192 x\u1D62\u208A\u2081"), map_);
@@ -179,7 +181,9 @@ void AnalysisPanel::publish() {
 void AnalysisPanel::rebuild() {
     if (!scene_) {
         const QString wait = tr("<i>computing\u2026</i>");
-        linear_ = geometry_ = run_ = map_ = wait;
+        linear_ = geometry_ = run_ = map_ = cycle_ = wait;
+        origin_.clear();
+        compare_.clear();
         publish();
         return;
     }
@@ -237,10 +241,153 @@ void AnalysisPanel::rebuild() {
     }
 
     rebuildRun();
+    rebuildCycle();
 
     // --- Iteration map
     rebuildMap();
     publish();
+}
+
+namespace {
+
+QString verdictColour(CycleVerdict v) {
+    switch (v) {
+    case CycleVerdict::Settles: return ink(QColor(0x00, 0x7A, 0x4D));
+    case CycleVerdict::LimitCycle: return ink(QColor(0xB3, 0x4B, 0x00));
+    case CycleVerdict::Unstable: return ink(QColor(0xC0, 0x00, 0x00));
+    case CycleVerdict::Undecided: return ink(QColor(0x55, 0x55, 0x55));
+    }
+    return ink(Qt::black);
+}
+
+QString m4(double v) { return formatNumber(v, 4); }
+
+}  // namespace
+
+void AnalysisPanel::rebuildCycle() {
+    const Scene& s = *scene_;
+    // --- The limit-cycle report (core/cycle.h)
+    {
+        QString html;
+        if (s.cycleStatus != CycleStatus::Ready || !s.cycle) {
+            html = tr("<i>analysing the motion…</i>");
+        } else {
+            const CycleReport& r = *s.cycle;
+            html += QStringLiteral("<p style='margin:0'><span style='font-size:x-large; font-weight:bold; "
+                                   "color:%1'>%2</span></p>")
+                        .arg(verdictColour(r.verdict), qs(name(r.verdict)).toHtmlEscaped());
+            html += QStringLiteral("<p style='margin-top:2px; margin-bottom:4px'>%1</p>")
+                        .arg(QString::fromStdString(r.reason).toHtmlEscaped());
+            QString t = QStringLiteral("<table>");
+            if (r.verdict == CycleVerdict::LimitCycle) {
+                t += row(tr("amplitude x* (stick entry in S<sub>1</sub>)"),
+                         QStringLiteral("<b>%1 m</b>").arg(m4(r.amplitude)));
+                if (r.sticksNegative)
+                    t += row(tr("stick entry with x &lt; 0"), tr("%1 m").arg(m4(r.stickXNegative)));
+                t += row(tr("period"), QStringLiteral("<b>%1 s</b>").arg(m4(r.period)) +
+                                           (r.sectionPeriod > 1 ? tr(" (%1 turns)").arg(r.sectionPeriod)
+                                                                : QString()));
+                t += row(tr("peak |x|, |v|"), tr("%1 m, %2 m/s").arg(m4(r.peakX), m4(r.peakV)));
+                t += row(tr("stuck with x &gt; 0 / x &lt; 0"),
+                         tr("%1 s / %2 s").arg(m4(r.dwellPositive), m4(r.dwellNegative)));
+                t += row(tr("slipping after S<sub>1</sub> / S<sub>2</sub>"),
+                         tr("%1 s / %2 s").arg(m4(r.slipNegative), m4(r.slipPositive)));
+                if (r.multiplier)
+                    t += row(tr("multiplier (map slope at x*)"),
+                             tr("%1 — %2").arg(formatNumber(*r.multiplier, 3),
+                                                   std::abs(*r.multiplier) < 1.0 ? tr("stable") : tr("unstable")));
+                t += row(tr("turns to converge"), QString::number(r.cyclesToConverge));
+            } else if (r.verdict == CycleVerdict::Unstable && r.growthRatio) {
+                t += row(tr("growth per turn"), tr("× %1").arg(formatNumber(*r.growthRatio, 3)));
+            }
+            if (!r.sections.empty() && r.verdict != CycleVerdict::LimitCycle)
+                t += row(tr("x at the last section"), tr("%1 m after %2 turns")
+                                                         .arg(m4(r.sections.back()))
+                                                         .arg(r.sections.size()));
+            t += row(tr("simulated"), tr("%1 s").arg(formatNumber(r.timeSimulated, 3)));
+            t += QStringLiteral("</table>");
+            html += t;
+        }
+        cycle_ = html;
+    }
+
+    // --- Physical or the band's? (core bandOrigin)
+    {
+        QString html;
+        const bool cycle = s.cycle && s.cycle->verdict == CycleVerdict::LimitCycle;
+        if (cycle && s.parameters.formulation == Formulation::Ideal) {
+            html = tr("<b>the ideal model's own cycle</b>: the ideal formulation has no band "
+                      "(α does not enter), so nothing of it is an artefact.");
+        } else if (cycle) {
+            switch (s.originStatus) {
+            case OriginStatus::NotWanted:
+            case OriginStatus::NotApplicable: html.clear(); break;
+            case OriginStatus::Computing:
+                html = tr("<i>computing: the band's cycle as α → 0 beside the ideal model…</i>");
+                break;
+            case OriginStatus::Ready: {
+                const BandOrigin& o = *s.origin;
+                const AlphaPoint& ideal = o.ideal;
+                const bool idealCycle = ideal.verdict == CycleVerdict::LimitCycle;
+                QString words;
+                switch (o.origin) {
+                case CycleOrigin::Physical:
+                    words = tr("<b style='color:%1'>physical</b>: as α → 0 the cycle tends to the "
+                               "ideal model's (amplitude %2 m)")
+                                .arg(ink(QColor(0x00, 0x7A, 0x4D)), m4(ideal.amplitude));
+                    break;
+                case CycleOrigin::BandArtefact:
+                    words = idealCycle
+                                ? tr("<b style='color:%1'>an artefact of the band</b>: the ideal model has "
+                                     "no such cycle")
+                                      .arg(ink(QColor(0xC0, 0x00, 0x00)))
+                                : tr("<b style='color:%1'>an artefact of the band</b>: the ideal model %2")
+                                      .arg(ink(QColor(0xC0, 0x00, 0x00)),
+                                           qs(name(ideal.verdict)).toHtmlEscaped());
+                    break;
+                case CycleOrigin::Undetermined:
+                    words = tr("<b>undetermined</b>: the sweep does not settle the question");
+                    break;
+                case CycleOrigin::NoCycle: words = tr("no cycle at this α: nothing to decide"); break;
+                }
+                html = QStringLiteral("<p style='margin:0'>%1</p>").arg(words);
+                html += QStringLiteral("<p style='margin-top:2px'><small>%1</small></p>")
+                            .arg(QString::fromStdString(o.summary).toHtmlEscaped());
+                QString t = QStringLiteral("<table><tr><td style='padding-right:10px'><i>α (m/s)</i></td>"
+                                           "<td><i>amplitude x*</i></td></tr>");
+                auto point = [&](const QString& a, const AlphaPoint& pt) {
+                    t += row(a, pt.verdict == CycleVerdict::LimitCycle
+                                    ? tr("%1 m").arg(m4(pt.amplitude))
+                                    : qs(name(pt.verdict)).toHtmlEscaped());
+                };
+                for (const AlphaPoint& pt : o.sweep) point(formatNumber(pt.alpha, 3), pt);
+                point(tr("0 (ideal)"), ideal);
+                t += QStringLiteral("</table>");
+                html += t;
+                break;
+            }
+            }
+        }
+        origin_ = html;
+    }
+
+    // --- Compare with the pinned reference
+    {
+        QString html;
+        if (s.reference) {
+            html += tr("reference: %1").arg(QString::fromStdString(s.referenceSummary).toHtmlEscaped());
+            html += QStringLiteral("<table><tr><td></td><td style='padding-right:10px'><i>%1</i></td>"
+                                   "<td style='padding-right:10px'><i>%2</i></td><td><i>Δ</i></td></tr>")
+                        .arg(tr("now"), tr("reference"));
+            for (const Difference& d : differences(s, *s.reference))
+                html += QStringLiteral("<tr><td style='padding-right:10px'>%1</td><td style='padding-right:10px'>"
+                                       "<b>%2</b></td><td style='padding-right:10px'>%3</td><td>%4</td></tr>")
+                            .arg(d.quantity.toHtmlEscaped(), d.now.toHtmlEscaped(), d.reference.toHtmlEscaped(),
+                                 d.delta.toHtmlEscaped());
+            html += QStringLiteral("</table>");
+        }
+        compare_ = html;
+    }
 }
 
 void AnalysisPanel::rebuildRun() {

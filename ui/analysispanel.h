@@ -2,6 +2,9 @@
 // (eigenvalues of eq. 2, with and without viscous b, the Routh–Hurwitz verdict), the equilibrium
 // sets x_L, x_H (eq. 8) and y_L, y_H (eq. 9), the set-U verdict (eq. 11), the stop reason of the
 // last run and the iteration map's fixed points (with the paper's values for a paper preset).
+// Above them the answers: the limit-cycle report of the initial state (core limitCycle: settles,
+// limit cycle, unstable or undecided, with the cycle's figures), "real or the band's?" in words
+// (core bandOrigin) and, with a pinned reference, the differences "now vs reference (Δ)".
 #pragma once
 
 #include "ui/scene.h"
@@ -32,11 +35,13 @@ private:
     void rebuild();
     void rebuildRun();  // the "Last run" section (also on a new compute time)
     void rebuildMap();
+    void rebuildCycle();    // the limit-cycle report, its origin and the comparison
     void publish();     // the sections into the one document, when it changed
 
     ScenePtr scene_;
     double computeMs_ = -1.0;
     QString linear_, geometry_, run_, map_;  // the sections' HTML
+    QString cycle_, origin_, compare_;       // empty sections are left out
     QString published_;
     QTextBrowser* view_ = nullptr;
 };

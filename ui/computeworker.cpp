@@ -171,6 +171,9 @@ bool computeMotion(const ComputeRequest& r, const CancelToken& cancel, const Sce
     out.cobwebStart = r.cobwebStart;
     out.paperCase = r.paperCase;
     out.generation = r.generation;
+    out.reference = r.reference;
+    out.referenceSummary = r.referenceSummary;
+    out.showCycle = r.showCycle;
 
     const bool sameModel = previous && sameParameters(previous->parameters, r.parameters) &&
                            sameSimulation(previous->simulation, r.simulation);
@@ -334,11 +337,96 @@ bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const
     return true;
 }
 
+CycleOptions cycleOptionsFor(const ComputeRequest& r) {
+    CycleOptions o = defaultCycleOptions(r.parameters);
+    o.simulation.integrator = r.simulation.integrator;
+    o.simulation.step = r.simulation.step;
+    o.simulation.divergenceBound = r.simulation.divergenceBound;
+    if (validate(r.parameters, o.simulation)) o = defaultCycleOptions(r.parameters);
+    return o;
+}
+
+namespace {
+
+// The last section point of the main run (core/cycle.h: a stick entry with x > 0, or a reversal
+// from v > 0 at x > 0) that still has a whole period after it: the span the time series shades.
+void cycleSpan(const Trajectory& main, Scene& s) {
+    s.cycleSpanT0 = 1.0;
+    s.cycleSpanT1 = 0.0;
+    if (!s.cycle || s.cycle->verdict != CycleVerdict::LimitCycle || !(s.cycle->period > 0) ||
+        main.size() < 2)
+        return;
+    const double period = s.cycle->period;
+    const double tEnd = main.t.back();
+    const bool stickSection = s.cycle->sectionState[2] == 0.0 && s.cycle->sticksPositive;
+    for (auto e = main.events.rbegin(); e != main.events.rend(); ++e) {
+        const bool section = e->z[1] > 0 && (e->kind == EventKind::Stick ||
+                                            (!stickSection && e->kind == EventKind::Reversal));
+        if (section && e->t + period <= tEnd * (1 + 1e-12)) {
+            s.cycleSpanT0 = e->t;
+            s.cycleSpanT1 = e->t + period;
+            return;
+        }
+    }
+}
+
+bool sameStart(const ComputeRequest& r, const Scene& previous) {
+    return sameParameters(previous.parameters, r.parameters) && previous.initialState == r.initialState;
+}
+
+}  // namespace
+
+bool computeCycleSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
+                         Scene& out) {
+    if (previous && previous->cycleStatus == CycleStatus::Ready && previous->cycle &&
+        sameStart(r, *previous) && sameSimulation(previous->simulation, r.simulation)) {
+        out.cycle = previous->cycle;
+    } else {
+        CycleReport report = limitCycle(r.parameters, r.initialState, cycleOptionsFor(r), cancel);
+        if (report.cancelled || cancel.cancelled()) return false;
+        out.cycle = std::move(report);
+    }
+    out.cycleStatus = CycleStatus::Ready;
+    cycleSpan(*out.main, out);
+    return true;
+}
+
+bool computeOriginSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
+                          Scene& out, bool compute) {
+    out.origin.reset();
+    out.originUpdate = false;
+    const bool applies = out.cycle && out.cycle->verdict == CycleVerdict::LimitCycle &&
+                         r.parameters.formulation == Formulation::KarnoppBand;
+    if (!applies) {
+        out.originStatus = OriginStatus::NotApplicable;
+        return true;
+    }
+    if (!r.wantOrigin) {
+        out.originStatus = OriginStatus::NotWanted;
+        return true;
+    }
+    if (previous && previous->originStatus == OriginStatus::Ready && previous->origin &&
+        sameStart(r, *previous)) {
+        out.origin = previous->origin;  // the sweep runs on its own engines: the options do not matter
+        out.originStatus = OriginStatus::Ready;
+        return true;
+    }
+    out.originStatus = OriginStatus::Computing;
+    if (!compute) return true;
+    BandOrigin origin = bandOrigin(r.parameters, r.initialState, defaultBandOriginOptions(r.parameters), cancel);
+    if (origin.cancelled || cancel.cancelled()) return false;
+    out.origin = std::move(origin);
+    out.originStatus = OriginStatus::Ready;
+    return true;
+}
+
 ScenePtr computeScene(const ComputeRequest& request, const CancelToken& cancel,
                       const Scene* previous) {
     auto scene = std::make_shared<Scene>();
     if (!computeMotion(request, cancel, previous, *scene)) return nullptr;
+    if (!computeCycleSection(request, cancel, previous, *scene)) return nullptr;
     if (!computeMapSection(request, cancel, previous, *scene)) return nullptr;
+    if (!computeOriginSection(request, cancel, previous, *scene)) return nullptr;
     return scene;
 }
 
@@ -398,6 +486,7 @@ void ComputeWorker::run() {
         try {
             auto scene = std::make_shared<Scene>();
             bool ok = computeMotion(request, cancel, last.get(), *scene);
+            if (ok) ok = computeCycleSection(request, cancel, last.get(), *scene);
             const bool mapToCompute = ok && mapApplies(request) && !reusableMap(request, last.get());
             if (mapToCompute) {
                 // The map takes longest: the trajectories go first, with the previous map marked
@@ -405,14 +494,27 @@ void ComputeWorker::run() {
                 // copy shares the trajectories.
                 auto partial = std::make_shared<Scene>(*scene);
                 markMapPending(last.get(), *partial);
+                computeOriginSection(request, cancel, last.get(), *partial, false);
                 if (!cancel.cancelled())
                     emit sceneReady(partial, false, double(clock.nsecsElapsed()) / 1e6);
             }
             if (ok) ok = computeMapSection(request, cancel, last.get(), *scene);
+            if (ok) ok = computeOriginSection(request, cancel, last.get(), *scene, false);
             if (ok && !cancel.cancelled()) {
+                const ScenePtr previous = last;
                 last = scene;
                 ++delivered_;
                 emit sceneReady(scene, true, double(clock.nsecsElapsed()) / 1e6);
+                // The slower "real or the band's?" goes out after the complete scene.
+                if (originPending(*scene)) {
+                    auto withOrigin = std::make_shared<Scene>(*scene);
+                    if (computeOriginSection(request, cancel, previous.get(), *withOrigin) &&
+                        !cancel.cancelled()) {
+                        withOrigin->originUpdate = true;
+                        last = withOrigin;
+                        emit sceneReady(withOrigin, true, double(clock.nsecsElapsed()) / 1e6);
+                    }
+                }
             } else {
                 ++cancelled_;
             }

@@ -10,7 +10,14 @@
 //      with the previous iteration map carried over, so that the phase planes follow a dragged
 //      slider live: the trajectories take a fraction of the map's time (Table 2: 0.6 ms against
 //      4 ms), and the GUI thread draws them while this thread computes the map;
-//   2. sceneReady(scene, complete = true): everything, including the map when wanted.
+//   2. sceneReady(scene, complete = true): everything, including the map when wanted;
+//   3. when the request wants it (the analysis panel is shown) and the run has a cycle on the
+//      Karnopp band, "real or the band's?" (core bandOrigin) is computed after that and sent as
+//      one more sceneReady(scene, complete = true) with Scene::originUpdate set: the complete
+//      scene with the origin added, which the views need not redraw.
+// The limit-cycle report (core limitCycle) is computed right after the trajectories, before
+// delivery 1: the views highlight its period, so it goes out with them (one redraw, not two),
+// and it costs a fraction of the map (Table 2: about 1 ms).
 // Step 1 is sent whenever the map is still to be computed for these parameters. The window gives
 // it to the views that do not show the map; those that do (and the analysis panel) wait for step 2
 // unless the map is slow (slowMapMs), and a view that got step 1 is not redrawn for step 2.
@@ -42,8 +49,16 @@ struct ComputeRequest {
     int mapPoints = 0;                  // 0: defaultMapOptions' count (36)
     int mapThreads = 1;                 // threads for the map's grid (1 or 2 keep the GUI fluid)
     std::optional<PaperCase> paperCase;
+    bool wantOrigin = false;            // "real or the band's?" (the analysis panel is shown)
+    ScenePtr reference;                 // the pinned reference run (ui/compare.h), or null
+    std::string referenceSummary;
+    bool showCycle = true;              // highlight the limit cycle in the views
     unsigned long generation = 0;
 };
+
+// The cycle analysis a request implies: core's defaults for the parameters with the request's
+// integrator and step (the report describes the run the views show).
+CycleOptions cycleOptionsFor(const ComputeRequest& request);
 
 // The map options a request implies: defaultMapOptions(p) with the request's integrator, step,
 // point count and threads (falls back to the defaults where that combination is invalid).
@@ -71,6 +86,19 @@ bool computeMotion(const ComputeRequest& request, const CancelToken& cancel, con
 // 2. The iteration map with its status, reason, cobweb and bounds. False when cancelled.
 bool computeMapSection(const ComputeRequest& request, const CancelToken& cancel,
                        const Scene* previous, Scene& out);
+// 3. The limit-cycle report of the initial state and its span on the main run (reused from
+//    `previous` when parameters, options and initial state are the same). False when cancelled.
+bool computeCycleSection(const ComputeRequest& request, const CancelToken& cancel,
+                         const Scene* previous, Scene& out);
+// 4. "Real or the band's?": whether it applies (a limit cycle on the Karnopp band) and, when the
+//    request wants it, bandOrigin itself (reused from `previous` where it can be). With
+//    `compute` false only the status is set (Computing when it will be computed). False when
+//    cancelled.
+bool computeOriginSection(const ComputeRequest& request, const CancelToken& cancel,
+                          const Scene* previous, Scene& out, bool compute = true);
+// Whether the origin section of `out` is still to be computed (Computing after a status-only
+// computeOriginSection).
+inline bool originPending(const Scene& s) { return s.originStatus == OriginStatus::Computing; }
 // The map section of a partial delivery: the previous map marked Stale (or Computing when there
 // is none), with its cobweb.
 void markMapPending(const Scene* previous, Scene& out);

@@ -305,6 +305,60 @@ void ExplorerModel::setMapPoints(int points) {
     if (mapWanted_) scheduleCompute();
 }
 
+void ExplorerModel::setOriginWanted(bool wanted) {
+    if (wanted == originWanted_) return;
+    originWanted_ = wanted;
+    if (wanted && scene_ && scene_->originStatus == OriginStatus::NotWanted) scheduleCompute();
+}
+
+void ExplorerModel::setCycleHighlight(bool on) {
+    if (on == showCycle_) return;
+    showCycle_ = on;
+    if (scene_) deliver(decorated(scene_));  // nothing to compute: the scene has the cycle
+}
+
+void ExplorerModel::pinReference() {
+    if (!scene_) return;
+    reference_ = asReference(scene_);
+    referenceSummary_ = referenceSummary(reference_->parameters);
+    deliver(decorated(scene_));
+    emit referenceChanged(true);
+}
+
+void ExplorerModel::clearReference() {
+    if (!reference_) return;
+    reference_.reset();
+    referenceSummary_.clear();
+    if (scene_) deliver(decorated(scene_));
+    emit referenceChanged(false);
+}
+
+bool ExplorerModel::comparePair(ComparePair pair, SlipLaw otherLaw) {
+    const std::optional<PairTarget> t = pairTarget(parameters_, simulation_, pair, otherLaw);
+    if (!t) {
+        emit rejected(pair == ComparePair::AlphaTenth ? QStringLiteral("alpha") : QStringLiteral("law"),
+                      pair == ComparePair::AlphaTenth
+                          ? QStringLiteral("alpha/10 needs the Karnopp band and alpha/10 >= 1e-6 m/s")
+                          : QStringLiteral("that comparison does not apply to these parameters"));
+        return false;
+    }
+    pinReference();
+    const QString key = pair == ComparePair::BandAgainstIdeal ? QStringLiteral("formulation")
+                        : pair == ComparePair::OtherLaw       ? QStringLiteral("law")
+                                                              : QStringLiteral("alpha");
+    return setAll(t->parameters, t->simulation, initialState_, key);
+}
+
+ScenePtr ExplorerModel::decorated(const ScenePtr& scene) const {
+    if (!scene || (scene->reference == reference_ && scene->showCycle == showCycle_)) return scene;
+    auto copy = std::make_shared<Scene>(*scene);
+    copy->reference = reference_;
+    copy->referenceSummary = referenceSummary_;
+    copy->showCycle = showCycle_;
+    copy->originUpdate = false;  // drawn differently: every view redraws
+    return copy;
+}
+
 void ExplorerModel::setMapThreads(int threads) { mapThreads_ = threads < 1 ? 1 : threads; }
 
 ComputeRequest ExplorerModel::currentRequest() const {
@@ -318,6 +372,10 @@ ComputeRequest ExplorerModel::currentRequest() const {
     r.mapPoints = mapPoints_;
     r.mapThreads = mapThreads_;
     r.paperCase = paperCase();
+    r.wantOrigin = originWanted_;
+    r.reference = reference_;
+    r.referenceSummary = referenceSummary_;
+    r.showCycle = showCycle_;
     r.generation = requested_;
     return r;
 }
@@ -361,7 +419,7 @@ ScenePtr ExplorerModel::computeNow() {
     submitPosted_ = false;
     worker_->cancelAll();
     ++requested_;
-    ScenePtr scene = computeScene(currentRequest(), {}, scene_.get());
+    ScenePtr scene = decorated(computeScene(currentRequest(), {}, scene_.get()));
     lastComputeMs_ = 0.0;
     sceneComplete_ = true;
     deliver(scene);
@@ -390,7 +448,7 @@ void ExplorerModel::onSceneReady(const ScenePtr& scene, bool complete, double ms
         completedGeneration_ = scene->generation;
     }
     sceneComplete_ = complete;
-    deliver(scene);
+    deliver(decorated(scene));
     if (complete) setBusy(false);
 }
 

@@ -7,6 +7,7 @@
 // dropped.
 #pragma once
 
+#include "ui/compare.h"
 #include "ui/computeworker.h"
 #include "ui/playback.h"
 #include "ui/scene.h"
@@ -104,6 +105,22 @@ public:
     void setMapThreads(int threads);
     int mapThreads() const { return mapThreads_; }
 
+    // "Real or the band's?" is computed only while the analysis panel is shown.
+    void setOriginWanted(bool wanted);
+    bool originWanted() const { return originWanted_; }
+    // The limit cycle's period highlighted in every view (on by default).
+    void setCycleHighlight(bool on);
+    bool cycleHighlight() const { return showCycle_; }
+
+    // Compare (ui/compare.h). The current scene becomes the reference: every later scene carries
+    // it, and the views draw it under the current runs. Not part of undo or of the session file.
+    void pinReference();
+    void clearReference();
+    ScenePtr reference() const { return reference_; }
+    // One-click pair: pins the current run, then loads the pair's other parameters as one change
+    // (one undo step). False, with `rejected`, when the pair does not apply to these parameters.
+    bool comparePair(ComparePair pair, SlipLaw otherLaw = SlipLaw::Coulomb);
+
     // Sessions: parameters, options, initial state, launched states, cobweb start, preset.
     QJsonObject toJson() const;
     // Validates everything first; on any problem returns false with *error set, model unchanged.
@@ -156,6 +173,7 @@ signals:
     void stopReasonChanged(const QString& text);
     void computeFailed(const QString& message);
     void launchedCountChanged(int count);
+    void referenceChanged(bool pinned);
 
 protected:
     bool event(QEvent* event) override;
@@ -167,6 +185,8 @@ private:
     void onFailed(unsigned long generation, const QString& message);
     void setBusy(bool busy);
     void deliver(const ScenePtr& scene);
+    // `scene` with the model's reference and highlight (a copy only when they differ).
+    ScenePtr decorated(const ScenePtr& scene) const;
     bool check(const Parameters& p, const SimulationOptions& o, const QString& changedKey);
     void markModified();
 
@@ -182,6 +202,10 @@ private:
     bool mapWanted_ = false;
     int mapPoints_ = 0;
     int mapThreads_ = 1;
+    bool originWanted_ = false;
+    bool showCycle_ = true;
+    ScenePtr reference_;
+    std::string referenceSummary_;
 
     ComputeWorker* worker_ = nullptr;
     PlaybackClock* playback_ = nullptr;

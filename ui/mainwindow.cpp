@@ -89,6 +89,10 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
                    QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
 
     buildDocks();
+    if (QDockWidget* analysis = docks_.value(QStringLiteral("analysis")))
+        connect(analysis, &QDockWidget::visibilityChanged, this, [this] {
+            if (!tearingDown_) updateMapWanted();
+        });
     undo_ = new UndoController(model_, this);
     connect(panel_, &ParameterPanel::editStarted, undo_, &UndoController::beginGesture);
     connect(panel_, &ParameterPanel::editFinished, undo_, &UndoController::endGesture);
@@ -211,6 +215,12 @@ void MainWindow::pushScene(View* v, bool force) {
     const bool complete = model_->sceneComplete();
     Shown& shown = shown_[v];
     if (shown.scene == scene) return;
+    // The complete scene again with "real or the band's?" added: no view draws that.
+    if (!force && scene->originUpdate && shown.scene && shown.complete &&
+        shown.scene->generation == scene->generation) {
+        shown.scene = scene;
+        return;
+    }
     if (!force && shown.scene) {
         if (!v->needsMap()) {
             // A complete scene differs from the partial one of its request only in the map: a
@@ -294,6 +304,9 @@ void MainWindow::updateMapWanted() {
         wanted = wanted || shown;
     }
     model_->setMapWanted(wanted);
+    // "Real or the band's?" only for the analysis panel, while it is on screen.
+    QDockWidget* analysis = docks_.value(QStringLiteral("analysis"));
+    model_->setOriginWanted(isVisible() ? analysis_->isVisible() : (analysis && !analysis->isHidden()));
 }
 
 void MainWindow::updateTitle() {

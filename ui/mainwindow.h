@@ -20,6 +20,8 @@
 #include <QPointer>
 #include <QSize>
 
+#include <functional>
+
 class QAction;
 class QComboBox;
 class QDockWidget;
@@ -124,6 +126,9 @@ private:
     void buildDocks();
     void buildActions();
     void buildToolBar();
+    void buildCompareActions(QMenu* edit,
+                             const std::function<QAction*(const QString&, const QString&, const QKeySequence&,
+                                                          const QIcon&, const QString&)>& make);
     void buildStatusBar();
     void buildPlayback();  // the transport bar, the clock to the views, File ▸ Export animation
     void exportAnimationInteractive();

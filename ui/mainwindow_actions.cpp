@@ -2,6 +2,7 @@
 #include "ui/mainwindow.h"
 
 #include "ui/analysispanel.h"
+#include "ui/compare.h"
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/export.h"
@@ -225,6 +226,8 @@ void MainWindow::buildActions() {
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    buildCompareActions(edit, make);
 
     QMenu* presetMenu = menuBar()->addMenu(tr("&Presets"));
     presetMenu->setToolTipsVisible(true);
@@ -270,6 +273,9 @@ void MainWindow::buildActions() {
     viewMenu_->addAction(resetLayout);
     viewMenu_->addAction(fullScreen);
     viewMenu_->addSeparator();
+    viewMenu_->addAction(action(QStringLiteral("action_highlightCycle")));
+    viewMenu_->addAction(action(QStringLiteral("action_pinReference")));
+    viewMenu_->addAction(action(QStringLiteral("action_clearReference")));
     viewMenu_->addAction(resetZoom);
     viewMenu_->addAction(clear);
     viewMenu_->addSeparator();
@@ -283,6 +289,70 @@ void MainWindow::buildActions() {
     helpMenu->addAction(help);
     helpMenu->addAction(lessonsAction);
     helpMenu->addAction(theory);
+}
+
+// Compare (ui/compare.h) and the cycle highlight: Edit ▸ Pin as reference, Clear reference,
+// Compare with ▸ …; View ▸ Highlight the limit cycle.
+void MainWindow::buildCompareActions(
+    QMenu* edit, const std::function<QAction*(const QString&, const QString&, const QKeySequence&,
+                                              const QIcon&, const QString&)>& make) {
+    QAction* pin = make(QStringLiteral("action_pinReference"), tr("&Pin as reference"),
+                        QKeySequence(Qt::CTRL | Qt::Key_P), style()->standardIcon(QStyle::SP_DialogApplyButton),
+                        tr("Keep the current runs as a reference: the next runs are drawn over it, muted "
+                           "and dashed, and the analysis states the differences"));
+    pin->setIconText(tr("Pin reference"));
+    connect(pin, &QAction::triggered, model_, &ExplorerModel::pinReference);
+    QAction* clear = make(QStringLiteral("action_clearReference"), tr("Clear re&ference"),
+                          QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P), {},
+                          tr("Remove the pinned reference run from every view"));
+    clear->setEnabled(false);
+    connect(clear, &QAction::triggered, model_, &ExplorerModel::clearReference);
+    connect(model_, &ExplorerModel::referenceChanged, clear, &QAction::setEnabled);
+    QAction* highlight = make(QStringLiteral("action_highlightCycle"), tr("&Highlight the limit cycle"),
+                              QKeySequence(Qt::CTRL | Qt::Key_H), {},
+                              tr("Draw one period of the limit cycle as a wide band under the orbit in "
+                                 "every view, its span in the time series and its fixed point on the map"));
+    highlight->setCheckable(true);
+    highlight->setChecked(model_->cycleHighlight());
+    connect(highlight, &QAction::toggled, model_, &ExplorerModel::setCycleHighlight);
+
+    edit->addAction(pin);
+    edit->addAction(clear);
+    QMenu* with = edit->addMenu(tr("&Compare with"));
+    with->setObjectName(QStringLiteral("menu_compareWith"));
+    with->setToolTipsVisible(true);
+    auto pair = [this](QAction* a, ComparePair kind, SlipLaw law) {
+        connect(a, &QAction::triggered, this, [this, kind, law] {
+            if (model_->comparePair(kind, law))
+                statusBar()->showMessage(
+                    tr("Reference pinned: %1 — now: %2")
+                        .arg(QString::fromStdString(model_->reference() ? referenceSummary(model_->reference()->parameters)
+                                                                        : std::string()),
+                             QString::fromStdString(referenceSummary(model_->parameters()))),
+                    6000);
+        });
+    };
+    QAction* band = with->addAction(tr("Karnopp band ↔ ideal stick-slip"));
+    band->setObjectName(QStringLiteral("action_compareFormulation"));
+    band->setToolTip(tr("Pin this run, then switch between the Karnopp band and the ideal formulation"));
+    pair(band, ComparePair::BandAgainstIdeal, SlipLaw::Coulomb);
+    QMenu* laws = with->addMenu(tr("Another slip &law"));
+    std::vector<std::pair<QAction*, SlipLaw>> lawActions;
+    for (SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential}) {
+        QAction* a = laws->addAction(qs(std::string(title(law))));
+        a->setObjectName(QStringLiteral("action_compareLaw_") + qs(std::string(name(law))));
+        pair(a, ComparePair::OtherLaw, law);
+        lawActions.emplace_back(a, law);
+    }
+    QAction* alpha = with->addAction(tr("α against α/10"));
+    alpha->setObjectName(QStringLiteral("action_compareAlpha"));
+    alpha->setToolTip(tr("Pin this run, then divide the Karnopp band's α by ten"));
+    pair(alpha, ComparePair::AlphaTenth, SlipLaw::Coulomb);
+    // What applies to the current parameters.
+    connect(with, &QMenu::aboutToShow, this, [this, lawActions, alpha] {
+        for (const auto& [a, law] : lawActions) a->setEnabled(law != model_->parameters().law);
+        alpha->setEnabled(model_->parameters().formulation == Formulation::KarnoppBand);
+    });
 }
 
 void MainWindow::stepPreset(int direction) {
@@ -333,6 +403,7 @@ void MainWindow::buildToolBar() {
     bar->addSeparator();
     bar->addAction(action(QStringLiteral("action_resetZoom")));
     bar->addAction(action(QStringLiteral("action_clearLaunched")));
+    bar->addAction(action(QStringLiteral("action_pinReference")));
     bar->addSeparator();
     bar->addAction(action(QStringLiteral("action_export")));
     bar->addAction(action(QStringLiteral("action_copy")));

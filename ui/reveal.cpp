@@ -14,6 +14,7 @@ ScenePtr concealedScene(const ScenePtr& scene) {
     }
     hidden->cobweb = Cobweb{};
     hidden->paperCase.reset();  // the paper's fixed point would give the answer away
+    hidden->showCycle = false;  // so would the limit cycle's highlight
     return hidden;
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "core/cobweb.h"
+#include "core/cycle.h"
 #include "core/direction_field.h"
 #include "core/friction_curve.h"
 #include "core/geometry.h"
@@ -66,6 +67,22 @@ enum class MapStatus {
     Unavailable,  // these parameters have no map: `mapReason` says why
 };
 
+// The limit-cycle report (core/cycle.h) of the main trajectory's initial state, and "real or
+// the band's?" (bandOrigin) beside it.
+enum class CycleStatus {
+    Computing,    // not yet delivered (the panel says "analysing the motion…")
+    Ready,        // `cycle` is this scene's report
+};
+enum class OriginStatus {
+    NotWanted,    // the analysis panel is hidden: not computed
+    NotApplicable,// no cycle, or the ideal formulation (its cycle is the ideal model's own)
+    Computing,    // being computed (a later delivery of the same request brings it)
+    Ready,        // `origin` is this scene's
+};
+
+struct Scene;
+using ScenePtr = std::shared_ptr<const Scene>;
+
 struct Scene {
     Parameters parameters;
     SimulationOptions simulation;
@@ -97,15 +114,39 @@ struct Scene {
     PlaneBounds boundsMap;               // x_i, x_{i+1}: the same range on both axes
     double largestSpeed = 0.0;           // max |v| over all trajectories (m/s)
 
+    std::optional<CycleReport> cycle;    // see cycleStatus
+    CycleStatus cycleStatus = CycleStatus::Computing;
+    // The period of the cycle on the main trajectory's time axis: [t0, t0 + period] from the last
+    // section point of the run that still has a whole period after it (time series). Invalid
+    // (t0 > t1) when the run shows no whole period.
+    double cycleSpanT0 = 1.0, cycleSpanT1 = 0.0;
+    std::optional<BandOrigin> origin;    // see originStatus
+    OriginStatus originStatus = OriginStatus::NotWanted;
+    // This scene is the complete one of its request with `origin` added, nothing else changed: a
+    // view that showed the complete scene need not redraw.
+    bool originUpdate = false;
+
+    // Compare (ui/compare.h): the pinned reference run, drawn muted and dashed under the current
+    // one in every view; null when none is pinned. Its own `reference` is always null.
+    ScenePtr reference;
+    std::string referenceSummary;        // "stiction · Karnopp α = 0.001 · b = 0" (legends)
+    // The limit cycle's period highlighted in every view (View ▸ Highlight the limit cycle).
+    bool showCycle = true;
+
     unsigned long generation = 0;        // increases with every request
 
     // All trajectories, the main one first.
     std::vector<const Trajectory*> trajectories() const;
     // Whether `map` is drawn (Ready or Stale).
     bool mapShown() const { return map && (mapStatus == MapStatus::Ready || mapStatus == MapStatus::Stale); }
+    // The limit cycle to highlight: the report when it found one and the highlight is on.
+    const CycleReport* highlightedCycle() const {
+        return showCycle && cycle && cycle->verdict == CycleVerdict::LimitCycle &&
+                       cycle->periodSamples.size() > 1
+                   ? &*cycle
+                   : nullptr;
+    }
 };
-
-using ScenePtr = std::shared_ptr<const Scene>;
 
 }  // namespace stickslip::ui
 

@@ -49,6 +49,18 @@ set_tests_properties(tst_classroom PROPERTIES
   LABELS "ui"
   TIMEOUT 300)
 
+# The limit-cycle report, "physical or the band's?", the highlight and the reference in the window.
+add_executable(tst_analysis_window tst_analysis_window.cpp analysis_tolerances.h)
+target_link_libraries(tst_analysis_window PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_analysis_window PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_analysis_window COMMAND tst_analysis_window)
+set_tests_properties(tst_analysis_window PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 300)
+
 if(TARGET stickslip-explorer)
   add_executable(tst_explorer_cli tst_explorer_cli.cpp)
   target_link_libraries(tst_explorer_cli PRIVATE stickslip_ui Qt6::Test)

@@ -1,6 +1,7 @@
 #include "ui/views/frictionlawview.h"
 
 #include "ui/style.h"
+#include "ui/views/cycleoverlay.h"
 #include "ui/views/plotitems.h"
 
 #include "core/playback.h"
@@ -89,6 +90,12 @@ FrictionLawView::FrictionLawView(QWidget* parent) : PlotView(parent) {
     // The two branches in the colours of the modes they belong to (slip+ is v > 0).
     positive_ = addCurve(plot(), QString(), QPen(style::modeColor(Mode::SlipPositive), 3.0), 20);
     negative_ = addCurve(plot(), QString(), QPen(style::modeColor(Mode::SlipNegative), 3.0), 20);
+    referencePositive_ = addCurve(
+        plot(), QString(), overlay::referencePen(overlay::referenceColor(Mode::SlipPositive), 2.5), 18);
+    referenceNegative_ = addCurve(
+        plot(), QString(), overlay::referencePen(overlay::referenceColor(Mode::SlipNegative), 2.5), 18);
+    setItemShown(referencePositive_, false);
+    setItemShown(referenceNegative_, false);
 
     stickLabel_ = new QwtPlotMarker();
     stickLabel_->setLineStyle(QwtPlotMarker::NoLine);
@@ -141,6 +148,19 @@ void FrictionLawView::updateItems(const Scene& scene) {
     }
     positive_->setSamples(pos);
     negative_->setSamples(neg);
+    if (scene.reference) {
+        const FrictionCurve& rc = scene.reference->friction;
+        QVector<QPointF> rp, rn;
+        for (std::size_t i = 0; i < rc.v.size(); ++i) {
+            rp.append(QPointF(rc.v[i], rc.force[i]));
+            rn.append(QPointF(-rc.v[i], -rc.force[i]));
+        }
+        referencePositive_->setSamples(rp);
+        referenceNegative_->setSamples(rn);
+        referencePositive_->setTitle(QwtText(overlay::referenceLegend(scene), QwtText::PlainText));
+    }
+    setItemShown(referencePositive_, bool(scene.reference));
+    referenceNegative_->setVisible(bool(scene.reference));
 
     setPoints(stick_, {QPointF(0.0, -p.Fs), QPointF(0.0, p.Fs)});
     {

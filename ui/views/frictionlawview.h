@@ -38,6 +38,8 @@ protected:
 private:
     QwtPlotCurve* positive_ = nullptr;
     QwtPlotCurve* negative_ = nullptr;
+    QwtPlotCurve* referencePositive_ = nullptr;  // the reference run's law, muted and dashed
+    QwtPlotCurve* referenceNegative_ = nullptr;
     QwtPlotCurve* stick_ = nullptr;
     QwtPlotMarker* staticUp_ = nullptr;
     QwtPlotMarker* staticDown_ = nullptr;

@@ -1,6 +1,7 @@
 #include "ui/views/iterationmapview.h"
 
 #include "ui/style.h"
+#include "ui/views/cycleoverlay.h"
 #include "ui/views/plotitems.h"
 
 #include "core/playback.h"
@@ -144,6 +145,25 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     fixedLabel_->setZ(40);
     fixedLabel_->attach(plot());
 
+    // The limit cycle of the report: its fixed point x* ringed by a wide translucent disc.
+    cycleFixed_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 25);
+    cycleFixed_->setStyle(QwtPlotCurve::NoCurve);
+    {
+        QColor rim = overlay::cycleHighlightColor();
+        rim.setAlpha(200);
+        cycleFixed_->setSymbol(makeSymbol(QwtSymbol::Ellipse, overlay::cycleHighlightColor(), rim, 34, 2.0));
+    }
+    setItemShown(cycleFixed_, false);
+    // The reference's map: hollow grey points, its fit dashed, its stable fixed point a grey ring.
+    referencePoints_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 9);
+    referencePoints_->setStyle(QwtPlotCurve::NoCurve);
+    referencePoints_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::white, overlay::referenceGrey(), 9, 1.5));
+    referenceFit_ = addCurve(plot(), QString(), overlay::referencePen(overlay::referenceGrey(), 2.0), 8);
+    referenceFixed_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 23);
+    referenceFixed_->setStyle(QwtPlotCurve::NoCurve);
+    referenceFixed_->setSymbol(makeSymbol(QwtSymbol::Ellipse, QColor(255, 255, 255, 0), overlay::referenceGrey(), 20, 2.5));
+    for (QwtPlotCurve* c : {referencePoints_, referenceFit_, referenceFixed_}) setItemShown(c, false);
+
     // The legend in the lower right corner, below the diagonal, where no point can be (the map's
     // points lie near the diagonal); the numbers in the upper left, above it.
     setCanvasLegend(Qt::AlignBottom | Qt::AlignRight);
@@ -220,6 +240,7 @@ void IterationMapView::updateItems(const Scene& scene) {
     bounds_ = mb.valid ? QRectF(QPointF(mb.xLo, mb.yLo), QPointF(mb.xHi, mb.yHi)) : QRectF();
     stale_ = scene.mapStatus == MapStatus::Stale;
 
+    updateOverlay(scene);
     if (!map || map->cancelled || map->points.empty()) {
         showMapItems(false);
         veil_->hide();
@@ -419,6 +440,55 @@ void IterationMapView::updateItems(const Scene& scene) {
                        if (r.contains(xMap.transform(q.x()), yMap.transform(q.y()))) return false;
                    return true;
                });
+}
+
+void IterationMapView::updateOverlay(const Scene& scene) {
+    const CycleReport* c = scene.highlightedCycle();
+    if (c) {
+        setPoints(cycleFixed_, {QPointF(c->amplitude, c->amplitude)});
+        cycleFixed_->setTitle(QwtText(overlay::cycleLegend(*c), QwtText::PlainText));
+    }
+    setItemShown(cycleFixed_, c != nullptr);
+
+    const Scene* ref = scene.reference.get();
+    const MapResult* m = ref && ref->map && ref->mapStatus == MapStatus::Ready ? &*ref->map : nullptr;
+    std::vector<QPointF> pts, fixed;
+    if (m) {
+        for (const MapPoint& mp : m->points)
+            if (mp.returned && std::isfinite(mp.next)) pts.emplace_back(mp.x, mp.next);
+        for (const FixedPoint& fp : m->fixedPoints)
+            if (fp.stable) fixed.emplace_back(fp.x, fp.x);
+        if (m->fit.valid) {
+            QVector<QPointF> curve;
+            const double a = m->options.from, b = m->options.to;
+            for (int i = 0; i <= fitSamples; ++i) {
+                const double s = a + (b - a) * i / fitSamples;
+                curve.append(QPointF(s, m->fit(s)));
+            }
+            referenceFit_->setSamples(curve);
+        }
+    }
+    // Without the reference's map (not computed when it was pinned): its cycle's fixed point.
+    if (ref && !m && ref->cycle && ref->cycle->verdict == CycleVerdict::LimitCycle)
+        fixed.emplace_back(ref->cycle->amplitude, ref->cycle->amplitude);
+    setPoints(referencePoints_, pts);
+    setPoints(referenceFixed_, fixed);
+    const QString legend = ref ? overlay::referenceLegend(scene) : QString();
+    referencePoints_->setTitle(QwtText(legend, QwtText::PlainText));
+    referenceFixed_->setTitle(QwtText(pts.empty() ? legend : QString(), QwtText::PlainText));
+    setItemShown(referencePoints_, !pts.empty());
+    setItemShown(referenceFit_, false);
+    referenceFit_->setVisible(m && m->fit.valid);
+    setItemShown(referenceFixed_, !fixed.empty());
+
+    // The picture includes the reference's map.
+    if (ref && ref->boundsMap.valid && bounds_.isValid()) {
+        const PlaneBounds& rb = ref->boundsMap;
+        bounds_ = QRectF(QPointF(std::min(bounds_.left(), rb.xLo), std::min(bounds_.top(), rb.yLo)),
+                         QPointF(std::max(bounds_.right(), rb.xHi), std::max(bounds_.bottom(), rb.yHi)));
+    }
+    if (c && bounds_.isValid() && (c->amplitude > bounds_.right() || c->amplitude < bounds_.left()))
+        bounds_ = bounds_.united(QRectF(QPointF(c->amplitude, c->amplitude), QSizeF(1e-9, 1e-9)));
 }
 
 QRectF IterationMapView::dataBounds() const { return bounds_; }

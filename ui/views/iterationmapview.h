@@ -61,6 +61,11 @@ private:
     QwtPlotItem* veil_ = nullptr;
     QwtPlotMarker* currentStick_ = nullptr;
     QwtPlotMarker* currentStickLine_ = nullptr;
+    QwtPlotCurve* cycleFixed_ = nullptr;        // the limit cycle's x* on the diagonal, ringed
+    QwtPlotCurve* referencePoints_ = nullptr;   // the reference's map, muted
+    QwtPlotCurve* referenceFit_ = nullptr;
+    QwtPlotCurve* referenceFixed_ = nullptr;
+    void updateOverlay(const Scene& scene);
     QRectF bounds_;
     std::vector<QPointF> avoid_;   // data the numbers box must not cover
     bool cobwebOnPoints_ = true;

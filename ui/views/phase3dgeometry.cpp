@@ -74,6 +74,11 @@ std::unique_ptr<Geometry> buildGeometry(const Scene& scene) {
         include(scene.boundsYV.xLo, scene.boundsXV.xLo, scene.boundsXV.yLo);
         include(scene.boundsYV.xHi, scene.boundsXV.xHi, scene.boundsXV.yHi);
     }
+    const Scene* reference = scene.reference.get();
+    if (reference && reference->boundsYV.valid && reference->boundsXV.valid) {
+        include(reference->boundsYV.xLo, reference->boundsXV.xLo, reference->boundsXV.yLo);
+        include(reference->boundsYV.xHi, reference->boundsXV.xHi, reference->boundsXV.yHi);
+    }
     const double yH = sg.stickingBand ? sg.ePID.hi : std::numeric_limits<double>::infinity();
     if (sg.stickingBand) {
         include(sg.ePID.lo, 0.0, 0.0);
@@ -109,6 +114,27 @@ std::unique_ptr<Geometry> buildGeometry(const Scene& scene) {
         }
         g->samples += orbit.p.size();
         g->orbits.push_back(std::move(orbit));
+    }
+
+    if (const CycleReport* c = scene.highlightedCycle()) {
+        const Trajectory& t = c->periodSamples;
+        g->cycle.reserve(t.size());
+        for (std::size_t i = 0; i < t.size(); ++i)
+            if (std::isfinite(t.y[i]) && std::isfinite(t.x[i]) && std::isfinite(t.v[i]))
+                g->cycle.push_back(g->toUnit(t.y[i], t.x[i], t.v[i]));
+        g->cyclePeriod = c->period;
+    }
+    if (reference) {
+        const Trajectory& t = *reference->main;
+        Geometry::Orbit& o = g->reference;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            if (!std::isfinite(t.y[i]) || !std::isfinite(t.x[i]) || !std::isfinite(t.v[i])) continue;
+            o.p.push_back(g->toUnit(t.y[i], t.x[i], t.v[i]));
+            o.v.push_back(t.v[i]);
+            o.mode.push_back(i < t.mode.size() ? t.mode[i] : Mode::SlipPositive);
+        }
+        g->hasReference = o.p.size() > 1;
+        g->referenceLabel = QStringLiteral("reference: ") + QString::fromStdString(scene.referenceSummary);
     }
 
     // The strip |K_i y + K_p x| <= F_s of the v = 0 plane (eq. 10; E_PD under PD), in data (y, x).

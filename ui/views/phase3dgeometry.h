@@ -55,6 +55,13 @@ struct Geometry {
     };
     std::array<AxisScale, 3> axis;  // y, x, v
     std::vector<Orbit> orbits;
+    // The limit cycle's period (highlighted under the orbits) and the reference run (dashed,
+    // muted; ui/views/cycleoverlay.h), in unit-cube coordinates.
+    std::vector<Vector3d> cycle;
+    double cyclePeriod = 0.0;
+    Orbit reference;
+    bool hasReference = false;
+    QString referenceLabel;
     std::size_t samples = 0;
     bool pid = true;
     double planeZ = 0.0;                      // unit Z of v = 0

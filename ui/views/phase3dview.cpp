@@ -6,6 +6,7 @@
 #include "core/parameters.h"
 #include "core/trajectory.h"
 #include "ui/style.h"
+#include "ui/views/cycleoverlay.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -13,6 +14,7 @@
 #include <QFontMetricsF>
 #include <QImage>
 #include <QKeyEvent>
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPageSize>
 #include <QPainter>
@@ -189,7 +191,7 @@ struct Fonts {
 };
 
 struct LegendEntry {
-    enum Kind { Line, Dot, Ring, Swatch, ThickLine } kind;
+    enum Kind { Line, Dot, Ring, Swatch, ThickLine, Dashed } kind;
     QColor color;
     QString label;
 };
@@ -230,6 +232,10 @@ std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
         {LegendEntry::Ring, Qt::black, QStringLiteral("start")},
     };
     if (!g) return e;
+    if (!g->cycle.empty())
+        e.push_back({LegendEntry::ThickLine, overlay::cycleHighlightColor(),
+                     QStringLiteral("limit cycle (period %1 s)").arg(QLocale::c().toString(g->cyclePeriod, 'g', 3))});
+    if (g->hasReference) e.push_back({LegendEntry::Dashed, overlay::referenceColor(Mode::SlipPositive), g->referenceLabel});
     if (g->orbits.size() > 1)
         e.push_back({LegendEntry::Ring, style::launchedAccent(), QStringLiteral("launched")});
     if (g->pid) {
@@ -584,6 +590,49 @@ public:
                 }
     }
 
+    // One period of the limit cycle: a wide translucent band under the orbits, one stroke.
+    void cycleHighlight() {
+        if (!g_ || g_->cycle.size() < 2) return;
+        QPolygonF line;
+        line.reserve(int(g_->cycle.size()));
+        for (const Vector3d& q : g_->cycle) line << at(q);
+        QPen pen(overlay::cycleHighlightColor(), overlay::cycleHighlightWidth * u_);
+        pen.setCapStyle(Qt::RoundCap);
+        pen.setJoinStyle(Qt::RoundJoin);
+        p_->setPen(pen);
+        p_->setBrush(Qt::NoBrush);
+        p_->drawPolyline(line);
+    }
+
+    // The reference run: runs of one mode in the muted mode colours, dashed.
+    void referenceOrbit() {
+        if (!g_ || !g_->hasReference) return;
+        const Phase3DView::Geometry::Orbit& o = g_->reference;
+        const std::size_t n = o.p.size();
+        const double tol2 = std::pow(0.7 * u_, 2);
+        std::size_t start = 0;
+        QPolygonF line;
+        while (start + 1 < n) {
+            const Mode m = o.mode[start];
+            std::size_t end = start + 1;
+            while (end + 1 < n && o.mode[end] == m) ++end;
+            line.clear();
+            for (std::size_t i = start; i <= end; ++i) {
+                const QPointF q = at(o.p[i]);
+                if (i != end && !line.isEmpty()) {
+                    const QPointF d = q - line.back();
+                    if (d.x() * d.x() + d.y() * d.y() < tol2) continue;
+                }
+                line << q;
+            }
+            if (line.size() >= 2) {
+                p_->setPen(overlay::referencePen(overlay::referenceColor(m), style::trajectoryPenWidth * u_));
+                p_->drawPolyline(line);
+            }
+            start = end;
+        }
+    }
+
     void markers() {
         if (!g_) return;
         p_->setPen(QPen(Qt::white, 1.0 * u_));
@@ -714,6 +763,10 @@ void drawLegend(QPainter* p, const Layout& layout, const std::vector<LegendEntry
             p->drawLine(a, b);
             break;
         }
+        case LegendEntry::Dashed:
+            p->setPen(overlay::referencePen(e.color, 2.5 * u));
+            p->drawLine(a, b);
+            break;
         case LegendEntry::Dot:
             p->setPen(QPen(Qt::white, 1.0 * u));
             p->setBrush(e.color);
@@ -809,6 +862,8 @@ void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const
     Painter::Buckets buckets;
     const bool decimate = g && g->samples > decimationThreshold;
     pt.collectOrbits(decimate, rect, &buckets, &drawn);
+    pt.cycleHighlight();  // under everything of the motion
+    pt.referenceOrbit();
     pt.orbits(buckets, 0);  // the far side of the v = 0 plane, seen through the strip
     pt.plane();
     pt.equilibrium();

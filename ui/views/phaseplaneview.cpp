@@ -1,6 +1,7 @@
 #include "ui/views/phaseplaneview.h"
 
 #include "ui/style.h"
+#include "ui/views/cycleoverlay.h"
 
 #include "core/playback.h"
 
@@ -38,6 +39,7 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
         makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), Qt::black, 10, 1.5));
 
     playhead_ = addPlayheadMarker(plot());
+    overlay_ = std::make_unique<PhaseOverlay>(plot(), horizontal, vertical);
 
     setTrackerFormat([this](QPointF p) {
         return QStringLiteral("%1 = %2 %3, %4 = %5 %6<br><i>click to launch</i>")
@@ -46,6 +48,8 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
     });
     enableClickLaunch([this](QPointF p) { return stateAt(p); });
 }
+
+PhasePlaneView::~PhasePlaneView() = default;
 
 QString PhasePlaneView::symbol(Quantity q) {
     switch (q) {
@@ -150,6 +154,7 @@ void PhasePlaneView::updateItems(const Scene& scene) {
     setPoints(stickEntries_, sticks);
     setItemShown(stickEntries_, !sticks.empty());
 
+    overlay_->update(keep, scene);
     updateDecorations(scene);
 }
 
@@ -171,7 +176,12 @@ QRectF PhasePlaneView::dataBounds() const {
     else if (horizontal_ == Quantity::Y && vertical_ == Quantity::X) b = &s.boundsYX;
     else if (horizontal_ == Quantity::Y && vertical_ == Quantity::V) b = &s.boundsYV;
     if (!b || !b->valid) return QRectF();
-    return QRectF(QPointF(b->xLo, b->yLo), QPointF(b->xHi, b->yHi));
+    QRectF r(QPointF(b->xLo, b->yLo), QPointF(b->xHi, b->yHi));
+    // The reference run is drawn whole: the picture includes it.
+    if (const QRectF f = overlay::referenceBounds(s, horizontal_, vertical_); s.reference && !f.isNull())
+        r = QRectF(QPointF(std::min(r.left(), f.left()), std::min(r.top(), f.top())),
+                   QPointF(std::max(r.right(), f.right()), std::max(r.bottom(), f.bottom())));
+    return r;
 }
 
 }  // namespace stickslip::ui

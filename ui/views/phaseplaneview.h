@@ -9,6 +9,7 @@
 #include "ui/views/plotitems.h"
 #include "ui/views/plotview.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -17,10 +18,15 @@ class QwtPlotMarker;
 
 namespace stickslip::ui {
 
+class PhaseOverlay;
+
 class PhasePlaneView : public PlotView {
     Q_OBJECT
 public:
     PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* parent = nullptr);
+    ~PhasePlaneView() override;
+    // The limit cycle's highlight and the reference run (ui/views/cycleoverlay.h).
+    const PhaseOverlay& overlay() const { return *overlay_; }
 
     Quantity horizontal() const { return horizontal_; }
     Quantity vertical() const { return vertical_; }
@@ -56,6 +62,7 @@ private:
     QwtPlotCurve* launchedStarts_ = nullptr;
     QwtPlotCurve* stickEntries_ = nullptr;
     QwtPlotMarker* playhead_ = nullptr;
+    std::unique_ptr<PhaseOverlay> overlay_;
 };
 
 }  // namespace stickslip::ui

@@ -1,6 +1,8 @@
 #include "ui/views/timeseriesview.h"
 
 #include "ui/style.h"
+#include "ui/views/bandlineitems.h"
+#include "ui/views/cycleoverlay.h"
 #include "ui/views/plotitems.h"
 
 #include "core/playback.h"
@@ -69,6 +71,26 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : PlotView(parent) {
     friction_ = makeCurve(plot(), QStringLiteral("friction F<sub>d</sub> (N)"), fd,
                           QwtAxis::YRight, 19);
 
+    // One period of the limit cycle, shaded across the plot under everything else.
+    cycleSpan_ = new VerticalBandsItem();
+    cycleSpan_->setBrush(overlay::cycleHighlightColor());
+    cycleSpan_->setZ(4);
+    cycleSpan_->attach(plot());
+    setItemShown(cycleSpan_, false);
+    // The reference run, dashed in muted forms of the same colours, under the current curves.
+    auto reference = [this](const QColor& c, double z) {
+        auto* curve = static_cast<SmoothCurve*>(
+            addCurve(plot(), QString(), overlay::referencePen(style::mix(c, QColor(0x9A, 0x9A, 0x9A), 0.5),
+                                                              style::trajectoryPenWidth),
+                     z));
+        curve->setColumnDecimation(true);
+        curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, false);
+        setItemShown(curve, false);
+        return curve;
+    };
+    referenceX_ = reference(positionColor, 17);
+    referenceV_ = reference(velocityColor, 16);
+
     setTrackerFormat([this](QPointF p) {
         const double f = plot()->invTransform(
             QwtAxis::YRight, plot()->transform(QwtAxis::YLeft, p.y()));
@@ -102,10 +124,29 @@ void TimeSeriesView::updateItems(const Scene& scene) {
             stuck.emplace_back(t.t[run.begin], t.t[std::min(run.end, t.size() - 1)]);
     stick_->setIntervals(std::move(stuck));
 
+    if (const CycleReport* c = scene.highlightedCycle(); c && scene.cycleSpanT1 > scene.cycleSpanT0) {
+        cycleSpan_->setIntervals({{scene.cycleSpanT0, scene.cycleSpanT1}});
+        cycleSpan_->setTitle(QwtText(overlay::cycleLegend(*c), QwtText::PlainText));
+        setItemShown(cycleSpan_, true);
+    } else {
+        setItemShown(cycleSpan_, false);
+    }
+    const Trajectory* ref = scene.reference ? scene.reference->main.get() : nullptr;
+    if (ref) {
+        referenceX_->setData(new TrajectorySeries(keep, ref, Quantity::T, Quantity::X));
+        referenceV_->setData(new TrajectorySeries(keep, ref, Quantity::T, Quantity::V));
+        referenceX_->setTitle(QwtText(overlay::referenceLegend(scene) + QStringLiteral(" (x, v)"),
+                                      QwtText::PlainText));
+    }
+    setItemShown(referenceX_, ref != nullptr);
+    referenceV_->setVisible(ref != nullptr);
+
     const double t0 = t.size() ? t.t.front() : 0.0;
     double t1 = t.size() ? t.t.back() : scene.simulation.tEnd;
+    if (ref && ref->size()) t1 = std::max(t1, ref->t.back());
     if (!(t1 > t0)) t1 = t0 + std::max(scene.simulation.tEnd, 1e-3);
-    const double left = symmetricExtent({&t.x, &t.v});
+    double left = symmetricExtent({&t.x, &t.v});
+    if (ref) left = std::max(left, symmetricExtent({&ref->x, &ref->v}));
     bounds_ = QRectF(QPointF(t0, -left), QPointF(t1, left));
     const double right = symmetricExtent({&t.friction, &t.u});
     rightBounds_ = {-right, right};

@@ -41,6 +41,9 @@ private:
     ModeRibbonItem* ribbon_ = nullptr;
     QwtPlotMarker* cursor_ = nullptr;
     QwtPlotMarker* cursorX_ = nullptr;
+    VerticalBandsItem* cycleSpan_ = nullptr;   // one period of the limit cycle, shaded
+    QwtPlotCurve* referenceX_ = nullptr;       // the reference run's x(t) and v(t), dashed
+    QwtPlotCurve* referenceV_ = nullptr;
     QRectF bounds_;
     std::pair<double, double> rightBounds_{-1.0, 1.0};
 };

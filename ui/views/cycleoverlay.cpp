@@ -1,0 +1,223 @@
+#include "ui/views/cycleoverlay.h"
+
+#include "ui/style.h"
+#include "ui/views/trajectoryitems.h"
+
+#include <qwt_graphic.h>
+#include <qwt_plot.h>
+#include <qwt_scale_map.h>
+#include <qwt_text.h>
+
+#include <QLocale>
+#include <QPainter>
+#include <QPolygonF>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip::ui {
+
+namespace overlay {
+
+QColor cycleHighlightColor() { return QColor(0x6A, 0x3D, 0x9A, 80); }
+
+QColor referenceColor(Mode mode) {
+    // Halfway to a mid grey, then lighter: the hue stays recognisable, the weight drops.
+    return style::mix(style::modeColor(mode), QColor(0x9A, 0x9A, 0x9A), 0.5).lighter(108);
+}
+
+QColor referenceGrey() { return QColor(0x80, 0x80, 0x80); }
+
+QPen referencePen(const QColor& colour, double width) {
+    QPen pen(colour, width, Qt::CustomDashLine);
+    pen.setDashPattern({3.0, 2.2});  // in pen widths
+    pen.setCapStyle(Qt::FlatCap);
+    pen.setJoinStyle(Qt::BevelJoin);
+    return pen;
+}
+
+QString cycleLegend(const CycleReport& cycle) {
+    return QStringLiteral("limit cycle (period %1 s)").arg(QLocale::c().toString(cycle.period, 'g', 3));
+}
+
+QString referenceLegend(const Scene& scene) {
+    return QStringLiteral("reference: %1").arg(QString::fromStdString(scene.referenceSummary));
+}
+
+QRectF referenceBounds(const Scene& scene, Quantity h, Quantity v) {
+    if (!scene.reference) return QRectF();
+    const Scene& r = *scene.reference;
+    const PlaneBounds* b = nullptr;
+    if (h == Quantity::X && v == Quantity::V) b = &r.boundsXV;
+    else if (h == Quantity::Y && v == Quantity::X) b = &r.boundsYX;
+    else if (h == Quantity::Y && v == Quantity::V) b = &r.boundsYV;
+    if (!b || !b->valid) return QRectF();
+    return QRectF(QPointF(b->xLo, b->yLo), QPointF(b->xHi, b->yHi));
+}
+
+}  // namespace overlay
+
+// ---- CycleHighlightItem ----------------------------------------------------------------------
+
+CycleHighlightItem::CycleHighlightItem() : QwtPlotItem(QwtText(QString())) {
+    setItemAttribute(QwtPlotItem::Legend, false);
+    setItemAttribute(QwtPlotItem::AutoScale, false);
+    setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    setLegendIconSize(legendIconSize());
+    setZ(16);  // under the orbits (19, 20), over the paper's sets
+}
+
+void CycleHighlightItem::setPoints(std::vector<QPointF> points) {
+    points_ = std::move(points);
+    itemChanged();
+}
+
+void CycleHighlightItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                              const QRectF&) const {
+    if (points_.size() < 2) return;
+    // One polyline, one stroke: where the period crosses itself the band is not darker.
+    QPolygonF line;
+    line.reserve(int(points_.size()));
+    QPointF last(1e300, 1e300);
+    for (const QPointF& p : points_) {
+        const QPointF q(xMap.transform(p.x()), yMap.transform(p.y()));
+        if (std::abs(q.x() - last.x()) + std::abs(q.y() - last.y()) < 0.5) continue;
+        line << q;
+        last = q;
+    }
+    if (line.size() < 2) return;
+    QPen pen(overlay::cycleHighlightColor(), overlay::cycleHighlightWidth);
+    pen.setCapStyle(Qt::RoundCap);
+    pen.setJoinStyle(Qt::RoundJoin);
+    painter->setPen(pen);
+    painter->setBrush(Qt::NoBrush);
+    painter->drawPolyline(line);
+}
+
+QwtGraphic CycleHighlightItem::legendIcon(int, const QSizeF& size) const {
+    QwtGraphic icon;
+    icon.setDefaultSize(size);
+    icon.setRenderHint(QwtGraphic::RenderPensUnscaled, true);
+    QPainter p(&icon);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    QPen pen(overlay::cycleHighlightColor(), std::min(size.height(), 11.0));
+    pen.setCapStyle(Qt::FlatCap);
+    p.setPen(pen);
+    const double y = size.height() / 2;
+    p.drawLine(QPointF(0, y), QPointF(size.width(), y));
+    p.setPen(QPen(style::modeColor(Mode::SlipPositive), 2.0));
+    p.drawLine(QPointF(0, y), QPointF(size.width(), y));
+    return icon;
+}
+
+// ---- ReferenceTrajectoryItem -----------------------------------------------------------------
+
+ReferenceTrajectoryItem::ReferenceTrajectoryItem() : QwtPlotItem(QwtText(QString())) {
+    setItemAttribute(QwtPlotItem::Legend, false);
+    setItemAttribute(QwtPlotItem::AutoScale, false);
+    setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    setLegendIconSize(legendIconSize());
+    setZ(18);  // under the current runs, over the highlight
+}
+
+void ReferenceTrajectoryItem::setTrajectory(ScenePtr keepAlive, const Trajectory* trajectory,
+                                            Quantity horizontal, Quantity vertical) {
+    keepAlive_ = trajectory ? std::move(keepAlive) : nullptr;
+    trajectory_ = trajectory;
+    horizontal_ = horizontal;
+    vertical_ = vertical;
+    itemChanged();
+}
+
+void ReferenceTrajectoryItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                                   const QRectF& canvasRect) const {
+    if (!trajectory_ || trajectory_->size() < 2) return;
+    const Trajectory& t = *trajectory_;
+    const std::vector<double>& a = column(t, horizontal_);
+    const std::vector<double>& b = column(t, vertical_);
+    const std::size_t n = std::min({a.size(), b.size(), t.mode.size()});
+    if (n < 2) return;
+    painter->setBrush(Qt::NoBrush);
+    const QRectF visible = canvasRect.adjusted(-20, -20, 20, 20);
+    // Runs of one mode, each ending on the first sample of the next (an unbroken line); vertices
+    // closer than 0.7 px to the last kept one are dropped (a converged cycle retraces itself).
+    std::size_t start = 0;
+    QPolygonF line;
+    while (start + 1 < n) {
+        const Mode m = t.mode[start];
+        std::size_t end = start + 1;
+        while (end + 1 < n && t.mode[end] == m) ++end;
+        line.clear();
+        QPointF last(1e300, 1e300);
+        bool inside = false;
+        for (std::size_t i = start; i <= end; ++i) {
+            if (!std::isfinite(a[i]) || !std::isfinite(b[i])) continue;
+            const QPointF q(xMap.transform(a[i]), yMap.transform(b[i]));
+            if (i != end && std::abs(q.x() - last.x()) + std::abs(q.y() - last.y()) < 0.7) continue;
+            inside = inside || visible.contains(q);
+            line << q;
+            last = q;
+        }
+        if (inside && line.size() >= 2) {
+            painter->setPen(overlay::referencePen(overlay::referenceColor(m), width_));
+            painter->drawPolyline(line);
+        }
+        start = end;
+    }
+}
+
+QwtGraphic ReferenceTrajectoryItem::legendIcon(int, const QSizeF& size) const {
+    QwtGraphic icon;
+    icon.setDefaultSize(size);
+    icon.setRenderHint(QwtGraphic::RenderPensUnscaled, true);
+    QPainter p(&icon);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    const double y = size.height() / 2, w = size.width() / 3;
+    const Mode modes[3] = {Mode::SlipPositive, Mode::Stick, Mode::SlipNegative};
+    for (int k = 0; k < 3; ++k) {
+        p.setPen(overlay::referencePen(overlay::referenceColor(modes[k]), 2.5));
+        p.drawLine(QPointF(k * w, y), QPointF((k + 1) * w, y));
+    }
+    return icon;
+}
+
+// ---- PhaseOverlay ----------------------------------------------------------------------------
+
+PhaseOverlay::PhaseOverlay(QwtPlot* plot, Quantity horizontal, Quantity vertical)
+    : horizontal_(horizontal), vertical_(vertical) {
+    highlight_ = new CycleHighlightItem();
+    highlight_->attach(plot);
+    highlight_->setVisible(false);
+    reference_ = new ReferenceTrajectoryItem();
+    reference_->setPenWidth(style::trajectoryPenWidth);
+    reference_->attach(plot);
+    reference_->setVisible(false);
+}
+
+void PhaseOverlay::update(const ScenePtr& keepAlive, const Scene& scene) {
+    const int h = stateIndex(horizontal_), v = stateIndex(vertical_);
+    if (const CycleReport* c = scene.highlightedCycle(); c && h >= 0 && v >= 0) {
+        const Trajectory& p = c->periodSamples;
+        const std::vector<double>& a = column(p, horizontal_);
+        const std::vector<double>& b = column(p, vertical_);
+        std::vector<QPointF> points;
+        points.reserve(a.size());
+        for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) points.emplace_back(a[i], b[i]);
+        highlight_->setPoints(std::move(points));
+        highlight_->setTitle(QwtText(overlay::cycleLegend(*c), QwtText::PlainText));
+        setItemShown(highlight_, true);
+    } else {
+        highlight_->setPoints({});
+        setItemShown(highlight_, false);
+    }
+    if (scene.reference) {
+        reference_->setTrajectory(keepAlive, scene.reference->main.get(), horizontal_, vertical_);
+        reference_->setTitle(QwtText(overlay::referenceLegend(scene), QwtText::PlainText));
+        setItemShown(reference_, true);
+    } else {
+        reference_->setTrajectory(nullptr, nullptr, horizontal_, vertical_);
+        setItemShown(reference_, false);
+    }
+}
+
+}  // namespace stickslip::ui
