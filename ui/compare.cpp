@@ -80,6 +80,25 @@ std::string referenceSummary(const Parameters& p) {
     return s;
 }
 
+QString referenceLegendText(const Scene& now) {
+    if (!now.reference) return {};
+    const Scene& ref = *now.reference;
+    QStringList parts;
+    for (const ChoiceRow& row : choiceRows()) {
+        const Choice* a = row.current(now.parameters, now.simulation);
+        const Choice* b = row.current(ref.parameters, ref.simulation);
+        if (a && b && a != b) parts << qs(b->title);
+    }
+    for (const ParameterRow& row : parameterRows()) {
+        const double b = row.value(ref.parameters, ref.simulation);
+        if (row.value(now.parameters, now.simulation) != b)
+            parts << QStringLiteral("%1 = %2 %3").arg(qs(row.symbol), number(b), qs(row.unit)).trimmed();
+    }
+    if (now.initialState != ref.initialState) parts << QStringLiteral("another start");
+    if (parts.isEmpty()) return QString::fromStdString(now.referenceSummary);
+    return parts.join(QStringLiteral(", "));
+}
+
 std::vector<Difference> differences(const Scene& now, const Scene& ref) {
     std::vector<Difference> out;
     // What was changed between the two runs: the choices, then the numbers.

@@ -23,6 +23,10 @@ ScenePtr asReference(const ScenePtr& scene);
 // b = 0 · K_i = 100" (law, formulation, and the numbers that distinguish the paper's cases).
 std::string referenceSummary(const Parameters& p);
 
+// What the reference has that the current run has not, short, for legends: "b = 2 N·s/m",
+// "Karnopp band, α = 0.001 m/s"; the full referenceSummary when the parameters are the same.
+QString referenceLegendText(const Scene& now);
+
 // One line of the comparison: a quantity, its value now and in the reference, the difference.
 struct Difference {
     QString quantity;   // "amplitude (x at stick entry in S₁)"

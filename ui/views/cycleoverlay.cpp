@@ -1,5 +1,6 @@
 #include "ui/views/cycleoverlay.h"
 
+#include "ui/compare.h"
 #include "ui/style.h"
 #include "ui/views/trajectoryitems.h"
 
@@ -41,7 +42,7 @@ QString cycleLegend(const CycleReport& cycle) {
 }
 
 QString referenceLegend(const Scene& scene) {
-    return QStringLiteral("reference: %1").arg(QString::fromStdString(scene.referenceSummary));
+    return QStringLiteral("reference: %1").arg(referenceLegendText(scene));
 }
 
 QRectF referenceBounds(const Scene& scene, Quantity h, Quantity v) {

@@ -35,7 +35,7 @@ QColor referenceColor(Mode mode);
 QColor referenceGrey();                        // for the reference's single-colour items
 QPen referencePen(const QColor& colour, double width);  // dashed
 QString cycleLegend(const CycleReport& cycle);          // "limit cycle (period 1.52 s)"
-QString referenceLegend(const Scene& scene);            // "reference: …"
+QString referenceLegend(const Scene& scene);            // "reference: b = 2 N·s/m" (what differs)
 // The reference's bounds in a plane of the scene (invalid when it has none).
 QRectF referenceBounds(const Scene& scene, Quantity horizontal, Quantity vertical);
 }  // namespace overlay

@@ -152,6 +152,7 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
         QColor rim = overlay::cycleHighlightColor();
         rim.setAlpha(200);
         cycleFixed_->setSymbol(makeSymbol(QwtSymbol::Ellipse, overlay::cycleHighlightColor(), rim, 34, 2.0));
+        cycleFixed_->setLegendIconSize(QSize(16, 16));  // the symbol scaled into it, not a 34 px row
     }
     setItemShown(cycleFixed_, false);
     // The reference's map: hollow grey points, its fit dashed, its stable fixed point a grey ring.

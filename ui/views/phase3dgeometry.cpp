@@ -1,5 +1,7 @@
 #include "ui/views/phase3dgeometry.h"
 
+#include "ui/compare.h"
+
 #include <QPointF>
 #include <QString>
 
@@ -134,7 +136,7 @@ std::unique_ptr<Geometry> buildGeometry(const Scene& scene) {
             o.mode.push_back(i < t.mode.size() ? t.mode[i] : Mode::SlipPositive);
         }
         g->hasReference = o.p.size() > 1;
-        g->referenceLabel = QStringLiteral("reference: ") + QString::fromStdString(scene.referenceSummary);
+        g->referenceLabel = QStringLiteral("reference: ") + referenceLegendText(scene);
     }
 
     // The strip |K_i y + K_p x| <= F_s of the v = 0 plane (eq. 10; E_PD under PD), in data (y, x).

@@ -155,7 +155,32 @@ void PhasePlaneView::updateItems(const Scene& scene) {
     setItemShown(stickEntries_, !sticks.empty());
 
     overlay_->update(keep, scene);
+    updateOverlayKey(scene);
     updateDecorations(scene);
+}
+
+void PhasePlaneView::updateOverlayKey(const Scene& scene) {
+    // The phase planes fold their legend away (the toolbar's colour key names the modes): the
+    // highlight and the reference are named in a small key of their own, where no orbit runs.
+    QStringList full, brief;
+    if (const CycleReport* c = scene.highlightedCycle()) {
+        const QString swatch = QStringLiteral("<span style='color:%1'>━━</span> ")
+                                   .arg(style::mix(overlay::cycleHighlightColor(), Qt::white, 0.35).name());
+        full << swatch + overlay::cycleLegend(*c).toHtmlEscaped();
+        brief << swatch + QStringLiteral("T = %1 s").arg(num(c->period));
+    }
+    if (scene.reference) {
+        const QString swatch = QStringLiteral("<span style='color:%1'>╌╌</span> ")
+                                   .arg(overlay::referenceColor(Mode::SlipPositive).name());
+        full << swatch + overlay::referenceLegend(scene).toHtmlEscaped();
+        brief << swatch + QStringLiteral("reference (dashed)");
+    }
+    setTextBox(overlayKeyId, Qt::AlignTop | Qt::AlignRight, full.join(QStringLiteral("<br>")),
+               {brief.join(QStringLiteral("<br>"))},
+               [this](const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) {
+                   return boxAvoidsTrajectories(box, xMap, yMap);
+               },
+               {Qt::AlignTop | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight});
 }
 
 void PhasePlaneView::updatePlayhead(const Scene& scene) {

@@ -50,6 +50,9 @@ protected:
     void updatePlayhead(const Scene& scene) override;
 
     QPointF project(const State& z) const;
+    // The text box that names the highlight and the reference (ids of subclasses stay below it).
+    static constexpr int overlayKeyId = 50;
+    void updateOverlayKey(const Scene& scene);
     // Whether a box (canvas coordinates) covers none of the trajectories' samples (a test for
     // setTextBox: a note must not hide the orbits).
     bool boxAvoidsTrajectories(const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) const;

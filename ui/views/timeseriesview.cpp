@@ -73,16 +73,18 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : PlotView(parent) {
 
     // One period of the limit cycle, shaded across the plot under everything else.
     cycleSpan_ = new VerticalBandsItem();
-    cycleSpan_->setBrush(overlay::cycleHighlightColor());
+    QColor span = overlay::cycleHighlightColor();
+    span.setAlpha(55);  // a span of the whole plot's height: lighter than the band along an orbit
+    cycleSpan_->setBrush(span);
     cycleSpan_->setZ(4);
     cycleSpan_->attach(plot());
     setItemShown(cycleSpan_, false);
     // The reference run, dashed in muted forms of the same colours, under the current curves.
+    // Lighter and in short dashes: the friction force is already a dark grey dashed line.
     auto reference = [this](const QColor& c, double z) {
-        auto* curve = static_cast<SmoothCurve*>(
-            addCurve(plot(), QString(), overlay::referencePen(style::mix(c, QColor(0x9A, 0x9A, 0x9A), 0.5),
-                                                              style::trajectoryPenWidth),
-                     z));
+        QPen pen = overlay::referencePen(style::mix(c, QColor(0xB4, 0xB4, 0xB4), 0.6), style::trajectoryPenWidth + 0.5);
+        pen.setDashPattern({1.4, 1.4});
+        auto* curve = static_cast<SmoothCurve*>(addCurve(plot(), QString(), pen, z));
         curve->setColumnDecimation(true);
         curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, false);
         setItemShown(curve, false);
