@@ -306,7 +306,7 @@ void MainWindow::updateMapWanted() {
     model_->setMapWanted(wanted);
     // "Real or the band's?" only for the analysis panel, while it is on screen.
     QDockWidget* analysis = docks_.value(QStringLiteral("analysis"));
-    model_->setOriginWanted(isVisible() ? analysis_->isVisible() : (analysis && !analysis->isHidden()));
+    model_->setOriginWanted(analysis && (isVisible() ? analysis->isVisible() : !analysis->isHidden()));
 }
 
 void MainWindow::updateTitle() {

@@ -8,12 +8,15 @@
 #include "ui/compare.h"
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
+#include "ui/mainwindow.h"
 #include "ui/undo.h"
 #include "ui/view.h"
 
 #include "core/cycle.h"
 #include "core/paper_tables.h"
 
+#include <QAction>
+#include <QDockWidget>
 #include <QImage>
 #include <QRegularExpression>
 #include <QSignalSpy>
@@ -220,6 +223,65 @@ private slots:
         QCOMPARE(int(before->originStatus), int(OriginStatus::Computing));
         QCOMPARE(int(before->cycleStatus), int(CycleStatus::Ready));
         QVERIFY(before->main == m.scene()->main);  // the same run, shared
+    }
+
+    // What is still being computed is said so, not left blank.
+    void pendingAnalysesAreSaid() {
+        auto m = modelOn(QStringLiteral("table4-b2"), true);
+        QVERIFY(m);
+        auto pending = std::make_shared<Scene>(*m->scene());
+        pending->cycleStatus = CycleStatus::Computing;
+        pending->cycle.reset();
+        QVERIFY(panelText(pending).contains(QStringLiteral("analysing the motion…")));
+        auto origin = std::make_shared<Scene>(*m->scene());
+        origin->originStatus = OriginStatus::Computing;
+        origin->origin.reset();
+        QVERIFY(panelText(origin).contains(QStringLiteral("computing: the band's cycle as α → 0")));
+    }
+
+    // The window asks for "real or the band's?" only while the analysis panel is shown, and its
+    // actions pin, clear and pair.
+    void windowActions() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QDockWidget* analysis = w.dock(QStringLiteral("analysis"));
+        QVERIFY(analysis);
+        analysis->show();
+        analysis->raise();
+        QCoreApplication::processEvents();
+        QVERIFY(m.originWanted());
+        analysis->hide();
+        QCoreApplication::processEvents();
+        QVERIFY(!m.originWanted());
+
+        m.computeNow();
+        QAction* pin = w.action(QStringLiteral("action_pinReference"));
+        QAction* clear = w.action(QStringLiteral("action_clearReference"));
+        QAction* highlight = w.action(QStringLiteral("action_highlightCycle"));
+        QVERIFY(pin && clear && highlight);
+        QCOMPARE(pin->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_P));
+        QVERIFY(highlight->isChecked());
+        QVERIFY(!clear->isEnabled());
+        pin->trigger();
+        QVERIFY(m.reference());
+        QVERIFY(clear->isEnabled());
+        clear->trigger();
+        QVERIFY(!m.reference());
+        highlight->trigger();
+        QVERIFY(!m.cycleHighlight());
+        QVERIFY(!m.scene()->showCycle);
+
+        const Formulation before = m.parameters().formulation;
+        QAction* band = w.findChild<QAction*>(QStringLiteral("action_compareFormulation"));
+        QVERIFY(band);
+        band->trigger();
+        QVERIFY(m.parameters().formulation != before);
+        QVERIFY(m.reference());
+        QVERIFY(w.findChild<QAction*>(QStringLiteral("action_compareLaw_exponential")));
+        QVERIFY(w.findChild<QAction*>(QStringLiteral("action_compareAlpha")));
     }
 
     // The highlight changes what every view draws; off, the render is the plain one.

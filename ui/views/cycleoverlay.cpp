@@ -82,10 +82,13 @@ void CycleHighlightItem::draw(QPainter* painter, const QwtScaleMap& xMap, const 
     QPointF last(1e300, 1e300);
     for (const QPointF& p : points_) {
         const QPointF q(xMap.transform(p.x()), yMap.transform(p.y()));
-        if (std::abs(q.x() - last.x()) + std::abs(q.y() - last.y()) < 0.5) continue;
+        // A band 13 px wide shows no step of 2 px: a few hundred vertices, not a period's samples.
+        if (std::abs(q.x() - last.x()) + std::abs(q.y() - last.y()) < 2.0) continue;
         line << q;
         last = q;
     }
+    const QPointF end(xMap.transform(points_.back().x()), yMap.transform(points_.back().y()));
+    if (line.back() != end) line << end;  // the period closes
     if (line.size() < 2) return;
     QPen pen(overlay::cycleHighlightColor(), overlay::cycleHighlightWidth);
     pen.setCapStyle(Qt::RoundCap);

@@ -595,7 +595,14 @@ public:
         if (!g_ || g_->cycle.size() < 2) return;
         QPolygonF line;
         line.reserve(int(g_->cycle.size()));
-        for (const Vector3d& q : g_->cycle) line << at(q);
+        for (const Vector3d& v : g_->cycle) {
+            const QPointF q = at(v);
+            // Steps under 2 px do not show in a 13 px band.
+            if (!line.isEmpty() && std::abs(q.x() - line.back().x()) + std::abs(q.y() - line.back().y()) < 2.0 * u_)
+                continue;
+            line << q;
+        }
+        if (line.size() >= 2 && line.back() != at(g_->cycle.back())) line << at(g_->cycle.back());
         QPen pen(overlay::cycleHighlightColor(), overlay::cycleHighlightWidth * u_);
         pen.setCapStyle(Qt::RoundCap);
         pen.setJoinStyle(Qt::RoundJoin);
