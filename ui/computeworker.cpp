@@ -343,6 +343,9 @@ CycleOptions cycleOptionsFor(const ComputeRequest& r) {
     o.simulation.step = r.simulation.step;
     o.simulation.divergenceBound = r.simulation.divergenceBound;
     if (validate(r.parameters, o.simulation)) o = defaultCycleOptions(r.parameters);
+    // The analysis simulates up to maxTime at the step: at most the 2e7 samples of a run
+    // (validate), so a very small step gets a shorter budget (h = 1e-5: 190 s, not 400 s).
+    o.maxTime = std::min(o.maxTime, 1.9e7 * o.simulation.step);
     return o;
 }
 
@@ -382,7 +385,15 @@ bool computeCycleSection(const ComputeRequest& r, const CancelToken& cancel, con
         sameStart(r, *previous) && sameSimulation(previous->simulation, r.simulation)) {
         out.cycle = previous->cycle;
     } else {
-        CycleReport report = limitCycle(r.parameters, r.initialState, cycleOptionsFor(r), cancel);
+        CycleReport report;
+        try {
+            report = limitCycle(r.parameters, r.initialState, cycleOptionsFor(r), cancel);
+        } catch (const std::exception& e) {
+            // The trajectories and the map stand without it: the panel says why there is none.
+            report = CycleReport{};
+            report.verdict = CycleVerdict::Undecided;
+            report.reason = std::string("no analysis: ") + e.what();
+        }
         if (report.cancelled || cancel.cancelled()) return false;
         out.cycle = std::move(report);
     }
@@ -413,7 +424,14 @@ bool computeOriginSection(const ComputeRequest& r, const CancelToken& cancel, co
     }
     out.originStatus = OriginStatus::Computing;
     if (!compute) return true;
-    BandOrigin origin = bandOrigin(r.parameters, r.initialState, defaultBandOriginOptions(r.parameters), cancel);
+    BandOrigin origin;
+    try {
+        origin = bandOrigin(r.parameters, r.initialState, defaultBandOriginOptions(r.parameters), cancel);
+    } catch (const std::exception& e) {
+        origin = BandOrigin{};
+        origin.origin = CycleOrigin::Undetermined;
+        origin.summary = std::string("no answer: ") + e.what();
+    }
     if (origin.cancelled || cancel.cancelled()) return false;
     out.origin = std::move(origin);
     out.originStatus = OriginStatus::Ready;
@@ -481,6 +499,8 @@ void ComputeWorker::run() {
         }
         ++started_;
         const CancelToken cancel(cancelFlag.get());
+        // The requester's scene, when it has one, is what a change is made from.
+        if (request.reuse) last = std::move(request.reuse);
         QElapsedTimer clock;
         clock.start();
         try {

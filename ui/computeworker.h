@@ -53,6 +53,10 @@ struct ComputeRequest {
     ScenePtr reference;                 // the pinned reference run (ui/compare.h), or null
     std::string referenceSummary;
     bool showCycle = true;              // highlight the limit cycle in the views
+    // The scene the requester shows (may be null): its results are reused where the inputs are
+    // the same, like those of the worker's own last scene (a scene computed with computeScene
+    // in the GUI thread is not the worker's).
+    ScenePtr reuse;
     unsigned long generation = 0;
 };
 

@@ -376,6 +376,7 @@ ComputeRequest ExplorerModel::currentRequest() const {
     r.reference = reference_;
     r.referenceSummary = referenceSummary_;
     r.showCycle = showCycle_;
+    if (sceneComplete_) r.reuse = scene_;
     r.generation = requested_;
     return r;
 }

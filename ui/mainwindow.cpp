@@ -198,6 +198,12 @@ void MainWindow::setCurrentView(View* v) {
 
 void MainWindow::showScene(const ScenePtr& scene) {
     if (!scene) return;
+    // The complete scene again with "real or the band's?": only the panel shows it (the views
+    // keep what they drew; it is not another scene shown).
+    if (scene->originUpdate) {
+        if (model_->sceneComplete()) analysis_->setScene(scene);
+        return;
+    }
     const bool windowShown = isVisible();
     for (View* v : std::as_const(views_))
         if (!windowShown || dockVisible_.value(v, true)) pushScene(v);

@@ -167,7 +167,7 @@ void PhasePlaneView::updateOverlayKey(const Scene& scene) {
         const QString swatch = QStringLiteral("<span style='color:%1'>━━</span> ")
                                    .arg(style::mix(overlay::cycleHighlightColor(), Qt::white, 0.35).name());
         full << swatch + overlay::cycleLegend(*c).toHtmlEscaped();
-        brief << swatch + QStringLiteral("T = %1 s").arg(num(c->period));
+        brief << swatch + QStringLiteral("cycle, T = %1 s").arg(num(c->period));
     }
     if (scene.reference) {
         const QString swatch = QStringLiteral("<span style='color:%1'>╌╌</span> ")
