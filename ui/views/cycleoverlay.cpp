@@ -15,8 +15,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace stickslip::ui {
+
+namespace {
+
+// What decides where a sample lands (the raster layers' keys).
+void mapKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, double out[8]) {
+    out[0] = xMap.s1(), out[1] = xMap.s2(), out[2] = xMap.p1(), out[3] = xMap.p2();
+    out[4] = yMap.s1(), out[5] = yMap.s2(), out[6] = yMap.p1(), out[7] = yMap.p2();
+}
+
+quint64 nextSerial() {
+    static quint64 serial = 0;
+    return ++serial;
+}
+
+}  // namespace
 
 namespace overlay {
 
@@ -70,25 +86,49 @@ CycleHighlightItem::CycleHighlightItem() : QwtPlotItem(QwtText(QString())) {
 
 void CycleHighlightItem::setPoints(std::vector<QPointF> points) {
     points_ = std::move(points);
+    serial_ = nextSerial();
+    layer_.invalidate();
     itemChanged();
 }
 
 void CycleHighlightItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                              const QRectF&) const {
+                              const QRectF& canvasRect) const {
     if (points_.size() < 2) return;
-    // One polyline, one stroke: where the period crosses itself the band is not darker.
-    QPolygonF line;
-    line.reserve(int(points_.size()));
-    QPointF last(1e300, 1e300);
-    for (const QPointF& p : points_) {
-        const QPointF q(xMap.transform(p.x()), yMap.transform(p.y()));
-        // A band 13 px wide shows no step of 2 px: a few hundred vertices, not a period's samples.
-        if (std::abs(q.x() - last.x()) + std::abs(q.y() - last.y()) < 2.0) continue;
-        line << q;
-        last = q;
+    // One polyline, one stroke: where the period crosses itself the band is not darker. A band
+    // 13 px wide shows no step of 2 px: a few hundred vertices, not a period's samples.
+    auto polyline = [&](auto&& toDevice) {
+        QPolygonF line;
+        line.reserve(int(points_.size()));
+        QPointF last(1e300, 1e300);
+        for (const QPointF& p : points_) {
+            const QPointF q = toDevice(p);
+            if (std::abs(q.x() - last.x()) + std::abs(q.y() - last.y()) < 2.0) continue;
+            line << q;
+            last = q;
+        }
+        const QPointF end = toDevice(points_.back());
+        if (line.back() != end) line << end;  // the period closes
+        return line;
+    };
+    if (PolylineRaster::usable(painter)) {
+        RasterLayer::Key key;
+        mapKey(xMap, yMap, key.maps);
+        key.canvas = canvasRect;
+        key.device = painter->deviceTransform();
+        key.content = serial_;
+        if (layer_.blitIfValid(painter, key)) return;
+        PolylineRaster raster(painter, canvasRect, &layer_);
+        const QTransform& t = raster.transform();  // scale and translation only (usable())
+        const QPolygonF line = polyline([&](const QPointF& p) {
+            return QPointF(t.m11() * xMap.transform(p.x()) + t.dx(), t.m22() * yMap.transform(p.y()) + t.dy());
+        });
+        raster.stroke(line, overlay::cycleHighlightColor(),
+                      raster.deviceWidth(QPen(Qt::black, overlay::cycleHighlightWidth)));
+        raster.finish(key);
+        return;
     }
-    const QPointF end(xMap.transform(points_.back().x()), yMap.transform(points_.back().y()));
-    if (line.back() != end) line << end;  // the period closes
+    const QPolygonF line =
+        polyline([&](const QPointF& p) { return QPointF(xMap.transform(p.x()), yMap.transform(p.y())); });
     if (line.size() < 2) return;
     QPen pen(overlay::cycleHighlightColor(), overlay::cycleHighlightWidth);
     pen.setCapStyle(Qt::RoundCap);
@@ -130,6 +170,8 @@ void ReferenceTrajectoryItem::setTrajectory(ScenePtr keepAlive, const Trajectory
     trajectory_ = trajectory;
     horizontal_ = horizontal;
     vertical_ = vertical;
+    serial_ = nextSerial();
+    layer_.invalidate();
     itemChanged();
 }
 
@@ -142,6 +184,22 @@ void ReferenceTrajectoryItem::draw(QPainter* painter, const QwtScaleMap& xMap, c
     const std::size_t n = std::min({a.size(), b.size(), t.mode.size()});
     if (n < 2) return;
     painter->setBrush(Qt::NoBrush);
+    // On a raster device: PolylineRaster's dashes (QPainter's dashed wide lines cost a stroke
+    // outline per dash), the layer kept for repaints.
+    std::optional<PolylineRaster> raster;
+    QTransform toDevice;
+    RasterLayer::Key key;
+    if (PolylineRaster::usable(painter)) {
+        mapKey(xMap, yMap, key.maps);
+        key.canvas = canvasRect;
+        key.device = painter->deviceTransform();
+        key.content = serial_;
+        if (layer_.blitIfValid(painter, key)) return;
+        raster.emplace(painter, canvasRect, &layer_);
+        toDevice = raster->transform();
+    }
+    const double deviceWidth = raster ? raster->deviceWidth(QPen(Qt::black, width_)) : width_;
+    const QList<qreal> dashes = overlay::referencePen(Qt::black, 1.0).dashPattern();
     const QRectF visible = canvasRect.adjusted(-20, -20, 20, 20);
     // Runs of one mode, each ending on the first sample of the next (an unbroken line); vertices
     // closer than 0.7 px to the last kept one are dropped (a converged cycle retraces itself).
@@ -163,11 +221,18 @@ void ReferenceTrajectoryItem::draw(QPainter* painter, const QwtScaleMap& xMap, c
             last = q;
         }
         if (inside && line.size() >= 2) {
-            painter->setPen(overlay::referencePen(overlay::referenceColor(m), width_));
-            painter->drawPolyline(line);
+            if (raster) {
+                QPolygonF device(line.size());
+                for (int k = 0; k < line.size(); ++k) device[k] = toDevice.map(line[k]);
+                raster->strokeDashed(device, overlay::referenceColor(m), deviceWidth, dashes);
+            } else {
+                painter->setPen(overlay::referencePen(overlay::referenceColor(m), width_));
+                painter->drawPolyline(line);
+            }
         }
         start = end;
     }
+    if (raster) raster->finish(key);
 }
 
 QwtGraphic ReferenceTrajectoryItem::legendIcon(int, const QSizeF& size) const {

@@ -11,6 +11,7 @@
 
 #include "ui/scene.h"
 #include "ui/views/plotcommon.h"
+#include "ui/views/polylineraster.h"
 
 #include <qwt_plot_item.h>
 
@@ -57,6 +58,8 @@ public:
 
 private:
     std::vector<QPointF> points_;
+    quint64 serial_ = 0;          // changes with the points (the raster layer's key)
+    mutable RasterLayer layer_;   // wide strokes are slow in QPainter: PolylineRaster, cached
 };
 
 class ReferenceTrajectoryItem : public QwtPlotItem {
@@ -76,6 +79,8 @@ private:
     const Trajectory* trajectory_ = nullptr;
     Quantity horizontal_ = Quantity::X, vertical_ = Quantity::V;
     double width_ = 2.0;
+    quint64 serial_ = 0;
+    mutable RasterLayer layer_;
 };
 
 // The highlight and the reference of a phase plane (horizontal, vertical) on `plot`.

@@ -7,6 +7,7 @@
 #include "core/trajectory.h"
 #include "ui/style.h"
 #include "ui/views/cycleoverlay.h"
+#include "ui/views/polylineraster.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -591,7 +592,7 @@ public:
     }
 
     // One period of the limit cycle: a wide translucent band under the orbits, one stroke.
-    void cycleHighlight() {
+    void cycleHighlight(const QRectF& area) {
         if (!g_ || g_->cycle.size() < 2) return;
         QPolygonF line;
         line.reserve(int(g_->cycle.size()));
@@ -603,6 +604,17 @@ public:
             line << q;
         }
         if (line.size() >= 2 && line.back() != at(g_->cycle.back())) line << at(g_->cycle.back());
+        // A wide stroke costs QPainter an outline per vertex: PolylineRaster where it can.
+        if (PolylineRaster::usable(p_)) {
+            RasterLayer layer;
+            PolylineRaster raster(p_, area, &layer);
+            const QTransform& t = raster.transform();
+            for (QPointF& q : line) q = t.map(q);
+            raster.stroke(line, overlay::cycleHighlightColor(),
+                          raster.deviceWidth(QPen(Qt::black, overlay::cycleHighlightWidth * u_)));
+            raster.finish(RasterLayer::Key{});
+            return;
+        }
         QPen pen(overlay::cycleHighlightColor(), overlay::cycleHighlightWidth * u_);
         pen.setCapStyle(Qt::RoundCap);
         pen.setJoinStyle(Qt::RoundJoin);
@@ -869,7 +881,7 @@ void Phase3DView::paint(QPainter* painter, const QRectF& rect, double dpi) const
     Painter::Buckets buckets;
     const bool decimate = g && g->samples > decimationThreshold;
     pt.collectOrbits(decimate, rect, &buckets, &drawn);
-    pt.cycleHighlight();  // under everything of the motion
+    pt.cycleHighlight(rect);  // under everything of the motion
     pt.referenceOrbit();
     pt.orbits(buckets, 0);  // the far side of the v = 0 plane, seen through the strip
     pt.plane();
