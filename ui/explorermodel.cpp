@@ -444,6 +444,12 @@ void ExplorerModel::deliver(const ScenePtr& scene) {
 void ExplorerModel::onSceneReady(const ScenePtr& scene, bool complete, double ms) {
     // The newest request wins: anything older is stale, however complete.
     if (!scene || scene->generation != requested_) return;
+    // "Real or the band's?" after the complete scene: not part of the request's compute time
+    // (which tells the window whether the map is slow to come).
+    if (scene->originUpdate) {
+        if (sceneComplete_) deliver(decorated(scene));
+        return;
+    }
     if (complete) {
         lastComputeMs_ = ms;
         completedGeneration_ = scene->generation;
