@@ -525,8 +525,16 @@ void ComputeWorker::run() {
                 last = scene;
                 ++delivered_;
                 emit sceneReady(scene, true, double(clock.nsecsElapsed()) / 1e6);
-                // The slower "real or the band's?" goes out after the complete scene.
+                // The slower "real or the band's?" goes out after the complete scene, once the
+                // requests pause: while a slider is dragged it would only take the CPU from the
+                // GUI thread's drawing and be cancelled by the next request.
+                bool newer = false;
                 if (originPending(*scene)) {
+                    QMutexLocker lock(&mutex_);
+                    if (!pending_ && !quit_) wake_.wait(&mutex_, originDelayMs);
+                    newer = pending_.has_value() || quit_;
+                }
+                if (originPending(*scene) && !newer && !cancel.cancelled()) {
                     auto withOrigin = std::make_shared<Scene>(*scene);
                     if (computeOriginSection(request, cancel, previous.get(), *withOrigin) &&
                         !cancel.cancelled()) {

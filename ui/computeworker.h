@@ -12,7 +12,8 @@
 //      4 ms), and the GUI thread draws them while this thread computes the map;
 //   2. sceneReady(scene, complete = true): everything, including the map when wanted;
 //   3. when the request wants it (the analysis panel is shown) and the run has a cycle on the
-//      Karnopp band, "real or the band's?" (core bandOrigin) is computed after that and sent as
+//      Karnopp band, "real or the band's?" (core bandOrigin) is computed after that, once no newer
+//      request has come for originDelayMs, and sent as
 //      one more sceneReady(scene, complete = true) with Scene::originUpdate set: the complete
 //      scene with the origin added, which the views need not redraw.
 // The limit-cycle report (core limitCycle) is computed right after the trajectories, before
@@ -119,6 +120,9 @@ public:
     // A computation at least this long is slow: the window then also shows the partial scene in
     // the views of the map (the previous map, marked as such) and the analysis panel.
     static constexpr double slowMapMs = 40.0;
+    // "Real or the band's?" starts this long after the complete scene, unless a newer request
+    // came meanwhile (then that request computes it, or its successor).
+    static constexpr unsigned long originDelayMs = 250;
 
     explicit ComputeWorker(QObject* parent = nullptr);
     ~ComputeWorker() override;
