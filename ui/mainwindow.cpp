@@ -92,6 +92,10 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
 
     applyWindowPalette();  // the panels and menus in the theme too
     buildDocks();
+    if (QDockWidget* analysis = docks_.value(QStringLiteral("analysis")))
+        connect(analysis, &QDockWidget::visibilityChanged, this, [this] {
+            if (!tearingDown_) updateMapWanted();
+        });
     undo_ = new UndoController(model_, this);
     connect(panel_, &ParameterPanel::editStarted, undo_, &UndoController::beginGesture);
     connect(panel_, &ParameterPanel::editFinished, undo_, &UndoController::endGesture);
@@ -198,6 +202,12 @@ void MainWindow::setCurrentView(View* v) {
 
 void MainWindow::showScene(const ScenePtr& scene) {
     if (!scene) return;
+    // The complete scene again with "real or the band's?": only the panel shows it (the views
+    // keep what they drew; it is not another scene shown).
+    if (scene->originUpdate) {
+        if (model_->sceneComplete()) analysis_->setScene(scene);
+        return;
+    }
     const bool windowShown = isVisible();
     for (View* v : std::as_const(views_))
         if (!windowShown || dockVisible_.value(v, true)) pushScene(v);
@@ -215,6 +225,12 @@ void MainWindow::pushScene(View* v, bool force) {
     const bool complete = model_->sceneComplete();
     Shown& shown = shown_[v];
     if (shown.scene == scene) return;
+    // The complete scene again with "real or the band's?" added: no view draws that.
+    if (!force && scene->originUpdate && shown.scene && shown.complete &&
+        shown.scene->generation == scene->generation) {
+        shown.scene = scene;
+        return;
+    }
     if (!force && shown.scene) {
         if (!v->needsMap()) {
             // A complete scene differs from the partial one of its request only in the map: a
@@ -404,6 +420,9 @@ void MainWindow::updateMapWanted() {
         wanted = wanted || shown;
     }
     model_->setMapWanted(wanted);
+    // "Real or the band's?" only for the analysis panel, while it is on screen.
+    QDockWidget* analysis = docks_.value(QStringLiteral("analysis"));
+    model_->setOriginWanted(analysis && (isVisible() ? analysis->isVisible() : !analysis->isHidden()));
 }
 
 void MainWindow::updateTitle() {

@@ -164,6 +164,9 @@ private:
     void buildDocks();
     void buildActions();
     void buildToolBar();
+    void buildCompareActions(QMenu* edit,
+                             const std::function<QAction*(const QString&, const QString&, const QKeySequence&,
+                                                          const QIcon&, const QString&)>& make);
     void buildStatusBar();
     void buildPlayback();  // the transport bar, the clock to the views, File ▸ Export animation
     // New views in place of the old ones (a theme or the presentation scale changed).

@@ -1,6 +1,7 @@
 #include "ui/views/phaseplaneview.h"
 
 #include "ui/style.h"
+#include "ui/views/cycleoverlay.h"
 
 #include "core/playback.h"
 
@@ -39,6 +40,7 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
 
     playhead_ = addPlayheadMarker(plot());
     addToPlayheadLayer(playhead_);
+    overlay_ = std::make_unique<PhaseOverlay>(plot(), horizontal, vertical);
 
     setTrackerFormat([this](QPointF p) {
         return QStringLiteral("%1 = %2 %3, %4 = %5 %6<br><i>click to launch</i>")
@@ -47,6 +49,8 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
     });
     enableClickLaunch([this](QPointF p) { return stateAt(p); });
 }
+
+PhasePlaneView::~PhasePlaneView() = default;
 
 QString PhasePlaneView::symbol(Quantity q) {
     switch (q) {
@@ -151,7 +155,33 @@ void PhasePlaneView::updateItems(const Scene& scene) {
     setPoints(stickEntries_, sticks);
     setItemShown(stickEntries_, !sticks.empty());
 
+    overlay_->update(keep, scene);
+    updateOverlayKey(scene);
     updateDecorations(scene);
+}
+
+void PhasePlaneView::updateOverlayKey(const Scene& scene) {
+    // The phase planes fold their legend away (the toolbar's colour key names the modes): the
+    // highlight and the reference are named in a small key of their own, where no orbit runs.
+    QStringList full, brief;
+    if (const CycleReport* c = scene.highlightedCycle()) {
+        const QString swatch = QStringLiteral("<span style='color:%1'>━━</span> ")
+                                   .arg(style::mix(overlay::cycleHighlightColor(), Qt::white, 0.35).name());
+        full << swatch + overlay::cycleLegend(*c).toHtmlEscaped();
+        brief << swatch + QStringLiteral("cycle, T = %1 s").arg(num(c->period));
+    }
+    if (scene.reference) {
+        const QString swatch = QStringLiteral("<span style='color:%1'>╌╌</span> ")
+                                   .arg(overlay::referenceColor(Mode::SlipPositive).name());
+        full << swatch + overlay::referenceLegend(scene).toHtmlEscaped();
+        brief << swatch + QStringLiteral("reference (dashed)");
+    }
+    setTextBox(overlayKeyId, Qt::AlignTop | Qt::AlignRight, full.join(QStringLiteral("<br>")),
+               {brief.join(QStringLiteral("<br>"))},
+               [this](const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) {
+                   return boxAvoidsTrajectories(box, xMap, yMap);
+               },
+               {Qt::AlignTop | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight});
 }
 
 void PhasePlaneView::updatePlayhead(const Scene& scene) {
@@ -172,7 +202,12 @@ QRectF PhasePlaneView::dataBounds() const {
     else if (horizontal_ == Quantity::Y && vertical_ == Quantity::X) b = &s.boundsYX;
     else if (horizontal_ == Quantity::Y && vertical_ == Quantity::V) b = &s.boundsYV;
     if (!b || !b->valid) return QRectF();
-    return QRectF(QPointF(b->xLo, b->yLo), QPointF(b->xHi, b->yHi));
+    QRectF r(QPointF(b->xLo, b->yLo), QPointF(b->xHi, b->yHi));
+    // The reference run is drawn whole: the picture includes it.
+    if (const QRectF f = overlay::referenceBounds(s, horizontal_, vertical_); s.reference && !f.isNull())
+        r = QRectF(QPointF(std::min(r.left(), f.left()), std::min(r.top(), f.top())),
+                   QPointF(std::max(r.right(), f.right()), std::max(r.bottom(), f.bottom())));
+    return r;
 }
 
 }  // namespace stickslip::ui
