@@ -215,14 +215,16 @@ def redraw_rows(report, bindir, runs):
         "Explorer (`bench_redraw`)",
         f"Under `xvfb-run` at 1920×1080, Table 2 PID scene, 20 s orbit, default window; each run's "
         f"own median of 16 changes of `K_i`, and the median of {times(runs, 'run')}.")
-    per = {k: [] for k in ("total", "compute", "nomap", "gui", "lateness")}
+    per = {k: [] for k in ("total", "compute", "nomap", "gui", "lateness", "tick", "fps")}
     for i in range(runs):
         log(f"xvfb-run bench_redraw (run {i + 1} of {runs})")
         env = {} if shutil.which("xvfb-run") else {"QT_QPA_PLATFORM": "offscreen"}
         out = run_text(xvfb([exe]), env)
         for key, pattern in (
-                ("total", r"median change->redraw ([0-9.]+) ms \(until"),
-                ("compute", r"the worker's own compute: ([0-9.]+) ms"),
+                ("total", r"median change->redraw ([0-9.]+) ms \((?:until|runs)"),
+                ("compute", r"the worker's (?:own )?compute:? ([0-9.]+) ms"),
+                ("tick", r"median playback tick, all [0-9]+ views visible at 1920x1080: ([0-9.]+) ms"),
+                ("fps", r"median frames per second while a slider is dragged \(60 Hz steps\): ([0-9.]+)"),
                 ("nomap", r"median change->redraw without the map view ([0-9.]+) ms"),
                 ("gui", r"views and panel ([0-9.]+) ms\s+in all"),
                 ("lateness", r"computes a 200-point map \(window shown\): ([0-9.]+) ms")):
@@ -245,6 +247,10 @@ def redraw_rows(report, bindir, runs):
     rows.append(("the same change without the iteration-map view", "", f"{fmt(med('nomap'))} ms{spread('nomap')}", None))
     rows.append(("GUI thread per scene, all visible views and the panel (setScene + paint)", "",
                  f"{fmt(med('gui'))} ms", None))
+    if per["fps"]:
+        rows.append(("scenes a second painted while a slider is dragged at 60 Hz", "", f"{fmt(med('fps'))}", None))
+    if per["tick"]:
+        rows.append(("one playback tick, all views visible", "", f"{fmt(med('tick'))} ms", None))
     late = med("lateness")
     rows.append(("largest lateness of a 5 ms GUI timer while a 200-point map is computed",
                  "responsive (< 16 ms)", f"{fmt(late)} ms", None if late is None else late < 16))

@@ -255,6 +255,10 @@ QVector<QRgb> animationPalette() {
         const QRgb rgb = c.rgb();
         if (!p.contains(rgb)) p << rgb;
     };
+    // The theme's background and ink first (white and near-black in the light theme).
+    const QColor paper = style::background();
+    add(paper);
+    add(style::ink());
     add(Qt::white);
     add(Qt::black);
     const QColor bases[] = {style::modeColor(Mode::Stick), style::modeColor(Mode::SlipPositive),
@@ -264,10 +268,11 @@ QVector<QRgb> animationPalette() {
     for (const QColor& c : bases) {
         add(c);
         // The tints antialiasing and translucent fills make of it on white, and darker shades.
-        for (int k = 1; k < 7; ++k) add(style::mix(Qt::white, c, k / 7.0));
+        for (int k = 1; k < 7; ++k) add(style::mix(paper, c, k / 7.0));
         for (double d : {0.3, 0.6}) add(style::mix(c, Qt::black, d));
     }
-    add(style::mix(Qt::white, QColor(0xF0, 0xE4, 0x42), style::stickingBandFill().alphaF()));
+    add(style::mix(paper, QColor(0xF0, 0xE4, 0x42), style::stickingBandFill().alphaF()));
+    for (int k = 1; k < 8; ++k) add(style::mix(paper, style::ink(), k / 8.0));
     for (int g = 0; g < 40; ++g) add(QColor::fromRgb(qRgb(g * 255 / 39, g * 255 / 39, g * 255 / 39)));
     for (int r = 0; r < 5; ++r)
         for (int g = 0; g < 5; ++g)
@@ -299,26 +304,12 @@ bool exportAnimation(const std::vector<View*>& views, const Scene& scene, const 
     std::vector<const View*> painted(views.begin(), views.end());
     const PaintFunction paint = sideBySide(painted);
     const double restore = views.front()->playhead();
-    // A view never shown has never been laid out, and a plot then lays itself out anew at every
-    // render (its axes drift from frame to frame): show the hidden ones off screen while exporting.
-    std::vector<View*> shownHere;
-    for (View* v : views)
-        if (!v->isVisible()) {
-            v->setAttribute(Qt::WA_DontShowOnScreen, true);
-            v->show();
-            shownHere.push_back(v);
-        }
-    QCoreApplication::sendPostedEvents();
     auto frame = [&](int k) {
         for (View* v : views) v->setPlayhead(times[std::size_t(k)]);
         return renderPaintingImage(paint, settings.size, settings.dpi);
     };
     auto finish = [&](bool ok) {
         for (View* v : views) v->setPlayhead(restore);
-        for (View* v : shownHere) {
-            v->hide();
-            v->setAttribute(Qt::WA_DontShowOnScreen, false);
-        }
         return ok;
     };
     auto cancel = [&]() {

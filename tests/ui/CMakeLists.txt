@@ -37,6 +37,18 @@ set_tests_properties(tst_table_undo_settings PROPERTIES
   LABELS "ui"
   TIMEOUT 600)
 
+# A slider drag: intermediate scenes reach the views, the newest ends it, stale requests dropped.
+add_executable(tst_drag tst_drag.cpp)
+target_link_libraries(tst_drag PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_drag PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_drag COMMAND tst_drag)
+set_tests_properties(tst_drag PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 300)
+
 # Lessons and their reveal, damaged sessions refused with the current one kept.
 add_executable(tst_classroom tst_classroom.cpp)
 target_link_libraries(tst_classroom PRIVATE stickslip_ui Qt6::Test)
@@ -45,6 +57,31 @@ if(TARGET stickslip_warnings)
 endif()
 add_test(NAME tst_classroom COMMAND tst_classroom)
 set_tests_properties(tst_classroom PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 300)
+
+# Themes: every view in each theme (contrast, background, mode colours), the window's theme, the
+# mechanism figure's layout.
+add_executable(tst_themes tst_themes.cpp classroom_tolerances.h)
+target_link_libraries(tst_themes PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_themes PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_themes COMMAND tst_themes)
+set_tests_properties(tst_themes PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 300)
+
+# The limit-cycle report, "physical or the band's?", the highlight and the reference in the window.
+add_executable(tst_analysis_window tst_analysis_window.cpp analysis_tolerances.h)
+target_link_libraries(tst_analysis_window PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_analysis_window PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_analysis_window COMMAND tst_analysis_window)
+set_tests_properties(tst_analysis_window PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
   LABELS "ui"
   TIMEOUT 300)

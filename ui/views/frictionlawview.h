@@ -15,7 +15,7 @@ class QwtPlotMarker;
 namespace stickslip::ui {
 
 class InfiniteLineItem;
-class VerticalBandsItem;
+class BandZoneItem;
 
 class FrictionLawView : public PlotView {
     Q_OBJECT
@@ -38,10 +38,12 @@ protected:
 private:
     QwtPlotCurve* positive_ = nullptr;
     QwtPlotCurve* negative_ = nullptr;
+    QwtPlotCurve* referencePositive_ = nullptr;  // the reference run's law, muted and dashed
+    QwtPlotCurve* referenceNegative_ = nullptr;
     QwtPlotCurve* stick_ = nullptr;
     QwtPlotMarker* staticUp_ = nullptr;
     QwtPlotMarker* staticDown_ = nullptr;
-    VerticalBandsItem* alpha_ = nullptr;
+    BandZoneItem* alpha_ = nullptr;
     QwtPlotMarker* stickLabel_ = nullptr;
     QwtPlotMarker* vStarPos_ = nullptr;
     QwtPlotMarker* vStarNeg_ = nullptr;

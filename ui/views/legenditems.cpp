@@ -52,10 +52,10 @@ CanvasLegendItem::CanvasLegendItem(const QFont& font, Qt::Alignment alignment) {
     setItemMargin(0);
     setItemSpacing(5);
     setBorderRadius(4);
-    setBorderPen(QPen(QColor(0xBB, 0xBB, 0xBB), 1.0));
-    setBackgroundBrush(QColor(255, 255, 255, 215));
+    setBorderPen(QPen(style::frame(), 1.0));
+    setBackgroundBrush(style::panel(215));
     setBackgroundMode(QwtPlotLegendItem::LegendBackground);
-    setTextPen(QPen(QColor(0x22, 0x22, 0x22)));
+    setTextPen(QPen(style::ink()));
     setOffsetInCanvas(Qt::Horizontal | Qt::Vertical, 8);
     setZ(95);
 }
@@ -121,13 +121,24 @@ void AdaptiveTextBox::setVariants(const QList<QwtText>& variants, Qt::Alignment 
     if (same) return;
     variants_ = variants;
     alignment_ = alignment;
+    textSizes_.clear();
     cachedVariant_ = -1;
     cached_ = QImage();
     itemChanged();
 }
 
+const QSizeF& AdaptiveTextBox::textSizeOf(int variant) const {
+    // Measured when first asked for: a paint tries the variants longest first and stops at the
+    // first that fits.
+    if (textSizes_.size() != std::size_t(variants_.size()))
+        textSizes_.assign(std::size_t(variants_.size()), QSizeF(-1, -1));
+    QSizeF& size = textSizes_[std::size_t(variant)];
+    if (!size.isValid()) size = variants_[variant].textSize();
+    return size;
+}
+
 QRectF AdaptiveTextBox::boxFor(int variant, Qt::Alignment alignment, const QRectF& canvasRect) const {
-    const QSizeF size = variants_[variant].textSize() + QSizeF(2 * padding_, 2 * padding_);
+    const QSizeF size = textSizeOf(variant) + QSizeF(2 * padding_, 2 * padding_);
     const QRectF area = canvasRect.adjusted(margin_, margin_, -margin_, -margin_);
     double x = area.left(), y = area.top();
     if (alignment & Qt::AlignRight) x = area.right() - size.width();

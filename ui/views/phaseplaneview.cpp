@@ -1,6 +1,7 @@
 #include "ui/views/phaseplaneview.h"
 
 #include "ui/style.h"
+#include "ui/views/cycleoverlay.h"
 
 #include "core/playback.h"
 
@@ -22,7 +23,7 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
     addModeLegend(plot());
 
     main_ = new ModeTrajectoryItem(QStringLiteral("trajectory"));
-    main_->setPenWidth(style::trajectoryPenWidth + 0.5);
+    main_->setPenWidth(style::plotPenWidth(style::trajectoryPenWidth + 0.5));
     main_->attach(plot());
 
     stickEntries_ = addCurve(plot(), QStringLiteral("stick entry"), QPen(Qt::NoPen), 30);
@@ -30,14 +31,16 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
 
     mainStart_ = addCurve(plot(), QStringLiteral("start"), QPen(Qt::NoPen), 32);
     mainStart_->setStyle(QwtPlotCurve::NoCurve);
-    mainStart_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::black, Qt::white, 12, 2.0));
+    mainStart_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::ink(), style::background(), 12, 2.0));
 
     launchedStarts_ = addCurve(plot(), QStringLiteral("launched"), QPen(Qt::NoPen), 31);
     launchedStarts_->setStyle(QwtPlotCurve::NoCurve);
     launchedStarts_->setSymbol(
-        makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), Qt::black, 10, 1.5));
+        makeSymbol(QwtSymbol::Ellipse, style::launchedAccent(), style::ink(), 10, 1.5));
 
     playhead_ = addPlayheadMarker(plot());
+    addToPlayheadLayer(playhead_);
+    overlay_ = std::make_unique<PhaseOverlay>(plot(), horizontal, vertical);
 
     setTrackerFormat([this](QPointF p) {
         return QStringLiteral("%1 = %2 %3, %4 = %5 %6<br><i>click to launch</i>")
@@ -46,6 +49,8 @@ PhasePlaneView::PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* 
     });
     enableClickLaunch([this](QPointF p) { return stateAt(p); });
 }
+
+PhasePlaneView::~PhasePlaneView() = default;
 
 QString PhasePlaneView::symbol(Quantity q) {
     switch (q) {
@@ -113,7 +118,7 @@ void PhasePlaneView::updateItems(const Scene& scene) {
     // One item per launched trajectory, reused across scenes.
     while (launched_.size() < scene.launched.size()) {
         auto* item = new ModeTrajectoryItem(QStringLiteral("launched"));
-        item->setPenWidth(style::trajectoryPenWidth - 0.5);
+        item->setPenWidth(style::plotPenWidth(style::trajectoryPenWidth - 0.5));
         item->setZ(19);
         item->attach(plot());
         launched_.push_back(item);
@@ -143,14 +148,40 @@ void PhasePlaneView::updateItems(const Scene& scene) {
         };
         for (const Trajectory* t : scene.trajectories()) collect(*t);
         // Set once: a new symbol is a legend change (a relayout) at every scene.
-        if (!stickEntries_->symbol() || stickEntries_->symbol()->size().width() != markerSize)
+        if (!stickEntries_->symbol() || stickEntries_->symbol()->size().width() != style::plotMarkerSize(markerSize))
             stickEntries_->setSymbol(
-                makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, markerSize, 1.2));
+                makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), style::ink(), markerSize, 1.2));
     }
     setPoints(stickEntries_, sticks);
     setItemShown(stickEntries_, !sticks.empty());
 
+    overlay_->update(keep, scene);
+    updateOverlayKey(scene);
     updateDecorations(scene);
+}
+
+void PhasePlaneView::updateOverlayKey(const Scene& scene) {
+    // The phase planes fold their legend away (the toolbar's colour key names the modes): the
+    // highlight and the reference are named in a small key of their own, where no orbit runs.
+    QStringList full, brief;
+    if (const CycleReport* c = scene.highlightedCycle()) {
+        const QString swatch = QStringLiteral("<span style='color:%1'>━━</span> ")
+                                   .arg(style::mix(overlay::cycleHighlightColor(), Qt::white, 0.35).name());
+        full << swatch + overlay::cycleLegend(*c).toHtmlEscaped();
+        brief << swatch + QStringLiteral("cycle, T = %1 s").arg(num(c->period));
+    }
+    if (scene.reference) {
+        const QString swatch = QStringLiteral("<span style='color:%1'>╌╌</span> ")
+                                   .arg(overlay::referenceColor(Mode::SlipPositive).name());
+        full << swatch + overlay::referenceLegend(scene).toHtmlEscaped();
+        brief << swatch + QStringLiteral("reference (dashed)");
+    }
+    setTextBox(overlayKeyId, Qt::AlignTop | Qt::AlignRight, full.join(QStringLiteral("<br>")),
+               {brief.join(QStringLiteral("<br>"))},
+               [this](const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) {
+                   return boxAvoidsTrajectories(box, xMap, yMap);
+               },
+               {Qt::AlignTop | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight});
 }
 
 void PhasePlaneView::updatePlayhead(const Scene& scene) {
@@ -171,7 +202,12 @@ QRectF PhasePlaneView::dataBounds() const {
     else if (horizontal_ == Quantity::Y && vertical_ == Quantity::X) b = &s.boundsYX;
     else if (horizontal_ == Quantity::Y && vertical_ == Quantity::V) b = &s.boundsYV;
     if (!b || !b->valid) return QRectF();
-    return QRectF(QPointF(b->xLo, b->yLo), QPointF(b->xHi, b->yHi));
+    QRectF r(QPointF(b->xLo, b->yLo), QPointF(b->xHi, b->yHi));
+    // The reference run is drawn whole: the picture includes it.
+    if (const QRectF f = overlay::referenceBounds(s, horizontal_, vertical_); s.reference && !f.isNull())
+        r = QRectF(QPointF(std::min(r.left(), f.left()), std::min(r.top(), f.top())),
+                   QPointF(std::max(r.right(), f.right()), std::max(r.bottom(), f.bottom())));
+    return r;
 }
 
 }  // namespace stickslip::ui

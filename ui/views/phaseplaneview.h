@@ -9,6 +9,7 @@
 #include "ui/views/plotitems.h"
 #include "ui/views/plotview.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -17,10 +18,15 @@ class QwtPlotMarker;
 
 namespace stickslip::ui {
 
+class PhaseOverlay;
+
 class PhasePlaneView : public PlotView {
     Q_OBJECT
 public:
     PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* parent = nullptr);
+    ~PhasePlaneView() override;
+    // The limit cycle's highlight and the reference run (ui/views/cycleoverlay.h).
+    const PhaseOverlay& overlay() const { return *overlay_; }
 
     Quantity horizontal() const { return horizontal_; }
     Quantity vertical() const { return vertical_; }
@@ -44,6 +50,9 @@ protected:
     void updatePlayhead(const Scene& scene) override;
 
     QPointF project(const State& z) const;
+    // The text box that names the highlight and the reference (ids of subclasses stay below it).
+    static constexpr int overlayKeyId = 50;
+    void updateOverlayKey(const Scene& scene);
     // Whether a box (canvas coordinates) covers none of the trajectories' samples (a test for
     // setTextBox: a note must not hide the orbits).
     bool boxAvoidsTrajectories(const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) const;
@@ -56,6 +65,7 @@ private:
     QwtPlotCurve* launchedStarts_ = nullptr;
     QwtPlotCurve* stickEntries_ = nullptr;
     QwtPlotMarker* playhead_ = nullptr;
+    std::unique_ptr<PhaseOverlay> overlay_;
 };
 
 }  // namespace stickslip::ui
