@@ -208,7 +208,9 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         if (!parser.parse(arguments)) throw Fail{parser.errorText()};
         if (!parser.positionalArguments().isEmpty())
             throw Fail{QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().first())};
-        r.helpText = parser.helpText();
+        // Parsed before any QCoreApplication exists, so Qt cannot know the program's name.
+        r.helpText = parser.helpText().replace(QStringLiteral("<executable_name>"),
+                                               QStringLiteral("stickslip-explorer"));
         if (parser.isSet(help)) {
             r.mode = ExplorerOptions::Mode::Help;
             return r;

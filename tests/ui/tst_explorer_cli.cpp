@@ -516,6 +516,7 @@ private slots:
         QVERIFY(r.out.contains("--list-views"));
         QVERIFY(r.out.contains("--presentation"));
         QVERIFY(!r.out.contains("--screenshot"));  // hidden
+        QVERIFY2(r.out.startsWith("Usage: stickslip-explorer "), qPrintable(QStringLiteral("expected the program's name in the usage line, got: ") + QString::fromUtf8(r.out.left(60))));
         r = run({QStringLiteral("--version")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.startsWith("stickslip-explorer "));
