@@ -4,7 +4,9 @@
 #include "core/simulation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <future>
 
 #include <QElapsedTimer>
 #include <QMutexLocker>
@@ -315,8 +317,17 @@ void markMapPending(const Scene* previous, Scene& out) {
 
 bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
                        Scene& out) {
+    return computeMapSection(r, cancel, previous, out, nullptr);
+}
+
+bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
+                       Scene& out, MapResult* computed) {
     out.mapReason.clear();
-    if (const MapResult* reuse = reusableMap(r, previous)) {
+    if (computed) {  // computed beforehand for this request (the worker's map job)
+        if (computed->cancelled || cancel.cancelled()) return false;
+        out.map = std::move(*computed);
+        out.mapStatus = MapStatus::Ready;
+    } else if (const MapResult* reuse = reusableMap(r, previous)) {
         out.map = *reuse;
         out.mapStatus = MapStatus::Ready;
     } else if (!r.wantMap) {
@@ -521,20 +532,35 @@ void ComputeWorker::run() {
         clock.start();
         try {
             auto scene = std::make_shared<Scene>();
+            // The map takes longest and needs only the parameters: it starts now, on a thread of
+            // its own, while this one computes the trajectories and the cycle report (the GUI
+            // thread is idle meanwhile, so both cores work).
+            const bool mapToCompute = mapApplies(request) && !reusableMap(request, last.get());
+            std::future<MapResult> mapJob;
+            if (mapToCompute)
+                mapJob = std::async(std::launch::async, [&request, &cancel] {
+                    return iterationMap(request.parameters, mapOptionsFor(request), cancel);
+                });
             bool ok = computeMotion(request, cancel, last.get(), *scene);
             if (ok) ok = computeCycleSection(request, cancel, last.get(), *scene);
-            const bool mapToCompute = ok && mapApplies(request) && !reusableMap(request, last.get());
-            if (mapToCompute) {
-                // The map takes longest: the trajectories go first, with the previous map marked
-                // Stale, and the GUI thread draws them while this thread computes the map. The
-                // copy shares the trajectories.
+            if (ok && mapToCompute &&
+                mapJob.wait_for(std::chrono::milliseconds(waitForMapMs)) != std::future_status::ready) {
+                // The map is late: the trajectories go first, with the previous map marked
+                // Stale, and the GUI thread draws them while the map is finished. The copy shares
+                // the trajectories.
                 auto partial = std::make_shared<Scene>(*scene);
                 markMapPending(last.get(), *partial);
                 computeOriginSection(request, cancel, last.get(), *partial, false);
                 if (!cancel.cancelled())
                     emit sceneReady(partial, false, double(clock.nsecsElapsed()) / 1e6);
             }
-            if (ok) ok = computeMapSection(request, cancel, last.get(), *scene);
+            if (mapToCompute) {
+                // Waited for even when the rest was cancelled (the job reads `request`).
+                MapResult map = mapJob.get();
+                if (ok) ok = computeMapSection(request, cancel, last.get(), *scene, &map);
+            } else if (ok) {
+                ok = computeMapSection(request, cancel, last.get(), *scene);
+            }
             if (ok) ok = computeOriginSection(request, cancel, last.get(), *scene, false);
             if (ok && !cancel.cancelled()) {
                 const ScenePtr previous = last;

@@ -21,8 +21,9 @@
 // The limit-cycle report (core limitCycle) is computed right after the trajectories, before
 // delivery 1: the views highlight its period, so it goes out with them (one redraw, not two),
 // and it costs a fraction of the map (Table 2: about 1 ms).
-// Step 1 is sent whenever the map is still to be computed for these parameters. The window gives
-// it to the views that do not show the map; those that do (and the analysis panel) wait for step 2
+// The map is computed on a thread of its own beside the trajectories; step 1 is sent when it is
+// not done waitForMapMs after them (else the request goes out once, complete). The window gives
+// step 1 to the views that do not show the map; those that do (and the analysis panel) wait for step 2
 // unless the map is slow (slowMapMs), and a view that got step 1 is not redrawn for step 2.
 // Cancelled work sends nothing.
 #pragma once
@@ -94,6 +95,10 @@ bool computeMotion(const ComputeRequest& request, const CancelToken& cancel, con
 // 2. The iteration map with its status, reason, cobweb and bounds. False when cancelled.
 bool computeMapSection(const ComputeRequest& request, const CancelToken& cancel,
                        const Scene* previous, Scene& out);
+// The same with the map already computed for `request` (moved into `out`; false when it was
+// cancelled).
+bool computeMapSection(const ComputeRequest& request, const CancelToken& cancel,
+                       const Scene* previous, Scene& out, MapResult* computed);
 // 3. The limit-cycle report of the initial state and its span on the main run (reused from
 //    `previous` when parameters, options and initial state are the same). False when cancelled.
 bool computeCycleSection(const ComputeRequest& request, const CancelToken& cancel,
@@ -126,6 +131,9 @@ public:
     // A request in flight is cancelled for a newer one once it has run this long (two frames);
     // before that it runs to the end and is delivered.
     static constexpr int keepInFlightMs = 32;
+    // The map is computed beside the trajectories; when it is not done this long after them,
+    // they are delivered first (step 1), else the request is delivered once, complete.
+    static constexpr int waitForMapMs = 6;
     // "Real or the band's?" starts this long after the complete scene, unless a newer request
     // came meanwhile (then that request computes it, or its successor).
     static constexpr unsigned long originDelayMs = 250;

@@ -342,10 +342,12 @@ private slots:
         QVERIFY(!m.scene()->map);
     }
 
-    // A change that needs a new map delivers the trajectories first (with the previous map,
-    // marked by its parameters), then the complete scene; both of the newest request.
+    // A change that needs a new map that is slow to come (400 points: ten times the trajectories'
+    // time) delivers the trajectories first (with the previous map, marked by its parameters),
+    // then the complete scene; both of the newest request.
     void trajectoriesBeforeMap() {
         ExplorerModel m;
+        m.setMapPoints(400);
         m.setMapWanted(true);
         QVERIFY(waitIdle(m));
         QVERIFY(m.sceneComplete());
@@ -378,6 +380,23 @@ private slots:
         QCOMPARE(deliveries.size(), std::size_t(1));
         QVERIFY(deliveries[0].complete);
         QCOMPARE(deliveries[0].scene->map->parameters.Ki, 80.0);
+    }
+
+    // A map that takes a fraction of the trajectories' time (8 points) is computed beside them
+    // and goes out with them: one delivery, complete, that the views draw once.
+    void quickMapComesWithTheOrbits() {
+        ExplorerModel m;
+        m.setMapPoints(8);
+        m.setMapWanted(true);
+        QVERIFY(waitIdle(m));
+        std::vector<bool> complete;
+        connect(&m, &ExplorerModel::sceneChanged, this, [&] { complete.push_back(m.sceneComplete()); });
+        QVERIFY(m.setValue(QStringLiteral("Ki"), 80.0));
+        QVERIFY(waitIdle(m));
+        QCOMPARE(complete.size(), std::size_t(1));
+        QVERIFY2(complete[0], "the one delivery is the complete scene");
+        QCOMPARE(m.scene()->map->parameters.Ki, 80.0);
+        QCOMPARE(int(m.scene()->map->points.size()), 8);
     }
 
     void computeNowIsSynchronous() {
@@ -808,6 +827,7 @@ private slots:
     // is redrawn once, when the new map is there.
     void windowDrawsTrajectoriesFirst() {
         ExplorerModel m;
+        m.setMapPoints(400);  // a map slow to come (the default one usually comes with the orbits)
         MainWindow w(&m);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
