@@ -543,8 +543,10 @@ void ComputeWorker::run() {
                 });
             bool ok = computeMotion(request, cancel, last.get(), *scene);
             if (ok) ok = computeCycleSection(request, cancel, last.get(), *scene);
+            const int mapWait = mapWaitMs_.load();
             if (ok && mapToCompute &&
-                mapJob.wait_for(std::chrono::milliseconds(waitForMapMs)) != std::future_status::ready) {
+                (mapWait < 0 ||
+                 mapJob.wait_for(std::chrono::milliseconds(mapWait)) != std::future_status::ready)) {
                 // The map is late: the trajectories go first, with the previous map marked
                 // Stale, and the GUI thread draws them while the map is finished. The copy shares
                 // the trajectories.

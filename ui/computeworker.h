@@ -149,6 +149,9 @@ public:
 
     // Counters for tests and the status bar.
     unsigned long startedCount() const { return started_.load(); }
+    // How long the trajectories wait for a map computed beside them (waitForMapMs by default);
+    // negative: they never wait, step 1 goes out whenever a map is computed (tests of that step).
+    void setMapWait(int ms) { mapWaitMs_ = ms; }
     unsigned long cancelledCount() const { return cancelled_.load(); }
     unsigned long deliveredCount() const { return delivered_.load(); }
 
@@ -170,6 +173,7 @@ private:
     std::unique_ptr<QThread> thread_;
 
     std::atomic<unsigned long> started_{0}, cancelled_{0}, delivered_{0};
+    std::atomic<int> mapWaitMs_{waitForMapMs};
 };
 
 }  // namespace stickslip::ui

@@ -149,6 +149,7 @@ public:
     void flush();
 
     const ComputeWorker& worker() const { return *worker_; }
+    ComputeWorker& worker() { return *worker_; }
 
     // The animation's one clock (ui/playback.h); its span follows the scene's main trajectory.
     PlaybackClock* playback() const { return playback_; }

@@ -342,12 +342,12 @@ private slots:
         QVERIFY(!m.scene()->map);
     }
 
-    // A change that needs a new map that is slow to come (400 points: ten times the trajectories'
-    // time) delivers the trajectories first (with the previous map, marked by its parameters),
+    // A change that needs a new map that is not there when the trajectories are (here: they do
+    // not wait for it) delivers the trajectories first (with the previous map, marked by its parameters),
     // then the complete scene; both of the newest request.
     void trajectoriesBeforeMap() {
         ExplorerModel m;
-        m.setMapPoints(400);
+        m.worker().setMapWait(-1);
         m.setMapWanted(true);
         QVERIFY(waitIdle(m));
         QVERIFY(m.sceneComplete());
@@ -827,7 +827,7 @@ private slots:
     // is redrawn once, when the new map is there.
     void windowDrawsTrajectoriesFirst() {
         ExplorerModel m;
-        m.setMapPoints(400);  // a map slow to come (the default one usually comes with the orbits)
+        m.worker().setMapWait(-1);  // the trajectories go first (a quick map usually comes with them)
         MainWindow w(&m);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
