@@ -157,7 +157,10 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
     const double L2 = dx * dx + dy * dy;
     const bool point = L2 < 1e-18;
     const double L = point ? 0.0 : std::sqrt(L2);
+    const double invL2 = point ? 0.0 : 1.0 / L2;  // the pixel loop multiplies: no division there
     const double ux = point ? 1.0 : dx / L, uy = point ? 0.0 : dy / L;
+    const bool alongX = std::abs(ux) > 1e-12, alongY = std::abs(uy) > 1e-12;
+    const double invUx = alongX ? 1.0 / ux : 0.0, invUy = alongY ? 1.0 / uy : 0.0;
     const double R2 = R * R;
     const double inner = R - 1.0;
     const double inner2 = inner > 0.0 ? inner * inner : -1.0;
@@ -173,6 +176,7 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
     int touchedX0 = W, touchedX1 = -1;
     for (int j = j0; j <= j1; ++j) {
         const double cy = j + 0.5;
+        // The row's span of the capsule: the two end discs and the band between them.
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (int e = 0; e < 2; ++e) {
             const double ex = e ? bx : ax, ey = e ? by : ay;
@@ -183,20 +187,20 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
                 hi = std::max(hi, ex + h);
             }
         }
+        const double ry = cy - ay;
         if (!point) {
             double blo = -std::numeric_limits<double>::infinity(), bhi = -blo;
             bool empty = false;
-            const double ry = cy - ay;
-            if (std::abs(ux) > 1e-12) {
-                const double x1 = ax - ry * uy / ux, x2 = ax + (L - ry * uy) / ux;
+            if (alongX) {  // 0 <= along-segment coordinate <= L
+                const double x1 = ax - ry * uy * invUx, x2 = ax + (L - ry * uy) * invUx;
                 blo = std::max(blo, std::min(x1, x2));
                 bhi = std::min(bhi, std::max(x1, x2));
             } else {
                 const double sAlong = ry * uy;
                 empty = sAlong < 0.0 || sAlong > L;
             }
-            if (std::abs(uy) > 1e-12) {
-                const double x1 = ax + (ry * ux - R) / uy, x2 = ax + (ry * ux + R) / uy;
+            if (alongY) {  // |across-segment coordinate| <= R
+                const double x1 = ax + (ry * ux - R) * invUy, x2 = ax + (ry * ux + R) * invUy;
                 blo = std::max(blo, std::min(x1, x2));
                 bhi = std::min(bhi, std::max(x1, x2));
             } else {
@@ -213,7 +217,8 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
         if (i0 > i1) continue;
         touchedX0 = std::min(touchedX0, i0);
         touchedX1 = std::max(touchedX1, i1);
-        const double py = cy - ay;
+        const double py = ry;
+        const double pyDy = py * dy;
         std::uint32_t* row = bits + qsizetype(j) * stride;
         const std::size_t base = std::size_t(j) * std::size_t(W);
         for (int i = i0; i <= i1; ++i) {
@@ -223,7 +228,7 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
             const bool mine = stamps[k] == id;
             if (mine && cover[k] >= full) continue;
             const double px = i + 0.5 - ax;
-            double t = point ? 0.0 : (px * dx + py * dy) / L2;
+            double t = (px * dx + pyDy) * invL2;  // 0 for a point
             t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
             const double qx = px - t * dx, qy = py - t * dy;
             const double d2 = qx * qx + qy * qy;
