@@ -5,6 +5,7 @@
 #include <QPainter>
 #include <QPen>
 
+#include <array>
 #include <limits>
 
 namespace stickslip::ui {
@@ -22,6 +23,16 @@ struct Scratch {
     std::vector<std::uint8_t> coverage;
     std::uint32_t nextId = 1;
 };
+
+// 1 / (255 - p) for the coverage p a stroke already put on a pixel (p < 255 where it is used).
+const float* reciprocal255Minus() {
+    static const auto table = [] {
+        std::array<float, 256> t{};
+        for (int p = 0; p < 255; ++p) t[std::size_t(p)] = 1.0f / float(255 - p);
+        return t;
+    }();
+    return table.data();
+}
 
 Scratch& scratch() {
     thread_local Scratch s;
@@ -172,6 +183,12 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
     std::uint32_t* stamps = stamps_->data();
     std::uint8_t* cover = coverage_->data();
     const float cr = ink.r, cg = ink.g, cb = ink.b;
+    // The compositing below of coverage `full` over a transparent pixel, once per segment.
+    const std::uint32_t fullPixel = [&] {
+        const float f = float(full) / 255.0f;
+        const auto channel = [f](float src) { return std::uint32_t(src * f + 0.5f); };
+        return (channel(255.0f) << 24) | (channel(cr) << 16) | (channel(cg) << 8) | channel(cb);
+    }();
 
     int touchedX0 = W, touchedX1 = -1;
     for (int j = j0; j <= j1; ++j) {
@@ -247,10 +264,16 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
             else stamps[k] = id;
             if (c8 <= prev) continue;
             cover[k] = std::uint8_t(c8);
+            const std::uint32_t d = row[i];
+            // A pixel nothing covered yet, fully covered now (most of a wide stroke's inside): the
+            // ink itself, at its alpha.
+            if (d == 0 && c8 == full) {
+                row[i] = fullPixel;
+                continue;
+            }
             // Over-compositing of this stroke's extra coverage: with A1 what it already put here and
             // A2 what it now covers, d = d (1 - f) + c f with f = (A2 - A1) / (1 - A1).
-            const float f = float(c8 - prev) / float(255 - prev);
-            const std::uint32_t d = row[i];
+            const float f = float(c8 - prev) * reciprocal255Minus()[std::size_t(prev)];
             const float da = float(d >> 24), dr = float((d >> 16) & 0xFF), dg = float((d >> 8) & 0xFF),
                         db = float(d & 0xFF);
             const auto mix = [f](float dst, float src) { return std::uint32_t(dst + (src - dst) * f + 0.5f); };
