@@ -4,6 +4,9 @@
 //  - changeToRedraw: from a parameter change (K_i) to every visible view of the default window
 //    redrawn, for the Table 2 PID scene with its 20 s orbit (the iteration map included, since the
 //    map view is visible by default). Each iteration alternates K_i so that nothing is reused.
+//    Twice: with the orbits' layers painted ahead on the thread pool (LayerAhead; the window's
+//    default on four cores or more) and painted by each view's paint in turn, so the two compare
+//    under the same load.
 //  - sceneDeliveryBreakdown: the GUI thread's share per visible view (setScene, repaint) and the
 //    analysis panel, beside the compute.
 //  - eventLoopLatencyDuringMap: a 5 ms QTimer on the GUI thread while the worker computes a
@@ -16,6 +19,7 @@
 #include "ui/explorermodel.h"
 #include "ui/mainwindow.h"
 #include "ui/view.h"
+#include "ui/views/polylineraster.h"
 
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -53,9 +57,18 @@ bool waitIdle(ExplorerModel& m, int timeoutMs = 60000) {
 
 class BenchRedraw : public QObject {
     Q_OBJECT
+    const bool defaultAhead_ = LayerAhead::enabled();
 
 private slots:
+    void changeToRedraw_data() {
+        QTest::addColumn<bool>("ahead");
+        QTest::newRow("orbits painted ahead") << true;  // on the thread pool (the default on >= 4 cores)
+        QTest::newRow("orbits painted in the paint") << false;  // one after another, for comparison
+    }
+
     void changeToRedraw() {
+        QFETCH(bool, ahead);
+        LayerAhead::setEnabled(ahead);
         ExplorerModel model;
         QElapsedTimer clock;
         double deliveredAt = 0.0, shownAt = 0.0;
@@ -100,8 +113,12 @@ private slots:
             submitted.push_back(submittedAt);
             handle.push_back(shownAt - deliveredAt);
         };
+        const unsigned long aheadStarted = LayerAhead::startedCount();
+        const unsigned long aheadAdopted = LayerAhead::adoptedCount();
         QBENCHMARK { once(); }
         for (int i = 0; i < 15; ++i) once();
+        qInfo("orbit layers painted ahead on the thread pool: %lu, blitted by the paint: %lu",
+              LayerAhead::startedCount() - aheadStarted, LayerAhead::adoptedCount() - aheadAdopted);
         const QList<View*> views = window.views();
         const auto visible = std::count_if(views.begin(), views.end(), [&window](View* v) {
             return window.isViewShown(v->viewName());
@@ -112,6 +129,7 @@ private slots:
               "over %zu runs; visible views: %lld",
               median(total), median(compute), median(redraw), model.lastComputeMilliseconds(),
               median(setValueMs), median(submitted), median(emitted), median(arrive), median(handle), total.size(), qlonglong(visible));
+        LayerAhead::setEnabled(defaultAhead_);
     }
 
     // Where the GUI thread's time goes when a scene arrives: each view's setScene (building its

@@ -8,6 +8,7 @@
 #include "ui/style.h"
 #include "ui/view.h"
 #include "ui/views/plotview.h"
+#include "ui/views/polylineraster.h"
 
 #include "core/presets.h"
 
@@ -36,6 +37,7 @@
 #include <QSlider>
 #include <QStandardItemModel>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 #include <cmath>
@@ -907,6 +909,89 @@ private slots:
         QVERIFY(waitIdle(m));
         QCOMPARE(m.scene()->parameters.control, Control::PD);
         QVERIFY(w.windowTitle().contains(QStringLiteral("fig4-pd")));
+    }
+    // A slider drag: one new K_i per pass of the event loop, driven by a zero-interval timer (no
+    // sleeps). Every request goes out while earlier ones are still computed (the GUI thread never
+    // waits for the worker), only the newest request's scenes reach the window, the last one
+    // shows the last value in every visible view, and the orbits painted ahead on the thread pool
+    // are the ones the views blit.
+    void dragFollowsTheNewestScene() {
+        const bool defaultAhead = LayerAhead::enabled();
+        LayerAhead::setEnabled(true);  // whatever the machine's default, the path under test
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(waitIdle(model));
+        const unsigned long before = model.requestedGeneration();
+        const unsigned long adoptedBefore = LayerAhead::adoptedCount();
+
+        struct Shown {
+            unsigned long generation, newest;
+        };
+        std::vector<Shown> shown;
+        connect(&window, &MainWindow::sceneShown, this, [&](const ScenePtr& s) {
+            shown.push_back({s->generation, model.requestedGeneration()});
+        });
+        constexpr int steps = 30;
+        int step = 0, ticks = 0, busyTicksAfterLast = 0;
+        QTimer drag;
+        drag.setInterval(0);
+        connect(&drag, &QTimer::timeout, this, [&] {
+            ++ticks;
+            if (step < steps) {
+                QVERIFY(model.setValue(QStringLiteral("Ki"), 70.0 + step));
+                ++step;
+            } else if (model.busy()) {
+                ++busyTicksAfterLast;  // the loop turns while the last scene is computed
+            }
+        });
+        drag.start();
+        QElapsedTimer guard;  // only against a hang; nothing is asserted about time
+        guard.start();
+        while ((step < steps || model.busy() || model.scene()->generation != model.requestedGeneration()) &&
+               guard.elapsed() < computeTimeoutMs)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        drag.stop();
+        QCoreApplication::processEvents();  // the paints of the last scene
+
+        QCOMPARE(step, steps);
+        // One request per step: each went out in its own pass, none waited for a scene.
+        QCOMPARE(model.requestedGeneration() - before, (unsigned long)steps);
+        QVERIFY2(busyTicksAfterLast >= 1,
+                 "expected the event loop to turn while the last request was computed");
+        QVERIFY2(!shown.empty(), "expected the window to show at least the last scene");
+        for (const Shown& s : shown)
+            QVERIFY2(s.generation == s.newest,
+                     qPrintable(QStringLiteral("scene %1 shown while %2 was the newest request")
+                                    .arg(s.generation)
+                                    .arg(s.newest)));
+        QCOMPARE(shown.back().generation, model.requestedGeneration());
+        QCOMPARE(model.scene()->parameters.Ki, 70.0 + steps - 1);
+        for (View* v : window.views()) {
+            if (!window.isViewShown(v->viewName())) continue;
+            if (auto* pv = qobject_cast<PlotView*>(v)) {
+                QVERIFY2(pv->scene() && pv->scene()->generation == model.requestedGeneration(),
+                         qPrintable(v->viewName() + QStringLiteral(" does not show the newest scene")));
+            }
+        }
+        QVERIFY2(LayerAhead::adoptedCount() > adoptedBefore,
+                 "expected the views to blit orbit layers painted ahead");
+
+        // Painted ahead or in the paint: the same pixels.
+        auto* plane = qobject_cast<PlotView*>(window.view(QStringLiteral("phase-xv")));
+        QVERIFY(plane);
+        const ScenePtr last = model.scene();
+        const unsigned long adopted = LayerAhead::adoptedCount();
+        plane->setScene(last);
+        const QImage ahead = plane->grab().toImage();
+        QVERIFY2(LayerAhead::adoptedCount() > adopted, "expected the grab to blit the layer painted ahead");
+        LayerAhead::setEnabled(false);
+        plane->setScene(last);
+        const QImage inPaint = plane->grab().toImage();
+        LayerAhead::setEnabled(defaultAhead);
+        QVERIFY(!ahead.isNull());
+        QVERIFY2(ahead == inPaint, "expected the same image painted ahead and in the paint");
     }
 };
 

@@ -4,6 +4,7 @@
 #include "ui/parametertext.h"
 #include "ui/style.h"
 #include "ui/views/plotitems.h"
+#include "ui/views/trajectoryitems.h"
 
 #include "core/parameters.h"
 
@@ -20,6 +21,7 @@
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_draw.h>
+#include <qwt_scale_map.h>
 #include <qwt_scale_widget.h>
 #include <qwt_text.h>
 #include <qwt_text_label.h>
@@ -254,6 +256,19 @@ void PlotView::setScene(const ScenePtr& scene) {
     updateItems(*scene_);
     if (!userNavigated_) autoscale();
     plot_->replot();
+    paintLayersAhead();
+}
+
+void PlotView::paintLayersAhead() {
+    if (!isVisible() || !LayerAhead::enabled()) return;  // a hidden view paints when shown
+    // The canvas and the scales of the coming paint: new tick labels may resize the axes, and the
+    // layout request they post would only be handled before that paint.
+    plot_->updateLayout();
+    const QRectF canvasRect = plot_->canvas()->contentsRect();  // as QwtPlot::drawCanvas
+    for (QwtPlotItem* item : plot_->itemList())
+        if (auto* ahead = dynamic_cast<PaintsAhead*>(item))
+            ahead->paintAhead(plot_->canvasMap(item->xAxis()), plot_->canvasMap(item->yAxis()),
+                              canvasRect);
 }
 
 QString PlotView::footerText() const {

@@ -18,7 +18,8 @@
 //   not show is taken from the Scene's initial state. A drag is a zoom, never a launch.
 // - setScene() stores the Scene, lets the subclass update its items (no physics), autoscales unless
 //   the user has zoomed or panned, and replots once (autoReplot is off); texts that did not change
-//   are not set again (a rich-text layout costs about a millisecond).
+//   are not set again (a rich-text layout costs about a millisecond). The orbits' layers are then
+//   rasterized on the thread pool, all views' at once (LayerAhead), and the paint blits them.
 // - paint() renders the plot at any size and resolution (the export path of ui/export.h).
 #pragma once
 
@@ -159,6 +160,8 @@ private:
     void applyFit(const Fit& fit) const;
     void fitTo(QSizeF size);
     void autoscale();
+    // Starts rasterizing the long polylines of the coming paint on the thread pool (PaintsAhead).
+    void paintLayersAhead();
     void updateToolTip();
     void setFooter(Footer footer) const;
     void updateFooterForSize();

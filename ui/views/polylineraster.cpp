@@ -4,6 +4,8 @@
 #include <QPaintEngine>
 #include <QPainter>
 #include <QPen>
+#include <QThread>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <limits>
 
@@ -22,6 +24,11 @@ struct Scratch {
     std::vector<std::uint8_t> coverage;
     std::uint32_t nextId = 1;
 };
+
+std::atomic<unsigned long> aheadStarted{0}, aheadAdopted{0};
+// On a machine of two cores the pool's threads would take the cores the GUI thread and the compute
+// worker already share; measured there (README, Speed), painting ahead did not shorten a redraw.
+std::atomic<bool> aheadEnabled{QThread::idealThreadCount() >= 4};
 
 Scratch& scratch() {
     thread_local Scratch s;
@@ -46,6 +53,16 @@ PolylineRaster::PolylineRaster(QPainter* painter, const QRectF& logicalRect, Ras
     : painter_(painter), transform_(painter->deviceTransform()), layer_(layer) {
     QRectF device = transform_.mapRect(logicalRect);
     if (painter->hasClipping()) device &= transform_.mapRect(painter->clipBoundingRect());
+    begin(device);
+}
+
+PolylineRaster::PolylineRaster(const QRectF& deviceRect, RasterLayer* layer)
+    : painter_(nullptr), layer_(layer) {
+    begin(deviceRect);
+}
+
+void PolylineRaster::begin(QRectF device) {
+    RasterLayer* layer = layer_;
     QRect r = device.toAlignedRect();
     r.setWidth(std::clamp(r.width(), 0, maxLayerSide));
     r.setHeight(std::clamp(r.height(), 0, maxLayerSide));
@@ -88,7 +105,7 @@ void PolylineRaster::stroke(const QPointF* points, int count, const QColor& colo
         s.nextId = 1;
     }
     const std::uint32_t id = s.nextId++;
-    const float alpha = float(color.alphaF() * painter_->opacity());
+    const float alpha = float(color.alphaF() * (painter_ ? painter_->opacity() : 1.0));
     if (!(alpha > 0.0f)) return;
     const Ink ink{255.0f * alpha, float(color.red()), float(color.green()), float(color.blue())};
     const double radius = 0.5 * width + 0.5;
@@ -262,10 +279,56 @@ void PolylineRaster::blit(QPainter* painter, const RasterLayer& layer) {
 }
 
 void PolylineRaster::finish(const RasterLayer::Key& key) {
-    blit(painter_, *layer_);
     layer_->key = key;
+    if (!painter_) {  // painted ahead: LayerAhead::adoptInto decides where it is valid
+        layer_->valid = true;
+        return;
+    }
+    blit(painter_, *layer_);
     layer_->valid = RasterLayer::worthCaching(painter_);
 }
+
+std::shared_ptr<LayerAhead> LayerAhead::start(const QRectF& canvas, const RasterLayer::Key& key,
+                                              std::function<void(PolylineRaster&)> draw) {
+    std::shared_ptr<LayerAhead> ahead(new LayerAhead());
+    ++aheadStarted;
+    ahead->key_ = key;
+    // The job holds the object, so an ahead painting nobody adopts any more finishes harmlessly.
+    ahead->done_ = QtConcurrent::run([ahead, canvas, key, draw = std::move(draw)]() mutable {
+        LayerAhead& self = *ahead;
+        PolylineRaster raster(canvas, &self.layer_);
+        draw(raster);
+        raster.finish(key);
+    });
+    return ahead;
+}
+
+LayerAhead::~LayerAhead() = default;
+
+bool LayerAhead::adoptInto(RasterLayer* layer, const QPainter* painter, const RasterLayer::Key& key) {
+    const QTransform& t = key.device;
+    if (t.type() > QTransform::TxTranslate || t.dx() != std::round(t.dx()) ||
+        t.dy() != std::round(t.dy()))
+        return false;
+    if (!painter || painter->opacity() != 1.0) return false;
+    RasterLayer::Key same = key;
+    same.device = key_.device;
+    if (!(same == key_)) return false;
+    done_.waitForFinished();
+    if (!layer_.valid) return false;
+    *layer = std::move(layer_);
+    layer_ = RasterLayer();
+    layer->origin += QPoint(int(t.dx()), int(t.dy()));
+    layer->key = key;
+    layer->valid = RasterLayer::worthCaching(painter);
+    ++aheadAdopted;
+    return true;
+}
+
+void LayerAhead::setEnabled(bool on) { aheadEnabled = on; }
+bool LayerAhead::enabled() { return aheadEnabled.load(); }
+unsigned long LayerAhead::startedCount() { return aheadStarted.load(); }
+unsigned long LayerAhead::adoptedCount() { return aheadAdopted.load(); }
 
 bool RasterLayer::Key::operator==(const Key& o) const {
     for (int k = 0; k < 8; ++k)

@@ -30,9 +30,14 @@
 #include <QRectF>
 #include <QTransform>
 
+#include <QFuture>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
 class QPainter;
@@ -119,6 +124,9 @@ public:
 
     // Starts painting `layer` afresh over `logicalRect` of the painter (clipped to its clip).
     PolylineRaster(QPainter* painter, const QRectF& logicalRect, RasterLayer* layer);
+    // Starts painting `layer` afresh over `deviceRect` without a painter (any thread): logical
+    // coordinates are device pixels, the opacity is 1. finish() then only marks the layer valid.
+    PolylineRaster(const QRectF& deviceRect, RasterLayer* layer);
 
     // The painter's logical coordinates to device pixels, and the device width of `pen`.
     const QTransform& transform() const { return transform_; }
@@ -143,17 +151,52 @@ public:
     static void blit(QPainter* painter, const RasterLayer& layer);
 
 private:
+    void begin(QRectF device);
     struct Ink {
         float alpha255;  // 255 x the colour's alpha x the painter's opacity
         float r, g, b;
     };
     void segment(const QPointF& a, const QPointF& b, double radius, std::uint32_t id, const Ink& ink);
 
-    QPainter* painter_;
+    QPainter* painter_;  // null when painting ahead (no painter)
     QTransform transform_;
     RasterLayer* layer_;
     std::vector<std::uint32_t>* stamps_;
     std::vector<std::uint8_t>* coverage_;
+};
+
+// A layer painted ahead of its paint, on a thread of the global QThreadPool: once a view knows its
+// scales and canvas (PlotView::setScene), the orbits of all its items are rasterized in parallel
+// with each other, with the other views' and with the compute worker, and the GUI thread's paint
+// only blits them. The painting is the same function as the paint's own, in the same device
+// pixels (a paint whose device transform is an integer translation of the ahead painting takes it
+// shifted), so the pixels are identical.
+class LayerAhead {
+public:
+    // Starts `draw` on the pool over `canvas` (logical coordinates = device pixels) for `key`
+    // (key.device the identity). Whatever `draw` reads must stay alive in its captures.
+    static std::shared_ptr<LayerAhead> start(const QRectF& canvas, const RasterLayer::Key& key,
+                                             std::function<void(PolylineRaster&)> draw);
+    ~LayerAhead();
+
+    // When this painting is the one `painter` needs for `key` (same scales, canvas and content,
+    // a device transform that only translates by whole pixels): waits for it (a job not started
+    // yet runs on the calling thread), moves it into `layer`, valid for `key`, and returns true.
+    bool adoptInto(RasterLayer* layer, const QPainter* painter, const RasterLayer::Key& key);
+
+    // Whether views paint ahead (by default on machines of four cores or more; off, every layer
+    // is painted by its paint, one view after another).
+    static void setEnabled(bool on);
+    static bool enabled();
+    // Paintings started and adopted since the program started (benchmarks, tests).
+    static unsigned long startedCount();
+    static unsigned long adoptedCount();
+
+private:
+    LayerAhead() = default;
+    RasterLayer::Key key_;  // what it paints (set before the job starts, never changed)
+    RasterLayer layer_;     // the job's until done_ has finished
+    QFuture<void> done_;
 };
 
 // ---- implementation of the inline parts --------------------------------------------------------

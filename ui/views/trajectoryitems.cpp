@@ -81,63 +81,150 @@ QPolygonF mapPolyline(const QwtSeriesData<QPointF>& series, const QwtScaleMap& x
     return polyline;
 }
 
+namespace {
+
+RasterLayer::Key layerKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect,
+                          const QTransform& device, quint64 content) {
+    RasterLayer::Key key;
+    mapKey(xMap, yMap, key.maps);
+    key.canvas = canvasRect;
+    key.device = device;
+    key.content = content;
+    return key;
+}
+
+// Plot coordinates to the raster's device pixels (its transform scales and translates only).
+struct ToDevice {
+    QwtScaleMap xMap, yMap;
+    double sx, sy, dx, dy;
+    ToDevice(const QwtScaleMap& x, const QwtScaleMap& y, const QTransform& t)
+        : xMap(x), yMap(y), sx(t.m11()), sy(t.m22()), dx(t.dx()), dy(t.dy()) {}
+    QPointF operator()(double x, double y) const {
+        return QPointF(sx * xMap.transform(x) + dx, sy * yMap.transform(y) + dy);
+    }
+};
+
+// A curve's samples [from, to], decimated in device pixels, stroked into `raster`.
+template <class Sample>
+void strokeCurve(PolylineRaster& raster, Sample&& sample, int from, int to, const QwtScaleMap& xMap,
+                 const QwtScaleMap& yMap, bool columns, const QPen& pen) {
+    const ToDevice toDevice(xMap, yMap, raster.transform());
+    QPolygonF polyline;
+    polyline.reserve(std::min(to - from + 1, 8192));
+    if (columns)
+        decimateColumns(sample, from, to, toDevice, decimationRadiusPx, decimationDeviationPx, &polyline);
+    else
+        decimatePolyline(sample, from, to, toDevice, decimationRadiusPx, decimationDeviationPx, &polyline);
+    const bool dashed = pen.style() == Qt::DashLine || pen.style() == Qt::CustomDashLine;
+    if (dashed) raster.strokeDashed(polyline, pen.color(), raster.deviceWidth(pen), pen.dashPattern());
+    else raster.stroke(polyline, pen.color(), raster.deviceWidth(pen));
+}
+
+// Samples read in place from two arrays.
+struct ArraySample {
+    const double* h;
+    const double* v;
+    bool operator()(int i, double* x, double* y) const {
+        *x = h[i];
+        *y = v[i];
+        return true;
+    }
+};
+
+// A trajectory's runs of equal mode over samples [from, to], each run decimated and stroked in
+// its mode's colour; returns the vertices stroked.
+int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std::vector<Mode>& modes,
+                   int from, int to, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                   double penWidth) {
+    const ToDevice toDevice(xMap, yMap, raster.transform());
+    const double width = raster.deviceWidth(QPen(Qt::black, penWidth));
+    QPolygonF polyline;
+    polyline.reserve(4096);
+    int drawn = 0;
+    // Runs of one mode: [runStart, runEnd], runEnd being the first sample of the next run (drawn
+    // with this run, so that the line is unbroken).
+    int runStart = from;
+    while (runStart < to) {
+        const Mode m = modes[runStart];
+        int runEnd = runStart + 1;
+        while (runEnd < to && modes[runEnd] == m) ++runEnd;
+        polyline.clear();
+        decimatePolyline(sample, runStart, runEnd, toDevice, decimationRadiusPx, decimationDeviationPx,
+                         &polyline);
+        drawn += int(polyline.size());
+        raster.stroke(polyline, style::modeColor(m), width);
+        runStart = runEnd;
+    }
+    return drawn;
+}
+
+}  // namespace
+
 void SmoothCurve::dataChanged() {
     layer_.invalidate();
+    ahead_.reset();
     QwtPlotCurve::dataChanged();
+}
+
+bool SmoothCurve::rastered(int points) const {
+    const Qt::PenStyle style = pen().style();
+    return (style == Qt::SolidLine || style == Qt::DashLine || style == Qt::CustomDashLine) &&
+           points > rasterMinPoints;
+}
+
+quint64 SmoothCurve::contentKey(int from, int to) const {
+    const QPen& p = pen();
+    quint64 content = mix(mix(mix(mix(quint64(quintptr(data())), quint64(dataSize())), quint64(from)),
+                              quint64(to)),
+                          mix(quint64(p.color().rgba()), bitsOf(p.widthF())));
+    for (qreal d : p.dashPattern()) content = mix(content, bitsOf(d));
+    return mix(content, quint64(columns_));
+}
+
+void SmoothCurve::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) {
+    const auto* ts = dynamic_cast<const TrajectorySeries*>(data());
+    const int n = int(dataSize());
+    ahead_.reset();
+    if (!ts || !isVisible() || style() != QwtPlotCurve::Lines || !rastered(n) ||
+        !testRenderHint(QwtPlotItem::RenderAntialiased))
+        return;
+    const int from = 0, to = n - 1;  // what QwtPlotCurve::drawSeries asks for
+    const ArraySample sample{ts->horizontalValues().data(), ts->verticalValues().data()};
+    ahead_ = LayerAhead::start(canvasRect, layerKey(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
+                               [keep = ts->keepAlive(), sample, from, to, xMap, yMap, columns = columns_,
+                                p = pen()](PolylineRaster& raster) {
+                                   strokeCurve(raster, sample, from, to, xMap, yMap, columns, p);
+                               });
 }
 
 void SmoothCurve::drawLines(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
                             const QRectF& canvasRect, int from, int to) const {
     if (to <= from || !data()) return;
     const QPen& p = pen();
-    const bool dashed = p.style() == Qt::DashLine || p.style() == Qt::CustomDashLine;
-    if ((p.style() == Qt::SolidLine || dashed) && to - from + 1 > rasterMinPoints &&
-        PolylineRaster::usable(painter)) {
-        RasterLayer::Key key;
-        mapKey(xMap, yMap, key.maps);
-        key.canvas = canvasRect;
-        key.device = painter->deviceTransform();
-        key.content = mix(mix(mix(mix(quint64(quintptr(data())), quint64(dataSize())), quint64(from)),
-                              quint64(to)),
-                          mix(quint64(p.color().rgba()), bitsOf(p.widthF())));
-        for (qreal d : p.dashPattern()) key.content = mix(key.content, bitsOf(d));
-        key.content = mix(key.content, quint64(columns_));
+    if (rastered(to - from + 1) && PolylineRaster::usable(painter)) {
+        const RasterLayer::Key key =
+            layerKey(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
+        const std::shared_ptr<LayerAhead> ahead = std::move(ahead_);
+        if (ahead && ahead->adoptInto(&layer_, painter, key)) {
+            PolylineRaster::blit(painter, layer_);
+            return;
+        }
         if (layer_.blitIfValid(painter, key)) return;
         PolylineRaster raster(painter, canvasRect, &layer_);
-        const QTransform& t = raster.transform();  // scale and translation only (usable())
-        const double sx = t.m11(), sy = t.m22(), dx = t.dx(), dy = t.dy();
-        auto toDevice = [&](double x, double y) {
-            return QPointF(sx * xMap.transform(x) + dx, sy * yMap.transform(y) + dy);
-        };
-        QPolygonF polyline;
-        polyline.reserve(std::min(to - from + 1, 8192));
-        auto decimate = [&](auto&& sample) {
-            if (columns_)
-                decimateColumns(sample, from, to, toDevice, decimationRadiusPx, decimationDeviationPx,
-                                &polyline);
-            else
-                decimatePolyline(sample, from, to, toDevice, decimationRadiusPx, decimationDeviationPx,
-                                 &polyline);
-        };
         if (const auto* ts = dynamic_cast<const TrajectorySeries*>(data())) {
             // A trajectory's arrays, read in place.
-            const double* h = ts->horizontalValues().data();
-            const double* v = ts->verticalValues().data();
-            decimate([h, v](int i, double* x, double* y) {
-                *x = h[i];
-                *y = v[i];
-                return true;
-            });
+            strokeCurve(raster, ArraySample{ts->horizontalValues().data(), ts->verticalValues().data()},
+                        from, to, xMap, yMap, columns_, p);
         } else {
-            decimate([this](int i, double* x, double* y) {
-                const QPointF s = data()->sample(static_cast<size_t>(i));
-                *x = s.x();
-                *y = s.y();
-                return true;
-            });
+            strokeCurve(raster,
+                        [this](int i, double* x, double* y) {
+                            const QPointF s = data()->sample(static_cast<size_t>(i));
+                            *x = s.x();
+                            *y = s.y();
+                            return true;
+                        },
+                        from, to, xMap, yMap, columns_, p);
         }
-        if (dashed) raster.strokeDashed(polyline, p.color(), raster.deviceWidth(p), p.dashPattern());
-        else raster.stroke(polyline, p.color(), raster.deviceWidth(p));
         raster.finish(key);
         return;
     }
@@ -168,10 +255,34 @@ void ModeTrajectoryItem::setTrajectory(ScenePtr keepAlive, const Trajectory* tra
 
 void ModeTrajectoryItem::dataChanged() {
     layer_.invalidate();
+    ahead_.reset();
     QwtPlotSeriesItem::dataChanged();
 }
 
 QRectF ModeTrajectoryItem::boundingRect() const { return dataRect(); }
+
+quint64 ModeTrajectoryItem::contentKey(int from, int to) const {
+    return mix(mix(mix(quint64(quintptr(data())), quint64(dataSize())), mix(quint64(from), quint64(to))),
+               bitsOf(penWidth_));
+}
+
+void ModeTrajectoryItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                                    const QRectF& canvasRect) {
+    const auto* series = dynamic_cast<const TrajectorySeries*>(data());
+    const int n = static_cast<int>(dataSize());
+    ahead_.reset();
+    if (!series || n < 2 || !modes_ || modes_->size() < static_cast<size_t>(n) || !isVisible() ||
+        !testRenderHint(QwtPlotItem::RenderAntialiased))
+        return;
+    const int from = 0, to = n - 1;  // what QwtPlotSeriesItem::draw asks for
+    const ArraySample sample{series->horizontalValues().data(), series->verticalValues().data()};
+    ahead_ = LayerAhead::start(
+        canvasRect, layerKey(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
+        [keep = series->keepAlive(), sample, modes = modes_, from, to, xMap, yMap,
+         width = penWidth_](PolylineRaster& raster) {
+            strokeModeRuns(raster, sample, *modes, from, to, xMap, yMap, width);
+        });
+}
 
 void ModeTrajectoryItem::drawSeries(QPainter* painter, const QwtScaleMap& xMap,
                                     const QwtScaleMap& yMap, const QRectF& canvasRect, int from,
@@ -184,73 +295,50 @@ void ModeTrajectoryItem::drawSeries(QPainter* painter, const QwtScaleMap& xMap,
     from = std::max(from, 0);
     if (to <= from) return;
 
-    const double* h = series->horizontalValues().data();
-    const double* v = series->verticalValues().data();
-    auto sample = [h, v](int i, double* x, double* y) {
-        *x = h[i];
-        *y = v[i];
-        return true;
-    };
-    const auto& modes = *modes_;
-    // Runs of one mode: [runStart, runEnd], runEnd being the first sample of the next run (drawn
-    // with this run, so that the line is unbroken).
-    auto forEachRun = [&](auto&& draw) {
-        int runStart = from;
-        while (runStart < to) {
-            const Mode m = modes[runStart];
-            int runEnd = runStart + 1;
-            while (runEnd < to && modes[runEnd] == m) ++runEnd;
-            draw(runStart, runEnd, m);
-            runStart = runEnd;
-        }
-    };
-
-    QPolygonF polyline;
-    polyline.reserve(4096);
+    const ArraySample sample{series->horizontalValues().data(), series->verticalValues().data()};
     if (PolylineRaster::usable(painter)) {
-        RasterLayer::Key key;
-        mapKey(xMap, yMap, key.maps);
-        key.canvas = canvasRect;
-        key.device = painter->deviceTransform();
-        key.content = mix(mix(mix(quint64(quintptr(series)), quint64(n)), mix(quint64(from), quint64(to))),
-                          bitsOf(penWidth_));
+        const RasterLayer::Key key =
+            layerKey(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
+        const std::shared_ptr<LayerAhead> ahead = std::move(ahead_);
+        if (ahead && ahead->adoptInto(&layer_, painter, key)) {
+            PolylineRaster::blit(painter, layer_);
+            lastDrawn_ = -1;
+            return;
+        }
         if (layer_.blitIfValid(painter, key)) {
             lastDrawn_ = -1;
             return;
         }
         PolylineRaster raster(painter, canvasRect, &layer_);
-        const QTransform& t = raster.transform();  // scale and translation only (usable())
-        const double sx = t.m11(), sy = t.m22(), dx = t.dx(), dy = t.dy();
-        auto toDevice = [&](double x, double y) {
-            return QPointF(sx * xMap.transform(x) + dx, sy * yMap.transform(y) + dy);
-        };
-        QPen pen(Qt::black, penWidth_);
-        const double width = raster.deviceWidth(pen);
-        forEachRun([&](int a, int b, Mode m) {
-            polyline.clear();
-            decimatePolyline(sample, a, b, toDevice, decimationRadiusPx, decimationDeviationPx, &polyline);
-            lastDrawn_ += int(polyline.size());
-            raster.stroke(polyline, style::modeColor(m), width);
-        });
+        lastDrawn_ = strokeModeRuns(raster, sample, *modes_, from, to, xMap, yMap, penWidth_);
         raster.finish(key);
         return;
     }
 
     // Vector devices (SVG, PDF): QPainter's own stroking of the decimated runs. Segments beyond
     // the canvas are cut a little outside it, so clipping artefacts stay hidden.
+    const auto& modes = *modes_;
     const double margin = penWidth_ + 2.0;
     const QRectF clipRect = canvasRect.adjusted(-margin, -margin, margin, margin);
     auto toDevice = [&](double x, double y) { return QPointF(xMap.transform(x), yMap.transform(y)); };
+    QPolygonF polyline;
+    polyline.reserve(4096);
     painter->setBrush(Qt::NoBrush);
-    forEachRun([&](int a, int b, Mode m) {
+    int runStart = from;
+    while (runStart < to) {
+        const Mode m = modes[runStart];
+        int runEnd = runStart + 1;
+        while (runEnd < to && modes[runEnd] == m) ++runEnd;
         polyline.clear();
-        decimatePolyline(sample, a, b, toDevice, decimationRadiusPx, decimationDeviationPx, &polyline);
-        if (polyline.size() < 2) return;
+        decimatePolyline(sample, runStart, runEnd, toDevice, decimationRadiusPx, decimationDeviationPx,
+                         &polyline);
+        runStart = runEnd;
+        if (polyline.size() < 2) continue;
         QwtClipper::clipPolygonF(clipRect, polyline, false);
         lastDrawn_ += int(polyline.size());
         painter->setPen(QPen(style::modeColor(m), penWidth_, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         QwtPainter::drawPolyline(painter, polyline);
-    });
+    }
 }
 
 

@@ -19,6 +19,7 @@
 #include <QPointF>
 
 #include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 #include "ui/views/plotcommon.h"
@@ -39,6 +40,8 @@ public:
     QRectF boundingRect() const override;
 
     const Trajectory& trajectory() const { return *trajectory_; }
+    // The scene that owns the arrays (what a painting ahead keeps alive).
+    const ScenePtr& keepAlive() const { return keepAlive_; }
     // The two arrays (horizontal, vertical), read in place.
     const std::vector<double>& horizontalValues() const { return *a_; }
     const std::vector<double>& verticalValues() const { return *b_; }
@@ -62,12 +65,23 @@ constexpr double decimationDeviationPx = 0.15;
 QPolygonF mapPolyline(const QwtSeriesData<QPointF>& series, const QwtScaleMap& xMap,
                       const QwtScaleMap& yMap, int from, int to, bool columns = false);
 
+// An item that can rasterize its layer ahead of the paint, on the thread pool (LayerAhead):
+// PlotView::setScene calls it with the scales and canvas of the coming paint; the paint then
+// blits the result when its scales, canvas and data are those, and paints itself otherwise.
+class PaintsAhead {
+public:
+    virtual ~PaintsAhead() = default;
+    virtual void paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                            const QRectF& canvasRect) = 0;
+};
+
 // A QwtPlotCurve whose lines are decimated in screen space (smooth at any resolution, small
 // SVG/PDF) and, when long and solid on a raster device, drawn with PolylineRaster; the result is
 // kept for repaints with unchanged scales and data.
-class SmoothCurve : public QwtPlotCurve {
+class SmoothCurve : public QwtPlotCurve, public PaintsAhead {
 public:
     using QwtPlotCurve::QwtPlotCurve;
+    void paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
     // For a function of the horizontal axis (time series): min/max per pixel column.
     void setColumnDecimation(bool on) { columns_ = on; }
     // Polylines with more points than this go through PolylineRaster (fewer: QPainter).
@@ -79,14 +93,17 @@ protected:
     void dataChanged() override;
 
 private:
+    bool rastered(int points) const;
+    quint64 contentKey(int from, int to) const;
     bool columns_ = false;
     mutable RasterLayer layer_;
+    mutable std::shared_ptr<LayerAhead> ahead_;
 };
 
 // A trajectory drawn as runs of equal Mode, each run in style::modeColor (the last sample of a run
 // is the first of the next, so the polyline is unbroken). One item per trajectory however many
 // runs it has; it has no legend entry of its own (see addModeLegend()).
-class ModeTrajectoryItem : public QwtPlotSeriesItem, public QwtSeriesStore<QPointF> {
+class ModeTrajectoryItem : public QwtPlotSeriesItem, public QwtSeriesStore<QPointF>, public PaintsAhead {
 public:
     explicit ModeTrajectoryItem(const QString& title = {});
     int rtti() const override { return RttiModeTrajectory; }
@@ -98,17 +115,21 @@ public:
     void drawSeries(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
                     const QRectF& canvasRect, int from, int to) const override;
     QRectF boundingRect() const override;
+    void paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
 
-    // Vertices drawn by the last paint (after decimation), for the tests and benchmarks.
+    // Vertices drawn by the last paint (after decimation; -1 when it blitted a layer painted
+    // before or ahead), for the tests and benchmarks.
     int lastDrawnVertices() const { return lastDrawn_; }
 
 protected:
     void dataChanged() override;
 
 private:
+    quint64 contentKey(int from, int to) const;
     const std::vector<Mode>* modes_ = nullptr;
     double penWidth_ = 2.0;
     mutable RasterLayer layer_;
+    mutable std::shared_ptr<LayerAhead> ahead_;
     mutable int lastDrawn_ = 0;
 };
 
