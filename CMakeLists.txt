@@ -109,6 +109,26 @@ function(stickslip_enable_warnings)
   endforeach()
 endfunction()
 
+# ---- install, package, fuzz: options (the rules are in the block at the end) ------
+# Standard install folders (bin, share, share/man) for the install() rules of every part.
+include(GNUInstallDirs)
+# libFuzzer targets of the parsers (tests/fuzz): needs clang; scripts/fuzz.sh builds them in
+# build-fuzz/. Their corpus is replayed in every build by tests/fuzz (no libFuzzer needed).
+option(STICKSLIP_FUZZ "Build the libFuzzer targets (clang; -fsanitize=fuzzer,address,undefined)" OFF)
+if(STICKSLIP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STICKSLIP_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  # The code that reads the inputs is instrumented for coverage and checked by the sanitizers
+  # (the block at the end names the libraries; tests/fuzz the targets, which link libFuzzer's
+  # main). The ui library the explorer's parser links for its view names is not: instrumenting
+  # it would double the build and teach the fuzzer nothing about parsing.
+  set(STICKSLIP_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                           -fno-omit-frame-pointer)
+  # Every executable links the sanitizer runtimes (it may link an instrumented library).
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # ---- project parts ------------------------------------------------------------
 enable_testing()
 
@@ -136,3 +156,34 @@ endif()
 if(STICKSLIP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()
+
+# ---- install, package, fuzz ----------------------------------------------------
+# cmake --install build --prefix P: cmake/Install.cmake (executables, private Qwt, desktop entry,
+# icons, metainfo, man pages); cpack -G DEB: cmake/Packaging.cmake (scripts/package.sh).
+include(Install)
+include(Packaging)
+# The session file's reader (QtCore only): linked by ui/ and read by tests/fuzz, so it exists in
+# every configuration, also without the GUI.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/session/CMakeLists.txt)
+  add_subdirectory(ui/session)
+endif()
+# STICKSLIP_FUZZ: the libraries under the parsers get the fuzz instrumentation.
+if(STICKSLIP_FUZZ)
+  foreach(_stickslip_lib stickslip_core stickslip_options stickslip_cli stickslip_session)
+    if(TARGET ${_stickslip_lib})
+      target_compile_options(${_stickslip_lib} PRIVATE ${STICKSLIP_FUZZ_FLAGS})
+    endif()
+  endforeach()
+  # The explorer's parser only asks the ui library for names (views, export suffixes): built
+  # unoptimized, it compiles in a fraction of the time.
+  if(TARGET stickslip_ui)
+    target_compile_options(stickslip_ui PRIVATE -O0)
+  endif()
+endif()
+# The fuzz targets and their corpus replay (tests/fuzz), the install tree and the package
+# (tests/install).
+foreach(_stickslip_dir tests/fuzz tests/install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_stickslip_dir}/CMakeLists.txt)
+    add_subdirectory(${_stickslip_dir})
+  endif()
+endforeach()

@@ -1,23 +1,18 @@
 #include "ui/explorermodel.h"
 
+#include "ui/session/session_file.h"
+
 #include "core/parameter_table.h"
 #include "core/trajectory.h"
 
 #include <QCoreApplication>
 #include <QEvent>
-#include <QFile>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QSaveFile>
 
 #include <cmath>
 
 namespace stickslip::ui {
 
 namespace {
-
-constexpr auto sessionFormat = "stickslip-explorer session";
-constexpr int sessionVersion = 1;
 
 QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
 
@@ -34,22 +29,6 @@ int stateIndex(const QString& key) {
     return -1;
 }
 
-QJsonArray stateToJson(const State& z) { return QJsonArray{z[0], z[1], z[2]}; }
-
-bool stateFromJson(const QJsonValue& v, State* z, const QString& what, QString* error) {
-    const QJsonArray a = v.toArray();
-    if (!v.isArray() || a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble()) {
-        *error = QStringLiteral("%1 must be an array of three numbers [y, x, v]").arg(what);
-        return false;
-    }
-    *z = State(a[0].toDouble(), a[1].toDouble(), a[2].toDouble());
-    if (!finite(*z)) {
-        *error = QStringLiteral("%1 has a non-finite component").arg(what);
-        return false;
-    }
-    return true;
-}
-
 }  // namespace
 
 QStringList ExplorerModel::valueKeys() {
@@ -63,6 +42,7 @@ QStringList ExplorerModel::valueKeys() {
 ExplorerModel::ExplorerModel(QObject* parent) : QObject(parent) {
     qRegisterMetaType<stickslip::ui::ScenePtr>("stickslip::ui::ScenePtr");
     qRegisterMetaType<stickslip::State>("stickslip::State");
+    playback_ = new PlaybackClock(this);
     worker_ = new ComputeWorker(this);
     connect(worker_, &ComputeWorker::sceneReady, this, &ExplorerModel::onSceneReady,
             Qt::QueuedConnection);
@@ -304,6 +284,60 @@ void ExplorerModel::setMapPoints(int points) {
     if (mapWanted_) scheduleCompute();
 }
 
+void ExplorerModel::setOriginWanted(bool wanted) {
+    if (wanted == originWanted_) return;
+    originWanted_ = wanted;
+    if (wanted && scene_ && scene_->originStatus == OriginStatus::NotWanted) scheduleCompute();
+}
+
+void ExplorerModel::setCycleHighlight(bool on) {
+    if (on == showCycle_) return;
+    showCycle_ = on;
+    if (scene_) deliver(decorated(scene_));  // nothing to compute: the scene has the cycle
+}
+
+void ExplorerModel::pinReference() {
+    if (!scene_) return;
+    reference_ = asReference(scene_);
+    referenceSummary_ = referenceSummary(reference_->parameters);
+    deliver(decorated(scene_));
+    emit referenceChanged(true);
+}
+
+void ExplorerModel::clearReference() {
+    if (!reference_) return;
+    reference_.reset();
+    referenceSummary_.clear();
+    if (scene_) deliver(decorated(scene_));
+    emit referenceChanged(false);
+}
+
+bool ExplorerModel::comparePair(ComparePair pair, SlipLaw otherLaw) {
+    const std::optional<PairTarget> t = pairTarget(parameters_, simulation_, pair, otherLaw);
+    if (!t) {
+        emit rejected(pair == ComparePair::AlphaTenth ? QStringLiteral("alpha") : QStringLiteral("law"),
+                      pair == ComparePair::AlphaTenth
+                          ? QStringLiteral("alpha/10 needs the Karnopp band and alpha/10 >= 1e-6 m/s")
+                          : QStringLiteral("that comparison does not apply to these parameters"));
+        return false;
+    }
+    pinReference();
+    const QString key = pair == ComparePair::BandAgainstIdeal ? QStringLiteral("formulation")
+                        : pair == ComparePair::OtherLaw       ? QStringLiteral("law")
+                                                              : QStringLiteral("alpha");
+    return setAll(t->parameters, t->simulation, initialState_, key);
+}
+
+ScenePtr ExplorerModel::decorated(const ScenePtr& scene) const {
+    if (!scene || (scene->reference == reference_ && scene->showCycle == showCycle_)) return scene;
+    auto copy = std::make_shared<Scene>(*scene);
+    copy->reference = reference_;
+    copy->referenceSummary = referenceSummary_;
+    copy->showCycle = showCycle_;
+    copy->originUpdate = false;  // drawn differently: every view redraws
+    return copy;
+}
+
 void ExplorerModel::setMapThreads(int threads) { mapThreads_ = threads < 1 ? 1 : threads; }
 
 ComputeRequest ExplorerModel::currentRequest() const {
@@ -317,6 +351,11 @@ ComputeRequest ExplorerModel::currentRequest() const {
     r.mapPoints = mapPoints_;
     r.mapThreads = mapThreads_;
     r.paperCase = paperCase();
+    r.wantOrigin = originWanted_;
+    r.reference = reference_;
+    r.referenceSummary = referenceSummary_;
+    r.showCycle = showCycle_;
+    if (sceneComplete_) r.reuse = scene_;
     r.generation = requested_;
     return r;
 }
@@ -360,7 +399,7 @@ ScenePtr ExplorerModel::computeNow() {
     submitPosted_ = false;
     worker_->cancelAll();
     ++requested_;
-    ScenePtr scene = computeScene(currentRequest(), {}, scene_.get());
+    ScenePtr scene = decorated(computeScene(currentRequest(), {}, scene_.get()));
     lastComputeMs_ = 0.0;
     sceneComplete_ = true;
     deliver(scene);
@@ -372,6 +411,7 @@ ScenePtr ExplorerModel::computeNow() {
 void ExplorerModel::deliver(const ScenePtr& scene) {
     if (!scene) return;
     scene_ = scene;
+    if (scene_->main->size() > 0) playback_->setSpan(scene_->main->t.front(), scene_->main->t.back());
     const QString reason = QString::fromStdString(describeStop(*scene->main));
     if (reason != stopReason_) {
         stopReason_ = reason;
@@ -381,15 +421,31 @@ void ExplorerModel::deliver(const ScenePtr& scene) {
 }
 
 void ExplorerModel::onSceneReady(const ScenePtr& scene, bool complete, double ms) {
-    // The newest request wins: anything older is stale, however complete.
-    if (!scene || scene->generation != requested_) return;
+    // Scenes go out in the order of their requests: one older than the scene shown (or its
+    // partial delivery once the complete one is shown) is stale. A scene of a request that newer
+    // ones have overtaken is still shown (during a drag the views follow every compute), and the
+    // model stays busy until the newest request is complete.
+    if (!scene || scene->generation > requested_) return;
+    // "Real or the band's?" after the complete scene: only for the newest request once its
+    // complete scene is shown, and not part of the request's compute time (which tells the window
+    // whether the map is slow to come).
+    if (scene->originUpdate) {
+        if (scene->generation == requested_ && scene_ && scene_->generation == scene->generation && sceneComplete_)
+            deliver(decorated(scene));
+        return;
+    }
+    if (scene_) {
+        const unsigned long shown = scene_->generation;
+        if (scene->generation < shown) return;
+        if (scene->generation == shown && (sceneComplete_ || !complete)) return;
+    }
     if (complete) {
         lastComputeMs_ = ms;
         completedGeneration_ = scene->generation;
     }
     sceneComplete_ = complete;
-    deliver(scene);
-    if (complete) setBusy(false);
+    deliver(decorated(scene));
+    if (complete && scene->generation == requested_) setBusy(false);
 }
 
 void ExplorerModel::onFailed(unsigned long generation, const QString& message) {
@@ -407,211 +463,62 @@ void ExplorerModel::setBusy(bool busy) {
 // ---------------------------------------------------------------------------------------------
 // Sessions
 
-QJsonObject ExplorerModel::toJson() const {
-    // Every row of the parameter table, in "parameters" or "simulation" by the field it sets.
-    QJsonObject parameters, simulation;
-    for (const ChoiceRow& row : choiceRows())
-        if (const Choice* c = row.current(parameters_, simulation_))
-            (row.ofSimulation ? simulation : parameters).insert(qs(row.key), qs(c->name));
-    for (const ParameterRow& row : parameterRows())
-        (row.simulation ? simulation : parameters)
-            .insert(qs(row.key), row.value(parameters_, simulation_));
-    QJsonArray launched;
-    for (const State& z : launched_) launched.append(stateToJson(z));
-    return QJsonObject{
-        {QStringLiteral("format"), QLatin1String(sessionFormat)},
-        {QStringLiteral("version"), sessionVersion},
-        {QStringLiteral("preset"), presetName_},
-        {QStringLiteral("parameters"), parameters},
-        {QStringLiteral("simulation"), simulation},
-        {QStringLiteral("initialState"), stateToJson(initialState_)},
-        {QStringLiteral("launched"), launched},
-        {QStringLiteral("cobweb"), cobwebStart_},
-    };
+// The file format and its checks are in ui/session/session_file.h (QtCore only).
+static_assert(ExplorerModel::maxLaunched == sessionMaxLaunched,
+              "a session holds as many launched states as the model keeps");
+
+Session ExplorerModel::currentSession() const {
+    Session s;
+    s.parameters = parameters_;
+    s.simulation = simulation_;
+    s.initialState = initialState_;
+    s.launched = launched_;
+    s.cobwebStart = cobwebStart_;
+    s.preset = presetName_;
+    return s;
 }
 
+QJsonObject ExplorerModel::toJson() const { return sessionToJson(currentSession()); }
+
 bool ExplorerModel::fromJson(const QJsonObject& json, QString* error) {
-    QString dummy;
-    if (!error) error = &dummy;
-    if (json.value(QStringLiteral("format")).toString() != QLatin1String(sessionFormat)) {
-        *error = QStringLiteral("not a stickslip-explorer session (no \"format\": \"%1\")")
-                     .arg(QLatin1String(sessionFormat));
-        return false;
-    }
-    if (json.value(QStringLiteral("version")).toInt(-1) != sessionVersion) {
-        *error = QStringLiteral("unsupported session version (expected %1)").arg(sessionVersion);
-        return false;
-    }
+    std::optional<Session> s = sessionFromJson(json, error);
+    if (!s) return false;
+    applySession(std::move(*s));
+    return true;
+}
 
-    // Start from Table 2 defaults: every field present must be valid, absent ones take defaults.
-    Parameters p;
-    SimulationOptions o;
-    const QJsonValue pv = json.value(QStringLiteral("parameters"));
-    if (!pv.isObject()) {
-        *error = QStringLiteral("\"parameters\" must be an object");
-        return false;
-    }
-    // One reader for both objects: a key must be a row of the table that belongs there.
-    auto read = [&p, &o, error](const QJsonObject& object, const QString& where,
-                                bool simulationObject) {
-        for (auto it = object.begin(); it != object.end(); ++it) {
-            const QString key = it.key();
-            const QJsonValue v = it.value();
-            const std::string k = key.toStdString();
-            if (const ChoiceRow* row = findChoiceRow(k); row && row->ofSimulation == simulationObject) {
-                const Choice* c = v.isString() ? row->find(v.toString().toStdString()) : nullptr;
-                if (!c) {
-                    *error = QStringLiteral("%1.%2: unknown value %3 (expected %4)")
-                                 .arg(where, key,
-                                      QString::fromUtf8(QJsonDocument(QJsonArray{v}).toJson(
-                                                            QJsonDocument::Compact))
-                                          .mid(1)
-                                          .chopped(1),
-                                      qs(row->choiceList()));
-                    return false;
-                }
-                row->assign(p, o, c->value);
-                continue;
-            }
-            const ParameterRow* row = findParameterRow(k);
-            if (!row || (row->simulation != nullptr) != simulationObject) {
-                *error = QStringLiteral("%1: unknown key \"%2\"").arg(where, key);
-                return false;
-            }
-            if (!v.isDouble() || !std::isfinite(v.toDouble())) {
-                *error = QStringLiteral("%1.%2 must be a finite number").arg(where, key);
-                return false;
-            }
-            row->set(p, o, v.toDouble());
-        }
-        return true;
-    };
-    if (!read(pv.toObject(), QStringLiteral("parameters"), false)) return false;
-    if (json.contains(QStringLiteral("simulation"))) {
-        const QJsonValue sv = json.value(QStringLiteral("simulation"));
-        if (!sv.isObject()) {
-            *error = QStringLiteral("\"simulation\" must be an object");
-            return false;
-        }
-        if (!read(sv.toObject(), QStringLiteral("simulation"), true)) return false;
-    }
-
-    if (auto e = validate(p); e) {
-        *error = QStringLiteral("invalid parameters: %1").arg(qs(e->message));
-        return false;
-    }
-    if (auto e = validate(p, o); e) {
-        *error = QStringLiteral("invalid simulation options: %1").arg(qs(e->message));
-        return false;
-    }
-
-    State z0(0.0, 0.2, 0.0);
-    if (json.contains(QStringLiteral("initialState")) &&
-        !stateFromJson(json.value(QStringLiteral("initialState")), &z0,
-                       QStringLiteral("initialState"), error))
-        return false;
-
-    std::vector<State> launched;
-    if (json.contains(QStringLiteral("launched"))) {
-        const QJsonValue lv = json.value(QStringLiteral("launched"));
-        if (!lv.isArray()) {
-            *error = QStringLiteral("\"launched\" must be an array of states");
-            return false;
-        }
-        const QJsonArray la = lv.toArray();
-        if (la.size() > maxLaunched) {
-            *error = QStringLiteral("too many launched states (%1, at most %2)")
-                         .arg(la.size())
-                         .arg(maxLaunched);
-            return false;
-        }
-        for (int i = 0; i < la.size(); ++i) {
-            State z;
-            if (!stateFromJson(la[i], &z, QStringLiteral("launched[%1]").arg(i), error))
-                return false;
-            launched.push_back(z);
-        }
-    }
-
-    double cobweb = 0.3;
-    if (json.contains(QStringLiteral("cobweb"))) {
-        const QJsonValue cv = json.value(QStringLiteral("cobweb"));
-        cobweb = cv.toDouble(std::nan(""));
-        if (!cv.isDouble() || !std::isfinite(cobweb) || cobweb <= 0.0 || cobweb > 10.0) {
-            *error = QStringLiteral("cobweb must be a number in (0, 10] m");
-            return false;
-        }
-    }
-
-    QString preset = json.value(QStringLiteral("preset")).toString();
-    if (!preset.isEmpty() && !findPreset(preset.toStdString())) preset.clear();
-
+void ExplorerModel::applySession(Session s) {
     // Everything checked: apply.
     lastChange_ = Change::Session;
-    parameters_ = p;
-    simulation_ = o;
-    initialState_ = z0;
-    launched_ = std::move(launched);
-    cobwebStart_ = cobweb;
-    presetName_ = preset;
+    parameters_ = s.parameters;
+    simulation_ = s.simulation;
+    initialState_ = s.initialState;
+    launched_ = std::move(s.launched);
+    cobwebStart_ = s.cobwebStart;
+    presetName_ = s.preset;
     presetPaperCase_.reset();
     presetModified_ = false;
-    if (const Preset* pr = preset.isEmpty() ? nullptr : findPreset(preset.toStdString())) {
+    if (const Preset* pr = presetName_.isEmpty() ? nullptr : findPreset(presetName_.toStdString())) {
         if (!pr->paperCase.empty())
             if (const PaperCase* c = findPaperCase(pr->paperCase)) presetPaperCase_ = *c;
-        presetModified_ = pr->parameters != p || pr->simulation != o || pr->initialState != z0;
+        presetModified_ = pr->parameters != parameters_ || pr->simulation != simulation_ ||
+                          pr->initialState != initialState_;
     }
     emit accepted();
     emit presetChanged(presetName_);
     emit stateChanged();
     emit launchedCountChanged(int(launched_.size()));
     scheduleCompute();
-    return true;
 }
 
 bool ExplorerModel::saveSession(const QString& fileName, QString* error) const {
-    QSaveFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error) *error = QStringLiteral("cannot write %1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    file.write(QJsonDocument(toJson()).toJson(QJsonDocument::Indented));
-    if (!file.commit()) {
-        if (error) *error = QStringLiteral("cannot write %1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    return true;
+    return saveSessionFile(currentSession(), fileName, error);
 }
 
 bool ExplorerModel::loadSession(const QString& fileName, QString* error) {
-    QString dummy;
-    if (!error) error = &dummy;
-    QFile file(fileName);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("cannot read %1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    if (file.size() > 4 * 1024 * 1024) {
-        *error = QStringLiteral("%1 is too large to be a session file").arg(fileName);
-        return false;
-    }
-    QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
-    if (parseError.error != QJsonParseError::NoError) {
-        *error = QStringLiteral("%1 is not valid JSON: %2 at offset %3")
-                     .arg(fileName, parseError.errorString())
-                     .arg(parseError.offset);
-        return false;
-    }
-    if (!doc.isObject()) {
-        *error = QStringLiteral("%1: a session is a JSON object").arg(fileName);
-        return false;
-    }
-    QString why;
-    if (!fromJson(doc.object(), &why)) {
-        *error = QStringLiteral("%1: %2").arg(fileName, why);
-        return false;
-    }
+    std::optional<Session> s = loadSessionFile(fileName, error);
+    if (!s) return false;
+    applySession(std::move(*s));
     return true;
 }
 

@@ -2,10 +2,12 @@
 #include "ui/mainwindow.h"
 
 #include "ui/analysispanel.h"
+#include "ui/compare.h"
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/export.h"
 #include "ui/exportdialog.h"
+#include "ui/lessons.h"
 #include "ui/parameterpanel.h"
 #include "ui/settings.h"
 #include "ui/style.h"
@@ -162,6 +164,21 @@ void MainWindow::buildActions() {
                                 QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), {},
                                 tr("Put every panel and view back where it started"));
     connect(resetLayout, &QAction::triggered, this, &MainWindow::restoreDefaultLayout);
+    QAction* presentationMode = make(QStringLiteral("action_presentationMode"), tr("Presentation &mode"),
+                                     QKeySequence(Qt::SHIFT | Qt::Key_F5), {},
+                                     tr("Full screen, the two views large; the orbit and the map's fixed point "
+                                        "hidden until R reveals them; Esc leaves"));
+    presentationMode->setCheckable(true);
+    connect(presentationMode, &QAction::triggered, this, [this](bool on) { setPresentationMode(on); });
+    QAction* reveal = make(QStringLiteral("action_reveal"), tr("&Reveal"), QKeySequence(Qt::Key_R), {},
+                           tr("Show the orbit and the map's fixed point (presentation mode)"));
+    reveal->setCheckable(true);
+    reveal->setEnabled(false);
+    connect(reveal, &QAction::triggered, this, [this](bool on) { setRevealed(on); });
+    QAction* leave = make(QStringLiteral("action_leavePresentation"), tr("&Leave presentation"),
+                          QKeySequence(Qt::Key_Escape), {}, tr("Back to the normal window"));
+    leave->setEnabled(false);
+    connect(leave, &QAction::triggered, this, [this] { setPresentationMode(false); });
     QAction* fullScreen = make(QStringLiteral("action_fullScreen"), tr("&Full screen"),
                                QKeySequence(Qt::Key_F11), {},
                                tr("Use the whole screen; again to go back"));
@@ -174,6 +191,18 @@ void MainWindow::buildActions() {
                          QKeySequence(Qt::Key_F1), st->standardIcon(QStyle::SP_DialogHelpButton),
                          tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
+    QAction* lessonsAction = make(QStringLiteral("action_lessons"), tr("&Lessons\u2026"), QKeySequence(Qt::Key_F2), {},
+                                  tr("Six short lessons: a preset, a question for the class, what to change, the answer"));
+    connect(lessonsAction, &QAction::triggered, this, [this] {
+        auto* dialog = new LessonsDialog(model_, this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->show();  // not modal: the class watches the views while the lesson runs
+    });
+    QAction* theory = make(QStringLiteral("action_theory"), tr("&Theory\u2026"), {}, {},
+                           tr("The equations of the model in the paper's notation"));
+    connect(theory, &QAction::triggered, this, [this] {
+        showHtmlPage(tr("Theory"), QStringLiteral(":/stickslip/theory.html"));
+    });
 
     const auto [undo, redo] = undo_->createActions(this);
 
@@ -185,6 +214,11 @@ void MainWindow::buildActions() {
     file->addAction(save);
     file->addSeparator();
     file->addAction(exportAct);
+    QAction* exportAnimation = make(QStringLiteral("action_exportAnimation"), tr("Export &animation…"),
+                                    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), QIcon(),
+                                    tr("The current view (or the mechanism beside it) as an animated GIF or PNG frames"));
+    connect(exportAnimation, &QAction::triggered, this, &MainWindow::exportAnimationInteractive);
+    file->addAction(exportAnimation);
     file->addAction(copy);
     file->addSeparator();
     file->addAction(quit);
@@ -192,6 +226,8 @@ void MainWindow::buildActions() {
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    buildCompareActions(edit, make);
 
     QMenu* presetMenu = menuBar()->addMenu(tr("&Presets"));
     presetMenu->setToolTipsVisible(true);
@@ -222,6 +258,9 @@ void MainWindow::buildActions() {
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(presentation);
+    viewMenu_->addAction(presentationMode);
+    viewMenu_->addAction(reveal);
+    viewMenu_->addAction(leave);
     viewMenu_->addAction(maximise);
     maximiseMenu_ = viewMenu_->addMenu(tr("Show &alone"));
     for (View* v : std::as_const(views_)) {
@@ -234,6 +273,26 @@ void MainWindow::buildActions() {
     viewMenu_->addAction(resetLayout);
     viewMenu_->addAction(fullScreen);
     viewMenu_->addSeparator();
+    // View ▸ Theme: light, dark, projector (remembered in the settings; --theme for one run).
+    QMenu* themeMenu = viewMenu_->addMenu(tr("&Theme"));
+    themeMenu->setObjectName(QStringLiteral("menu_theme"));
+    auto* themeGroup = new QActionGroup(this);
+    const std::pair<ThemeName, QString> themes[] = {
+        {ThemeName::Light, tr("&Light")}, {ThemeName::Dark, tr("&Dark")},
+        {ThemeName::Projector, tr("&Projector (high contrast, thick lines)")}};
+    for (const auto& [name, text] : themes) {
+        QAction* a = themeMenu->addAction(text);
+        a->setObjectName(QStringLiteral("theme_") + themeKey(name));
+        a->setCheckable(true);
+        a->setChecked(name == currentTheme().name);
+        a->setActionGroup(themeGroup);
+        connect(a, &QAction::triggered, this, [this, n = name] { setTheme(n); });
+        addAction(a);  // found by action()
+    }
+    viewMenu_->addSeparator();
+    viewMenu_->addAction(action(QStringLiteral("action_highlightCycle")));
+    viewMenu_->addAction(action(QStringLiteral("action_pinReference")));
+    viewMenu_->addAction(action(QStringLiteral("action_clearReference")));
     viewMenu_->addAction(resetZoom);
     viewMenu_->addAction(clear);
     viewMenu_->addSeparator();
@@ -245,6 +304,72 @@ void MainWindow::buildActions() {
 
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(help);
+    helpMenu->addAction(lessonsAction);
+    helpMenu->addAction(theory);
+}
+
+// Compare (ui/compare.h) and the cycle highlight: Edit ▸ Pin as reference, Clear reference,
+// Compare with ▸ …; View ▸ Highlight the limit cycle.
+void MainWindow::buildCompareActions(
+    QMenu* edit, const std::function<QAction*(const QString&, const QString&, const QKeySequence&,
+                                              const QIcon&, const QString&)>& make) {
+    QAction* pin = make(QStringLiteral("action_pinReference"), tr("&Pin as reference"),
+                        QKeySequence(Qt::CTRL | Qt::Key_P), style()->standardIcon(QStyle::SP_DialogApplyButton),
+                        tr("Keep the current runs as a reference: the next runs are drawn over it, muted "
+                           "and dashed, and the analysis states the differences"));
+    pin->setIconText(tr("Pin reference"));
+    connect(pin, &QAction::triggered, model_, &ExplorerModel::pinReference);
+    QAction* clear = make(QStringLiteral("action_clearReference"), tr("Clear re&ference"),
+                          QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P), {},
+                          tr("Remove the pinned reference run from every view"));
+    clear->setEnabled(false);
+    connect(clear, &QAction::triggered, model_, &ExplorerModel::clearReference);
+    connect(model_, &ExplorerModel::referenceChanged, clear, &QAction::setEnabled);
+    QAction* highlight = make(QStringLiteral("action_highlightCycle"), tr("&Highlight the limit cycle"),
+                              QKeySequence(Qt::CTRL | Qt::Key_H), {},
+                              tr("Draw one period of the limit cycle as a wide band under the orbit in "
+                                 "every view, its span in the time series and its fixed point on the map"));
+    highlight->setCheckable(true);
+    highlight->setChecked(model_->cycleHighlight());
+    connect(highlight, &QAction::toggled, model_, &ExplorerModel::setCycleHighlight);
+
+    edit->addAction(pin);
+    edit->addAction(clear);
+    QMenu* with = edit->addMenu(tr("&Compare with"));
+    with->setObjectName(QStringLiteral("menu_compareWith"));
+    with->setToolTipsVisible(true);
+    auto pair = [this](QAction* a, ComparePair kind, SlipLaw law) {
+        connect(a, &QAction::triggered, this, [this, kind, law] {
+            if (model_->comparePair(kind, law))
+                statusBar()->showMessage(
+                    tr("Reference pinned: %1 — now: %2")
+                        .arg(QString::fromStdString(model_->reference() ? referenceSummary(model_->reference()->parameters)
+                                                                        : std::string()),
+                             QString::fromStdString(referenceSummary(model_->parameters()))),
+                    6000);
+        });
+    };
+    QAction* band = with->addAction(tr("Karnopp band ↔ ideal stick-slip"));
+    band->setObjectName(QStringLiteral("action_compareFormulation"));
+    band->setToolTip(tr("Pin this run, then switch between the Karnopp band and the ideal formulation"));
+    pair(band, ComparePair::BandAgainstIdeal, SlipLaw::Coulomb);
+    QMenu* laws = with->addMenu(tr("Another slip &law"));
+    std::vector<std::pair<QAction*, SlipLaw>> lawActions;
+    for (SlipLaw law : {SlipLaw::Coulomb, SlipLaw::Stiction, SlipLaw::Exponential}) {
+        QAction* a = laws->addAction(qs(std::string(title(law))));
+        a->setObjectName(QStringLiteral("action_compareLaw_") + qs(std::string(name(law))));
+        pair(a, ComparePair::OtherLaw, law);
+        lawActions.emplace_back(a, law);
+    }
+    QAction* alpha = with->addAction(tr("α against α/10"));
+    alpha->setObjectName(QStringLiteral("action_compareAlpha"));
+    alpha->setToolTip(tr("Pin this run, then divide the Karnopp band's α by ten"));
+    pair(alpha, ComparePair::AlphaTenth, SlipLaw::Coulomb);
+    // What applies to the current parameters.
+    connect(with, &QMenu::aboutToShow, this, [this, lawActions, alpha] {
+        for (const auto& [a, law] : lawActions) a->setEnabled(law != model_->parameters().law);
+        alpha->setEnabled(model_->parameters().formulation == Formulation::KarnoppBand);
+    });
 }
 
 void MainWindow::stepPreset(int direction) {
@@ -295,6 +420,7 @@ void MainWindow::buildToolBar() {
     bar->addSeparator();
     bar->addAction(action(QStringLiteral("action_resetZoom")));
     bar->addAction(action(QStringLiteral("action_clearLaunched")));
+    bar->addAction(action(QStringLiteral("action_pinReference")));
     bar->addSeparator();
     bar->addAction(action(QStringLiteral("action_export")));
     bar->addAction(action(QStringLiteral("action_copy")));

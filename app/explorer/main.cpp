@@ -1,25 +1,32 @@
-// stickslip-explorer: the window, or one view rendered headless (--export).
+// stickslip-explorer: the window, one view rendered headless (--export), or the paper's figures
+// (--export-figures).
 //
 // Exit status: 0 done; 2 bad input or no display (exactly one line on stderr,
 // "stickslip-explorer: <problem>", and no file written); 1 the export itself failed.
 #include "display_check.h"
 #include "explorer_options.h"
 
+#include "ui/animation.h"
+#include "ui/autosave.h"
 #include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/export.h"
+#include "ui/figures.h"
 #include "ui/mainwindow.h"
 #include "ui/settings.h"
 #include "ui/view.h"
+#include "ui/views/analysisplotview.h"
 
 #include "core/presets.h"
 
 #include <QApplication>
+#include <QFileInfo>
 #include <QFont>
 #include <QIcon>
 #include <QImage>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #if defined(__unix__)
@@ -145,7 +152,11 @@ StderrCapture startupStderr;
 
 void startupHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
     const QByteArray category(context.category ? context.category : "");
-    if (type == QtFatalMsg && message.contains(QLatin1String("platform plugin"))) {
+    // Installed only while QApplication is constructed: any fatal message there means the display
+    // cannot be used (the platform plugin failed, or an X server that accepted the connection
+    // dropped it), which is the one-line "no display" message and status 2, never an abort.
+    if (type == QtFatalMsg) {
+        (void)message;
         const QString written = QString::fromLocal8Bit(startupStderr.stop(false)).simplified();
         QString detail;
         for (const HeldMessage& m : heldMessages)
@@ -168,36 +179,113 @@ void startupHandler(QtMsgType type, const QMessageLogContext& context, const QSt
     previousHandler(type, context, message);
 }
 
-int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
+// The scene of the model options, computed in this thread; nullptr after a failure (reported).
+stickslip::ui::ScenePtr headlessScene(const stickslip::explorer::ExplorerOptions& o, bool wantMap, int* status) {
     using namespace stickslip;
-    std::unique_ptr<ui::View> view(ui::createView(o.view));
-    if (!view) return fail(QStringLiteral("unknown --view '%1'").arg(o.view));
-
     ui::ComputeRequest request;
-    request.parameters = o.parameters;
-    request.simulation = o.simulation;
-    request.initialState = o.initialState;
-    request.wantMap = view->needsMap();
+    if (!o.sessionFile.isEmpty()) {
+        // The session's model, launched states and cobweb start, exactly as the window shows them.
+        ui::ExplorerModel model;
+        QString why;
+        if (!model.loadSession(o.sessionFile, &why)) {
+            *status = fail(QStringLiteral("session refused: %1").arg(why));
+            return nullptr;
+        }
+        request = model.currentRequest();
+    } else {
+        request.parameters = o.parameters;
+        request.simulation = o.simulation;
+        request.initialState = o.initialState;
+        if (const Preset* p = findPreset(o.preset.toStdString()); p && !p->paperCase.empty())
+            if (const PaperCase* c = findPaperCase(p->paperCase);
+                c && ui::sameParameters(c->parameters(), o.parameters))
+                request.paperCase = *c;
+    }
+    request.wantMap = wantMap;
     request.mapThreads = 2;  // nothing else runs: use the cores
-    if (const Preset* p = findPreset(o.preset.toStdString()); p && !p->paperCase.empty())
-        if (const PaperCase* c = findPaperCase(p->paperCase);
-            c && ui::sameParameters(c->parameters(), o.parameters))
-            request.paperCase = *c;
     request.generation = 1;
 
     ui::ScenePtr scene;
     try {
         scene = ui::computeScene(request);
     } catch (const std::exception& e) {
-        return fail(QStringLiteral("computation failed: %1").arg(QString::fromUtf8(e.what())), 1);
+        *status = fail(QStringLiteral("computation failed: %1").arg(QString::fromUtf8(e.what())), 1);
+        return nullptr;
     }
-    if (!scene) return fail(QStringLiteral("computation was cancelled"), 1);
+    if (!scene) *status = fail(QStringLiteral("computation was cancelled"), 1);
+    return scene;
+}
+
+int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
+    using namespace stickslip;
+    std::unique_ptr<ui::View> view(ui::createView(o.view));
+    if (!view) return fail(QStringLiteral("unknown --view '%1'").arg(o.view));
+    int status = 0;
+    const ui::ScenePtr scene = headlessScene(o, view->needsMap(), &status);
+    if (!scene) return status;
 
     view->resize(o.size);
     view->setScene(scene);
+    // The sweep and the atlas draw a job's result: computed here first, with the view's default
+    // settings (a model they cannot sweep is drawn with the reason, as the map view does).
+    if (auto* analysis = qobject_cast<ui::AnalysisPlotView*>(view.get())) {
+        analysis->setAutoRun(false);
+        analysis->runToCompletion();
+    }
     QString error;
     if (!ui::exportView(*view, o.exportFile, o.size, o.dpi, &error))
         return fail(error.isEmpty() ? QStringLiteral("export to %1 failed").arg(o.exportFile) : error, 1);
+    return 0;
+}
+
+// The paper's figures and tables into o.figuresDir (checked writable by the parser).
+int exportFigures(const stickslip::explorer::ExplorerOptions& o) {
+    QString error;
+    if (!stickslip::ui::preparePaperFiguresDir(o.figuresDir, &error)) return fail(error);
+    if (!stickslip::ui::exportPaperFigures(o.figuresDir, o.figureFormats, o.size, o.dpi, &error))
+        return fail(error, 1);
+    return 0;
+}
+
+// --preset and the model options as a session file.
+int saveSession(const stickslip::explorer::ExplorerOptions& o) {
+    stickslip::ui::ExplorerModel model;
+    if (!o.preset.isEmpty()) model.applyPreset(o.preset);
+    if (!model.setAll(o.parameters, o.simulation, o.initialState))
+        return fail(QStringLiteral("the model options were refused"));
+    QString error;
+    if (!model.saveSession(o.saveSessionFile, &error)) return fail(error);
+    return 0;
+}
+
+int exportAnimationHeadless(const stickslip::explorer::ExplorerOptions& o) {
+    using namespace stickslip;
+    std::vector<std::unique_ptr<ui::View>> owned;
+    std::vector<ui::View*> views;
+    bool wantMap = false;
+    for (const QString& name : o.animationViews) {
+        owned.emplace_back(ui::createView(name));
+        if (!owned.back()) return fail(QStringLiteral("unknown --view '%1'").arg(name));
+        views.push_back(owned.back().get());
+        wantMap = wantMap || owned.back()->needsMap();
+    }
+    int status = 0;
+    const ui::ScenePtr scene = headlessScene(o, wantMap, &status);
+    if (!scene) return status;
+    const QSize cell(std::max(16, o.size.width() / int(views.size())), o.size.height());
+    for (ui::View* v : views) {
+        v->resize(cell);
+        v->setScene(scene);
+    }
+    ui::AnimationSettings settings;
+    settings.fps = o.fps;
+    settings.speed = o.speed;
+    settings.duration = o.duration;
+    settings.size = o.size;
+    settings.dpi = o.dpi;
+    QString error;
+    if (!ui::exportAnimation(views, *scene, settings, o.exportFile, &error))
+        return fail(error.isEmpty() ? QStringLiteral("animation export to %1 failed").arg(o.exportFile) : error, 1);
     return 0;
 }
 
@@ -233,7 +321,9 @@ int main(int argc, char** argv) {
         break;
     }
 
-    const bool headless = o.mode == Mode::Export || o.mode == Mode::ListViews;
+    const bool headless = o.mode == Mode::Export || o.mode == Mode::ExportAnimation ||
+                          o.mode == Mode::ExportFigures || o.mode == Mode::SaveSession ||
+                          o.mode == Mode::ListViews;
     if (headless) {
         // Before QApplication exists: no display is needed, whatever the environment says.
         qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -252,12 +342,22 @@ int main(int argc, char** argv) {
         replayHeld();
     }
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/stickslip/icons/stickslip-explorer.svg")));
+    // The installed desktop entry's id (resources/, cmake/Install.cmake): desktops match the
+    // window to its menu entry and icon by it (the Wayland app id).
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.github.stickslip.Explorer"));
+
+    // Every view and export takes its colours from the current theme (the window may take the
+    // saved one instead, below).
+    if (o.theme) ui::setCurrentTheme(*o.theme);
 
     if (o.mode == Mode::ListViews) {
         for (const QString& name : ui::viewNames()) std::printf("%s\n", name.toLocal8Bit().constData());
         return 0;
     }
     if (o.mode == Mode::Export) return exportHeadless(o);
+    if (o.mode == Mode::ExportAnimation) return exportAnimationHeadless(o);
+    if (o.mode == Mode::ExportFigures) return exportFigures(o);
+    if (o.mode == Mode::SaveSession) return saveSession(o);
 
     // The window. Projector-sized text for the panels (the plots size their own fonts).
     QFont font = QApplication::font();
@@ -269,16 +369,30 @@ int main(int argc, char** argv) {
     ui::ExplorerModel model;
     if (!o.preset.isEmpty()) model.applyPreset(o.preset);
     model.setAll(o.parameters, o.simulation, o.initialState);
+    if (!o.sessionFile.isEmpty()) {
+        QString why;
+        if (!model.loadSession(o.sessionFile, &why)) return fail(QStringLiteral("session refused: %1").arg(why));
+    }
     // The user's geometry, layout, directory and recent sessions; not for a scripted screenshot,
     // which must look the same on every machine. (Declared first: it outlives the window.)
     ui::ExplorerSettings settings;
+    // The theme before the window builds its views: --theme for this run, else the saved one.
+    if (!o.theme && o.screenshot.isEmpty()) ui::setCurrentTheme(settings.theme());
     ui::MainWindow window(&model);
     if (o.screenshot.isEmpty()) window.useSettings(&settings);
+    if (o.screenshot.isEmpty()) {
+        // A crash-safe copy of unsaved work (ui/autosave.h); offered back at the next start.
+        window.useAutosave(ui::Autosave::defaultFile());
+    }
+    if (!o.sessionFile.isEmpty()) window.adoptSessionFile(QFileInfo(o.sessionFile).absoluteFilePath());
     window.show();
+    if (o.screenshot.isEmpty()) QTimer::singleShot(0, &window, [&window] { window.offerRestore(); });
     // After the window's first layout pass has sized the docks (queued by its show event), so
     // that leaving the presentation layout returns to the sized default.
     if (o.presentation)
         QTimer::singleShot(0, &window, [&window] { window.setPresentationLayout(true); });
+    if (o.presentationMode)
+        QTimer::singleShot(0, &window, [&window] { window.setPresentationMode(true); });
 
     if (!o.screenshot.isEmpty()) {
         // Grab once the first complete scene is drawn (a short settle for the layout), then quit.

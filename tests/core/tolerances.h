@@ -26,6 +26,24 @@ constexpr double closedForm = 1e-9;
 // The ideal Coulomb map is linear through the origin: its intercept is rounding noise.
 constexpr double idealCoulombIntercept = 1e-9;
 
+// Analyses (core/cycle.h, core/sweep.h, core/atlas.h).
+// The cycle report against a long run's stick entries: on the event-located engines the two
+// agree to the convergence tolerance; on the fixed-step engine to its stick-entry noise.
+constexpr double cycleSmoothAmplitude = 1e-6;   // m
+constexpr double cycleSmoothTime = 1e-6;        // s (period, dwell, slip)
+constexpr double cycleRk4Amplitude = 2e-3;      // m
+constexpr double cycleRk4Time = 5e-3;           // s (a few steps)
+// The multiplier against the iteration map's own slope at its fixed point.
+constexpr double cycleMultiplier = 1e-3;
+// Continuation against the brute-force map at the same value.
+constexpr double sweepSmooth = 1e-6;            // m (ideal formulation, exact propagator)
+constexpr double sweepRk4 = 3e-3;               // m (the fixed-step map's noise)
+// The orbit diagram's iterates after transients against the stable branch.
+constexpr double orbitSmooth = 1e-4;            // m
+constexpr double orbitRk4 = 5e-3;               // m
+// The batched RK4 map (core/rk4_batch.h) against the scalar engine's (m).
+constexpr double rk4Batch = 1e-9;
+
 // RK4 on the Karnopp band: events are decided at step boundaries. A run at a fine step resolves
 // the crossing; the coarse run's stick comes at most rk4StickLateSteps steps after it (a stage
 // that straddles the band edge feels the band's force early), give or take rk4EventDrift (s), at

@@ -302,14 +302,19 @@ private slots:
         QVERIFY(requests >= 10);
         QVERIFY(waitIdle(m, 120000));
 
-        // Nothing stale reaches the views: every scene delivered was the newest request then,
-        // and the last one is the last request.
+        // Nothing stale reaches the views: every scene delivered is newer than the one before it
+        // (a partial delivery may precede its complete scene), none newer than the newest request
+        // then, and the last one is the last request.
         QVERIFY(!delivered.empty());
-        for (const auto& [s, newest] : delivered) QCOMPARE(s->generation, newest);
+        for (std::size_t i = 0; i < delivered.size(); ++i) {
+            QVERIFY(delivered[i].first->generation <= delivered[i].second);
+            if (i > 0) QVERIFY(delivered[i].first->generation >= delivered[i - 1].first->generation);
+        }
         QCOMPARE(delivered.back().first->generation, m.requestedGeneration());
         QCOMPARE(delivered.back().first->parameters.Ki, 79.0);
         QCOMPARE(m.scene()->parameters.Ki, 79.0);
-        // Work in flight was cancelled, and fewer scenes were computed than requested.
+        // Work in flight was cancelled (it ran longer than ComputeWorker::keepInFlightMs), and
+        // fewer scenes were computed than requested.
         QVERIFY(m.worker().cancelledCount() > cancelledBefore);
         QVERIFY(m.worker().startedCount() - startedBefore <= 20);
         // Normally only the newest runs to the end (2 million steps rarely finish between two
@@ -339,10 +344,12 @@ private slots:
         QVERIFY(!m.scene()->map);
     }
 
-    // A change that needs a new map delivers the trajectories first (with the previous map,
-    // marked by its parameters), then the complete scene; both of the newest request.
+    // A change that needs a new map that is slow to come (400 points: ten times the trajectories'
+    // time) delivers the trajectories first (with the previous map, marked by its parameters),
+    // then the complete scene; both of the newest request.
     void trajectoriesBeforeMap() {
         ExplorerModel m;
+        m.setMapPoints(400);
         m.setMapWanted(true);
         QVERIFY(waitIdle(m));
         QVERIFY(m.sceneComplete());
@@ -375,6 +382,23 @@ private slots:
         QCOMPARE(deliveries.size(), std::size_t(1));
         QVERIFY(deliveries[0].complete);
         QCOMPARE(deliveries[0].scene->map->parameters.Ki, 80.0);
+    }
+
+    // A map that takes a fraction of the trajectories' time (8 points) is computed beside them
+    // and goes out with them: one delivery, complete, that the views draw once.
+    void quickMapComesWithTheOrbits() {
+        ExplorerModel m;
+        m.setMapPoints(8);
+        m.setMapWanted(true);
+        QVERIFY(waitIdle(m));
+        std::vector<bool> complete;
+        connect(&m, &ExplorerModel::sceneChanged, this, [&] { complete.push_back(m.sceneComplete()); });
+        QVERIFY(m.setValue(QStringLiteral("Ki"), 80.0));
+        QVERIFY(waitIdle(m));
+        QCOMPARE(complete.size(), std::size_t(1));
+        QVERIFY2(complete[0], "the one delivery is the complete scene");
+        QCOMPARE(m.scene()->map->parameters.Ki, 80.0);
+        QCOMPARE(int(m.scene()->map->points.size()), 8);
     }
 
     void computeNowIsSynchronous() {
@@ -805,6 +829,7 @@ private slots:
     // is redrawn once, when the new map is there.
     void windowDrawsTrajectoriesFirst() {
         ExplorerModel m;
+        m.setMapPoints(400);  // a map slow to come (the default one usually comes with the orbits)
         MainWindow w(&m);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));

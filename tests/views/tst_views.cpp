@@ -147,6 +147,12 @@ QByteArray head(const QString& file, int n) {
     return f.read(n);
 }
 
+// The views drawn by a QwtPlot (not the 3-D portrait, the mechanism or the loop diagram).
+bool isQwtPlot(const QString& name) {
+    std::unique_ptr<View> v(createView(name));
+    return qobject_cast<PlotView*>(v.get()) != nullptr;
+}
+
 }  // namespace
 
 class TestViews : public QObject {
@@ -213,6 +219,9 @@ private slots:
                 // PD has no map: what that view shows is the reason (mapViewSaysWhyThereIsNoMap).
                 if (name == QLatin1String("iteration-map") && QLatin1String(scene) == QLatin1String("pd"))
                     continue;
+                // The sweep and the atlas draw a background job's result, not the scene: their
+                // content against a render without a result is tests/ui/tst_sweep_atlas_views.
+                if (name == QLatin1String("sweep") || name == QLatin1String("atlas")) continue;
                 QTest::addRow("%s-%s", qPrintable(name), scene) << name << QString::fromLatin1(scene);
             }
     }
@@ -547,7 +556,7 @@ private slots:
     void oneSceneOnePaint_data() {
         QTest::addColumn<QString>("name");
         for (const QString& name : viewNames())
-            if (name != QLatin1String("phase-3d")) QTest::newRow(qPrintable(name)) << name;
+            if (isQwtPlot(name)) QTest::newRow(qPrintable(name)) << name;
     }
 
     void oneSceneOnePaint() {
@@ -572,7 +581,7 @@ private slots:
     void dockSizeLeavesTheCanvasMostOfTheView_data() {
         QTest::addColumn<QString>("name");
         for (const QString& name : viewNames())
-            if (name != QLatin1String("phase-3d")) QTest::newRow(qPrintable(name)) << name;
+            if (isQwtPlot(name)) QTest::newRow(qPrintable(name)) << name;
     }
 
     void dockSizeLeavesTheCanvasMostOfTheView() {

@@ -15,7 +15,7 @@ class QwtPlotMarker;
 namespace stickslip::ui {
 
 class InfiniteLineItem;
-class VerticalBandsItem;
+class BandZoneItem;
 
 class FrictionLawView : public PlotView {
     Q_OBJECT
@@ -27,6 +27,9 @@ public:
 
 protected:
     void updateItems(const Scene& scene) override;
+    // The main run's (v, F_d) at the playhead: on the slip law while slipping, on the stick
+    // segment (|F_d| <= F_s at v = 0) while stuck.
+    void updatePlayhead(const Scene& scene) override;
     QRectF dataBounds() const override;
     bool boundsIncludeMargin() const override { return true; }
     QString plotTitle(const Scene& scene) const override;
@@ -35,13 +38,16 @@ protected:
 private:
     QwtPlotCurve* positive_ = nullptr;
     QwtPlotCurve* negative_ = nullptr;
+    QwtPlotCurve* referencePositive_ = nullptr;  // the reference run's law, muted and dashed
+    QwtPlotCurve* referenceNegative_ = nullptr;
     QwtPlotCurve* stick_ = nullptr;
     QwtPlotMarker* staticUp_ = nullptr;
     QwtPlotMarker* staticDown_ = nullptr;
-    VerticalBandsItem* alpha_ = nullptr;
+    BandZoneItem* alpha_ = nullptr;
     QwtPlotMarker* stickLabel_ = nullptr;
     QwtPlotMarker* vStarPos_ = nullptr;
     QwtPlotMarker* vStarNeg_ = nullptr;
+    QwtPlotMarker* playhead_ = nullptr;
     QRectF bounds_;
     std::vector<QPointF> curvePoints_;  // what the verdict box must not cover
 };

@@ -1,7 +1,10 @@
 #include "ui/views/iterationmapview.h"
 
 #include "ui/style.h"
+#include "ui/views/cycleoverlay.h"
 #include "ui/views/plotitems.h"
+
+#include "core/playback.h"
 
 
 #include <qwt_interval_symbol.h>
@@ -25,7 +28,7 @@ namespace {
 enum TextBoxId { Numbers = 1 };
 
 constexpr int fitSamples = 200;
-const QColor cobwebColor(0x33, 0x33, 0x33);
+QColor cobwebColor() { return style::ink(); }
 
 QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
 
@@ -52,7 +55,7 @@ public:
     void draw(QPainter* painter, const QwtScaleMap&, const QwtScaleMap&,
               const QRectF& canvasRect) const override {
         QColor c = plot() && plot()->canvas() ? plot()->canvas()->palette().color(QPalette::Window)
-                                              : QColor(Qt::white);
+                                              : style::background();
         c.setAlpha(165);
         painter->fillRect(canvasRect, c);
     }
@@ -88,24 +91,24 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     residualBand_->setLegendIconSize(legendIconSize());
     residualBand_->attach(plot());
 
-    fit_ = addCurve(plot(), QString(), QPen(style::fitCurve(), 2.5), 12);
+    fit_ = addCurve(plot(), QString(), QPen(style::fitCurve(), style::plotPenWidth(2.5)), 12);
     fit_->setTitle(QwtText(QStringLiteral("quadratic fit"), QwtText::PlainText));
     fit_->setItemAttribute(QwtPlotItem::Legend, true);
 
     QPen paperPen(style::paperValue(), 2.0, Qt::DashLine);
     paperFit_ = addCurve(plot(), QStringLiteral("paper's fit"), paperPen, 11);
 
-    QPen webPen(cobwebColor, 1.3);
+    QPen webPen(cobwebColor(), 1.3);
     cobweb_ = addCurve(plot(), QStringLiteral("cobweb"), webPen, 14);
     cobwebStart_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 15);
     cobwebStart_->setStyle(QwtPlotCurve::NoCurve);
-    cobwebStart_->setSymbol(makeSymbol(QwtSymbol::Rect, cobwebColor, cobwebColor, 7));
+    cobwebStart_->setSymbol(makeSymbol(QwtSymbol::Rect, cobwebColor(), cobwebColor(), 7));
 
     points_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 20);
     points_->setStyle(QwtPlotCurve::NoCurve);
     // Each point is a pair of stick entries in S1: drawn like the stick-entry markers of the
     // phase planes (blue and green mean slip+ and slip- in every view).
-    points_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), Qt::black, 9, 1.0));
+    points_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::stickMarker(), style::ink(), 9, 1.0));
     points_->setTitle(QwtText(QStringLiteral("computed (x<sub>i</sub>, x<sub>i+1</sub>)"),
                               QwtText::RichText));
     points_->setItemAttribute(QwtPlotItem::Legend, true);
@@ -115,7 +118,7 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     fitFixedBar_->setStyle(QwtPlotIntervalCurve::NoCurve);
     auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
     bar->setWidth(16);
-    bar->setPen(QPen(style::fitCurve().darker(140), 2.5));
+    bar->setPen(QPen(style::darkBackground() ? style::fitCurve().lighter(130) : style::fitCurve().darker(140), 2.5));
     fitFixedBar_->setSymbol(bar);
     fitFixedBar_->setItemAttribute(QwtPlotItem::AutoScale, false);
     fitFixedBar_->setZ(24);
@@ -124,16 +127,16 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     fitFixed_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 27);
     fitFixed_->setStyle(QwtPlotCurve::NoCurve);
     // Small enough to show inside a map fixed point's circle when the two agree.
-    fitFixed_->setSymbol(makeSymbol(QwtSymbol::Diamond, style::fitCurve(), Qt::white, 10, 1.2));
+    fitFixed_->setSymbol(makeSymbol(QwtSymbol::Diamond, style::fitCurve(), style::background(), 10, 1.2));
     fitFixed_->setTitle(QwtText(QStringLiteral("fit's fixed point x ± ε"), QwtText::RichText));
     fitFixed_->setItemAttribute(QwtPlotItem::Legend, true);
 
     stable_ = addCurve(plot(), QStringLiteral("fixed point, stable"), QPen(Qt::NoPen), 26);
     stable_->setStyle(QwtPlotCurve::NoCurve);
-    stable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::black, Qt::black, 16));
+    stable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::ink(), style::ink(), 16));
     unstable_ = addCurve(plot(), QStringLiteral("fixed point, unstable"), QPen(Qt::NoPen), 26);
     unstable_->setStyle(QwtPlotCurve::NoCurve);
-    unstable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::white, Qt::black, 16, 2.5));
+    unstable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::background(), style::ink(), 16, 2.5));
 
     fixedLabel_ = new LargeCanvasMarker();
     fixedLabel_->setLineStyle(QwtPlotMarker::NoLine);
@@ -141,6 +144,26 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     fixedLabel_->setSpacing(12);
     fixedLabel_->setZ(40);
     fixedLabel_->attach(plot());
+
+    // The limit cycle of the report: its fixed point x* ringed by a wide translucent disc.
+    cycleFixed_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 25);
+    cycleFixed_->setStyle(QwtPlotCurve::NoCurve);
+    {
+        QColor rim = overlay::cycleHighlightColor();
+        rim.setAlpha(200);
+        cycleFixed_->setSymbol(makeSymbol(QwtSymbol::Ellipse, overlay::cycleHighlightColor(), rim, 34, 2.0));
+        cycleFixed_->setLegendIconSize(QSize(16, 16));  // the symbol scaled into it, not a 34 px row
+    }
+    setItemShown(cycleFixed_, false);
+    // The reference's map: hollow grey points, its fit dashed, its stable fixed point a grey ring.
+    referencePoints_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 9);
+    referencePoints_->setStyle(QwtPlotCurve::NoCurve);
+    referencePoints_->setSymbol(makeSymbol(QwtSymbol::Ellipse, Qt::white, overlay::referenceGrey(), 9, 1.5));
+    referenceFit_ = addCurve(plot(), QString(), overlay::referencePen(overlay::referenceGrey(), 2.0), 8);
+    referenceFixed_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 23);
+    referenceFixed_->setStyle(QwtPlotCurve::NoCurve);
+    referenceFixed_->setSymbol(makeSymbol(QwtSymbol::Ellipse, QColor(255, 255, 255, 0), overlay::referenceGrey(), 20, 2.5));
+    for (QwtPlotCurve* c : {referencePoints_, referenceFit_, referenceFixed_}) setItemShown(c, false);
 
     // The legend in the lower right corner, below the diagonal, where no point can be (the map's
     // points lie near the diagonal); the numbers in the upper left, above it.
@@ -181,12 +204,46 @@ void IterationMapView::showMapItems(bool on) {
         setItemShown(item, on);
 }
 
+void IterationMapView::updatePlayhead(const Scene& scene) {
+    if (!currentStick_) {
+        currentStickLine_ = new QwtPlotMarker(QStringLiteral("current stick"));
+        currentStickLine_->setLineStyle(QwtPlotMarker::VLine);
+        currentStickLine_->setLinePen(QPen(style::stickMarker(), 1.5, Qt::DashLine));
+        currentStickLine_->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);  // clear of the numbers box
+        currentStickLine_->setLabelOrientation(Qt::Horizontal);
+        currentStickLine_->setZ(58);
+        currentStickLine_->attach(plot());
+        currentStick_ = addPlayheadMarker(plot());
+        addToPlayheadLayer(currentStickLine_);
+        addToPlayheadLayer(currentStick_);
+    }
+    const std::optional<CurrentStick> c =
+        hasPlayhead() && scene.mapShown() ? currentStick(*scene.main, playhead()) : std::nullopt;
+    currentStick_->setVisible(bool(c));
+    currentStickLine_->setVisible(bool(c));
+    if (!c) return;
+    placePlayheadMarker(currentStick_, QPointF(c->x, c->next.value_or(c->x)), Mode::Stick);
+    currentStickLine_->setXValue(c->x);
+    QwtText label(c->next ? QStringLiteral("now: x<sub>i</sub> = %1 m \u2192 x<sub>i+1</sub> = %2 m")
+                                .arg(num(c->x), num(*c->next))
+                          : QStringLiteral("now: stuck at x<sub>i</sub> = %1 m").arg(num(c->x)),
+                  QwtText::RichText);
+    QFont font = label.font();
+    font.setPointSize(style::points(style::legendPointSize + 1));
+    font.setBold(true);
+    label.setFont(font);
+    label.setColor(style::legibleOn(style::background(), style::stickMarker()));
+    label.setBackgroundBrush(style::panel(210));
+    currentStickLine_->setLabel(label);
+}
+
 void IterationMapView::updateItems(const Scene& scene) {
     const MapResult* map = scene.mapShown() ? &*scene.map : nullptr;
     const PlaneBounds& mb = scene.boundsMap;
     bounds_ = mb.valid ? QRectF(QPointF(mb.xLo, mb.yLo), QPointF(mb.xHi, mb.yHi)) : QRectF();
     stale_ = scene.mapStatus == MapStatus::Stale;
 
+    updateOverlay(scene);
     if (!map || map->cancelled || map->points.empty()) {
         showMapItems(false);
         veil_->hide();
@@ -292,12 +349,11 @@ void IterationMapView::updateItems(const Scene& scene) {
         if (!text.isEmpty()) {
             QwtText t(text, QwtText::RichText);
             QFont f = font();
-            f.setPointSize(style::axisLabelPointSize);
+            f.setPointSize(style::points(style::axisLabelPointSize));
             f.setBold(true);
             t.setFont(f);
-            QColor bg(Qt::white);
-            bg.setAlpha(220);
-            t.setBackgroundBrush(bg);
+            t.setColor(style::ink());
+            t.setBackgroundBrush(style::panel(220));
             fixedLabel_->setLabel(t);
             fixedLabel_->setValue(at, at);
         }
@@ -386,6 +442,55 @@ void IterationMapView::updateItems(const Scene& scene) {
                        if (r.contains(xMap.transform(q.x()), yMap.transform(q.y()))) return false;
                    return true;
                });
+}
+
+void IterationMapView::updateOverlay(const Scene& scene) {
+    const CycleReport* c = scene.highlightedCycle();
+    if (c) {
+        setPoints(cycleFixed_, {QPointF(c->amplitude, c->amplitude)});
+        cycleFixed_->setTitle(QwtText(overlay::cycleLegend(*c), QwtText::PlainText));
+    }
+    setItemShown(cycleFixed_, c != nullptr);
+
+    const Scene* ref = scene.reference.get();
+    const MapResult* m = ref && ref->map && ref->mapStatus == MapStatus::Ready ? &*ref->map : nullptr;
+    std::vector<QPointF> pts, fixed;
+    if (m) {
+        for (const MapPoint& mp : m->points)
+            if (mp.returned && std::isfinite(mp.next)) pts.emplace_back(mp.x, mp.next);
+        for (const FixedPoint& fp : m->fixedPoints)
+            if (fp.stable) fixed.emplace_back(fp.x, fp.x);
+        if (m->fit.valid) {
+            QVector<QPointF> curve;
+            const double a = m->options.from, b = m->options.to;
+            for (int i = 0; i <= fitSamples; ++i) {
+                const double s = a + (b - a) * i / fitSamples;
+                curve.append(QPointF(s, m->fit(s)));
+            }
+            referenceFit_->setSamples(curve);
+        }
+    }
+    // Without the reference's map (not computed when it was pinned): its cycle's fixed point.
+    if (ref && !m && ref->cycle && ref->cycle->verdict == CycleVerdict::LimitCycle)
+        fixed.emplace_back(ref->cycle->amplitude, ref->cycle->amplitude);
+    setPoints(referencePoints_, pts);
+    setPoints(referenceFixed_, fixed);
+    const QString legend = ref ? overlay::referenceLegend(scene) : QString();
+    referencePoints_->setTitle(QwtText(legend, QwtText::PlainText));
+    referenceFixed_->setTitle(QwtText(pts.empty() ? legend : QString(), QwtText::PlainText));
+    setItemShown(referencePoints_, !pts.empty());
+    setItemShown(referenceFit_, false);
+    referenceFit_->setVisible(m && m->fit.valid);
+    setItemShown(referenceFixed_, !fixed.empty());
+
+    // The picture includes the reference's map.
+    if (ref && ref->boundsMap.valid && bounds_.isValid()) {
+        const PlaneBounds& rb = ref->boundsMap;
+        bounds_ = QRectF(QPointF(std::min(bounds_.left(), rb.xLo), std::min(bounds_.top(), rb.yLo)),
+                         QPointF(std::max(bounds_.right(), rb.xHi), std::max(bounds_.bottom(), rb.yHi)));
+    }
+    if (c && bounds_.isValid() && (c->amplitude > bounds_.right() || c->amplitude < bounds_.left()))
+        bounds_ = bounds_.united(QRectF(QPointF(c->amplitude, c->amplitude), QSizeF(1e-9, 1e-9)));
 }
 
 QRectF IterationMapView::dataBounds() const { return bounds_; }

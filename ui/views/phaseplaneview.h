@@ -9,17 +9,24 @@
 #include "ui/views/plotitems.h"
 #include "ui/views/plotview.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 class QwtPlotCurve;
+class QwtPlotMarker;
 
 namespace stickslip::ui {
+
+class PhaseOverlay;
 
 class PhasePlaneView : public PlotView {
     Q_OBJECT
 public:
     PhasePlaneView(Quantity horizontal, Quantity vertical, QWidget* parent = nullptr);
+    ~PhasePlaneView() override;
+    // The limit cycle's highlight and the reference run (ui/views/cycleoverlay.h).
+    const PhaseOverlay& overlay() const { return *overlay_; }
 
     Quantity horizontal() const { return horizontal_; }
     Quantity vertical() const { return vertical_; }
@@ -39,8 +46,13 @@ protected:
     virtual void updateDecorations(const Scene& scene) = 0;
     // Size of the stick-entry markers in pixels (0 hides them).
     virtual int stickMarkerSize() const { return 7; }
+    // The marker at the main trajectory's state at the playhead.
+    void updatePlayhead(const Scene& scene) override;
 
     QPointF project(const State& z) const;
+    // The text box that names the highlight and the reference (ids of subclasses stay below it).
+    static constexpr int overlayKeyId = 50;
+    void updateOverlayKey(const Scene& scene);
     // Whether a box (canvas coordinates) covers none of the trajectories' samples (a test for
     // setTextBox: a note must not hide the orbits).
     bool boxAvoidsTrajectories(const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) const;
@@ -52,6 +64,8 @@ private:
     QwtPlotCurve* mainStart_ = nullptr;
     QwtPlotCurve* launchedStarts_ = nullptr;
     QwtPlotCurve* stickEntries_ = nullptr;
+    QwtPlotMarker* playhead_ = nullptr;
+    std::unique_ptr<PhaseOverlay> overlay_;
 };
 
 }  // namespace stickslip::ui

@@ -18,6 +18,7 @@
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
 #include <qwt_plot_renderer.h>
+#include <qwt_scale_map.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_draw.h>
@@ -26,13 +27,16 @@
 #include <qwt_text.h>
 #include <qwt_text_label.h>
 
+#include <QElapsedTimer>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QMouseEvent>
+#include <QPaintEvent>
 #include <QPainter>
 #include <QPen>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -42,7 +46,7 @@ namespace {
 
 QFont pointFont(const QFont& base, int pointSize, bool bold = false) {
     QFont f = base;
-    f.setPointSize(pointSize);
+    f.setPointSize(style::points(pointSize));  // the window's presentation mode: larger
     f.setBold(bold);
     return f;
 }
@@ -105,10 +109,8 @@ protected:
                             : QStringLiteral("%1, %2").arg(PlotView::num(pos.x()),
                                                            PlotView::num(pos.y())),
                      QwtText::RichText);
-        QColor bg(Qt::white);
-        bg.setAlpha(220);
-        text.setBackgroundBrush(bg);
-        text.setColor(QColor(0x22, 0x22, 0x22));
+        text.setBackgroundBrush(style::panel(220));
+        text.setColor(style::ink());
         return text;
     }
 };
@@ -119,6 +121,79 @@ public:
     QwtText label(double value) const override {
         if (qFuzzyCompare(value + 1.0, 1.0)) value = 0.0;
         return QwtText(PlotView::num(value, 6));
+    }
+};
+
+// The plot of a PlotView, its canvas items in two layers: the picture (everything the scene and
+// the scales decide), which the canvas keeps in its backing store and renders again only after a
+// replot or a resize, and the playhead layer (the marker on the orbit, the time-series cursor, the
+// current stick on the map), drawn over that picture at every paint. A playback tick then costs
+// the blit of the picture and the few items of the layer, never a replot. Exports (QwtPlotRenderer
+// calls drawItems directly) draw both layers, the playhead's last, as the widget shows them.
+class LayeredPlot : public QwtPlot {
+public:
+    using QwtPlot::QwtPlot;
+
+    void addPlayheadItem(const QwtPlotItem* item) {
+        if (!isPlayheadItem(item)) playheadItems_.push_back(item);
+    }
+    bool isPlayheadItem(const QwtPlotItem* item) const {
+        return std::find(playheadItems_.begin(), playheadItems_.end(), item) != playheadItems_.end();
+    }
+    // While set, drawItems draws the picture only (the canvas's paint of its backing store).
+    void setPlayheadApart(bool apart) { playheadApart_ = apart; }
+    int canvasRenders() const { return canvasRenders_; }
+    double lastPaintMs = 0.0;  // the canvas's last paint event (benchmarks)
+
+    void drawItems(QPainter* painter, const QRectF& canvasRect,
+                   const QwtScaleMap maps[QwtAxis::AxisPositions]) const override {
+        if (playheadApart_) ++canvasRenders_;
+        drawLayer(painter, canvasRect, maps, false);
+        if (!playheadApart_) drawLayer(painter, canvasRect, maps, true);
+    }
+    // The playhead layer over the canvas widget's picture (its contents rectangle).
+    void drawPlayhead(QPainter* painter, const QRectF& canvasRect) const {
+        QwtScaleMap maps[QwtAxis::AxisPositions];
+        for (int axis = 0; axis < QwtAxis::AxisPositions; ++axis) maps[axis] = canvasMap(axis);
+        drawLayer(painter, canvasRect, maps, true);
+    }
+
+private:
+    void drawLayer(QPainter* painter, const QRectF& canvasRect,
+                   const QwtScaleMap maps[QwtAxis::AxisPositions], bool playhead) const {
+        for (QwtPlotItem* item : itemList()) {  // in z order
+            if (!item || !item->isVisible() || isPlayheadItem(item) != playhead) continue;
+            painter->save();
+            painter->setRenderHint(QPainter::Antialiasing,
+                                   item->testRenderHint(QwtPlotItem::RenderAntialiased));
+            item->draw(painter, maps[item->xAxis()], maps[item->yAxis()], canvasRect);
+            painter->restore();
+        }
+    }
+
+    std::vector<const QwtPlotItem*> playheadItems_;
+    bool playheadApart_ = false;
+    mutable int canvasRenders_ = 0;
+};
+
+// The canvas of a LayeredPlot: its backing store holds the picture, the playhead layer is painted
+// over it.
+class LayeredCanvas : public QwtPlotCanvas {
+public:
+    using QwtPlotCanvas::QwtPlotCanvas;
+
+protected:
+    void paintEvent(QPaintEvent* event) override {
+        QElapsedTimer clock;
+        clock.start();
+        auto* layered = static_cast<LayeredPlot*>(plot());
+        layered->setPlayheadApart(true);
+        QwtPlotCanvas::paintEvent(event);  // the picture: blitted, or rendered after a replot
+        layered->setPlayheadApart(false);
+        QPainter painter(this);
+        painter.setClipRegion(event->region() & contentsRect());
+        layered->drawPlayhead(&painter, QRectF(contentsRect()));
+        layered->lastPaintMs = double(clock.nsecsElapsed()) / 1e6;
     }
 };
 
@@ -151,27 +226,27 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     layout_->setContentsMargins(0, 0, 0, 0);
     layout_->setSpacing(2);
 
-    plot_ = new QwtPlot(this);
+    plot_ = new LayeredPlot(this);
     plot_->setAutoReplot(false);
-    // The plot is a white figure with dark ink in any desktop theme (a dark theme's light text
-    // would vanish on it: legend labels, tick labels, titles).
+    // The plot is a figure in the explorer's theme (ui/theme.h) whatever the desktop's: a desktop
+    // theme's light text would vanish on a white figure (legend labels, tick labels, titles).
     QPalette pal = plot_->palette();
-    pal.setColor(QPalette::Window, Qt::white);
-    pal.setColor(QPalette::Base, Qt::white);
+    pal.setColor(QPalette::Window, style::background());
+    pal.setColor(QPalette::Base, style::background());
     for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
-        pal.setColor(role, QColor(0x22, 0x22, 0x22));
+        pal.setColor(role, style::ink());
     plot_->setPalette(pal);
     plot_->setAutoFillBackground(true);
     plot_->setContentsMargins(8, 8, 12, 4);
     layout_->addWidget(plot_, 1);
 
-    auto* canvas = new QwtPlotCanvas();
+    auto* canvas = new LayeredCanvas();
     canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
     canvas->setLineWidth(1);
-    canvas->setPalette(QColor(Qt::white));
+    canvas->setPalette(style::background());
     canvas->setFocusPolicy(Qt::StrongFocus);
     plot_->setCanvas(canvas);
-    plot_->setCanvasBackground(Qt::white);
+    plot_->setCanvasBackground(style::background());
 
     const QFont base = font();
     for (QwtAxisId axis : {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::YRight}) {
@@ -182,7 +257,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     plot_->setAxisVisible(QwtAxis::YRight, false);
 
     grid_ = new QwtPlotGrid();
-    grid_->setMajorPen(QPen(QColor(0xDD, 0xDD, 0xDD), 1.0, Qt::SolidLine));
+    grid_->setMajorPen(QPen(style::grid(), 1.0, Qt::SolidLine));
     grid_->enableXMin(false);
     grid_->enableYMin(false);
     grid_->setZ(0);
@@ -197,7 +272,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
     // (those buttons pan), so its other mouse patterns are switched off.
     zoomer_ = new QwtPlotZoomer(QwtAxis::XBottom, QwtAxis::YLeft, canvas, false);
     zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
-    zoomer_->setRubberBandPen(QPen(QColor(0x33, 0x33, 0x33), 1.0, Qt::DashLine));
+    zoomer_->setRubberBandPen(QPen(style::ink(), 1.0, Qt::DashLine));
     for (auto code : {QwtEventPattern::MouseSelect2, QwtEventPattern::MouseSelect3,
                       QwtEventPattern::MouseSelect6})
         zoomer_->setMousePattern(code, Qt::NoButton);
@@ -254,6 +329,7 @@ void PlotView::setScene(const ScenePtr& scene) {
     }
 
     updateItems(*scene_);
+    updatePlayhead(*scene_);
     if (!userNavigated_) autoscale();
     plot_->replot();
     paintLayersAhead();
@@ -269,6 +345,23 @@ void PlotView::paintLayersAhead() {
         if (auto* ahead = dynamic_cast<PaintsAhead*>(item))
             ahead->paintAhead(plot_->canvasMap(item->xAxis()), plot_->canvasMap(item->yAxis()),
                               canvasRect);
+}
+
+void PlotView::playheadChanged() {
+    if (!scene_) return;
+    updatePlayhead(*scene_);
+    // The picture stays: the canvas blits it and draws the playhead layer over it.
+    plot_->canvas()->update(plot_->canvas()->contentsRect());
+}
+
+void PlotView::addToPlayheadLayer(QwtPlotItem* item) {
+    static_cast<LayeredPlot*>(plot_)->addPlayheadItem(item);
+}
+
+int PlotView::canvasRenders() const { return static_cast<const LayeredPlot*>(plot_)->canvasRenders(); }
+
+double PlotView::lastCanvasPaintMilliseconds() const {
+    return static_cast<const LayeredPlot*>(plot_)->lastPaintMs;
 }
 
 QString PlotView::footerText() const {
@@ -292,12 +385,12 @@ void PlotView::setFooter(Footer which) const {
     }
     QwtText footer(text, QwtText::RichText);
     footer.setFont(pointFont(font(), style::axisLabelPointSize - 1));
-    footer.setColor(QColor(0x44, 0x44, 0x44));
+    footer.setColor(style::subtleInk());
     footer.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
     if (plot_->footer() != footer) plot_->setFooter(footer);
 }
 
-void PlotView::updateFooterForSize() {
+void PlotView::updateFooterForSize() const {
     const Footer which = footerFor(QSizeF(plot_->size()));
     if (which != footer_) setFooter(which);
 }
@@ -307,6 +400,13 @@ void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
     const double scale = painter->device() && plot_->logicalDpiY() > 0
                              ? double(painter->device()->logicalDpiY()) / plot_->logicalDpiY()
                              : 1.0;
+    // The renderer's layout takes the axes' border distances from the plot's own scale widgets,
+    // laid out for the widget's size. A view never shown was never laid out (its plot sits at a
+    // default 200 x 200 with a footer taller than that: negative scale lengths), and every footer
+    // or title switch of a render laid it out anew in that state, so that each render started from
+    // the last one's leftovers (axes drifting from frame to frame). A hidden view is laid out
+    // once, as if it had the target's size; a shown one keeps the layout of its size.
+    if (!isVisible()) layOutHiddenFor(target.size() / scale);
     const Footer footer = footerFor(target.size() / scale);
     const Footer widgetFooter = footer_;
     if (footer != widgetFooter) setFooter(footer);
@@ -323,6 +423,15 @@ void PlotView::renderPlot(QPainter* painter, const QRectF& target) const {
     renderer.render(plot_, painter, target);
     if (footer != widgetFooter) setFooter(widgetFooter);
     if (widgetFit.valid) applyFit(widgetFit);
+}
+
+void PlotView::layOutHiddenFor(QSizeF size) const {
+    const QSize px = size.toSize();
+    if (px.isEmpty() || (plot_->size() == px && fit_.valid)) return;
+    plot_->resize(px);  // hidden: no resize event until shown, so what one would do, done here
+    updateFooterForSize();
+    fitTo(QSizeF(px));
+    plot_->updateLayout();
 }
 
 void PlotView::resetZoom() {
@@ -457,7 +566,7 @@ void PlotView::applyFit(const Fit& f) const {
     fit_ = f;
 }
 
-void PlotView::fitTo(QSizeF size) {
+void PlotView::fitTo(QSizeF size) const {
     const Fit f = fitFor(size);
     if (fit_.valid && f.title == fit_.title && f.titlePointSize == fit_.titlePointSize &&
         f.legend == fit_.legend && f.xTicks == fit_.xTicks && f.yTicks == fit_.yTicks &&
@@ -496,12 +605,10 @@ void PlotView::setMessage(const QString& text) {
                   text + QStringLiteral("</td></tr></table>"),
               QwtText::RichText);
     t.setFont(pointFont(font(), style::titlePointSize + 3));
-    t.setColor(QColor(0x33, 0x33, 0x33));
+    t.setColor(style::ink());
     t.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
-    QColor bg(Qt::white);
-    bg.setAlpha(235);
-    t.setBackgroundBrush(bg);
-    t.setBorderPen(QPen(QColor(0x99, 0x99, 0x99), 1.0));
+    t.setBackgroundBrush(style::panel(235));
+    t.setBorderPen(QPen(style::frame(), 1.0));
     t.setBorderRadius(6);
     message_->setText(t);
     message_->show();
@@ -532,13 +639,11 @@ void PlotView::setTextBox(int id, Qt::Alignment alignment, const QString& richTe
     for (const QString& text : QStringList{richText} + shorter) {
         QwtText t(text, QwtText::RichText);
         t.setFont(pointFont(font(), style::axisLabelPointSize));
-        t.setColor(QColor(0x22, 0x22, 0x22));
+        t.setColor(style::ink());
         t.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
         variants << t;
     }
-    QColor bg(Qt::white);
-    bg.setAlpha(225);
-    box->setFrame(bg, QPen(QColor(0xAA, 0xAA, 0xAA), 1.0), 4.0, 4.0);
+    box->setFrame(style::panel(225), QPen(style::frame(), 1.0), 4.0, 4.0);
     box->setVariants(variants, alignment);
     box->setTest(std::move(test));
     box->setAlternativeAlignments(otherCorners);
@@ -619,8 +724,8 @@ QString PlotView::parameterSummary(const Scene& scene) {
     // A run that did not finish as the physics would, or carries a numerical caution, says so
     // under every plot (the stop line carries the warnings).
     if (isFailure(t.stopReason) || t.stopReason == StopReason::Cancelled || !t.warnings.empty())
-        s += QStringLiteral("<br><span style=\"color:#B00000\">%1</span>")
-                 .arg(QString::fromStdString(describeStop(t)).toHtmlEscaped());
+        s += QStringLiteral("<br><span style=\"color:%1\">%2</span>")
+                 .arg(style::warning().name(), QString::fromStdString(describeStop(t)).toHtmlEscaped());
     return s;
 }
 

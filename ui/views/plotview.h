@@ -111,6 +111,15 @@ protected:
     virtual QString plotTitle(const Scene&) const { return viewTitle(); }
     // What the title leaves out (rich text, may be empty): the first line of the footer.
     virtual QString plotDetails(const Scene&) const { return {}; }
+    // Moves the view's playhead marker to the scene's state at playhead() (no replot, no
+    // physics; hidden when there is no playhead). Called after updateItems and on every move.
+    virtual void updatePlayhead(const Scene&) {}
+    // A move of the playhead repaints the canvas from its cached picture with the playhead layer
+    // over it: no replot, no item of the picture drawn again.
+    void playheadChanged() override;
+    // Puts an item of the plot into the playhead layer: drawn over the canvas's cached picture at
+    // every paint (and last in exports), so that moving it costs no replot.
+    void addToPlayheadLayer(QwtPlotItem* item);
 
     // Axis titles, with shorter forms for a small plot (less than 560 x 420 pixels).
     void setAxisTitles(const QString& bottom, const QString& left, const QString& shortBottom = {},
@@ -125,6 +134,11 @@ protected:
 public:
     // The message shown over the canvas (rich text; empty when none), for the tests.
     QString messageText() const;
+    // How many times the canvas's picture (every item but the playhead layer) has been rendered
+    // for the widget: once per replot or resize that is painted, never for a playhead move.
+    int canvasRenders() const;
+    // How long the canvas's last paint event took (benchmarks).
+    double lastCanvasPaintMilliseconds() const;
 
 protected:
     // A boxed rich-text label inside the canvas, placed at `alignment` (its text is always
@@ -158,13 +172,15 @@ private:
     };
     Fit fitFor(QSizeF size) const;
     void applyFit(const Fit& fit) const;
-    void fitTo(QSizeF size);
+    void fitTo(QSizeF size) const;
     void autoscale();
     // Starts rasterizing the long polylines of the coming paint on the thread pool (PaintsAhead).
     void paintLayersAhead();
     void updateToolTip();
     void setFooter(Footer footer) const;
-    void updateFooterForSize();
+    void updateFooterForSize() const;
+    // Lays a view that is not shown out as if it had `size` (its plot), once per size.
+    void layOutHiddenFor(QSizeF size) const;
 
     ScenePtr scene_;
     QVBoxLayout* layout_ = nullptr;
