@@ -26,9 +26,10 @@ struct Scratch {
 };
 
 std::atomic<unsigned long> aheadStarted{0}, aheadAdopted{0};
-// On a machine of two cores the pool's threads would take the cores the GUI thread and the compute
-// worker already share; measured there (README, Speed), painting ahead did not shorten a redraw.
-std::atomic<bool> aheadEnabled{QThread::idealThreadCount() >= 4};
+// With one core the pool's thread would only queue behind the GUI thread. With two, the map is
+// computed beside the trajectories and both are done when the views paint: the second core is
+// free for the layers (README, Speed).
+std::atomic<bool> aheadEnabled{QThread::idealThreadCount() >= 2};
 
 Scratch& scratch() {
     thread_local Scratch s;

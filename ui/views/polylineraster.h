@@ -184,7 +184,7 @@ public:
     // yet runs on the calling thread), moves it into `layer`, valid for `key`, and returns true.
     bool adoptInto(RasterLayer* layer, const QPainter* painter, const RasterLayer::Key& key);
 
-    // Whether views paint ahead (by default on machines of four cores or more; off, every layer
+    // Whether views paint ahead (by default on machines of two cores or more; off, every layer
     // is painted by its paint, one view after another).
     static void setEnabled(bool on);
     static bool enabled();

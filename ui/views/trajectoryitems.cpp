@@ -131,11 +131,20 @@ struct ArraySample {
     }
 };
 
+// The mode colours of the current theme, read on the GUI thread (a painting ahead runs on the pool).
+struct ModeColors {
+    QColor stick = style::modeColor(Mode::Stick), positive = style::modeColor(Mode::SlipPositive),
+           negative = style::modeColor(Mode::SlipNegative);
+    const QColor& operator()(Mode m) const {
+        return m == Mode::Stick ? stick : (m == Mode::SlipPositive ? positive : negative);
+    }
+};
+
 // A trajectory's runs of equal mode over samples [from, to], each run decimated and stroked in
 // its mode's colour; returns the vertices stroked.
 int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std::vector<Mode>& modes,
                    int from, int to, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                   double penWidth) {
+                   double penWidth, const ModeColors& colors) {
     const ToDevice toDevice(xMap, yMap, raster.transform());
     const double width = raster.deviceWidth(QPen(Qt::black, penWidth));
     QPolygonF polyline;
@@ -152,7 +161,7 @@ int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std:
         decimatePolyline(sample, runStart, runEnd, toDevice, decimationRadiusPx, decimationDeviationPx,
                          &polyline);
         drawn += int(polyline.size());
-        raster.stroke(polyline, style::modeColor(m), width);
+        raster.stroke(polyline, colors(m), width);
         runStart = runEnd;
     }
     return drawn;
@@ -279,8 +288,8 @@ void ModeTrajectoryItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& 
     ahead_ = LayerAhead::start(
         canvasRect, layerKey(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
         [keep = series->keepAlive(), sample, modes = modes_, from, to, xMap, yMap,
-         width = penWidth_](PolylineRaster& raster) {
-            strokeModeRuns(raster, sample, *modes, from, to, xMap, yMap, width);
+         width = penWidth_, colors = ModeColors()](PolylineRaster& raster) {
+            strokeModeRuns(raster, sample, *modes, from, to, xMap, yMap, width, colors);
         });
 }
 
@@ -310,7 +319,7 @@ void ModeTrajectoryItem::drawSeries(QPainter* painter, const QwtScaleMap& xMap,
             return;
         }
         PolylineRaster raster(painter, canvasRect, &layer_);
-        lastDrawn_ = strokeModeRuns(raster, sample, *modes_, from, to, xMap, yMap, penWidth_);
+        lastDrawn_ = strokeModeRuns(raster, sample, *modes_, from, to, xMap, yMap, penWidth_, ModeColors());
         raster.finish(key);
         return;
     }
