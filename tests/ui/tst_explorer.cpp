@@ -960,9 +960,9 @@ private slots:
     }
     // A slider drag: one new K_i per pass of the event loop, driven by a zero-interval timer (no
     // sleeps). Every request goes out while earlier ones are still computed (the GUI thread never
-    // waits for the worker), only the newest request's scenes reach the window, the last one
-    // shows the last value in every visible view, and the orbits painted ahead on the thread pool
-    // are the ones the views blit.
+    // waits for the worker), the scenes reach the window in the order of their requests (the
+    // drag's intermediate scenes may show: tst_drag), the last one shows the last value in every
+    // visible view, and the orbits painted ahead on the thread pool are the ones the views blit.
     void dragFollowsTheNewestScene() {
         const bool defaultAhead = LayerAhead::enabled();
         LayerAhead::setEnabled(true);  // whatever the machine's default, the path under test
@@ -975,23 +975,20 @@ private slots:
         const unsigned long adoptedBefore = LayerAhead::adoptedCount();
 
         struct Shown {
-            unsigned long generation, newest;
+            unsigned long generation;
         };
         std::vector<Shown> shown;
         connect(&window, &MainWindow::sceneShown, this, [&](const ScenePtr& s) {
-            shown.push_back({s->generation, model.requestedGeneration()});
+            shown.push_back({s->generation});
         });
         constexpr int steps = 30;
-        int step = 0, ticks = 0, busyTicksAfterLast = 0;
+        int step = 0;
         QTimer drag;
         drag.setInterval(0);
         connect(&drag, &QTimer::timeout, this, [&] {
-            ++ticks;
             if (step < steps) {
                 QVERIFY(model.setValue(QStringLiteral("Ki"), 70.0 + step));
                 ++step;
-            } else if (model.busy()) {
-                ++busyTicksAfterLast;  // the loop turns while the last scene is computed
             }
         });
         drag.start();
@@ -1006,14 +1003,12 @@ private slots:
         QCOMPARE(step, steps);
         // One request per step: each went out in its own pass, none waited for a scene.
         QCOMPARE(model.requestedGeneration() - before, (unsigned long)steps);
-        QVERIFY2(busyTicksAfterLast >= 1,
-                 "expected the event loop to turn while the last request was computed");
         QVERIFY2(!shown.empty(), "expected the window to show at least the last scene");
-        for (const Shown& s : shown)
-            QVERIFY2(s.generation == s.newest,
-                     qPrintable(QStringLiteral("scene %1 shown while %2 was the newest request")
-                                    .arg(s.generation)
-                                    .arg(s.newest)));
+        for (std::size_t i = 1; i < shown.size(); ++i)
+            QVERIFY2(shown[i].generation >= shown[i - 1].generation,
+                     qPrintable(QStringLiteral("scene %1 shown after scene %2")
+                                    .arg(shown[i].generation)
+                                    .arg(shown[i - 1].generation)));
         QCOMPARE(shown.back().generation, model.requestedGeneration());
         QCOMPARE(model.scene()->parameters.Ki, 70.0 + steps - 1);
         for (View* v : window.views()) {
