@@ -76,7 +76,50 @@ QRectF referenceBounds(const Scene& scene, Quantity h, Quantity v) {
 
 // ---- CycleHighlightItem ----------------------------------------------------------------------
 
-CycleHighlightItem::CycleHighlightItem() : QwtPlotItem(QwtText(QString())) {
+namespace {
+
+// One period as one polyline in device pixels (toDevice): where the period crosses itself the
+// band is not darker. A band 13 px wide shows no step of 2 px: a few hundred vertices, not a
+// period's samples.
+template <class ToDevice>
+QPolygonF bandPolyline(const std::vector<QPointF>& points, ToDevice&& toDevice) {
+    QPolygonF line;
+    line.reserve(int(points.size()));
+    QPointF last(1e300, 1e300);
+    for (const QPointF& p : points) {
+        const QPointF q = toDevice(p);
+        if (std::abs(q.x() - last.x()) + std::abs(q.y() - last.y()) < 2.0) continue;
+        line << q;
+        last = q;
+    }
+    const QPointF end = toDevice(points.back());
+    if (line.back() != end) line << end;  // the period closes
+    return line;
+}
+
+void strokeBand(PolylineRaster& raster, const std::vector<QPointF>& points, const QwtScaleMap& xMap,
+                const QwtScaleMap& yMap, const QColor& color) {
+    const QTransform& t = raster.transform();  // scale and translation only (usable())
+    const QPolygonF line = bandPolyline(points, [&](const QPointF& p) {
+        return QPointF(t.m11() * xMap.transform(p.x()) + t.dx(), t.m22() * yMap.transform(p.y()) + t.dy());
+    });
+    raster.stroke(line, color, raster.deviceWidth(QPen(Qt::black, overlay::cycleHighlightWidth)));
+}
+
+RasterLayer::Key bandKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect,
+                         const QTransform& device, quint64 serial) {
+    RasterLayer::Key key;
+    mapKey(xMap, yMap, key.maps);
+    key.canvas = canvasRect;
+    key.device = device;
+    key.content = serial;
+    return key;
+}
+
+}  // namespace
+
+CycleHighlightItem::CycleHighlightItem()
+    : QwtPlotItem(QwtText(QString())), points_(std::make_shared<const std::vector<QPointF>>()) {
     setItemAttribute(QwtPlotItem::Legend, false);
     setItemAttribute(QwtPlotItem::AutoScale, false);
     setRenderHint(QwtPlotItem::RenderAntialiased, true);
@@ -85,50 +128,43 @@ CycleHighlightItem::CycleHighlightItem() : QwtPlotItem(QwtText(QString())) {
 }
 
 void CycleHighlightItem::setPoints(std::vector<QPointF> points) {
-    points_ = std::move(points);
+    points_ = std::make_shared<const std::vector<QPointF>>(std::move(points));
     serial_ = nextSerial();
     layer_.invalidate();
+    ahead_.reset();
     itemChanged();
+}
+
+void CycleHighlightItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                                    const QRectF& canvasRect) {
+    ahead_.reset();
+    if (points_->size() < 2 || !isVisible() || !testRenderHint(QwtPlotItem::RenderAntialiased)) return;
+    ahead_ = LayerAhead::start(canvasRect, bandKey(xMap, yMap, canvasRect, QTransform(), serial_),
+                               [points = points_, xMap, yMap,
+                                color = overlay::cycleHighlightColor()](PolylineRaster& raster) {
+                                   strokeBand(raster, *points, xMap, yMap, color);
+                               });
 }
 
 void CycleHighlightItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
                               const QRectF& canvasRect) const {
-    if (points_.size() < 2) return;
-    // One polyline, one stroke: where the period crosses itself the band is not darker. A band
-    // 13 px wide shows no step of 2 px: a few hundred vertices, not a period's samples.
-    auto polyline = [&](auto&& toDevice) {
-        QPolygonF line;
-        line.reserve(int(points_.size()));
-        QPointF last(1e300, 1e300);
-        for (const QPointF& p : points_) {
-            const QPointF q = toDevice(p);
-            if (std::abs(q.x() - last.x()) + std::abs(q.y() - last.y()) < 2.0) continue;
-            line << q;
-            last = q;
-        }
-        const QPointF end = toDevice(points_.back());
-        if (line.back() != end) line << end;  // the period closes
-        return line;
-    };
+    const std::vector<QPointF>& points = *points_;
+    if (points.size() < 2) return;
     if (PolylineRaster::usable(painter)) {
-        RasterLayer::Key key;
-        mapKey(xMap, yMap, key.maps);
-        key.canvas = canvasRect;
-        key.device = painter->deviceTransform();
-        key.content = serial_;
+        const RasterLayer::Key key = bandKey(xMap, yMap, canvasRect, painter->deviceTransform(), serial_);
+        const std::shared_ptr<LayerAhead> ahead = std::move(ahead_);
+        if (ahead && ahead->adoptInto(&layer_, painter, key)) {
+            PolylineRaster::blit(painter, layer_);
+            return;
+        }
         if (layer_.blitIfValid(painter, key)) return;
         PolylineRaster raster(painter, canvasRect, &layer_);
-        const QTransform& t = raster.transform();  // scale and translation only (usable())
-        const QPolygonF line = polyline([&](const QPointF& p) {
-            return QPointF(t.m11() * xMap.transform(p.x()) + t.dx(), t.m22() * yMap.transform(p.y()) + t.dy());
-        });
-        raster.stroke(line, overlay::cycleHighlightColor(),
-                      raster.deviceWidth(QPen(Qt::black, overlay::cycleHighlightWidth)));
+        strokeBand(raster, points, xMap, yMap, overlay::cycleHighlightColor());
         raster.finish(key);
         return;
     }
-    const QPolygonF line =
-        polyline([&](const QPointF& p) { return QPointF(xMap.transform(p.x()), yMap.transform(p.y())); });
+    const QPolygonF line = bandPolyline(
+        points, [&](const QPointF& p) { return QPointF(xMap.transform(p.x()), yMap.transform(p.y())); });
     if (line.size() < 2) return;
     QPen pen(overlay::cycleHighlightColor(), overlay::cycleHighlightWidth);
     pen.setCapStyle(Qt::RoundCap);

@@ -12,6 +12,7 @@
 #include "ui/scene.h"
 #include "ui/views/plotcommon.h"
 #include "ui/views/polylineraster.h"
+#include "ui/views/trajectoryitems.h"
 
 #include <qwt_plot_item.h>
 
@@ -21,6 +22,7 @@
 #include <QRectF>
 #include <QString>
 
+#include <memory>
 #include <vector>
 
 class QwtPlot;
@@ -46,20 +48,23 @@ enum OverlayRtti {
     RttiReferenceTrajectory,
 };
 
-class CycleHighlightItem : public QwtPlotItem {
+class CycleHighlightItem : public QwtPlotItem, public PaintsAhead {
 public:
     CycleHighlightItem();
     int rtti() const override { return RttiCycleHighlight; }
     void setPoints(std::vector<QPointF> points);
-    const std::vector<QPointF>& points() const { return points_; }
+    const std::vector<QPointF>& points() const { return *points_; }
     void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
               const QRectF& canvasRect) const override;
+    void paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
     QwtGraphic legendIcon(int index, const QSizeF& size) const override;
 
 private:
-    std::vector<QPointF> points_;
+    // Shared with a painting ahead, which may outlive a setPoints.
+    std::shared_ptr<const std::vector<QPointF>> points_;
     quint64 serial_ = 0;          // changes with the points (the raster layer's key)
     mutable RasterLayer layer_;   // wide strokes are slow in QPainter: PolylineRaster, cached
+    mutable std::shared_ptr<LayerAhead> ahead_;
 };
 
 class ReferenceTrajectoryItem : public QwtPlotItem {
