@@ -4,7 +4,8 @@
 //  - changeToRedraw: from a parameter change (K_i) until every visible view of the default window
 //    has painted the new scene on its canvas and the window is flushed, for the Table 2 PID scene
 //    with its 20 s orbit (the iteration map included: the map view is visible by default). Each
-//    run alternates K_i so that nothing is reused. Breakdown: compute, hand-over, each canvas.
+//    run alternates K_i so that nothing is reused. Breakdown: compute, hand-over, each canvas, and
+//    the timeline (the scene out of the worker, given to the views, the last canvas paint begun).
 //  - dragFramesPerSecond: a slider dragged at 60 Hz for two seconds; scenes painted by every
 //    visible view per second.
 //  - sceneDeliveryBreakdown: the GUI thread's share per visible view (setScene, repaint) and the
@@ -66,6 +67,9 @@ public:
         for (PlotView* v : views_) canvases_.push_back(v->plot()->canvas());
         reset();
     }
+    // When (on `clock`, ns) the last watched canvas paint event of this run arrived.
+    qint64 lastPaintAt(const QElapsedTimer&) const { return lastPaintNs_; }
+    void startRun(const QElapsedTimer* clock) { runClock_ = clock; lastPaintNs_ = 0; }
     void reset() {
         painted_.assign(views_.size(), 0);
         frames_ = 0;
@@ -82,6 +86,8 @@ protected:
         if (event->type() != QEvent::Paint) return false;
         for (std::size_t i = 0; i < canvases_.size(); ++i)
             if (watched == canvases_[i] && views_[i]->scene()) {
+                if (runClock_ && views_[i]->scene()->generation > painted_[i])
+                    lastPaintNs_ = runClock_->nsecsElapsed();
                 painted_[i] = views_[i]->scene()->generation;
                 const unsigned long all = *std::min_element(painted_.begin(), painted_.end());
                 if (all > lastFrame_) {
@@ -98,6 +104,8 @@ private:
     std::vector<unsigned long> painted_;
     int frames_ = 0;
     unsigned long lastFrame_ = 0;
+    const QElapsedTimer* runClock_ = nullptr;
+    qint64 lastPaintNs_ = 0;
 };
 
 }  // namespace
@@ -138,7 +146,7 @@ private slots:
         PaintWatch watch(visible);
         qApp->installEventFilter(&watch);
 
-        std::vector<double> total, compute, handOver, handling;
+        std::vector<double> total, compute, handOver, handling, emitted, handed, lastPaintSeen;
         std::vector<std::vector<double>> paint(visible.size());
         int flip = 0;
         for (int run = 0; run < 21; ++run) {
@@ -146,6 +154,7 @@ private slots:
             QTest::qWait(40);
             watch.reset();
             clock.start();
+            watch.startRun(&clock);
             model.setValue(QStringLiteral("Ki"), (flip++ % 2) ? 100.0 : 99.0);
             const unsigned long generation = model.requestedGeneration();
             // Until every visible view has painted its canvas with this generation's scene; the
@@ -156,6 +165,9 @@ private slots:
                 QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
             QVERIFY2(watch.allPainted(generation), "every visible view painted the new scene");
             total.push_back(double(clock.nsecsElapsed()) / 1e6);
+            emitted.push_back(double(emittedAt.load()) / 1e6);
+            handed.push_back(handedAt);
+            lastPaintSeen.push_back(double(watch.lastPaintAt(clock)) / 1e6);
             compute.push_back(model.lastComputeMilliseconds());
             handOver.push_back(deliveredAt - double(emittedAt.load()) / 1e6);
             handling.push_back(handedAt - deliveredAt);
@@ -174,6 +186,9 @@ private slots:
               "and the panel %.1f ms, canvas paint per view: %s",
               median(total), sorted.front(), sorted.back(), total.size(), visible.size(), median(compute),
               median(handOver), median(handling), qPrintable(paints));
+        qInfo("timeline (medians, from the change): the scene leaves the worker at %.1f ms, the views have it "
+              "at %.1f ms, the last canvas paint starts at %.1f ms, on screen at %.1f ms",
+              median(emitted), median(handed), median(lastPaintSeen), median(total));
     }
 
     // A slider dragged for two seconds: a new K_i every 16 ms (a 60 Hz pointer), the event loop
