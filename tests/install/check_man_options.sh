@@ -12,7 +12,9 @@ mapfile -t options < <(printf '%s\n' "$help" |
 [[ ${#options[@]} -ge 3 ]] || { echo "FAIL: found only ${#options[@]} options in $program --help"; exit 1; }
 missing=()
 for option in "${options[@]}"; do
-    printf '%s\n' "$text" | grep -qE -- "(^|[^a-z0-9-])${option}([^a-z0-9-]|$)" || missing+=("$option")
+    # A here-string, not a pipe: grep -q stops at the first match, and under pipefail the
+    # writer's SIGPIPE would count as "missing".
+    grep -qE -- "(^|[^a-z0-9-])${option}([^a-z0-9-]|$)" <<<"$text" || missing+=("$option")
 done
 if [[ ${#missing[@]} -gt 0 ]]; then
     echo "FAIL: $(basename "$man") lacks ${#missing[@]} option(s) that $(basename "$program") --help prints: ${missing[*]}"
