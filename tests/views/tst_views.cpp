@@ -578,6 +578,49 @@ private slots:
         }
     }
 
+    // A shown phase plane following new scenes keeps its axes while the orbit stays inside them
+    // and fills at least PlotView::autoscaleKeepShare of them; a larger orbit, a much smaller one,
+    // Esc (reset zoom) and a view that is not shown (an export) fit the orbit exactly.
+    void axesStandStillWhileTheOrbitFits() {
+        auto sceneFrom = [](double x0) {
+            ComputeRequest r;
+            r.simulation.tEnd = 20.0;
+            r.initialState = State(0.0, x0, 0.0);
+            r.generation = 7;
+            return computeScene(r);
+        };
+        const ScenePtr base = sceneFrom(0.20), inside = sceneFrom(0.19), larger = sceneFrom(0.30),
+                       small = sceneFrom(0.05);
+        auto xAxis = [](PlotView& v) {
+            const QwtInterval i = v.plot()->axisInterval(QwtAxis::XBottom);
+            return std::make_pair(i.minValue(), i.maxValue());
+        };
+        auto exactFor = [&](const ScenePtr& s) {  // the axis a view not shown gives the scene
+            std::unique_ptr<View> hidden(createView(QStringLiteral("phase-xv")));
+            auto* pv = qobject_cast<PlotView*>(hidden.get());
+            pv->setScene(s);
+            return xAxis(*pv);
+        };
+        QVERIFY2(exactFor(inside) != exactFor(base), "the two orbits differ in extent");
+        std::unique_ptr<View> view(createView(QStringLiteral("phase-xv")));
+        auto* pv = qobject_cast<PlotView*>(view.get());
+        view->resize(Thresholds::dockSize);
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view.get()));
+        pv->setScene(base);
+        QCOMPARE(xAxis(*pv), exactFor(base));
+        pv->setScene(inside);
+        QVERIFY2(xAxis(*pv) == exactFor(base), "a slightly smaller orbit keeps the axes");
+        pv->setScene(larger);
+        QVERIFY2(xAxis(*pv) == exactFor(larger), "a larger orbit widens the axes to fit it exactly");
+        pv->setScene(small);
+        QVERIFY2(xAxis(*pv) == exactFor(small), "a much smaller orbit fits exactly");
+        pv->setScene(base);
+        pv->setScene(inside);
+        pv->resetZoom();
+        QVERIFY2(xAxis(*pv) == exactFor(inside), "Esc fits the picture exactly");
+    }
+
     void dockSizeLeavesTheCanvasMostOfTheView_data() {
         QTest::addColumn<QString>("name");
         for (const QString& name : viewNames())

@@ -330,7 +330,7 @@ void PlotView::setScene(const ScenePtr& scene) {
 
     updateItems(*scene_);
     updatePlayhead(*scene_);
-    if (!userNavigated_) autoscale();
+    if (!userNavigated_) autoscale(isVisible());
     plot_->replot();
     paintLayersAhead();
 }
@@ -440,20 +440,29 @@ void PlotView::resetZoom() {
     plot_->replot();
 }
 
-void PlotView::autoscale() {
+void PlotView::autoscale(bool keep) {
     autoscaling_ = true;
+    // Sets axis `slot` to [lo, hi], or keeps what the last autoscale set when that holds [lo, hi]
+    // and [lo, hi] spans at least autoscaleKeepShare of it.
+    auto setAxis = [&](QwtAxisId axis, int slot, double lo, double hi) {
+        std::pair<double, double>& last = autoIntervals_[std::size_t(slot)];
+        const bool held = keep && last.first < last.second && lo >= last.first && hi <= last.second &&
+                          hi - lo >= autoscaleKeepShare * (last.second - last.first);
+        if (!held) last = {lo, hi};
+        plot_->setAxisScale(axis, last.first, last.second);
+    };
     QRectF r = scene_ ? dataBounds() : QRectF();
     if (finiteRect(r) && !r.isNull()) {
         if (!boundsIncludeMargin()) r = withMargin(r, autoscaleMargin);
         else r = withMargin(r, 0.0);
-        plot_->setAxisScale(QwtAxis::XBottom, r.left(), r.right());
-        plot_->setAxisScale(QwtAxis::YLeft, r.top(), r.bottom());
+        setAxis(QwtAxis::XBottom, 0, r.left(), r.right());
+        setAxis(QwtAxis::YLeft, 1, r.top(), r.bottom());
     }
     if (plot_->isAxisVisible(QwtAxis::YRight)) {
         if (auto right = rightAxisBounds()) {
             QRectF rr(QPointF(0, right->first), QPointF(1, right->second));
             rr = withMargin(rr, boundsIncludeMargin() ? 0.0 : autoscaleMargin);
-            plot_->setAxisScale(QwtAxis::YRight, rr.top(), rr.bottom());
+            setAxis(QwtAxis::YRight, 2, rr.top(), rr.bottom());
         }
     }
     plot_->updateAxes();

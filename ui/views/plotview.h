@@ -28,6 +28,7 @@
 #include <QPointF>
 #include <QRectF>
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <utility>
@@ -58,6 +59,11 @@ public:
     static constexpr int clickTolerancePx = 4;
     // Autoscale margin on each side, as a fraction of the data extent.
     static constexpr double autoscaleMargin = 0.06;
+    // While a shown view follows new scenes (a slider dragged), an axis keeps its interval as long
+    // as the new one lies inside it and spans at least this share of it: the axes stand still
+    // instead of twitching with every step (and the tick labels are not laid out again). A view
+    // not shown (an export), a reset of the zoom and a larger or much smaller picture fit exactly.
+    static constexpr double autoscaleKeepShare = 0.8;
     // The footer (the parameters, and the view's details when the plot is at least
     // footerDetailsMinWidth wide) is shown when the plot is at least footerMinHeight high, in
     // pixels at 96 dpi: an export of 800 x 600 shows the parameters, 1600 x 1000 both, a 550 x 400
@@ -173,7 +179,8 @@ private:
     Fit fitFor(QSizeF size) const;
     void applyFit(const Fit& fit) const;
     void fitTo(QSizeF size) const;
-    void autoscale();
+    // `keep`: an axis keeps its interval within autoscaleKeepShare (see there).
+    void autoscale(bool keep = false);
     // Starts rasterizing the long polylines of the coming paint on the thread pool (PaintsAhead).
     void paintLayersAhead();
     void updateToolTip();
@@ -207,6 +214,8 @@ private:
     std::function<State(QPointF)> clickToState_;
     bool userNavigated_ = false;
     bool autoscaling_ = false;
+    // The intervals the last autoscale set: bottom, left, right (lo > hi: none).
+    std::array<std::pair<double, double>, 3> autoIntervals_{{{1, 0}, {1, 0}, {1, 0}}};
 };
 
 }  // namespace stickslip::ui
