@@ -67,9 +67,19 @@ public:
         for (PlotView* v : views_) canvases_.push_back(v->plot()->canvas());
         reset();
     }
-    // When (on `clock`, ns) the last watched canvas paint event of this run arrived.
-    qint64 lastPaintAt(const QElapsedTimer&) const { return lastPaintNs_; }
-    void startRun(const QElapsedTimer* clock) { runClock_ = clock; lastPaintNs_ = 0; }
+    // When (on the run's clock, ns) the last watched canvas paint event of this run arrived, and
+    // when the window's paint-and-flush in which every view had painted `generation` ended (the
+    // pixels on the screen; 0 before). The window's UpdateRequest is handled here, by the window
+    // itself, so that its end can be seen.
+    qint64 lastPaintAt() const { return lastPaintNs_; }
+    qint64 firstPaintAt() const { return firstPaintNs_; }
+    qint64 flushedAt() const { return flushedNs_; }
+    void startRun(const QElapsedTimer* clock, QWidget* window, unsigned long generation) {
+        runClock_ = clock;
+        window_ = window;
+        generation_ = generation;
+        lastPaintNs_ = firstPaintNs_ = flushedNs_ = 0;
+    }
     void reset() {
         painted_.assign(views_.size(), 0);
         frames_ = 0;
@@ -83,11 +93,21 @@ public:
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() == QEvent::UpdateRequest && window_ && !inUpdate_ &&
+            (watched == window_ || watched == window_->windowHandle())) {
+            inUpdate_ = true;
+            watched->event(event);  // paints the dirty widgets and flushes the window
+            inUpdate_ = false;
+            if (runClock_ && !flushedNs_ && allPainted(generation_)) flushedNs_ = runClock_->nsecsElapsed();
+            return true;
+        }
         if (event->type() != QEvent::Paint) return false;
         for (std::size_t i = 0; i < canvases_.size(); ++i)
             if (watched == canvases_[i] && views_[i]->scene()) {
-                if (runClock_ && views_[i]->scene()->generation > painted_[i])
+                if (runClock_ && views_[i]->scene()->generation > painted_[i]) {
                     lastPaintNs_ = runClock_->nsecsElapsed();
+                    if (!firstPaintNs_) firstPaintNs_ = lastPaintNs_;
+                }
                 painted_[i] = views_[i]->scene()->generation;
                 const unsigned long all = *std::min_element(painted_.begin(), painted_.end());
                 if (all > lastFrame_) {
@@ -105,7 +125,10 @@ private:
     int frames_ = 0;
     unsigned long lastFrame_ = 0;
     const QElapsedTimer* runClock_ = nullptr;
-    qint64 lastPaintNs_ = 0;
+    QWidget* window_ = nullptr;
+    unsigned long generation_ = 0;
+    bool inUpdate_ = false;
+    qint64 lastPaintNs_ = 0, firstPaintNs_ = 0, flushedNs_ = 0;
 };
 
 }  // namespace
@@ -146,7 +169,7 @@ private slots:
         PaintWatch watch(visible);
         qApp->installEventFilter(&watch);
 
-        std::vector<double> total, compute, handOver, handling, emitted, handed, lastPaintSeen;
+        std::vector<double> total, idle, compute, handOver, handling, emitted, handed, firstPaintSeen, lastPaintSeen;
         std::vector<std::vector<double>> paint(visible.size());
         int flip = 0;
         for (int run = 0; run < 21; ++run) {
@@ -154,20 +177,25 @@ private slots:
             QTest::qWait(40);
             watch.reset();
             clock.start();
-            watch.startRun(&clock);
             model.setValue(QStringLiteral("Ki"), (flip++ % 2) ? 100.0 : 99.0);
             const unsigned long generation = model.requestedGeneration();
+            watch.startRun(&clock, &window, generation);
             // Until every visible view has painted its canvas with this generation's scene; the
             // loop returns once that paint and the window's flush to the screen are done.
             QElapsedTimer guard;
             guard.start();
-            while (!watch.allPainted(generation) && guard.elapsed() < 10000)
+            while (!(watch.allPainted(generation) && watch.flushedAt()) && guard.elapsed() < 10000)
                 QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
             QVERIFY2(watch.allPainted(generation), "every visible view painted the new scene");
-            total.push_back(double(clock.nsecsElapsed()) / 1e6);
+            QVERIFY2(watch.flushedAt(), "the window's paint and flush was seen");
+            // The loop returns when the GUI thread has nothing left of this pass of the event
+            // loop: the analysis panel's rebuild (after the views' paint) included.
+            idle.push_back(double(clock.nsecsElapsed()) / 1e6);
+            total.push_back(double(watch.flushedAt()) / 1e6);
             emitted.push_back(double(emittedAt.load()) / 1e6);
             handed.push_back(handedAt);
-            lastPaintSeen.push_back(double(watch.lastPaintAt(clock)) / 1e6);
+            lastPaintSeen.push_back(double(watch.lastPaintAt()) / 1e6);
+            firstPaintSeen.push_back(double(watch.firstPaintAt()) / 1e6);
             compute.push_back(model.lastComputeMilliseconds());
             handOver.push_back(deliveredAt - double(emittedAt.load()) / 1e6);
             handling.push_back(handedAt - deliveredAt);
@@ -180,15 +208,17 @@ private slots:
             paints += QStringLiteral("%1 %2; ").arg(visible[i]->viewName()).arg(median(paint[i]), 0, 'f', 1);
         std::vector<double> sorted = total;
         std::sort(sorted.begin(), sorted.end());
-        qInfo("median change->redraw %.1f ms (runs %.1f-%.1f ms; until every visible view has painted the new "
-              "scene and the window is flushed) over %zu runs, %zu views visible; breakdown (medians): the worker's "
+        qInfo("median change->redraw %.1f ms (runs %.1f-%.1f ms; until the window's paint and flush in which "
+              "every visible view painted the new scene has ended) over %zu runs, %zu views visible; breakdown (medians): the worker's "
               "compute %.1f ms, hand-over of the last scene to the GUI thread %.1f ms, handing it to the views "
               "and the panel %.1f ms, canvas paint per view: %s",
               median(total), sorted.front(), sorted.back(), total.size(), visible.size(), median(compute),
               median(handOver), median(handling), qPrintable(paints));
         qInfo("timeline (medians, from the change): the scene leaves the worker at %.1f ms, the views have it "
-              "at %.1f ms, the last canvas paint starts at %.1f ms, on screen at %.1f ms",
-              median(emitted), median(handed), median(lastPaintSeen), median(total));
+              "at %.1f ms, the first canvas paint starts at %.1f ms, the last at %.1f ms, on screen at %.1f ms; the GUI thread idle "
+              "again (the analysis panel updated) at %.1f ms",
+              median(emitted), median(handed), median(firstPaintSeen), median(lastPaintSeen), median(total),
+              median(idle));
     }
 
     // A slider dragged for two seconds: a new K_i every 16 ms (a 60 Hz pointer), the event loop

@@ -27,6 +27,7 @@
 #include <qwt_text.h>
 #include <qwt_text_label.h>
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEvent>
 #include <QHBoxLayout>
@@ -337,9 +338,11 @@ void PlotView::setScene(const ScenePtr& scene) {
 
 void PlotView::paintLayersAhead() {
     if (!isVisible() || !LayerAhead::enabled()) return;  // a hidden view paints when shown
-    // The canvas and the scales of the coming paint: new tick labels may resize the axes, and the
-    // layout request they post would only be handled before that paint.
-    plot_->updateLayout();
+    // The canvas and the scales of the coming paint: a layout still pending (new tick labels that
+    // resize an axis) is done now, as the paint would do it first. replot() has just done the one
+    // setScene caused, so this is usually nothing (a layout lays out the title, the footer and
+    // every axis again).
+    QCoreApplication::sendPostedEvents(plot_, QEvent::LayoutRequest);
     const QRectF canvasRect = plot_->canvas()->contentsRect();  // as QwtPlot::drawCanvas
     for (QwtPlotItem* item : plot_->itemList())
         if (auto* ahead = dynamic_cast<PaintsAhead*>(item))
