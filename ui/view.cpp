@@ -9,6 +9,7 @@
 #include "ui/views/loopview.h"
 #include "ui/views/mechanismview.h"
 #include "ui/views/phase3dview.h"
+#include "ui/views/richtextlite.h"
 #include "ui/views/phasexvview.h"
 #include "ui/views/phaseyvview.h"
 #include "ui/views/stickingplaneview.h"
@@ -17,6 +18,9 @@
 
 
 namespace stickslip::ui {
+
+// Every view's rich texts (legend labels, axis titles, boxed numbers) go through the light engine.
+View::View(QWidget* parent) : QWidget(parent) { installRichTextLite(); }
 
 bool View::exportTo(const QString& fileName, QSize sizePx, int dpi, QString* error) const {
     return exportView(*this, fileName, sizePx, dpi, error);

@@ -20,7 +20,7 @@ namespace stickslip::ui {
 class View : public QWidget {
     Q_OBJECT
 public:
-    using QWidget::QWidget;
+    explicit View(QWidget* parent = nullptr);
 
     virtual QString viewName() const = 0;   // "phase-xv", "sticking-plane", ...
     virtual QString viewTitle() const = 0;  // "Phase plane (x, v)"

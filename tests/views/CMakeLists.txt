@@ -40,3 +40,12 @@ set_tests_properties(tst_playback_layer PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=o
 # (bench_bands [runs]).
 add_executable(bench_bands bench_bands.cpp viewscenes.h)
 target_link_libraries(bench_bands PRIVATE stickslip_ui stickslip_warnings)
+
+# The light rich-text engine against QwtRichTextEngine: sizes of the views' texts, ink, fallbacks.
+add_executable(tst_richtextlite tst_richtextlite.cpp richtext_tolerances.h viewscenes.h)
+target_link_libraries(tst_richtextlite PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_richtextlite PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_richtextlite COMMAND tst_richtextlite)
+set_tests_properties(tst_richtextlite PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 300)
