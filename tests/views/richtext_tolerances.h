@@ -13,6 +13,10 @@ constexpr int inkOutside = 2;
 constexpr int inkPosition = 2;
 // A sub- or superscript's ink is at least this far below / above the full-size glyph's (pixels).
 constexpr int scriptShift = 1;
+// A whole view rendered with this engine against the same view rendered with QwtRichTextEngine:
+// the fraction of pixels whose colour differs by more than pixelLevel in a channel.
+constexpr double viewPixels = 0.001;
+constexpr int pixelLevel = 64;
 // A pixel counts as ink when its grey level is below this (white background, dark text).
 constexpr int inkThreshold = 200;
 

@@ -5,6 +5,7 @@
 #include "richtext_tolerances.h"
 #include "viewscenes.h"
 
+#include "ui/export.h"
 #include "ui/style.h"
 #include "ui/view.h"
 #include "ui/views/iterationmapview.h"
@@ -84,9 +85,11 @@ QString show(const QRect& r) {
 class TestRichTextLite : public QObject {
     Q_OBJECT
 
-    const RichTextLite* lite_ = nullptr;
+    RichTextLite* lite_ = nullptr;
+    ScenePtr withReference_;
     std::vector<Sample> samples_;
     QString mapTable_;
+    double largestViewDiff_ = 0.0;
     double largestWidthDiff_ = 0.0, largestHeightDiff_ = 0.0;
     QString largestWhat_;
 
@@ -144,6 +147,7 @@ private slots:
         withReference->referenceSummary = "Coulomb · b = 2";
         collect(pid, QStringLiteral("pid"));
         collect(withReference, QStringLiteral("pid+reference"));
+        withReference_ = withReference;
         collect(testscenes::pdScene(), QStringLiteral("pd"));
         QVERIFY2(!mapTable_.isEmpty(), "expected the iteration map's number table among the texts");
 
@@ -402,7 +406,55 @@ private slots:
                  qPrintable(QStringLiteral("lite ink %1, QwtRichTextEngine ink %2").arg(show(a), show(b))));
     }
 
+    void viewsRenderAsWithQwtsEngine_data() {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("dpi");
+        for (const QString& name : viewNames())
+            for (int dpi : {96, 192}) QTest::addRow("%s %d dpi", qPrintable(name), dpi) << name << dpi;
+    }
+
+    void viewsRenderAsWithQwtsEngine() {
+        // Every view drawn twice, each time by a new view (the views cache their text pictures):
+        // once with this engine, once with every text sent to QwtRichTextEngine.
+        QFETCH(QString, name);
+        QFETCH(int, dpi);
+        const QSize size = dpi == 96 ? QSize(900, 650) : QSize(1800, 1300);
+        auto renderWith = [&](bool bypass) {
+            lite_->setBypass(bypass);
+            std::unique_ptr<View> view(createView(name));
+            view->resize(900, 650);
+            view->setScene(withReference_);
+            const QImage image = renderViewImage(*view, size, dpi);
+            lite_->setBypass(false);
+            return image;
+        };
+        const QImage lite = renderWith(false), qwt = renderWith(true);
+        QCOMPARE(lite.size(), qwt.size());
+        int differing = 0;
+        for (int y = 0; y < lite.height(); ++y) {
+            const QRgb* a = reinterpret_cast<const QRgb*>(lite.constScanLine(y));
+            const QRgb* b = reinterpret_cast<const QRgb*>(qwt.constScanLine(y));
+            for (int x = 0; x < lite.width(); ++x)
+                if (std::max({std::abs(qRed(a[x]) - qRed(b[x])), std::abs(qGreen(a[x]) - qGreen(b[x])),
+                              std::abs(qBlue(a[x]) - qBlue(b[x]))}) > tol::pixelLevel)
+                    ++differing;
+        }
+        const double fraction = double(differing) / (lite.width() * lite.height());
+        largestViewDiff_ = std::max(largestViewDiff_, fraction);
+        if (fraction > 0 && qEnvironmentVariableIsSet("RICHTEXT_PNG_DIR")) {
+            const QDir dir(qEnvironmentVariable("RICHTEXT_PNG_DIR"));
+            lite.save(dir.filePath(QStringLiteral("view-%1-%2-lite.png").arg(name).arg(dpi)));
+            qwt.save(dir.filePath(QStringLiteral("view-%1-%2-qwt.png").arg(name).arg(dpi)));
+        }
+        QVERIFY2(fraction <= tol::viewPixels,
+                 qPrintable(QStringLiteral("%1 of the pixels differ from the render with QwtRichTextEngine: "
+                                           "expected at most %2")
+                                .arg(fraction).arg(tol::viewPixels)));
+    }
+
     void cleanupTestCase() {
+        qInfo("largest fraction of a view's pixels that differ from the render with QwtRichTextEngine: %.5f",
+              largestViewDiff_);
         qInfo("largest size difference against QwtRichTextEngine over %d texts: width %.3f px, height %.3f px (%s)",
               int(samples_.size()), largestWidthDiff_, largestHeightDiff_, qPrintable(largestWhat_));
     }

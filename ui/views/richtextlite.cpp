@@ -17,6 +17,7 @@
 #include <QTextDocument>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <list>
 #include <optional>
@@ -693,12 +694,15 @@ struct RichTextLite::Impl {
     struct Entry {
         QString text;
         std::shared_ptr<const Parsed> parsed;
-        // The layout for the last font it was laid out with.
+        // The layout for the last font it was laid out with. QFont's == ignores the resolution a
+        // font was made for (QFont(font, device)), its metrics do not.
         QFont font;
+        double fontHeight = 0.0;
         std::shared_ptr<const Layout> layout;
     };
     mutable QMutex mutex;
     mutable std::list<Entry> cache;
+    std::atomic<bool> bypass{false};
     mutable Path lastPath = Path::Lite;
     mutable QString lastReason;
 
@@ -716,6 +720,10 @@ struct RichTextLite::Impl {
             cache.splice(cache.begin(), cache, it);
         }
         Entry& e = cache.front();
+        if (bypass) {
+            lastReason = QStringLiteral("bypassed");
+            return nullptr;
+        }
         if (!e.parsed->error.isEmpty()) {
             lastReason = e.parsed->error;
             return nullptr;
@@ -724,8 +732,10 @@ struct RichTextLite::Impl {
             lastReason = QStringLiteral("font sized in pixels");
             return nullptr;
         }
-        if (!e.layout || e.font != font || e.font.resolveMask() != font.resolveMask()) {
+        const double fontHeight = QFontMetricsF(font).height();
+        if (!e.layout || e.font != font || e.font.resolveMask() != font.resolveMask() || e.fontHeight != fontHeight) {
             e.font = font;
+            e.fontHeight = fontHeight;
             e.layout = std::make_shared<const Layout>(layoutText(*e.parsed, font));
         }
         return e.layout;
@@ -738,6 +748,8 @@ RichTextLite::RichTextLite() : d_(std::make_unique<Impl>()) {}
 RichTextLite::~RichTextLite() = default;
 
 const QwtTextEngine& RichTextLite::fallback() const { return d_->fallback; }
+
+void RichTextLite::setBypass(bool on) { d_->bypass = on; }
 
 RichTextLite::Path RichTextLite::lastPath() const {
     QMutexLocker lock(&d_->mutex);
@@ -845,6 +857,6 @@ void installRichTextLite() {
     QwtText::setTextEngine(QwtText::RichText, installed);
 }
 
-const RichTextLite* installedRichTextLite() { return installed; }
+RichTextLite* installedRichTextLite() { return installed; }
 
 }  // namespace stickslip::ui

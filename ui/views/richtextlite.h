@@ -50,6 +50,9 @@ public:
     QString lastFallbackReason() const;
     // The engine this one falls back to.
     const QwtTextEngine& fallback() const;
+    // Sends every text to the fallback while set (to compare renders and timings with and without
+    // this engine in the same process); off by default.
+    void setBypass(bool on);
 
 private:
     struct Impl;
@@ -61,6 +64,6 @@ private:
 void installRichTextLite();
 
 // The engine installed by installRichTextLite(), or nullptr before it ran.
-const RichTextLite* installedRichTextLite();
+RichTextLite* installedRichTextLite();
 
 }  // namespace stickslip::ui
