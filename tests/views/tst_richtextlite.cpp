@@ -161,6 +161,14 @@ private slots:
                  {QStringLiteral("small"), QStringLiteral("value<br><small>20 points, x<sub>i</sub> ∈ [0, 1] m</small>")},
                  {QStringLiteral("bold colour span"),
                   QStringLiteral("<span style='color:#336699; font-weight:bold'>S<sub>1</sub></span> plane")},
+                 {QStringLiteral("spaces around breaks"), QStringLiteral("  a  <br>  b <b> c </b> d&nbsp; <br><br>e")},
+                 {QStringLiteral("text before a table, centred header, right cell"),
+                  QStringLiteral("numbers<table cellspacing=\"2\" cellpadding=\"3\"><tr><th>wide header</th><th>h</th></tr>"
+                                 "<tr><td align=\"right\">1</td><td align=\"center\">x<sup>2</sup></td></tr>"
+                                 "<tr><td>12345</td></tr></table>")},
+                 {QStringLiteral("table, then text"), QStringLiteral("<table><tr><td>a</td><td>b</td></tr></table>after")},
+                 {QStringLiteral("overhanging last glyphs"), QStringLiteral("<b>header</b><br><i>f</i><br>x<sub>r</sub>")},
+                 {QStringLiteral("leading and trailing break"), QStringLiteral("<br>middle<br>")},
                  {QStringLiteral("overlay key"),
                   QStringLiteral("<span style='color:#8fb3d9'>━━</span> cycle, T = 3.21 s<br>"
                                  "<span style='color:#999999'>╌╌</span> reference (dashed)")},
@@ -232,6 +240,7 @@ private slots:
         QTest::newRow("unknown entity") << QStringLiteral("a &spades; b");
         QTest::newRow("image") << QStringLiteral("<img src=\"x.png\"> x<sub>0</sub>");
         QTest::newRow("mismatched close") << QStringLiteral("<b>a<i>b</b></i>");
+        QTest::newRow("break after a table") << QStringLiteral("<table><tr><td>a</td></tr></table><br>after");
         QTest::newRow("nested table")
             << QStringLiteral("<table><tr><td><table><tr><td>a</td></tr></table></td></tr></table>");
     }

@@ -355,6 +355,11 @@ private:
                 fail(QStringLiteral("<br> outside a table cell"));
                 return;
             }
+            if (!table_ && blocks_.size() > 1 && blocks_[blocks_.size() - 2].table && isEmpty(paragraph())) {
+                // QTextDocument's line right after a table starts differently: its business.
+                fail(QStringLiteral("<br> right after a table"));
+                return;
+            }
             paragraph().lines.push_back(Line{});
             return;
         }
@@ -599,6 +604,11 @@ double layoutParagraph(const Paragraph& p, const QFont& font, double top, double
                 x += fm.horizontalAdvance(run.text);
             }
             placed.runs.push_back(std::move(r));
+        }
+        // As QTextLine's natural width: the last glyph's overhang past its advance counts ("r").
+        if (!placed.runs.empty() && !placed.runs.back().text.isEmpty()) {
+            const PlacedRun& last = placed.runs.back();
+            x += std::max(0.0, -QFontMetricsF(last.font).rightBearing(last.text.back()));
         }
         placed.width = x;
         placed.baseline = y + ascent;
