@@ -166,6 +166,8 @@ private slots:
                   QStringLiteral("numbers<table cellspacing=\"2\" cellpadding=\"3\"><tr><th>wide header</th><th>h</th></tr>"
                                  "<tr><td align=\"right\">1</td><td align=\"center\">x<sup>2</sup></td></tr>"
                                  "<tr><td>12345</td></tr></table>")},
+                 {QStringLiteral("spaces in cells"),
+                  QStringLiteral("<table cellspacing=\"0\"><tr><td> a  b </td><td>\n c </td></tr></table>")},
                  {QStringLiteral("table, then text"), QStringLiteral("<table><tr><td>a</td><td>b</td></tr></table>after")},
                  {QStringLiteral("overhanging last glyphs"), QStringLiteral("<b>header</b><br><i>f</i><br>x<sub>r</sub>")},
                  {QStringLiteral("leading and trailing break"), QStringLiteral("<br>middle<br>")},
@@ -240,6 +242,7 @@ private slots:
         QTest::newRow("unknown entity") << QStringLiteral("a &spades; b");
         QTest::newRow("image") << QStringLiteral("<img src=\"x.png\"> x<sub>0</sub>");
         QTest::newRow("mismatched close") << QStringLiteral("<b>a<i>b</b></i>");
+        QTest::newRow("two tables") << QStringLiteral("<table><tr><td>a</td></tr></table>x<table><tr><td>b</td></tr></table>");
         QTest::newRow("break after a table") << QStringLiteral("<table><tr><td>a</td></tr></table><br>after");
         QTest::newRow("nested table")
             << QStringLiteral("<table><tr><td><table><tr><td>a</td></tr></table></td></tr></table>");

@@ -248,9 +248,11 @@ public:
         if (!out_.error.isEmpty()) return std::move(out_);
         if (table_) return failed(QStringLiteral("unclosed <table>"));
         if (tagStack_.size() > 0) return failed(QStringLiteral("unclosed <%1>").arg(tagStack_.back()));
+        // A table cell's trailing space counts in its column's width (QTextDocument's table
+        // layout measures cells with it); a paragraph's does not.
         for (Block& b : blocks_) trimParagraph(b.paragraph);
-        // An empty paragraph between two tables or after a table is not laid out by QTextDocument
-        // as a line of its own only when it is the last; keep the others.
+        // QTextDocument keeps an empty block before a table that opens the text and one after a
+        // table that ends it; neither takes any height.
         if (blocks_.size() > 1 && !blocks_.back().table && isEmpty(blocks_.back().paragraph))
             blocks_.pop_back();
         if (blocks_.size() > 1 && !blocks_.front().table && isEmpty(blocks_.front().paragraph) &&
@@ -327,7 +329,7 @@ private:
                a.color == b.color;
     }
 
-    // No spaces at the end of a line: they take no width in QTextDocument's lines.
+    // No spaces at the end of a line: they take no width in QTextDocument's top-level lines.
     static void trimParagraph(Paragraph& p) {
         for (Line& line : p.lines) {
             while (!line.runs.empty()) {
@@ -427,6 +429,12 @@ private:
                 fail(QStringLiteral("nested <table>"));
                 return;
             }
+            for (const Block& b : blocks_)
+                if (b.table) {
+                    // What QTextDocument puts between two tables is not modelled here.
+                    fail(QStringLiteral("a second <table>"));
+                    return;
+                }
             auto table = std::make_shared<Table>();
             for (const auto& [key, value] : tag.attributes) {
                 bool ok = false;
