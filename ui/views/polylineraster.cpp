@@ -4,7 +4,10 @@
 #include <QPaintEngine>
 #include <QPainter>
 #include <QPen>
+#include <QThread>
+#include <QtConcurrent/QtConcurrentRun>
 
+#include <array>
 #include <limits>
 
 namespace stickslip::ui {
@@ -22,6 +25,22 @@ struct Scratch {
     std::vector<std::uint8_t> coverage;
     std::uint32_t nextId = 1;
 };
+
+// 1 / (255 - p) for the coverage p a stroke already put on a pixel (p < 255 where it is used).
+const float* reciprocal255Minus() {
+    static const auto table = [] {
+        std::array<float, 256> t{};
+        for (int p = 0; p < 255; ++p) t[std::size_t(p)] = 1.0f / float(255 - p);
+        return t;
+    }();
+    return table.data();
+}
+
+std::atomic<unsigned long> aheadStarted{0}, aheadAdopted{0};
+// With one core the pool's thread would only queue behind the GUI thread. With two, the map is
+// computed beside the trajectories and both are done when the views paint: the second core is
+// free for the layers (README, Speed).
+std::atomic<bool> aheadEnabled{QThread::idealThreadCount() >= 2};
 
 Scratch& scratch() {
     thread_local Scratch s;
@@ -46,6 +65,16 @@ PolylineRaster::PolylineRaster(QPainter* painter, const QRectF& logicalRect, Ras
     : painter_(painter), transform_(painter->deviceTransform()), layer_(layer) {
     QRectF device = transform_.mapRect(logicalRect);
     if (painter->hasClipping()) device &= transform_.mapRect(painter->clipBoundingRect());
+    begin(device);
+}
+
+PolylineRaster::PolylineRaster(const QRectF& deviceRect, RasterLayer* layer)
+    : painter_(nullptr), layer_(layer) {
+    begin(deviceRect);
+}
+
+void PolylineRaster::begin(QRectF device) {
+    RasterLayer* layer = layer_;
     QRect r = device.toAlignedRect();
     r.setWidth(std::clamp(r.width(), 0, maxLayerSide));
     r.setHeight(std::clamp(r.height(), 0, maxLayerSide));
@@ -88,7 +117,7 @@ void PolylineRaster::stroke(const QPointF* points, int count, const QColor& colo
         s.nextId = 1;
     }
     const std::uint32_t id = s.nextId++;
-    const float alpha = float(color.alphaF() * painter_->opacity());
+    const float alpha = float(color.alphaF() * (painter_ ? painter_->opacity() : 1.0));
     if (!(alpha > 0.0f)) return;
     const Ink ink{255.0f * alpha, float(color.red()), float(color.green()), float(color.blue())};
     const double radius = 0.5 * width + 0.5;
@@ -157,7 +186,10 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
     const double L2 = dx * dx + dy * dy;
     const bool point = L2 < 1e-18;
     const double L = point ? 0.0 : std::sqrt(L2);
+    const double invL2 = point ? 0.0 : 1.0 / L2;  // the pixel loop multiplies: no division there
     const double ux = point ? 1.0 : dx / L, uy = point ? 0.0 : dy / L;
+    const bool alongX = std::abs(ux) > 1e-12, alongY = std::abs(uy) > 1e-12;
+    const double invUx = alongX ? 1.0 / ux : 0.0, invUy = alongY ? 1.0 / uy : 0.0;
     const double R2 = R * R;
     const double inner = R - 1.0;
     const double inner2 = inner > 0.0 ? inner * inner : -1.0;
@@ -169,10 +201,17 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
     std::uint32_t* stamps = stamps_->data();
     std::uint8_t* cover = coverage_->data();
     const float cr = ink.r, cg = ink.g, cb = ink.b;
+    // The compositing below of coverage `full` over a transparent pixel, once per segment.
+    const std::uint32_t fullPixel = [&] {
+        const float f = float(full) / 255.0f;
+        const auto channel = [f](float src) { return std::uint32_t(src * f + 0.5f); };
+        return (channel(255.0f) << 24) | (channel(cr) << 16) | (channel(cg) << 8) | channel(cb);
+    }();
 
     int touchedX0 = W, touchedX1 = -1;
     for (int j = j0; j <= j1; ++j) {
         const double cy = j + 0.5;
+        // The row's span of the capsule: the two end discs and the band between them.
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (int e = 0; e < 2; ++e) {
             const double ex = e ? bx : ax, ey = e ? by : ay;
@@ -183,20 +222,20 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
                 hi = std::max(hi, ex + h);
             }
         }
+        const double ry = cy - ay;
         if (!point) {
             double blo = -std::numeric_limits<double>::infinity(), bhi = -blo;
             bool empty = false;
-            const double ry = cy - ay;
-            if (std::abs(ux) > 1e-12) {
-                const double x1 = ax - ry * uy / ux, x2 = ax + (L - ry * uy) / ux;
+            if (alongX) {  // 0 <= along-segment coordinate <= L
+                const double x1 = ax - ry * uy * invUx, x2 = ax + (L - ry * uy) * invUx;
                 blo = std::max(blo, std::min(x1, x2));
                 bhi = std::min(bhi, std::max(x1, x2));
             } else {
                 const double sAlong = ry * uy;
                 empty = sAlong < 0.0 || sAlong > L;
             }
-            if (std::abs(uy) > 1e-12) {
-                const double x1 = ax + (ry * ux - R) / uy, x2 = ax + (ry * ux + R) / uy;
+            if (alongY) {  // |across-segment coordinate| <= R
+                const double x1 = ax + (ry * ux - R) * invUy, x2 = ax + (ry * ux + R) * invUy;
                 blo = std::max(blo, std::min(x1, x2));
                 bhi = std::min(bhi, std::max(x1, x2));
             } else {
@@ -213,7 +252,8 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
         if (i0 > i1) continue;
         touchedX0 = std::min(touchedX0, i0);
         touchedX1 = std::max(touchedX1, i1);
-        const double py = cy - ay;
+        const double py = ry;
+        const double pyDy = py * dy;
         std::uint32_t* row = bits + qsizetype(j) * stride;
         const std::size_t base = std::size_t(j) * std::size_t(W);
         for (int i = i0; i <= i1; ++i) {
@@ -223,7 +263,7 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
             const bool mine = stamps[k] == id;
             if (mine && cover[k] >= full) continue;
             const double px = i + 0.5 - ax;
-            double t = point ? 0.0 : (px * dx + py * dy) / L2;
+            double t = (px * dx + pyDy) * invL2;  // 0 for a point
             t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
             const double qx = px - t * dx, qy = py - t * dy;
             const double d2 = qx * qx + qy * qy;
@@ -242,10 +282,16 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
             else stamps[k] = id;
             if (c8 <= prev) continue;
             cover[k] = std::uint8_t(c8);
+            const std::uint32_t d = row[i];
+            // A pixel nothing covered yet, fully covered now (most of a wide stroke's inside): the
+            // ink itself, at its alpha.
+            if (d == 0 && c8 == full) {
+                row[i] = fullPixel;
+                continue;
+            }
             // Over-compositing of this stroke's extra coverage: with A1 what it already put here and
             // A2 what it now covers, d = d (1 - f) + c f with f = (A2 - A1) / (1 - A1).
-            const float f = float(c8 - prev) / float(255 - prev);
-            const std::uint32_t d = row[i];
+            const float f = float(c8 - prev) * reciprocal255Minus()[std::size_t(prev)];
             const float da = float(d >> 24), dr = float((d >> 16) & 0xFF), dg = float((d >> 8) & 0xFF),
                         db = float(d & 0xFF);
             const auto mix = [f](float dst, float src) { return std::uint32_t(dst + (src - dst) * f + 0.5f); };
@@ -267,10 +313,56 @@ void PolylineRaster::blit(QPainter* painter, const RasterLayer& layer) {
 }
 
 void PolylineRaster::finish(const RasterLayer::Key& key) {
-    blit(painter_, *layer_);
     layer_->key = key;
+    if (!painter_) {  // painted ahead: LayerAhead::adoptInto decides where it is valid
+        layer_->valid = true;
+        return;
+    }
+    blit(painter_, *layer_);
     layer_->valid = RasterLayer::worthCaching(painter_);
 }
+
+std::shared_ptr<LayerAhead> LayerAhead::start(const QRectF& canvas, const RasterLayer::Key& key,
+                                              std::function<void(PolylineRaster&)> draw) {
+    std::shared_ptr<LayerAhead> ahead(new LayerAhead());
+    ++aheadStarted;
+    ahead->key_ = key;
+    // The job holds the object, so an ahead painting nobody adopts any more finishes harmlessly.
+    ahead->done_ = QtConcurrent::run([ahead, canvas, key, draw = std::move(draw)]() mutable {
+        LayerAhead& self = *ahead;
+        PolylineRaster raster(canvas, &self.layer_);
+        draw(raster);
+        raster.finish(key);
+    });
+    return ahead;
+}
+
+LayerAhead::~LayerAhead() = default;
+
+bool LayerAhead::adoptInto(RasterLayer* layer, const QPainter* painter, const RasterLayer::Key& key) {
+    const QTransform& t = key.device;
+    if (t.type() > QTransform::TxTranslate || t.dx() != std::round(t.dx()) ||
+        t.dy() != std::round(t.dy()))
+        return false;
+    if (!painter || painter->opacity() != 1.0) return false;
+    RasterLayer::Key same = key;
+    same.device = key_.device;
+    if (!(same == key_)) return false;
+    done_.waitForFinished();
+    if (!layer_.valid) return false;
+    *layer = std::move(layer_);
+    layer_ = RasterLayer();
+    layer->origin += QPoint(int(t.dx()), int(t.dy()));
+    layer->key = key;
+    layer->valid = RasterLayer::worthCaching(painter);
+    ++aheadAdopted;
+    return true;
+}
+
+void LayerAhead::setEnabled(bool on) { aheadEnabled = on; }
+bool LayerAhead::enabled() { return aheadEnabled.load(); }
+unsigned long LayerAhead::startedCount() { return aheadStarted.load(); }
+unsigned long LayerAhead::adoptedCount() { return aheadAdopted.load(); }
 
 bool RasterLayer::Key::operator==(const Key& o) const {
     for (int k = 0; k < 8; ++k)
