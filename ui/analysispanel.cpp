@@ -13,6 +13,7 @@
 #include <QScrollBar>
 #include <QTextBrowser>
 #include <QTextDocument>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -100,6 +101,10 @@ QString formatEigenvalue(const std::complex<double>& l) {
            formatNumber(std::abs(l.imag())) + QStringLiteral("i");
 }
 
+namespace {
+const QEvent::Type rebuildEvent = QEvent::Type(QEvent::registerEventType());
+}
+
 AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("analysisPanel"));
     auto* outer = new QVBoxLayout(this);
@@ -116,6 +121,11 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
     applyPalette();
     view_->document()->setDocumentMargin(8);
     outer->addWidget(view_);
+    deferred_ = new QTimer(this);
+    deferred_->setSingleShot(true);
+    connect(deferred_, &QTimer::timeout, this, [this] {
+        if (rebuildPending_) QCoreApplication::postEvent(this, new QEvent(rebuildEvent), Qt::LowEventPriority - 1);
+    });
     rebuild();
 }
 
@@ -135,14 +145,17 @@ void AnalysisPanel::changeEvent(QEvent* event) {
     }
 }
 
-namespace {
-const QEvent::Type rebuildEvent = QEvent::Type(QEvent::registerEventType());
-}
-
 void AnalysisPanel::setScene(const ScenePtr& scene) {
     scene_ = scene;
     if (rebuildPending_) return;
     rebuildPending_ = true;
+    const qint64 since = sinceRebuild_.isValid() ? sinceRebuild_.elapsed() : qint64(minRebuildIntervalMs);
+    if (since < minRebuildIntervalMs) {
+        // Scenes come fast: the newest one at the end of the interval (setScene only replaces
+        // scene_ meanwhile).
+        deferred_->start(int(minRebuildIntervalMs - since));
+        return;
+    }
     // Below the priority of the paint requests (Qt::LowEventPriority): the views that got the
     // same scene paint first, this document is laid out right after.
     QCoreApplication::postEvent(this, new QEvent(rebuildEvent), Qt::LowEventPriority - 1);
@@ -159,6 +172,9 @@ bool AnalysisPanel::event(QEvent* event) {
 void AnalysisPanel::flushPending() const {
     if (!rebuildPending_) return;
     rebuildPending_ = false;
+    deferred_->stop();
+    sinceRebuild_.start();
+    ++rebuilds_;
     const_cast<AnalysisPanel*>(this)->rebuild();
 }
 

@@ -9,9 +9,12 @@
 
 #include "ui/scene.h"
 
+#include <QElapsedTimer>
 #include <QWidget>
 
 class QTextBrowser;
+
+class QTimer;
 
 namespace stickslip::ui {
 
@@ -20,8 +23,14 @@ class AnalysisPanel : public QWidget {
 public:
     explicit AnalysisPanel(QWidget* parent = nullptr);
 
+    // While scenes come faster than this (a slider dragged), the document is laid out at most
+    // once per interval, for the newest scene: numbers changing 40 times a second cannot be read,
+    // and each layout and paint of the document takes the GUI thread from the plots.
+    static constexpr int minRebuildIntervalMs = 100;
+
     // The document is laid out for the new scene after the paints already waiting (the plots' of
-    // the same scene come first; text() and html() lay it out at once when asked before).
+    // the same scene come first; text() and html() lay it out at once when asked before), and at
+    // most once per minRebuildIntervalMs.
     void setScene(const ScenePtr& scene);
     // The scene and the compute time it took, laid out once (setScene then setComputeTime would
     // lay the document out twice).
@@ -31,6 +40,8 @@ public:
     QString text() const;
     QString html() const;  // the document shown
     ScenePtr scene() const { return scene_; }
+    // How many times a scene's document was laid out (tests).
+    int rebuildCount() const { return rebuilds_; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -48,6 +59,9 @@ private:
 
     ScenePtr scene_;
     mutable bool rebuildPending_ = false;
+    mutable QElapsedTimer sinceRebuild_;  // since the last layout of a scene's document
+    QTimer* deferred_ = nullptr;           // the rebuild deferred to the end of the interval
+    mutable int rebuilds_ = 0;
     double computeMs_ = -1.0;
     QString linear_, geometry_, run_, map_;  // the sections' HTML
     QString cycle_, origin_, compare_;       // empty sections are left out

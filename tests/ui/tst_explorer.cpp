@@ -509,6 +509,37 @@ private slots:
         QCOMPARE(formatEigenvalue({-1.5, 2.0}), QStringLiteral("\u22121.5 + 2i"));
     }
 
+    // Scenes coming faster than AnalysisPanel::minRebuildIntervalMs (a drag) are laid out at most
+    // once per interval, the newest at its end; one asked for (text()) is laid out at once.
+    void analysisPanelFollowsADragAtItsOwnPace() {
+        ExplorerModel m;
+        auto sceneWith = [&m](double ki) {
+            ComputeRequest r = m.currentRequest();
+            r.parameters.Ki = ki;
+            r.wantOrigin = false;
+            return computeScene(r);
+        };
+        const ScenePtr a = sceneWith(90.0), b = sceneWith(91.0), c = sceneWith(92.0), d = sceneWith(93.0);
+        AnalysisPanel panel;
+        QElapsedTimer clock;
+        clock.start();
+        panel.setScene(a);
+        QTRY_COMPARE(panel.rebuildCount(), 1);  // the first scene at once (a posted event)
+        panel.setScene(b);
+        panel.setScene(c);
+        QCoreApplication::processEvents();
+        if (clock.elapsed() < AnalysisPanel::minRebuildIntervalMs)  // else the interval is over already
+            QCOMPARE(panel.rebuildCount(), 1);
+        QTRY_COMPARE(panel.rebuildCount(), 2);  // at the end of the interval: c, never b
+        QCOMPARE(panel.scene(), c);
+        QVERIFY2(panel.html().contains(QStringLiteral("92")), "the panel shows the newest scene (K_i = 92)");
+        QCOMPARE(panel.rebuildCount(), 2);
+        panel.setScene(d);
+        const QString text = panel.text();  // asked for: laid out now
+        QCOMPARE(panel.rebuildCount(), 3);
+        QVERIFY2(text.contains(QStringLiteral("93")), qPrintable(text));
+    }
+
     // An RK4 step too large for the band is a warning beside the stop line; a step beyond RK4's
     // stability limit is refused where it is typed, naming the largest usable step.
     void stepWarningAndRefusalReachTheWindow() {
