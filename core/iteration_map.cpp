@@ -192,6 +192,96 @@ std::vector<double> mapRoots(const std::vector<MapPoint>& points,
     return roots;
 }
 
+namespace {
+
+// mapRoots for a map evaluated many starts at a time (the RK4 lanes of core/rk4_batch.h): every
+// bracket is cut into nine by eight probes per round, all brackets' probes in one batch, and the
+// first sub-bracket with a change of sign is kept, down to Brent's tolerance (a width of 1e-10 m
+// and a few ulps). The same brackets as mapRoots, the same rule for a probe that does not return
+// (the root is dropped), and the end nearer to zero returned; nine rounds take a grid cell to
+// 1e-10 m where Brent's method, falling back to bisection on the fixed-step map's step noise,
+// needs about forty single evaluations.
+template <class EvaluateMany>
+std::vector<double> mapRootsBatched(const std::vector<MapPoint>& points, EvaluateMany&& g,
+                                    const CancelToken& cancel) {
+    constexpr int probes = 8;
+    constexpr double xtol = 1e-10;  // as mapRoots' Brent
+    struct Root {
+        double a, b, ga, gb;
+        bool searching = true, lost = false;
+    };
+    std::vector<Root> roots;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const MapPoint& a = points[i];
+        if (!a.returned) continue;
+        const double ga = a.next - a.x;
+        if (ga == 0.0) { roots.push_back({a.x, a.x, 0.0, 0.0, false}); continue; }
+        if (i + 1 >= points.size()) break;
+        const MapPoint& b = points[i + 1];
+        if (!b.returned) continue;
+        const double gb = b.next - b.x;
+        if (gb == 0.0 || (ga > 0) == (gb > 0)) continue;  // a root at b is taken from b
+        roots.push_back({a.x, b.x, ga, gb});
+    }
+    const auto narrow = [&](const Root& r) {
+        return r.b - r.a <= 4 * std::numeric_limits<double>::epsilon() * std::max(std::abs(r.a), std::abs(r.b)) + xtol;
+    };
+    for (Root& r : roots)
+        if (r.searching && narrow(r)) r.searching = false;
+    std::vector<double> xs;
+    for (int round = 0; round < 100 && !cancel.cancelled(); ++round) {
+        xs.clear();
+        for (const Root& r : roots)
+            if (r.searching)
+                for (int k = 1; k <= probes; ++k) xs.push_back(r.a + (r.b - r.a) * k / (probes + 1));
+        if (xs.empty()) break;
+        const std::vector<double> gs = g(xs);
+        if (cancel.cancelled()) break;
+        std::size_t next = 0;
+        for (Root& r : roots) {
+            if (!r.searching) continue;
+            const double* x = xs.data() + next;
+            const double* gx = gs.data() + next;
+            next += probes;
+            double lo = r.a, glo = r.ga;
+            bool found = false;
+            for (int k = 0; k < probes && !found; ++k) {
+                if (!std::isfinite(gx[k])) {  // a probe that does not return: no root here
+                    r.lost = true;
+                    r.searching = false;
+                    found = true;
+                } else if (gx[k] == 0.0) {
+                    r.a = r.b = x[k];
+                    r.ga = r.gb = 0.0;
+                    r.searching = false;
+                    found = true;
+                } else if ((gx[k] > 0) != (glo > 0)) {
+                    r.a = lo;
+                    r.ga = glo;
+                    r.b = x[k];
+                    r.gb = gx[k];
+                    found = true;
+                } else {
+                    lo = x[k];
+                    glo = gx[k];
+                }
+            }
+            if (!found) {  // the change is in the last ninth
+                r.a = lo;
+                r.ga = glo;
+            }
+            if (r.searching && narrow(r)) r.searching = false;
+        }
+    }
+    std::vector<double> out;
+    if (cancel.cancelled()) return out;
+    for (const Root& r : roots)
+        if (!r.lost) out.push_back(std::abs(r.ga) < std::abs(r.gb) ? r.a : r.b);
+    return out;
+}
+
+}  // namespace
+
 MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelToken& cancel) {
     if (auto e = validate(p, o)) throw std::invalid_argument(e->message);
     MapResult result;
@@ -254,7 +344,20 @@ MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelTok
             const MapStep s = mapNext(p, x, o.simulation, cancel);
             return s.returned ? s.next - x : std::numeric_limits<double>::quiet_NaN();
         };
-        const std::vector<double> roots = mapRoots(result.points, g, cancel);
+        const std::vector<double> roots =
+            batch ? mapRootsBatched(result.points,
+                                    [&](const std::vector<double>& starts) {
+                                        const std::vector<MapStep> steps =
+                                            detail::mapNextBatchRK4(p, starts, o.simulation, cancel);
+                                        std::vector<double> values(starts.size());
+                                        for (std::size_t i = 0; i < starts.size(); ++i)
+                                            values[i] = steps[i].returned
+                                                            ? steps[i].next - starts[i]
+                                                            : std::numeric_limits<double>::quiet_NaN();
+                                        return values;
+                                    },
+                                    cancel)
+                  : mapRoots(result.points, g, cancel);
         for (const double x : roots) {
             if (cancel.cancelled()) break;
             FixedPoint fp;

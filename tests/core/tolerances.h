@@ -43,6 +43,10 @@ constexpr double orbitSmooth = 1e-4;            // m
 constexpr double orbitRk4 = 5e-3;               // m
 // The batched RK4 map (core/rk4_batch.h) against the scalar engine's (m).
 constexpr double rk4Batch = 1e-9;
+// A fixed point of the RK4 map against the change of sign of map(x) - x it was refined to (the
+// refinement stops at a bracket of 1e-10 m; the scalar engine agrees with the lanes to 1e-9 m only
+// in x_{i+1}, so the sign is looked for a little further out).
+constexpr double rk4FixedPointBracket = 1e-9;
 
 // RK4 on the Karnopp band: events are decided at step boundaries. A run at a fine step resolves
 // the crossing; the coarse run's stick comes at most rk4StickLateSteps steps after it (a stage

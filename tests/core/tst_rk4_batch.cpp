@@ -9,6 +9,10 @@
 
 #include <QTest>
 
+#include <cmath>
+#include <limits>
+#include <string>
+
 using namespace stickslip;
 
 class TestRk4Batch : public QObject {
@@ -90,6 +94,59 @@ private slots:
                 QCOMPARE(pt.returned, s.returned);
                 EXPECT_NEAR_MSG("map point", pt.next, s.next, tolerance::rk4Batch);
             }
+        }
+    }
+
+    // The map's fixed points on RK4 are refined through the lanes (nine-section of each bracket):
+    // each is a change of sign of g(x) = map(x) - x as the scalar engine computes it, within
+    // tolerance::rk4FixedPointBracket, and it lies in a grid cell where g changes sign.
+    void fixedPointsAreSignChangesOfTheMap_data() {
+        QTest::addColumn<int>("law");
+        QTest::addColumn<double>("b");
+        QTest::addColumn<double>("v0");
+        const Parameters defaults;
+        for (const double b : {0.0, 1.0, 2.0}) {
+            QTest::newRow(("stiction b=" + std::to_string(int(b))).c_str()) << int(SlipLaw::Stiction) << b << defaults.v0;
+            QTest::newRow(("exponential v0=0.1 b=" + std::to_string(int(b))).c_str()) << int(SlipLaw::Exponential) << b << 0.1;
+        }
+        QTest::newRow("exponential v0=0.05 b=0") << int(SlipLaw::Exponential) << 0.0 << 0.05;
+    }
+    void fixedPointsAreSignChangesOfTheMap() {
+        QFETCH(int, law);
+        QFETCH(double, b);
+        QFETCH(double, v0);
+        Parameters p;
+        p.law = SlipLaw(law);
+        p.b = b;
+        p.v0 = v0;
+        MapOptions m = defaultMapOptions(p);
+        m.simulation.integrator = Integrator::RK4;
+        m.simulation.step = 1e-3;
+        const MapResult r = iterationMap(p, m);
+        QVERIFY2(!r.fixedPoints.empty(), "expected a fixed point of the map in the default range");
+        const auto g = [&](double x) {
+            const MapStep s = mapNext(p, x, m.simulation);
+            return s.returned ? s.next - x : std::numeric_limits<double>::quiet_NaN();
+        };
+        for (const FixedPoint& fp : r.fixedPoints) {
+            const std::string at = "fixed point x = " + std::to_string(fp.x);
+            const double d = tolerance::rk4FixedPointBracket;
+            const double g0 = g(fp.x), below = g(fp.x - d), above = g(fp.x + d);
+            QVERIFY2(std::isfinite(g0) && std::isfinite(below) && std::isfinite(above),
+                     ("the map returns around the " + at).c_str());
+            const bool change = g0 == 0.0 || (below > 0) != (g0 > 0) || (above > 0) != (g0 > 0);
+            QVERIFY2(change, ("expected map(x) - x to change sign within " + std::to_string(d) + " m of the " + at +
+                              "; g = " + std::to_string(below) + ", " + std::to_string(g0) + ", " + std::to_string(above))
+                                 .c_str());
+            bool inCell = false;
+            for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
+                const MapPoint& a = r.points[i];
+                const MapPoint& c = r.points[i + 1];
+                if (a.returned && c.returned && a.x <= fp.x && fp.x <= c.x &&
+                    ((a.next - a.x > 0) != (c.next - c.x > 0) || a.next == a.x || c.next == c.x))
+                    inCell = true;
+            }
+            QVERIFY2(inCell, ("expected the " + at + " inside a grid cell where map(x) - x changes sign").c_str());
         }
     }
 };
