@@ -74,8 +74,11 @@ public:
     qint64 lastPaintAt() const { return lastPaintNs_; }
     qint64 firstPaintAt() const { return firstPaintNs_; }
     qint64 flushedAt() const { return flushedNs_; }
-    void startRun(const QElapsedTimer* clock, QWidget* window, unsigned long generation) {
+    // `done` (may be null) is quit once the flush has been seen.
+    void startRun(const QElapsedTimer* clock, QWidget* window, unsigned long generation,
+                  QEventLoop* done = nullptr) {
         runClock_ = clock;
+        done_ = done;
         window_ = window;
         generation_ = generation;
         lastPaintNs_ = firstPaintNs_ = flushedNs_ = 0;
@@ -98,7 +101,10 @@ protected:
             inUpdate_ = true;
             watched->event(event);  // paints the dirty widgets and flushes the window
             inUpdate_ = false;
-            if (runClock_ && !flushedNs_ && allPainted(generation_)) flushedNs_ = runClock_->nsecsElapsed();
+            if (runClock_ && !flushedNs_ && allPainted(generation_)) {
+                flushedNs_ = runClock_->nsecsElapsed();
+                if (done_) done_->quit();
+            }
             return true;
         }
         if (event->type() != QEvent::Paint) return false;
@@ -126,6 +132,7 @@ private:
     unsigned long lastFrame_ = 0;
     const QElapsedTimer* runClock_ = nullptr;
     QWidget* window_ = nullptr;
+    QEventLoop* done_ = nullptr;
     unsigned long generation_ = 0;
     bool inUpdate_ = false;
     qint64 lastPaintNs_ = 0, firstPaintNs_ = 0, flushedNs_ = 0;
@@ -179,13 +186,15 @@ private slots:
             clock.start();
             model.setValue(QStringLiteral("Ki"), (flip++ % 2) ? 100.0 : 99.0);
             const unsigned long generation = model.requestedGeneration();
-            watch.startRun(&clock, &window, generation);
-            // Until every visible view has painted its canvas with this generation's scene; the
-            // loop returns once that paint and the window's flush to the screen are done.
-            QElapsedTimer guard;
-            guard.start();
-            while (!(watch.allPainted(generation) && watch.flushedAt()) && guard.elapsed() < 10000)
-                QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+            // Until every visible view has painted its canvas with this generation's scene and
+            // the window's flush to the screen is done. The event loop sleeps between events, as
+            // the explorer's own does (a loop polling processEvents would take a core from the
+            // worker and the X server).
+            QEventLoop loop;
+            watch.startRun(&clock, &window, generation, &loop);
+            QTimer::singleShot(10000, &loop, &QEventLoop::quit);
+            loop.exec();
+            QCoreApplication::processEvents();
             QVERIFY2(watch.allPainted(generation), "every visible view painted the new scene");
             QVERIFY2(watch.flushedAt(), "the window's paint and flush was seen");
             // The loop returns when the GUI thread has nothing left of this pass of the event
@@ -245,15 +254,23 @@ private slots:
             QElapsedTimer clock;
             clock.start();
             int steps = 0;
-            double nextStep = 0.0;
-            while (clock.elapsed() < 2000) {
-                if (clock.elapsed() >= nextStep) {
-                    model.setValue(QStringLiteral("Ki"), 80.0 + 0.25 * (steps % 80));
-                    ++steps;
-                    nextStep += 16.0;
+            // A pointer's 60 Hz steps from a precise timer; the event loop sleeps between events.
+            QEventLoop loop;
+            QTimer pointer;
+            pointer.setTimerType(Qt::PreciseTimer);
+            pointer.setInterval(16);
+            connect(&pointer, &QTimer::timeout, &loop, [&] {
+                if (clock.elapsed() >= 2000) {
+                    loop.quit();
+                    return;
                 }
-                QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
-            }
+                model.setValue(QStringLiteral("Ki"), 80.0 + 0.25 * (steps % 80));
+                ++steps;
+            });
+            model.setValue(QStringLiteral("Ki"), 80.0);
+            ++steps;
+            pointer.start();
+            loop.exec();
             const double seconds = double(clock.nsecsElapsed()) / 1e9;
             const int frames = watch.framesAllPainted();
             QVERIFY(waitIdle(model));
