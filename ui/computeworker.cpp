@@ -391,8 +391,12 @@ bool sameStart(const ComputeRequest& r, const Scene& previous) {
 
 }  // namespace
 
-bool computeCycleSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
-                         Scene& out) {
+namespace {
+
+// The limit-cycle report of computeCycleSection, without its span on the main run (it needs only
+// the parameters and the initial state: the worker computes it beside the trajectories).
+bool computeCycleReport(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
+                        Scene& out) {
     if (previous && previous->cycleStatus == CycleStatus::Ready && previous->cycle &&
         sameStart(r, *previous) && sameSimulation(previous->simulation, r.simulation)) {
         out.cycle = previous->cycle;
@@ -410,6 +414,14 @@ bool computeCycleSection(const ComputeRequest& r, const CancelToken& cancel, con
         out.cycle = std::move(report);
     }
     out.cycleStatus = CycleStatus::Ready;
+    return true;
+}
+
+}  // namespace
+
+bool computeCycleSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
+                         Scene& out) {
+    if (!computeCycleReport(r, cancel, previous, out)) return false;
     cycleSpan(*out.main, out);
     return true;
 }
@@ -462,11 +474,26 @@ ScenePtr computeScene(const ComputeRequest& request, const CancelToken& cancel,
 
 // ---------------------------------------------------------------------------------------------
 
+// The trajectories of a request and, when it needs one, its map: queued by submit() for the side
+// thread, so that they start as soon as the request is made (not when the worker thread has
+// woken up for it), while the worker thread computes the limit-cycle report.
+struct ComputeWorker::SideJob {
+    ComputeRequest request;
+    ScenePtr base;  // the scene whose results are reused where the inputs are the same
+    std::shared_ptr<std::atomic<bool>> cancel;  // the request's
+    bool map = false;
+    std::promise<std::shared_ptr<Scene>> motion;  // computeMotion's scene; null when cancelled
+    std::promise<MapResult> mapDone;
+};
+
 ComputeWorker::ComputeWorker(QObject* parent) : QObject(parent) {
     qRegisterMetaType<stickslip::ui::ScenePtr>("stickslip::ui::ScenePtr");
     thread_.reset(QThread::create([this] { run(); }));
     thread_->setObjectName(QStringLiteral("stickslip-compute"));
     thread_->start(QThread::LowPriority);
+    sideThread_.reset(QThread::create([this] { runSide(); }));
+    sideThread_->setObjectName(QStringLiteral("stickslip-compute-side"));
+    sideThread_->start(QThread::LowPriority);
 }
 
 ComputeWorker::~ComputeWorker() {
@@ -474,15 +501,34 @@ ComputeWorker::~ComputeWorker() {
         QMutexLocker lock(&mutex_);
         quit_ = true;
         pending_.reset();
+        if (pendingCancel_) pendingCancel_->store(true);
         if (inFlightCancel_) inFlightCancel_->store(true);
         wake_.wakeOne();
+        sideWake_.wakeOne();
     }
+    // The worker may wait for its side job: the side thread finishes (cancelled) what it has.
     thread_->wait();
+    sideThread_->wait();
 }
 
 void ComputeWorker::submit(const ComputeRequest& request) {
     QMutexLocker lock(&mutex_);
+    // A request replaced before it started is cancelled, its map with it.
+    if (pendingCancel_) pendingCancel_->store(true);
     pending_ = request;
+    pendingCancel_ = std::make_shared<std::atomic<bool>>(false);
+    pendingMap_ = {};
+    // The trajectories and the map need only the request: they start now on the side thread.
+    // The map is left out when the scene the request is made from (or the worker's last) has it.
+    auto job = std::make_shared<SideJob>();
+    job->request = request;
+    job->base = request.reuse ? request.reuse : last_;
+    job->cancel = pendingCancel_;
+    job->map = mapApplies(request) && !reusableMap(request, job->base.get());
+    pendingMotion_ = job->motion.get_future();
+    if (job->map) pendingMap_ = job->mapDone.get_future();
+    sideQueue_.push_back(std::move(job));
+    sideWake_.wakeOne();
     if (inFlightCancel_) {
         const qint64 ran = inFlightClock_.elapsed();
         if (ran >= keepInFlightMs) {
@@ -504,7 +550,43 @@ void ComputeWorker::submit(const ComputeRequest& request) {
 void ComputeWorker::cancelAll() {
     QMutexLocker lock(&mutex_);
     pending_.reset();
+    if (pendingCancel_) pendingCancel_->store(true);
+    pendingCancel_.reset();
+    pendingMotion_ = {};
+    pendingMap_ = {};
     if (inFlightCancel_) inFlightCancel_->store(true);
+}
+
+void ComputeWorker::runSide() {
+    for (;;) {
+        std::shared_ptr<SideJob> job;
+        {
+            QMutexLocker lock(&mutex_);
+            while (!quit_ && sideQueue_.empty()) sideWake_.wait(&mutex_);
+            if (sideQueue_.empty()) return;  // quitting, nothing left that the worker may wait for
+            job = std::move(sideQueue_.front());
+            sideQueue_.pop_front();
+            if (quit_) job->cancel->store(true);
+        }
+        const CancelToken cancel(job->cancel.get());
+        try {
+            auto scene = std::make_shared<Scene>();
+            const bool ok = computeMotion(job->request, cancel, job->base.get(), *scene);
+            job->motion.set_value(ok ? std::move(scene) : nullptr);
+        } catch (...) {
+            const std::exception_ptr e = std::current_exception();
+            job->motion.set_exception(e);
+            if (job->map) job->mapDone.set_exception(e);
+            continue;
+        }
+        if (!job->map) continue;
+        try {
+            job->mapDone.set_value(
+                iterationMap(job->request.parameters, mapOptionsFor(job->request), cancel));
+        } catch (...) {
+            job->mapDone.set_exception(std::current_exception());
+        }
+    }
 }
 
 void ComputeWorker::run() {
@@ -514,13 +596,17 @@ void ComputeWorker::run() {
     for (;;) {
         ComputeRequest request;
         std::shared_ptr<std::atomic<bool>> cancelFlag;
+        std::future<std::shared_ptr<Scene>> motionJob;  // the side thread's trajectories
+        std::future<MapResult> mapJob;  // and its map, when submit() asked for one
         {
             QMutexLocker lock(&mutex_);
             while (!quit_ && !pending_) wake_.wait(&mutex_);
             if (quit_) return;
             request = std::move(*pending_);
             pending_.reset();
-            cancelFlag = std::make_shared<std::atomic<bool>>(false);
+            cancelFlag = std::move(pendingCancel_);
+            motionJob = std::move(pendingMotion_);
+            mapJob = std::move(pendingMap_);
             inFlightCancel_ = cancelFlag;
             inFlightClock_.start();
         }
@@ -531,18 +617,23 @@ void ComputeWorker::run() {
         QElapsedTimer clock;
         clock.start();
         try {
-            auto scene = std::make_shared<Scene>();
-            // The map takes longest and needs only the parameters: it starts now, on a thread of
-            // its own, while this one computes the trajectories and the cycle report (the GUI
-            // thread is idle meanwhile, so both cores work).
-            const bool mapToCompute = mapApplies(request) && !reusableMap(request, last.get());
-            std::future<MapResult> mapJob;
-            if (mapToCompute)
-                mapJob = std::async(std::launch::async, [&request, &cancel] {
-                    return iterationMap(request.parameters, mapOptionsFor(request), cancel);
-                });
-            bool ok = computeMotion(request, cancel, last.get(), *scene);
-            if (ok) ok = computeCycleSection(request, cancel, last.get(), *scene);
+            // The side thread computes the trajectories and then the map (when submit() found
+            // none to reuse) meanwhile; this one the limit-cycle report, which needs only the
+            // parameters and the initial state.
+            const bool mapToCompute = mapJob.valid();
+            Scene cycle;
+            bool ok = computeCycleReport(request, cancel, last.get(), cycle);
+            // Waited for even when cancelled (it is cancelled with the request).
+            std::shared_ptr<Scene> scene = motionJob.get();
+            if (!scene) {
+                ok = false;
+                scene = std::make_shared<Scene>();
+            }
+            if (ok) {
+                scene->cycle = std::move(cycle.cycle);
+                scene->cycleStatus = cycle.cycleStatus;
+                cycleSpan(*scene->main, *scene);
+            }
             const int mapWait = mapWaitMs_.load();
             if (ok && mapToCompute &&
                 (mapWait < 0 ||
@@ -557,7 +648,7 @@ void ComputeWorker::run() {
                     emit sceneReady(partial, false, double(clock.nsecsElapsed()) / 1e6);
             }
             if (mapToCompute) {
-                // Waited for even when the rest was cancelled (the job reads `request`).
+                // Waited for even when the rest was cancelled (it is cancelled with the request).
                 MapResult map = mapJob.get();
                 if (ok) ok = computeMapSection(request, cancel, last.get(), *scene, &map);
             } else if (ok) {
@@ -567,6 +658,10 @@ void ComputeWorker::run() {
             if (ok && !cancel.cancelled()) {
                 const ScenePtr previous = last;
                 last = scene;
+                {
+                    QMutexLocker lock(&mutex_);
+                    last_ = last;
+                }
                 ++delivered_;
                 emit sceneReady(scene, true, double(clock.nsecsElapsed()) / 1e6);
                 // The slower "real or the band's?" goes out after the complete scene, once the
@@ -584,6 +679,10 @@ void ComputeWorker::run() {
                         !cancel.cancelled()) {
                         withOrigin->originUpdate = true;
                         last = withOrigin;
+                        {
+                            QMutexLocker lock(&mutex_);
+                            last_ = last;
+                        }
                         emit sceneReady(withOrigin, true, double(clock.nsecsElapsed()) / 1e6);
                     }
                 }

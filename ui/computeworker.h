@@ -18,11 +18,12 @@
 //      request has come for originDelayMs, and sent as
 //      one more sceneReady(scene, complete = true) with Scene::originUpdate set: the complete
 //      scene with the origin added, which the views need not redraw.
-// The limit-cycle report (core limitCycle) is computed right after the trajectories, before
-// delivery 1: the views highlight its period, so it goes out with them (one redraw, not two),
-// and it costs a fraction of the map (Table 2: about 1 ms).
-// The map is computed on a thread of its own beside the trajectories; step 1 is sent when it is
-// not done waitForMapMs after them (else the request goes out once, complete). The window gives
+// Two threads share a request. submit() queues its trajectories and then its map (which need only
+// the request) for the side thread, so that they start at once, while the worker thread, once it
+// has woken, computes the limit-cycle report (core limitCycle, which needs only the parameters and
+// the initial state): the views highlight its period, so it goes out with the trajectories (one
+// redraw, not two). Step 1 is sent when the map is not done waitForMapMs after the trajectories
+// and the report (else the request goes out once, complete). The window gives
 // step 1 to the views that do not show the map; those that do (and the analysis panel) wait for step 2
 // unless the map is slow (slowMapMs), and a view that got step 1 is not redrawn for step 2.
 // Cancelled work sends nothing.
@@ -37,6 +38,8 @@
 #include <QWaitCondition>
 
 #include <atomic>
+#include <deque>
+#include <future>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -161,12 +164,22 @@ signals:
     void failed(unsigned long generation, const QString& message);
 
 private:
-    class Thread;
-    void run();  // the worker thread's loop
+    struct SideJob;
+    void run();      // the worker thread's loop
+    void runSide();  // the side thread's loop
 
     QMutex mutex_;
     QWaitCondition wake_;
     std::optional<ComputeRequest> pending_;  // guarded by mutex_
+    // The pending request's cancel flag and what the side thread computes for it (guarded by
+    // mutex_).
+    std::shared_ptr<std::atomic<bool>> pendingCancel_;
+    std::future<std::shared_ptr<Scene>> pendingMotion_;
+    std::future<MapResult> pendingMap_;
+    std::deque<std::shared_ptr<SideJob>> sideQueue_;  // guarded by mutex_
+    QWaitCondition sideWake_;
+    ScenePtr last_;  // the worker's last complete scene, guarded by mutex_
+    std::unique_ptr<QThread> sideThread_;
     std::shared_ptr<std::atomic<bool>> inFlightCancel_;  // guarded by mutex_
     QElapsedTimer inFlightClock_;                        // guarded by mutex_: since it started
     bool quit_ = false;                                  // guarded by mutex_

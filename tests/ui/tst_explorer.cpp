@@ -401,6 +401,54 @@ private slots:
         QCOMPARE(int(m.scene()->map->points.size()), 8);
     }
 
+    // The trajectories and the map of a request start on the worker's side thread as soon as it
+    // is submitted. Requests that follow each other quickly each get the map and the orbit of
+    // their own parameters, and a worker destroyed with work queued returns (its side thread
+    // finishes what it has, cancelled).
+    void sideWorkBelongsToItsRequest() {
+        ExplorerModel m;
+        m.setMapWanted(true);
+        QVERIFY(waitIdle(m));
+        const ComputeRequest base = m.currentRequest();
+        {
+            ComputeWorker worker;
+            std::vector<ScenePtr> complete;
+            connect(&worker, &ComputeWorker::sceneReady, this,
+                    [&](const ScenePtr& s, bool done, double) { if (done) complete.push_back(s); });
+            for (int i = 0; i < 4; ++i) {
+                ComputeRequest r = base;
+                r.reuse.reset();
+                r.parameters.Ki = 80.0 + 5 * i;
+                r.generation = 1000 + i;
+                worker.submit(r);
+            }
+            QElapsedTimer guard;  // only against a hang
+            guard.start();
+            const auto lastShown = [&] { return !complete.empty() && complete.back()->generation == 1003; };
+            while (!lastShown() && guard.elapsed() < computeTimeoutMs)
+                QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+            QVERIFY2(lastShown(), "expected the last request's scene");
+            for (const ScenePtr& s : complete) {
+                const double Ki = 80.0 + 5 * double(s->generation - 1000);
+                QCOMPARE(s->parameters.Ki, Ki);
+                QVERIFY2(s->map && s->map->parameters.Ki == Ki,
+                         "expected the map of the scene's own request");
+                QVERIFY2(s->main && s->main->size() > 1, "expected the scene's own orbit");
+                QCOMPARE(s->cycleStatus, CycleStatus::Ready);
+            }
+            // Work queued at destruction: the destructor waits for it, cancelled.
+            ComputeRequest slow = base;
+            slow.reuse.reset();
+            slow.simulation.step = 1e-5;
+            slow.parameters.Ki = 99.0;
+            slow.generation = 2000;
+            worker.submit(slow);
+            slow.generation = 2001;
+            slow.parameters.Ki = 98.0;
+            worker.submit(slow);
+        }
+    }
+
     void computeNowIsSynchronous() {
         ExplorerModel m;
         m.setMapWanted(true);
@@ -1060,12 +1108,20 @@ private slots:
         plane->setScene(last);
         const QImage ahead = plane->grab().toImage();
         QVERIFY2(LayerAhead::adoptedCount() > adopted, "expected the grab to blit the layer painted ahead");
+        // The picture rendered before the paint (MainWindow::showScene's prepaint): the paint
+        // only copies it.
+        plane->setScene(last);
+        plane->prepaint();
+        const int renders = plane->canvasRenders();
+        const QImage prepainted = plane->grab().toImage();
+        QCOMPARE(plane->canvasRenders(), renders);
         LayerAhead::setEnabled(false);
         plane->setScene(last);
         const QImage inPaint = plane->grab().toImage();
         LayerAhead::setEnabled(defaultAhead);
         QVERIFY(!ahead.isNull());
         QVERIFY2(ahead == inPaint, "expected the same image painted ahead and in the paint");
+        QVERIFY2(prepainted == inPaint, "expected the same image rendered before the paint and in it");
     }
 };
 
