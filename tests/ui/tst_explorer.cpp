@@ -390,6 +390,9 @@ private slots:
         ExplorerModel m;
         m.setMapPoints(8);
         m.setMapWanted(true);
+        // The map done while the trajectories wait for it (ComputeWorker::waitForMapMs): here a
+        // wait no loaded machine exceeds, so that the one delivery does not depend on the load.
+        m.worker().setMapWait(60000);
         QVERIFY(waitIdle(m));
         std::vector<bool> complete;
         connect(&m, &ExplorerModel::sceneChanged, this, [&] { complete.push_back(m.sceneComplete()); });
@@ -1073,7 +1076,10 @@ private slots:
         drag.start();
         QElapsedTimer guard;  // only against a hang; nothing is asserted about time
         guard.start();
-        while ((step < steps || model.busy() || model.scene()->generation != model.requestedGeneration()) &&
+        // Until the last step's request has gone out (its merged submit is a posted event) and its
+        // scene is the model's.
+        while ((step < steps || model.requestedGeneration() - before < (unsigned long)steps || model.busy() ||
+                model.scene()->generation != model.requestedGeneration()) &&
                guard.elapsed() < computeTimeoutMs)
             QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
         drag.stop();
