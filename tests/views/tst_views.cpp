@@ -25,9 +25,14 @@
 #include <QSet>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
+#include <QElapsedTimer>
+#include <QThread>
 #include <QtTest>
 
 #include <algorithm>
+#include <atomic>
+#include <future>
+#include <thread>
 #include <cmath>
 #include <memory>
 
@@ -551,6 +556,66 @@ private slots:
         QImage mono(10, 10, QImage::Format_RGB32);
         QPainter plain(&mono);
         QVERIFY(!PolylineRaster::usable(&plain));  // no antialiasing
+    }
+
+    // A layer painted ahead that the paint needs: taken and painted by the paint when the pool has
+    // not started it; waited for when running, but only LayerAhead::adoptWaitMs: a pool thread
+    // that does not get a core (idle priority on a busy machine) leaves the paint to paint it.
+    void layerAheadIsTakenOrLeftToThePaint() {
+        const int threads = LayerAhead::poolThreads();
+        QVERIFY(threads >= 1);
+        std::promise<void> release;
+        const std::shared_future<void> released = release.get_future().share();
+        struct Release {  // the pool's threads go free however the test ends
+            std::promise<void>& p;
+            bool done = false;
+            void now() {
+                if (!done) p.set_value();
+                done = true;
+            }
+            ~Release() { now(); }
+        } releaser{release};
+        std::atomic<int> running{0};
+        const QRectF canvas(0, 0, 40, 30);
+        const RasterLayer::Key key;
+        const auto blocking = [&](PolylineRaster& raster) {
+            ++running;
+            released.wait();
+            raster.stroke(QPolygonF{QPointF(2, 2), QPointF(38, 28)}, Qt::black, 2.0);
+        };
+        std::vector<std::shared_ptr<LayerAhead>> busy;
+        for (int k = 0; k < threads; ++k) busy.push_back(LayerAhead::start(canvas, key, blocking));
+        QElapsedTimer guard;  // only against a hang
+        guard.start();
+        while (running.load() < threads && guard.elapsed() < 10000) QThread::msleep(1);
+        QCOMPARE(running.load(), threads);
+
+        // Every pool thread is busy: this one is still queued, the paint takes it.
+        std::thread::id paintedOn;
+        const auto queued = LayerAhead::start(canvas, key, [&](PolylineRaster& raster) {
+            paintedOn = std::this_thread::get_id();
+            raster.stroke(QPolygonF{QPointF(2, 28), QPointF(38, 2)}, Qt::black, 2.0);
+        });
+        QImage image(40, 30, QImage::Format_ARGB32_Premultiplied);
+        image.fill(Qt::white);
+        QPainter painter(&image);
+        RasterLayer layer;
+        QVERIFY2(queued->adoptInto(&layer, &painter, key), "expected the paint to take a layer not started");
+        QVERIFY2(paintedOn == std::this_thread::get_id(), "expected it painted on the paint's thread");
+        QVERIFY2(!layer.dirty.isEmpty(), "expected the taken layer to hold its stroke");
+
+        // A running one that does not end: after adoptWaitMs the paint paints it itself.
+        RasterLayer notYet;
+        QVERIFY2(!busy.front()->adoptInto(&notYet, &painter, key),
+                 "expected a layer still running after the wait to be left to the paint");
+        QVERIFY(notYet.dirty.isEmpty());
+
+        releaser.now();
+        for (std::size_t k = 1; k < busy.size(); ++k) {
+            RasterLayer done;
+            QVERIFY2(busy[k]->adoptInto(&done, &painter, key), "expected a finished layer to be adopted");
+            QVERIFY(!done.dirty.isEmpty());
+        }
     }
 
     void oneSceneOnePaint_data() {

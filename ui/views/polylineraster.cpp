@@ -5,9 +5,10 @@
 #include <QPainter>
 #include <QPen>
 #include <QThread>
-#include <QtConcurrent/QtConcurrentRun>
+#include <QThreadPool>
 
 #include <array>
+#include <chrono>
 #include <limits>
 
 namespace stickslip::ui {
@@ -41,6 +42,18 @@ std::atomic<unsigned long> aheadStarted{0}, aheadAdopted{0};
 // computed beside the trajectories and both are done when the views paint: the second core is
 // free for the layers (README, Speed).
 std::atomic<bool> aheadEnabled{QThread::idealThreadCount() >= 2};
+
+// The layers' own pool (LayerAhead), its threads at idle priority.
+QThreadPool* aheadPool() {
+    static QThreadPool* pool = [] {
+        auto* p = new QThreadPool();
+        p->setMaxThreadCount(std::max(1, QThread::idealThreadCount()));
+        p->setThreadPriority(QThread::IdlePriority);
+        p->setExpiryTimeout(-1);
+        return p;
+    }();
+    return pool;
+}
 
 Scratch& scratch() {
     thread_local Scratch s;
@@ -327,17 +340,29 @@ std::shared_ptr<LayerAhead> LayerAhead::start(const QRectF& canvas, const Raster
     std::shared_ptr<LayerAhead> ahead(new LayerAhead());
     ++aheadStarted;
     ahead->key_ = key;
+    ahead->canvas_ = canvas;
+    ahead->draw_ = std::move(draw);
     // The job holds the object, so an ahead painting nobody adopts any more finishes harmlessly.
-    ahead->done_ = QtConcurrent::run([ahead, canvas, key, draw = std::move(draw)]() mutable {
-        LayerAhead& self = *ahead;
-        PolylineRaster raster(canvas, &self.layer_);
-        draw(raster);
-        raster.finish(key);
+    aheadPool()->start([ahead] {
+        int queued = Queued;
+        if (!ahead->state_.compare_exchange_strong(queued, Running)) return;  // taken by a paint
+        ahead->paint();
+        {
+            const std::lock_guard<std::mutex> lock(ahead->mutex_);
+            ahead->state_ = Done;
+        }
+        ahead->finished_.notify_all();
     });
     return ahead;
 }
 
 LayerAhead::~LayerAhead() = default;
+
+void LayerAhead::paint() {
+    PolylineRaster raster(canvas_, &layer_);
+    draw_(raster);
+    raster.finish(key_);
+}
 
 bool LayerAhead::adoptInto(RasterLayer* layer, const QPainter* painter, const RasterLayer::Key& key) {
     const QTransform& t = key.device;
@@ -348,7 +373,15 @@ bool LayerAhead::adoptInto(RasterLayer* layer, const QPainter* painter, const Ra
     RasterLayer::Key same = key;
     same.device = key_.device;
     if (!(same == key_)) return false;
-    done_.waitForFinished();
+    int queued = Queued;
+    if (state_.compare_exchange_strong(queued, Taken)) {
+        paint();  // not started yet: painted here, now
+    } else {
+        std::unique_lock<std::mutex> lock(mutex_);
+        if (!finished_.wait_for(lock, std::chrono::milliseconds(adoptWaitMs),
+                                [this] { return state_.load() == Done; }))
+            return false;  // still running on a thread that does not get a core
+    }
     if (!layer_.valid) return false;
     *layer = std::move(layer_);
     layer_ = RasterLayer();
@@ -363,6 +396,7 @@ void LayerAhead::setEnabled(bool on) { aheadEnabled = on; }
 bool LayerAhead::enabled() { return aheadEnabled.load(); }
 unsigned long LayerAhead::startedCount() { return aheadStarted.load(); }
 unsigned long LayerAhead::adoptedCount() { return aheadAdopted.load(); }
+int LayerAhead::poolThreads() { return aheadPool()->maxThreadCount(); }
 
 bool RasterLayer::Key::operator==(const Key& o) const {
     for (int k = 0; k < 8; ++k)

@@ -30,14 +30,14 @@
 #include <QRectF>
 #include <QTransform>
 
-#include <QFuture>
-
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 class QPainter;
@@ -165,23 +165,34 @@ private:
     std::vector<std::uint8_t>* coverage_;
 };
 
-// A layer painted ahead of its paint, on a thread of the global QThreadPool: once a view knows its
+// A layer painted ahead of its paint, on the layers' own thread pool: once a view knows its
 // scales and canvas (PlotView::setScene), the orbits of all its items are rasterized in parallel
 // with each other, with the other views' and with the compute worker, and the GUI thread's paint
 // only blits them. The painting is the same function as the paint's own, in the same device
 // pixels (a paint whose device transform is an integer translation of the ahead painting takes it
 // shifted), so the pixels are identical.
+//
+// The pool's threads run at idle priority: the GUI thread (laying out and painting the canvases
+// meanwhile) and the display server it waits for take a core from them at once, instead of
+// queueing behind them for a time slice. When a paint needs a layer, it paints one that has not
+// started itself; one that is running it waits for, at most adoptWaitMs (a machine busy with
+// other work may starve idle threads), and then paints the layer itself.
 class LayerAhead {
 public:
+    // How long a paint waits for a layer being painted ahead before painting it itself.
+    static constexpr int adoptWaitMs = 8;
+
     // Starts `draw` on the pool over `canvas` (logical coordinates = device pixels) for `key`
-    // (key.device the identity). Whatever `draw` reads must stay alive in its captures.
+    // (key.device the identity). Whatever `draw` reads must stay alive in its captures; it may
+    // run on two threads at once (the pool's and the paint's, after adoptWaitMs).
     static std::shared_ptr<LayerAhead> start(const QRectF& canvas, const RasterLayer::Key& key,
                                              std::function<void(PolylineRaster&)> draw);
     ~LayerAhead();
 
     // When this painting is the one `painter` needs for `key` (same scales, canvas and content,
-    // a device transform that only translates by whole pixels): waits for it (a job not started
-    // yet runs on the calling thread), moves it into `layer`, valid for `key`, and returns true.
+    // a device transform that only translates by whole pixels): takes it (painting it now when
+    // it has not started; waiting for it when it runs, as above), moves it into `layer`, valid
+    // for `key`, and returns true. False: the caller paints the layer.
     bool adoptInto(RasterLayer* layer, const QPainter* painter, const RasterLayer::Key& key);
 
     // Whether views paint ahead (by default on machines of two cores or more; off, every layer
@@ -191,12 +202,20 @@ public:
     // Paintings started and adopted since the program started (benchmarks, tests).
     static unsigned long startedCount();
     static unsigned long adoptedCount();
+    // The pool's threads (tests).
+    static int poolThreads();
 
 private:
+    enum State : int { Queued, Running, Done, Taken };
     LayerAhead() = default;
+    void paint();           // draws into layer_ on the calling thread
     RasterLayer::Key key_;  // what it paints (set before the job starts, never changed)
-    RasterLayer layer_;     // the job's until done_ has finished
-    QFuture<void> done_;
+    QRectF canvas_;
+    std::function<void(PolylineRaster&)> draw_;
+    RasterLayer layer_;     // the painter's (pool or paint) until state_ is Done or Taken
+    std::atomic<int> state_{Queued};
+    std::mutex mutex_;      // with finished_: Running -> Done
+    std::condition_variable finished_;
 };
 
 // ---- implementation of the inline parts --------------------------------------------------------
