@@ -209,8 +209,22 @@ void MainWindow::showScene(const ScenePtr& scene) {
         return;
     }
     const bool windowShown = isVisible();
-    for (View* v : std::as_const(views_))
-        if (!windowShown || dockVisible_.value(v, true)) pushScene(v);
+    // Each shown view gets the scene; those with long polylines start their layers on the thread
+    // pool (LayerAhead). Then the views render their pictures now, in the reverse order: the pool
+    // takes the layers from the front of its queue, the GUI thread those of the view it renders
+    // (the last queued first), so that neither waits for the other; the window's paint only
+    // copies the pictures.
+    std::vector<View*> shown;
+    bool ahead = false;
+    for (View* v : std::as_const(views_)) {
+        if (windowShown && !dockVisible_.value(v, true)) continue;
+        pushScene(v);
+        shown.push_back(v);
+        ahead = ahead || v->paintsAhead();
+    }
+    if (ahead)
+        for (auto v = shown.rbegin(); v != shown.rend(); ++v)
+            if ((*v)->isVisible()) (*v)->prepaint();
     // The panel's numbers follow the complete scene (its map section needs the map), or the
     // partial one when the map is slow to come.
     if (model_->sceneComplete() || model_->lastComputeMilliseconds() >= ComputeWorker::slowMapMs)

@@ -28,6 +28,12 @@ public:
     virtual void setScene(const ScenePtr& scene) = 0;
     // Whether this view needs the iteration map computed (only the iteration-map view).
     virtual bool needsMap() const { return false; }
+    // Whether its last setScene left layers rasterizing on the thread pool for its coming paint
+    // (ui/views/polylineraster.h, LayerAhead).
+    virtual bool paintsAhead() const { return false; }
+    // Renders what the coming paint will show now, so that the paint only copies it (the window
+    // calls it while the pool rasterizes layers; a view without a picture of its own does nothing).
+    virtual void prepaint() {}
     virtual void resetZoom() = 0;
 
     // The playback time (s) at which the view draws its marker on the orbit (ui/playback.h: the

@@ -135,15 +135,16 @@ void CycleHighlightItem::setPoints(std::vector<QPointF> points) {
     itemChanged();
 }
 
-void CycleHighlightItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                                    const QRectF& canvasRect) {
+int CycleHighlightItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                                   const QRectF& canvasRect) {
     ahead_.reset();
-    if (points_->size() < 2 || !isVisible() || !testRenderHint(QwtPlotItem::RenderAntialiased)) return;
+    if (points_->size() < 2 || !isVisible() || !testRenderHint(QwtPlotItem::RenderAntialiased)) return 0;
     ahead_ = LayerAhead::start(canvasRect, bandKey(xMap, yMap, canvasRect, QTransform(), serial_),
                                [points = points_, xMap, yMap,
                                 color = overlay::cycleHighlightColor()](PolylineRaster& raster) {
                                    strokeBand(raster, *points, xMap, yMap, color);
                                });
+    return int(points_->size());
 }
 
 void CycleHighlightItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,

@@ -56,7 +56,7 @@ public:
     const std::vector<QPointF>& points() const { return *points_; }
     void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
               const QRectF& canvasRect) const override;
-    void paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
+    int paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
     QwtGraphic legendIcon(int index, const QSizeF& size) const override;
 
 private:

@@ -12,6 +12,7 @@
 #include <qwt_legend.h>
 #include <qwt_picker_machine.h>
 #include <qwt_plot.h>
+#include <qwt_painter.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_grid.h>
 #include <qwt_plot_magnifier.h>
@@ -183,6 +184,29 @@ class LayeredCanvas : public QwtPlotCanvas {
 public:
     using QwtPlotCanvas::QwtPlotCanvas;
 
+    // Renders the picture into the backing store now, as paintEvent does after a replot (Qwt's
+    // QwtPlotCanvas::paintEvent re-renders a backing store whose size is not the canvas's and
+    // blits one that is), so that the coming paint event only blits it. Only for the plain canvas
+    // the views use (no style sheet, square corners); false when nothing was rendered.
+    bool prerender() {
+        const QPixmap* store = backingStore();
+        if (!testPaintAttribute(BackingStore) || !store || testAttribute(Qt::WA_StyledBackground) ||
+            borderRadius() > 0.0)
+            return false;
+        auto& picture = const_cast<QPixmap&>(*store);  // the canvas's own, not const
+        if (!picture.isNull() && picture.size() == size() * QwtPainter::devicePixelRatio(&picture))
+            return false;  // valid: nothing changed since the last paint
+        picture = QwtPainter::backingStore(this, size());
+        auto* layered = static_cast<LayeredPlot*>(plot());
+        layered->setPlayheadApart(true);
+        QwtPainter::fillPixmap(this, picture);
+        QPainter painter(&picture);
+        drawCanvas(&painter);
+        if (frameWidth() > 0) drawBorder(&painter);
+        layered->setPlayheadApart(false);
+        return true;
+    }
+
 protected:
     void paintEvent(QPaintEvent* event) override {
         QElapsedTimer clock;
@@ -337,6 +361,7 @@ void PlotView::setScene(const ScenePtr& scene) {
 }
 
 void PlotView::paintLayersAhead() {
+    paintsAhead_ = false;
     if (!isVisible() || !LayerAhead::enabled()) return;  // a hidden view paints when shown
     // The canvas and the scales of the coming paint: a layout still pending (new tick labels that
     // resize an axis) is done now, as the paint would do it first. replot() has just done the one
@@ -346,8 +371,15 @@ void PlotView::paintLayersAhead() {
     const QRectF canvasRect = plot_->canvas()->contentsRect();  // as QwtPlot::drawCanvas
     for (QwtPlotItem* item : plot_->itemList())
         if (auto* ahead = dynamic_cast<PaintsAhead*>(item))
-            ahead->paintAhead(plot_->canvasMap(item->xAxis()), plot_->canvasMap(item->yAxis()),
-                              canvasRect);
+            if (ahead->paintAhead(plot_->canvasMap(item->xAxis()), plot_->canvasMap(item->yAxis()),
+                                  canvasRect) > 0)
+                paintsAhead_ = true;
+}
+
+void PlotView::prepaint() {
+    if (!isVisible()) return;
+    QCoreApplication::sendPostedEvents(plot_, QEvent::LayoutRequest);  // the paint's layout
+    static_cast<LayeredCanvas*>(plot_->canvas())->prerender();
 }
 
 void PlotView::playheadChanged() {

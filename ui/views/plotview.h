@@ -77,6 +77,9 @@ public:
     ~PlotView() override;
 
     void setScene(const ScenePtr& scene) final;
+    bool paintsAhead() const override { return paintsAhead_; }
+    // Renders the canvas's picture into its backing store now (the paint then blits it).
+    void prepaint() override;
     void resetZoom() override;
     // View::paint: renderPlot() into the target (QwtPlotRenderer takes the resolution from the
     // painter's device).
@@ -190,6 +193,7 @@ private:
     void layOutHiddenFor(QSizeF size) const;
 
     ScenePtr scene_;
+    bool paintsAhead_ = false;  // the last setScene started layers on the pool
     QVBoxLayout* layout_ = nullptr;
     QHBoxLayout* controlRow_ = nullptr;
     QwtPlot* plot_ = nullptr;

@@ -190,13 +190,13 @@ quint64 SmoothCurve::contentKey(int from, int to) const {
     return mix(content, quint64(columns_));
 }
 
-void SmoothCurve::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) {
+int SmoothCurve::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) {
     const auto* ts = dynamic_cast<const TrajectorySeries*>(data());
     const int n = int(dataSize());
     ahead_.reset();
     if (!ts || !isVisible() || style() != QwtPlotCurve::Lines || !rastered(n) ||
         !testRenderHint(QwtPlotItem::RenderAntialiased))
-        return;
+        return 0;
     const int from = 0, to = n - 1;  // what QwtPlotCurve::drawSeries asks for
     const ArraySample sample{ts->horizontalValues().data(), ts->verticalValues().data()};
     ahead_ = LayerAhead::start(canvasRect, layerKey(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
@@ -204,6 +204,7 @@ void SmoothCurve::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, c
                                 p = pen()](PolylineRaster& raster) {
                                    strokeCurve(raster, sample, from, to, xMap, yMap, columns, p);
                                });
+    return n;
 }
 
 void SmoothCurve::drawLines(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
@@ -275,14 +276,14 @@ quint64 ModeTrajectoryItem::contentKey(int from, int to) const {
                bitsOf(penWidth_));
 }
 
-void ModeTrajectoryItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                                    const QRectF& canvasRect) {
+int ModeTrajectoryItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                                   const QRectF& canvasRect) {
     const auto* series = dynamic_cast<const TrajectorySeries*>(data());
     const int n = static_cast<int>(dataSize());
     ahead_.reset();
     if (!series || n < 2 || !modes_ || modes_->size() < static_cast<size_t>(n) || !isVisible() ||
         !testRenderHint(QwtPlotItem::RenderAntialiased))
-        return;
+        return 0;
     const int from = 0, to = n - 1;  // what QwtPlotSeriesItem::draw asks for
     const ArraySample sample{series->horizontalValues().data(), series->verticalValues().data()};
     ahead_ = LayerAhead::start(
@@ -291,6 +292,7 @@ void ModeTrajectoryItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& 
          width = penWidth_, colors = ModeColors()](PolylineRaster& raster) {
             strokeModeRuns(raster, sample, *modes, from, to, xMap, yMap, width, colors);
         });
+    return n;
 }
 
 void ModeTrajectoryItem::drawSeries(QPainter* painter, const QwtScaleMap& xMap,

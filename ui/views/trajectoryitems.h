@@ -71,8 +71,9 @@ QPolygonF mapPolyline(const QwtSeriesData<QPointF>& series, const QwtScaleMap& x
 class PaintsAhead {
 public:
     virtual ~PaintsAhead() = default;
-    virtual void paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                            const QRectF& canvasRect) = 0;
+    // Returns how many samples it started rasterizing (0: none).
+    virtual int paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                           const QRectF& canvasRect) = 0;
 };
 
 // A QwtPlotCurve whose lines are decimated in screen space (smooth at any resolution, small
@@ -81,7 +82,7 @@ public:
 class SmoothCurve : public QwtPlotCurve, public PaintsAhead {
 public:
     using QwtPlotCurve::QwtPlotCurve;
-    void paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
+    int paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
     // For a function of the horizontal axis (time series): min/max per pixel column.
     void setColumnDecimation(bool on) { columns_ = on; }
     // Polylines with more points than this go through PolylineRaster (fewer: QPainter).
@@ -115,7 +116,7 @@ public:
     void drawSeries(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
                     const QRectF& canvasRect, int from, int to) const override;
     QRectF boundingRect() const override;
-    void paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
+    int paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect) override;
 
     // Vertices drawn by the last paint (after decimation; -1 when it blitted a layer painted
     // before or ahead), for the tests and benchmarks.
