@@ -23,6 +23,15 @@
 
 namespace stickslip::ui {
 
+namespace {
+// A clipped straight line: one segment goes through QPainter::drawLine, which strokes a wide
+// antialiased line about ten times faster than a two-point polyline (no join to build).
+void drawStraight(QPainter* painter, const QPolygonF& line) {
+    if (line.size() == 2) painter->drawLine(line[0], line[1]);
+    else if (line.size() > 2) QwtPainter::drawPolyline(painter, line);
+}
+}  // namespace
+
 // ---- StickingBandItem ------------------------------------------------------------------------
 
 StickingBandItem::StickingBandItem() : QwtPlotItem(QwtText(QStringLiteral("sticking band S"))) {
@@ -52,9 +61,14 @@ void StickingBandItem::draw(QPainter* painter, const QwtScaleMap& xMap, const Qw
          << toPx(yL_ - r_ * xb, xb);
     const QRectF clipRect = canvasRect.adjusted(-4, -4, 4, 4);
     QwtClipper::clipPolygonF(clipRect, band, true);
+    // The fill without antialiasing (a sixth of the time): its slanted edges lie under the
+    // border lines drawn next, its other edges outside the canvas.
+    painter->save();
+    painter->setRenderHint(QPainter::Antialiasing, false);
     painter->setPen(Qt::NoPen);
     painter->setBrush(style::stickingBandFill());
     QwtPainter::drawPolygon(painter, band);
+    painter->restore();
 
     QPen border(style::stickingBandBorder(), 2.0);
     painter->setPen(border);
@@ -62,7 +76,7 @@ void StickingBandItem::draw(QPainter* painter, const QwtScaleMap& xMap, const Qw
         QPolygonF line;
         line << toPx(c - r_ * xa, xa) << toPx(c - r_ * xb, xb);
         QwtClipper::clipPolygonF(clipRect, line, false);
-        QwtPainter::drawPolyline(painter, line);
+        drawStraight(painter, line);
     }
 }
 
@@ -236,7 +250,7 @@ void InfiniteLineItem::draw(QPainter* painter, const QwtScaleMap& xMap, const Qw
     line << p0 - reach * d << p0 + reach * d;
     QwtClipper::clipPolygonF(canvasRect.adjusted(-4, -4, 4, 4), line, false);
     painter->setPen(pen_);
-    QwtPainter::drawPolyline(painter, line);
+    drawStraight(painter, line);
 }
 
 QwtGraphic InfiniteLineItem::legendIcon(int, const QSizeF& size) const {
