@@ -18,14 +18,15 @@ namespace {
 // Layers are at most this many pixels on a side (a sanity bound; exports are at most 20000).
 constexpr int maxLayerSide = 20000;
 
-// Per-thread scratch buffers, reused from paint to paint: for every layer pixel the id of the
-// stroke that last touched it and that stroke's coverage there. Stroke ids only grow, so a stamp
-// left by an earlier stroke (or paint) never matches the current one: nothing has to be cleared.
+// Per-thread scratch buffer, reused from paint to paint: for every layer pixel one word, the id of
+// the stroke that last touched it (the upper 24 bits) and that stroke's coverage there (the lower
+// 8): one load and one store per pixel. Stroke ids only grow, so a mark left by an earlier stroke
+// (or paint) never matches the current one: nothing has to be cleared.
 struct Scratch {
-    std::vector<std::uint32_t> stamps;
-    std::vector<std::uint8_t> coverage;
+    std::vector<std::uint32_t> marks;
     std::uint32_t nextId = 1;
 };
+constexpr std::uint32_t maxStrokeId = 0xFFFFFFu;
 
 // 1 / (255 - p) for the coverage p a stroke already put on a pixel (p < 255 where it is used).
 const float* reciprocal255Minus() {
@@ -107,12 +108,8 @@ void PolylineRaster::begin(QRectF device) {
     layer->dirty = QRect();
     Scratch& s = scratch();
     const std::size_t n = std::size_t(r.width()) * std::size_t(r.height());
-    if (s.stamps.size() < n) {
-        s.stamps.assign(n, 0);  // fresh zeros: no stroke has id 0
-        s.coverage.assign(n, 0);
-    }
-    stamps_ = &s.stamps;
-    coverage_ = &s.coverage;
+    if (s.marks.size() < n) s.marks.assign(n, 0);  // fresh zeros: no stroke has id 0
+    marks_ = &s.marks;
 }
 
 double PolylineRaster::deviceWidth(const QPen& pen) const {
@@ -125,8 +122,8 @@ double PolylineRaster::deviceWidth(const QPen& pen) const {
 void PolylineRaster::stroke(const QPointF* points, int count, const QColor& color, double width) {
     if (layer_->image.isNull() || count < 1 || !(width > 0.0)) return;
     Scratch& s = scratch();
-    if (s.nextId == 0xFFFFFFFFu) {  // wrapped (after four billion strokes): start again
-        std::fill(s.stamps.begin(), s.stamps.end(), 0u);
+    if (s.nextId > maxStrokeId) {  // wrapped (after 16 million strokes): start again
+        std::fill(s.marks.begin(), s.marks.end(), 0u);
         s.nextId = 1;
     }
     const std::uint32_t id = s.nextId++;
@@ -211,8 +208,8 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
 
     auto* bits = reinterpret_cast<std::uint32_t*>(image.bits());
     const qsizetype stride = image.bytesPerLine() / 4;
-    std::uint32_t* stamps = stamps_->data();
-    std::uint8_t* cover = coverage_->data();
+    std::uint32_t* marks = marks_->data();
+    const std::uint32_t mine = id << 8;
     const float cr = ink.r, cg = ink.g, cb = ink.b;
     // The compositing below of coverage `full` over a transparent pixel, once per segment.
     const std::uint32_t fullPixel = [&] {
@@ -273,8 +270,9 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
             // A pixel this stroke already covers fully (most of a stroke's inside: its short
             // segments overlap) needs no distance: nothing can be added there.
             const std::size_t k = base + std::size_t(i);
-            const bool mine = stamps[k] == id;
-            if (mine && cover[k] >= full) continue;
+            const std::uint32_t mark = marks[k];
+            const int prev = (mark & ~0xFFu) == mine ? int(mark & 0xFFu) : 0;
+            if (prev >= full) continue;
             const double px = i + 0.5 - ax;
             double t = (px * dx + pyDy) * invL2;  // 0 for a point
             t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
@@ -290,11 +288,8 @@ void PolylineRaster::segment(const QPointF& a, const QPointF& b, double R, std::
             }
             const int c8 = int(cov * alpha255 + 0.5f);
             if (c8 <= 0) continue;
-            int prev = 0;
-            if (mine) prev = cover[k];
-            else stamps[k] = id;
             if (c8 <= prev) continue;
-            cover[k] = std::uint8_t(c8);
+            marks[k] = mine | std::uint32_t(c8);
             const std::uint32_t d = row[i];
             // A pixel nothing covered yet, fully covered now (most of a wide stroke's inside): the
             // ink itself, at its alpha.

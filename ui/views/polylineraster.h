@@ -161,8 +161,7 @@ private:
     QPainter* painter_;  // null when painting ahead (no painter)
     QTransform transform_;
     RasterLayer* layer_;
-    std::vector<std::uint32_t>* stamps_;
-    std::vector<std::uint8_t>* coverage_;
+    std::vector<std::uint32_t>* marks_;  // stroke id << 8 | its coverage, per pixel
 };
 
 // A layer painted ahead of its paint, on the layers' own thread pool: once a view knows its
