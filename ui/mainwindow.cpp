@@ -210,21 +210,22 @@ void MainWindow::showScene(const ScenePtr& scene) {
     }
     const bool windowShown = isVisible();
     // Each shown view gets the scene; those with long polylines start their layers on the thread
-    // pool (LayerAhead). Then the views render their pictures now, in the reverse order: the pool
-    // takes the layers from the front of its queue, the GUI thread those of the view it renders
-    // (the last queued first), so that neither waits for the other; the window's paint only
-    // copies the pictures.
-    std::vector<View*> shown;
-    bool ahead = false;
+    // pool (LayerAhead), which takes them in that order. Then every view renders its picture now
+    // (View::prepaint), so that the window's paint only copies them: first those with little or
+    // nothing on the pool, while the pool starts on the others', then the others in the pool's
+    // order, so that their layers are most likely done (one not started yet the view paints
+    // itself).
+    std::vector<View*> light, heavy;
     for (View* v : std::as_const(views_)) {
         if (windowShown && !dockVisible_.value(v, true)) continue;
         pushScene(v);
-        shown.push_back(v);
-        ahead = ahead || v->paintsAhead();
+        (v->aheadSamples() >= heavyAheadSamples ? heavy : light).push_back(v);
     }
-    if (ahead)
-        for (auto v = shown.rbegin(); v != shown.rend(); ++v)
-            if ((*v)->isVisible()) (*v)->prepaint();
+    if (!heavy.empty()) {
+        light.insert(light.end(), heavy.begin(), heavy.end());
+        for (View* v : light)
+            if (v->isVisible()) v->prepaint();
+    }
     // The panel's numbers follow the complete scene (its map section needs the map), or the
     // partial one when the map is slow to come.
     if (model_->sceneComplete() || model_->lastComputeMilliseconds() >= ComputeWorker::slowMapMs)

@@ -130,6 +130,9 @@ public:
     // away), and the phase plane (x, v) and the iteration map side by side with the other views
     // in their tab groups.
     static constexpr QSize compactBelow{1600, 900};
+    // A view that leaves at least this many samples rasterizing on the thread pool renders its
+    // picture after those that leave fewer (showScene).
+    static constexpr long heavyAheadSamples = 2000;
     static bool isCompactSize(QSize size);
     bool compactLayout() const { return compact_; }
     // Undo and redo of every parameter change, preset and session load (Edit menu).

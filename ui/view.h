@@ -28,9 +28,9 @@ public:
     virtual void setScene(const ScenePtr& scene) = 0;
     // Whether this view needs the iteration map computed (only the iteration-map view).
     virtual bool needsMap() const { return false; }
-    // Whether its last setScene left layers rasterizing on the thread pool for its coming paint
-    // (ui/views/polylineraster.h, LayerAhead).
-    virtual bool paintsAhead() const { return false; }
+    // How many samples its last setScene left rasterizing on the thread pool for its coming paint
+    // (ui/views/polylineraster.h, LayerAhead); 0: none.
+    virtual long aheadSamples() const { return 0; }
     // Renders what the coming paint will show now, so that the paint only copies it (the window
     // calls it while the pool rasterizes layers; a view without a picture of its own does nothing).
     virtual void prepaint() {}

@@ -361,7 +361,7 @@ void PlotView::setScene(const ScenePtr& scene) {
 }
 
 void PlotView::paintLayersAhead() {
-    paintsAhead_ = false;
+    aheadSamples_ = 0;
     if (!isVisible() || !LayerAhead::enabled()) return;  // a hidden view paints when shown
     // The canvas and the scales of the coming paint: a layout still pending (new tick labels that
     // resize an axis) is done now, as the paint would do it first. replot() has just done the one
@@ -371,9 +371,8 @@ void PlotView::paintLayersAhead() {
     const QRectF canvasRect = plot_->canvas()->contentsRect();  // as QwtPlot::drawCanvas
     for (QwtPlotItem* item : plot_->itemList())
         if (auto* ahead = dynamic_cast<PaintsAhead*>(item))
-            if (ahead->paintAhead(plot_->canvasMap(item->xAxis()), plot_->canvasMap(item->yAxis()),
-                                  canvasRect) > 0)
-                paintsAhead_ = true;
+            aheadSamples_ += ahead->paintAhead(plot_->canvasMap(item->xAxis()),
+                                               plot_->canvasMap(item->yAxis()), canvasRect);
 }
 
 void PlotView::prepaint() {

@@ -77,7 +77,7 @@ public:
     ~PlotView() override;
 
     void setScene(const ScenePtr& scene) final;
-    bool paintsAhead() const override { return paintsAhead_; }
+    long aheadSamples() const override { return aheadSamples_; }
     // Renders the canvas's picture into its backing store now (the paint then blits it).
     void prepaint() override;
     void resetZoom() override;
@@ -193,7 +193,7 @@ private:
     void layOutHiddenFor(QSizeF size) const;
 
     ScenePtr scene_;
-    bool paintsAhead_ = false;  // the last setScene started layers on the pool
+    long aheadSamples_ = 0;  // what the last setScene started on the pool
     QVBoxLayout* layout_ = nullptr;
     QHBoxLayout* controlRow_ = nullptr;
     QwtPlot* plot_ = nullptr;
