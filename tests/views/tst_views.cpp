@@ -10,18 +10,22 @@
 #include "ui/style.h"
 #include "ui/view.h"
 #include "ui/views/iterationmapview.h"
+#include "ui/views/legenditems.h"
 #include "ui/views/phaseplaneview.h"
 #include "ui/views/plotitems.h"
 #include "ui/views/polylineraster.h"
 
 #include <qwt_plot.h>
+#include <qwt_plot_curve.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_scale_div.h>
+#include <qwt_scale_map.h>
 
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QPainter>
+#include <QPixmap>
 #include <QSet>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
@@ -616,6 +620,67 @@ private slots:
             QVERIFY2(busy[k]->adoptInto(&done, &painter, key), "expected a finished layer to be adopted");
             QVERIFY(!done.dirty.isEmpty());
         }
+    }
+
+    // The canvas legend renders an entry afresh only when what it shows changed: a new title, or a
+    // new icon (another pen), in an unchanged layout; and the picture is the one rendered without
+    // the entry cache.
+    void canvasLegendRendersOnlyChangedEntries() {
+        QwtPlot plot;
+        plot.setAutoReplot(false);
+        auto* legend = new CanvasLegendItem(QFont(), Qt::AlignTop | Qt::AlignRight);
+        legend->attach(&plot);
+        std::vector<QwtPlotCurve*> curves;
+        for (int k = 0; k < 4; ++k) {
+            auto* c = new QwtPlotCurve(QStringLiteral("curve %1").arg(k));
+            c->setPen(QPen(QColor::fromHsv(60 * k, 200, 200), 2.0));
+            c->setItemAttribute(QwtPlotItem::Legend, true);
+            c->setLegendIconSize(QSize(22, 12));
+            c->attach(&plot);
+            curves.push_back(c);
+        }
+        plot.resize(400, 300);
+        plot.replot();
+        const QRectF canvas(0, 0, 300, 200);
+        const QwtScaleMap map;
+        const auto render = [&](QImage* out) {
+            QPixmap pixmap(300, 200);  // a device the legend caches for
+            pixmap.fill(Qt::white);
+            QPainter p(&pixmap);
+            p.setRenderHint(QPainter::Antialiasing);
+            legend->draw(&p, map, map, canvas);
+            p.end();
+            *out = pixmap.toImage();
+        };
+        QImage first, again, renamed, repainted;
+        render(&first);
+        QCOMPARE(legend->lastEntriesRendered(), 4);
+        curves[1]->setTitle(QStringLiteral("curve 7"));  // digits: the same width, the same layout
+        render(&renamed);
+        QCOMPARE(legend->lastEntriesRendered(), 1);
+        curves[2]->setPen(QPen(Qt::black, 3.0));
+        render(&repainted);
+        QCOMPARE(legend->lastEntriesRendered(), 1);
+        QVERIFY2(renamed != first && repainted != renamed, "expected each change to show");
+        // The same picture as the legend drawn directly (onto an image: not cached).
+        QImage direct(300, 200, QImage::Format_ARGB32_Premultiplied);
+        direct.fill(Qt::white);
+        {
+            QPainter p(&direct);
+            p.setRenderHint(QPainter::Antialiasing);
+            legend->draw(&p, map, map, canvas);
+        }
+        int differing = 0;
+        const QImage cached = repainted.convertToFormat(QImage::Format_ARGB32_Premultiplied);
+        for (int y = 0; y < 200; ++y)
+            for (int x = 0; x < 300; ++x) {
+                const QRgb a = cached.pixel(x, y), b = direct.pixel(x, y);
+                if (std::abs(qRed(a) - qRed(b)) > 2 || std::abs(qGreen(a) - qGreen(b)) > 2 ||
+                    std::abs(qBlue(a) - qBlue(b)) > 2)
+                    ++differing;
+            }
+        QVERIFY2(differing == 0, qPrintable(QStringLiteral("%1 pixels differ by more than 2 levels from "
+                                                          "the legend drawn directly").arg(differing)));
     }
 
     void oneSceneOnePaint_data() {

@@ -6,11 +6,13 @@
 #include <qwt_graphic.h>
 #include <qwt_legend_label.h>
 #include <qwt_painter.h>
+#include <qwt_painter_command.h>
 #include <qwt_plot.h>
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
 
 #include <QPaintEngine>
+#include <QPainterPath>
 #include <QLayout>
 #include <QPainter>
 #include <QPolygonF>
@@ -93,7 +95,13 @@ void CanvasLegendItem::draw(QPainter* painter, const QwtScaleMap& xMap, const Qw
             p.setRenderHint(QPainter::Antialiasing, true);
             p.setFont(painter->font());
             p.setTransform(device * QTransform::fromTranslate(-px.left(), -px.top()));
+            for (auto& [key, entry] : entries_) entry.used = false;
+            entriesRendered_ = 0;
+            renderingPicture_ = true;
             QwtPlotLegendItem::draw(&p, xMap, yMap, canvasRect);
+            renderingPicture_ = false;
+            for (auto e = entries_.begin(); e != entries_.end();)  // keep what this picture shows
+                e = e->second.used ? std::next(e) : entries_.erase(e);
             cachedOffset_ = px.topLeft();
         }
     }
@@ -101,6 +109,135 @@ void CanvasLegendItem::draw(QPainter* painter, const QwtScaleMap& xMap, const Qw
     painter->save();
     painter->setWorldTransform((painter->worldTransform().inverted() * device).inverted());
     painter->drawImage(cachedOffset_, cached_);
+    painter->restore();
+}
+
+namespace {
+
+// FNV-1a over the words of what an entry shows.
+struct Signature {
+    quint64 h = 1469598103934665603ull;
+    void add(quint64 v) {
+        for (int k = 0; k < 8; ++k) {
+            h ^= (v >> (8 * k)) & 0xFFu;
+            h *= 1099511628211ull;
+        }
+    }
+    void add(double v) {
+        quint64 bits = 0;
+        std::memcpy(&bits, &v, sizeof bits);
+        add(bits);
+    }
+    void add(const QString& s) {
+        add(quint64(s.size()));
+        for (const QChar c : s) add(quint64(c.unicode()));
+    }
+    void add(const QColor& c) { add(quint64(c.rgba64())); }
+    void add(const QPen& pen) {
+        add(pen.color());
+        add(pen.widthF());
+        add(quint64(pen.style()) | quint64(pen.capStyle()) << 8 | quint64(pen.joinStyle()) << 16 |
+            quint64(pen.isCosmetic()) << 24 | quint64(pen.brush().style()) << 32);
+        if (pen.style() == Qt::CustomDashLine)
+            for (const qreal d : pen.dashPattern()) add(double(d));
+    }
+    void add(const QBrush& brush) {
+        add(brush.color());
+        add(quint64(brush.style()));
+    }
+};
+
+// Everything a legend icon paints: its commands (paths, images, state changes), so that an
+// entry's cached picture is reused only for the same icon.
+void addIcon(Signature& s, const QwtGraphic& icon) {
+    s.add(icon.defaultSize().width());
+    s.add(icon.defaultSize().height());
+    for (const QwtPainterCommand& c : icon.commands()) {
+        s.add(quint64(c.type()) + 7);
+        switch (c.type()) {
+        case QwtPainterCommand::Path: {
+            const QPainterPath& path = *c.path();
+            s.add(quint64(path.fillRule()));
+            for (int i = 0; i < path.elementCount(); ++i) {
+                const QPainterPath::Element e = path.elementAt(i);
+                s.add(quint64(e.type));
+                s.add(e.x);
+                s.add(e.y);
+            }
+            break;
+        }
+        case QwtPainterCommand::Pixmap:
+            s.add(quint64(c.pixmapData()->pixmap.cacheKey()));
+            s.add(c.pixmapData()->rect.x()), s.add(c.pixmapData()->rect.y());
+            s.add(c.pixmapData()->rect.width()), s.add(c.pixmapData()->rect.height());
+            break;
+        case QwtPainterCommand::Image:
+            s.add(quint64(c.imageData()->image.cacheKey()));
+            s.add(c.imageData()->rect.x()), s.add(c.imageData()->rect.y());
+            s.add(c.imageData()->rect.width()), s.add(c.imageData()->rect.height());
+            break;
+        case QwtPainterCommand::State: {
+            const QwtPainterCommand::StateData& d = *c.stateData();
+            s.add(quint64(d.flags));
+            s.add(d.pen);
+            s.add(d.brush);
+            s.add(quint64(d.renderHints) | quint64(d.compositionMode) << 16);
+            s.add(d.opacity);
+            for (const double m : {d.transform.m11(), d.transform.m12(), d.transform.m21(),
+                                   d.transform.m22(), d.transform.dx(), d.transform.dy()})
+                s.add(m);
+            break;
+        }
+        default:
+            break;
+        }
+    }
+}
+
+}  // namespace
+
+void CanvasLegendItem::drawLegendData(QPainter* painter, const QwtPlotItem* item,
+                                      const QwtLegendData& data, const QRectF& rect) const {
+    const QTransform device = painter->deviceTransform();
+    const QRectF target = device.mapRect(rect);
+    const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-9; };
+    if (!renderingPicture_ || device.type() > QTransform::TxScale || !whole(target.x()) ||
+        !whole(target.y()) || !whole(target.width()) || !whole(target.height()) || target.isEmpty()) {
+        QwtPlotLegendItem::drawLegendData(painter, item, data, rect);
+        return;
+    }
+    Signature s;
+    addIcon(s, data.icon());
+    const QwtText title = data.title();
+    s.add(title.text());
+    s.add(quint64(title.renderFlags()));
+    s.add(title.color());
+    s.add(quint64(reinterpret_cast<quintptr>(item)));  // its title's text format is the item's
+    s.add(rect.width()), s.add(rect.height());
+    s.add(device.m11()), s.add(device.m22());
+    s.add(font().key());
+    s.add(textPen());
+    s.add(quint64(itemMargin()) | quint64(itemSpacing()) << 16);
+    s.add(quint64(painter->renderHints()));
+    Entry& entry = entries_[s.h];
+    if (entry.image.isNull()) {
+        entry.image = QImage(target.size().toSize(), QImage::Format_ARGB32_Premultiplied);
+        entry.image.fill(0);
+        if (painter->device()) {
+            entry.image.setDotsPerMeterX(qRound(painter->device()->logicalDpiX() / 0.0254));
+            entry.image.setDotsPerMeterY(qRound(painter->device()->logicalDpiY() / 0.0254));
+        }
+        QPainter p(&entry.image);
+        p.setRenderHints(painter->renderHints());
+        p.setFont(painter->font());
+        p.setTransform(device * QTransform::fromTranslate(-target.x(), -target.y()));
+        QwtPlotLegendItem::drawLegendData(&p, item, data, rect);
+        ++entriesRendered_;
+    }
+    entry.used = true;
+    painter->save();
+    painter->setWorldTransform((painter->worldTransform().inverted() * device).inverted());
+    painter->drawImage(target.topLeft(), entry.image);
     painter->restore();
 }
 

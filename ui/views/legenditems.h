@@ -18,6 +18,7 @@
 #include <QPen>
 #include <QPointF>
 
+#include <map>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -48,8 +49,24 @@ public:
     void updateLegend(const QwtPlotItem* item, const QList<QwtLegendData>& data) override;
     // Where the box is for this canvas (logical coordinates).
     QRect boxFor(const QRectF& canvasRect) const { return geometry(canvasRect); }
+    // Entries rendered afresh by the last render of the picture (the others were copied from
+    // the entry cache), for the tests.
+    int lastEntriesRendered() const { return entriesRendered_; }
+
+protected:
+    // While the picture is rendered, each entry (icon and label) is taken from a cache keyed by
+    // its content, so that a new scene that changes one label renders that one only.
+    void drawLegendData(QPainter* painter, const QwtPlotItem* item, const QwtLegendData& data,
+                        const QRectF& rect) const override;
 
 private:
+    struct Entry {
+        QImage image;
+        bool used = false;
+    };
+    mutable std::map<quint64, Entry> entries_;
+    mutable bool renderingPicture_ = false;
+    mutable int entriesRendered_ = 0;
     quint64 version_ = 0;
     mutable quint64 cachedVersion_ = ~0ull;
     mutable QRectF cachedCanvas_;
