@@ -6,6 +6,7 @@
 //    with its 20 s orbit (the iteration map included: the map view is visible by default). Each
 //    run alternates K_i so that nothing is reused. Breakdown: compute, hand-over, each canvas, and
 //    the timeline (the scene out of the worker, given to the views, the last canvas paint begun).
+//  - changeToRedrawWithoutMap: the same with the iteration-map view's dock closed.
 //  - dragFramesPerSecond: a slider dragged at 60 Hz for two seconds; scenes painted by every
 //    visible view per second.
 //  - sceneDeliveryBreakdown: the GUI thread's share per visible view (setScene, repaint) and the
@@ -138,6 +139,32 @@ private:
     qint64 lastPaintNs_ = 0, firstPaintNs_ = 0, flushedNs_ = 0;
 };
 
+// One change of K_i measured on `clock` (started here): returns once every plot `watch` watches
+// has painted the new scene and the window's flush to the screen is done. The event loop sleeps
+// between events, as the explorer's own does (a loop polling processEvents would take a core from
+// the worker, the layers' pool and the X server).
+bool changeAndWait(ExplorerModel& model, QWidget& window, PaintWatch& watch, QElapsedTimer& clock,
+                   double Ki) {
+    watch.reset();
+    clock.start();
+    model.setValue(QStringLiteral("Ki"), Ki);
+    const unsigned long generation = model.requestedGeneration();
+    QEventLoop loop;
+    watch.startRun(&clock, &window, generation, &loop);
+    QTimer::singleShot(10000, &loop, &QEventLoop::quit);
+    loop.exec();
+    QCoreApplication::processEvents();
+    return watch.allPainted(generation) && watch.flushedAt();
+}
+
+std::vector<PlotView*> shownPlots(MainWindow& window) {
+    std::vector<PlotView*> visible;
+    for (View* v : window.views())
+        if (window.isViewShown(v->viewName()))
+            if (auto* p = qobject_cast<PlotView*>(v)) visible.push_back(p);
+    return visible;
+}
+
 }  // namespace
 
 class BenchRedraw : public QObject {
@@ -182,21 +209,8 @@ private slots:
         for (int run = 0; run < 21; ++run) {
             // Nothing of the previous change left to paint: each run measures its own change.
             QTest::qWait(40);
-            watch.reset();
-            clock.start();
-            model.setValue(QStringLiteral("Ki"), (flip++ % 2) ? 100.0 : 99.0);
-            const unsigned long generation = model.requestedGeneration();
-            // Until every visible view has painted its canvas with this generation's scene and
-            // the window's flush to the screen is done. The event loop sleeps between events, as
-            // the explorer's own does (a loop polling processEvents would take a core from the
-            // worker and the X server).
-            QEventLoop loop;
-            watch.startRun(&clock, &window, generation, &loop);
-            QTimer::singleShot(10000, &loop, &QEventLoop::quit);
-            loop.exec();
-            QCoreApplication::processEvents();
-            QVERIFY2(watch.allPainted(generation), "every visible view painted the new scene");
-            QVERIFY2(watch.flushedAt(), "the window's paint and flush was seen");
+            QVERIFY2(changeAndWait(model, window, watch, clock, (flip++ % 2) ? 100.0 : 99.0),
+                     "every visible view painted the new scene and the window's flush was seen");
             // The loop returns when the GUI thread has nothing left of this pass of the event
             // loop: the analysis panel's rebuild (after the views' paint) included.
             idle.push_back(double(clock.nsecsElapsed()) / 1e6);
@@ -220,11 +234,11 @@ private slots:
         qInfo("median change->redraw %.1f ms (runs %.1f-%.1f ms; until the window's paint and flush in which "
               "every visible view painted the new scene has ended) over %zu runs, %zu views visible; breakdown (medians): the worker's "
               "compute %.1f ms, hand-over of the last scene to the GUI thread %.1f ms, handing it to the views "
-              "and the panel %.1f ms, canvas paint per view: %s",
+              "(their setScene and pictures) and the panel %.1f ms, canvas paint per view: %s",
               median(total), sorted.front(), sorted.back(), total.size(), visible.size(), median(compute),
               median(handOver), median(handling), qPrintable(paints));
-        qInfo("timeline (medians, from the change): the scene leaves the worker at %.1f ms, the views have it "
-              "at %.1f ms, the first canvas paint starts at %.1f ms, the last at %.1f ms, on screen at %.1f ms; the GUI thread idle "
+        qInfo("timeline (medians, from the change): the scene leaves the worker at %.1f ms, the views have "
+              "rendered their pictures at %.1f ms, the first canvas paint starts at %.1f ms, the last at %.1f ms, on screen at %.1f ms; the GUI thread idle "
               "again (the analysis panel updated) at %.1f ms",
               median(emitted), median(handed), median(firstPaintSeen), median(lastPaintSeen), median(total),
               median(idle));
@@ -241,10 +255,7 @@ private slots:
         QCursor::setPos(window.mapToGlobal(QPoint(20, window.height() - 20)));
         QVERIFY(waitIdle(model));
         QTest::qWait(200);
-        std::vector<PlotView*> visible;
-        for (View* v : window.views())
-            if (window.isViewShown(v->viewName()))
-                if (auto* p = qobject_cast<PlotView*>(v)) visible.push_back(p);
+        const std::vector<PlotView*> visible = shownPlots(window);
         PaintWatch watch(visible);
         qApp->installEventFilter(&watch);
         std::vector<double> fps;
@@ -347,6 +358,7 @@ private slots:
               median(trajectories));
     }
 
+    // changeToRedraw with the iteration-map view's dock closed (no map is computed).
     void changeToRedrawWithoutMap() {
         ExplorerModel model;
         MainWindow window(&model);
@@ -354,21 +366,24 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         window.dock(QStringLiteral("iteration-map"))->hide();
         QVERIFY(!model.mapWanted());
+        QCursor::setPos(window.mapToGlobal(QPoint(20, window.height() - 20)));
         QVERIFY(waitIdle(model));
+        QTest::qWait(200);
+        PaintWatch watch(shownPlots(window));
+        qApp->installEventFilter(&watch);
         std::vector<double> total;
+        QElapsedTimer clock;
         int flip = 0;
         for (int i = 0; i < 21; ++i) {
-            QTest::qWait(30);
-            QElapsedTimer clock;
-            clock.start();
-            model.setValue(QStringLiteral("Ki"), (flip++ % 2) ? 100.0 : 99.0);
-            QVERIFY(waitIdle(model));
-            QCoreApplication::processEvents();
-            for (View* v : window.views())
-                if (window.isViewShown(v->viewName())) v->repaint();
-            total.push_back(double(clock.nsecsElapsed()) / 1e6);
+            QTest::qWait(40);
+            QVERIFY2(changeAndWait(model, window, watch, clock, (flip++ % 2) ? 100.0 : 99.0),
+                     "every visible view painted the new scene and the window's flush was seen");
+            total.push_back(double(watch.flushedAt()) / 1e6);
         }
-        qInfo("median change->redraw without the map view %.1f ms over %zu runs", median(total), total.size());
+        qApp->removeEventFilter(&watch);
+        std::sort(total.begin(), total.end());
+        qInfo("median change->redraw without the map view %.1f ms (runs %.1f-%.1f ms) over %zu runs",
+              median(total), total.front(), total.back(), total.size());
     }
 
     // One playback tick with every view visible: all views in a grid of a 1920 x 1080 window (four
