@@ -15,6 +15,7 @@
 #include "ui/views/plotitems.h"
 #include "ui/views/polylineraster.h"
 
+#include <qwt_legend_data.h>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_canvas.h>
@@ -662,6 +663,10 @@ private slots:
         render(&repainted);
         QCOMPARE(legend->lastEntriesRendered(), 1);
         QVERIFY2(renamed != first && repainted != renamed, "expected each change to show");
+        // The entries' sizes, kept by label: those Qwt measures.
+        for (const QwtPlotCurve* c : curves)
+            for (const QwtLegendData& d : c->legendData())
+                QCOMPARE(legend->minimumSize(d), legend->QwtPlotLegendItem::minimumSize(d));
         // The same picture as the legend drawn directly (onto an image: not cached).
         QImage direct(300, 200, QImage::Format_ARGB32_Premultiplied);
         direct.fill(Qt::white);

@@ -196,6 +196,22 @@ void addIcon(Signature& s, const QwtGraphic& icon) {
 
 }  // namespace
 
+QSize CanvasLegendItem::minimumSize(const QwtLegendData& data) const {
+    Signature s;
+    const QwtText title = data.title();
+    s.add(title.text());
+    s.add(quint64(title.renderFlags()));
+    s.add(font().key());
+    s.add(quint64(data.icon().defaultSize().width()) << 32 | quint64(data.icon().defaultSize().height()));
+    s.add(quint64(itemMargin()) | quint64(itemSpacing()) << 16);
+    auto found = sizes_.find(s.h);
+    if (found != sizes_.end()) return found->second;
+    if (sizes_.size() > 256) sizes_.clear();  // labels of many scenes: start again
+    const QSize size = QwtPlotLegendItem::minimumSize(data);
+    sizes_.emplace(s.h, size);
+    return size;
+}
+
 void CanvasLegendItem::drawLegendData(QPainter* painter, const QwtPlotItem* item,
                                       const QwtLegendData& data, const QRectF& rect) const {
     const QTransform device = painter->deviceTransform();

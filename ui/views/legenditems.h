@@ -52,6 +52,9 @@ public:
     // Entries rendered afresh by the last render of the picture (the others were copied from
     // the entry cache), for the tests.
     int lastEntriesRendered() const { return entriesRendered_; }
+    // An entry's size from its label and icon: measured once per label (the layout asks for it on
+    // every render, a rich-text layout each time).
+    QSize minimumSize(const QwtLegendData& data) const override;
 
 protected:
     // While the picture is rendered, each entry (icon and label) is taken from a cache keyed by
@@ -65,6 +68,7 @@ private:
         bool used = false;
     };
     mutable std::map<quint64, Entry> entries_;
+    mutable std::map<quint64, QSize> sizes_;
     mutable bool renderingPicture_ = false;
     mutable int entriesRendered_ = 0;
     quint64 version_ = 0;
