@@ -268,9 +268,10 @@ def analysis_views_rows(report, bindir):
             "exportRender": "the finished view rendered at 1600×1000 (export)",
             "jobs": "the default job of Table 2 from Run to the result drawn"}
     for name, tag, ms in re.findall(
-            r'RESULT : \w+::(\w+)\(\):(?:"([^"]*)")?:\s*\n\s*([0-9.]+) msecs per iteration', out):
+            r'RESULT : \w+::(\w+)\(\):(?:"([^"]*)")?:\s*\n\s*([0-9.,]+) msecs per iteration', out):
+        # QtTest groups the digits of a figure of a second or more ("1,012 msecs").
         rows.append((f"{what.get(name, name)}: {tag}" if tag else what.get(name, name), "",
-                     f"{fmt(float(ms))} ms", None))
+                     f"{fmt(float(ms.replace(',', '')))} ms", None))
     if not rows:
         rows.append(("the sweep and atlas views", "", "—", None))
 
