@@ -27,6 +27,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #if defined(__unix__)
@@ -294,6 +295,10 @@ int exportAnimationHeadless(const stickslip::explorer::ExplorerOptions& o) {
 int main(int argc, char** argv) {
     using namespace stickslip;
     using Mode = explorer::ExplorerOptions::Mode;
+    // A peer that closes its end (an X server that accepts the connection and drops it, a closed
+    // pipe on stdout) makes a write fail with EPIPE instead of killing the process: the failure is
+    // then reported like any other (the one-line "no display" message and status 2).
+    std::signal(SIGPIPE, SIG_IGN);
 
     QCoreApplication::setApplicationName(QString::fromLatin1(programName));
     QCoreApplication::setOrganizationName(QStringLiteral("stickslip"));
