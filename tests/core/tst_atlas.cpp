@@ -119,7 +119,15 @@ private slots:
         o.x.cells = testscale::count(12, 3);
         o.y.cells = testscale::count(10, 3);
         o.threads = 1;
-        const AtlasResult one = gainAtlas(p, o);
+        // On one thread the cells are reported in the order they are computed: coarse first, the
+        // first reported of a coarser stride than the last. (On several threads a slow coarse
+        // cell may be reported after finer ones.)
+        std::vector<int> order;
+        const AtlasResult one =
+            gainAtlas(p, o, [&](int cell, const AtlasCell&, int, int) { order.push_back(cell); });
+        QCOMPARE(int(order.size()), o.x.cells * o.y.cells);
+        QVERIFY2(one.cells[std::size_t(order.front())].stride > one.cells[std::size_t(order.back())].stride,
+                 "expected the coarse cells first");
         o.threads = 0;
         std::vector<int> seen;
         int lastDone = 0;
@@ -131,8 +139,7 @@ private slots:
             seen.push_back(cell);
         });
         QCOMPARE(int(seen.size()), o.x.cells * o.y.cells);
-        // Coarse first: the first cells reported are of a coarser stride than the last.
-        QVERIFY(all.cells[std::size_t(seen.front())].stride > all.cells[std::size_t(seen.back())].stride);
+        QCOMPARE(int(std::set<int>(seen.begin(), seen.end()).size()), o.x.cells * o.y.cells);  // once each
         for (std::size_t k = 0; k < one.cells.size(); ++k) {
             QCOMPARE(int(all.cells[k].kind), int(one.cells[k].kind));
             QCOMPARE(all.cells[k].amplitude, one.cells[k].amplitude);
