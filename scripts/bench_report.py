@@ -214,7 +214,7 @@ def redraw_rows(report, bindir, runs):
     rows = report.group(
         "Explorer (`bench_redraw`)",
         f"Under `xvfb-run` at 1920×1080, Table 2 PID scene, 20 s orbit, default window; each run's "
-        f"own median of 16 changes of `K_i`, and the median of {times(runs, 'run')}.")
+        f"own median of 21 changes of `K_i`, and the median of {times(runs, 'run')}.")
     per = {k: [] for k in ("total", "compute", "nomap", "gui", "lateness", "tick", "fps")}
     for i in range(runs):
         log(f"xvfb-run bench_redraw (run {i + 1} of {runs})")
