@@ -1,5 +1,6 @@
 #include "core/atlas.h"
 
+#include "core/attractors.h"
 #include "core/sweep.h"
 
 #include <algorithm>
@@ -19,6 +20,7 @@ std::string_view name(CellKind k) {
     case CellKind::Unstable: return "unstable";
     case CellKind::Undecided: return "undecided";
     case CellKind::Invalid: return "invalid";
+    case CellKind::Multistable: return "multistable";
     }
     return "";
 }
@@ -151,6 +153,7 @@ AtlasResult gainAtlas(const Parameters& p, const AtlasOptions& o, const AtlasPro
     CycleOptions co = o.cycle;
     co.recordPeriod = false;
     co.multiplier = false;
+    co.attractors = o.attractors && p.control == Control::PID;
     std::atomic<int> next{0};
     std::mutex reporting;
     int done = 0;
@@ -175,16 +178,34 @@ AtlasResult gainAtlas(const Parameters& p, const AtlasOptions& o, const AtlasPro
                 case CycleVerdict::Unstable: cell.kind = CellKind::Unstable; break;
                 case CycleVerdict::Undecided: cell.kind = CellKind::Undecided; break;
                 }
+                cell.motion = cell.kind;
                 cell.amplitude = r.amplitude;
                 cell.period = r.period;
-                if (cell.kind == CellKind::LimitCycle && o.markBand && q.formulation == Formulation::KarnoppBand) {
+                if (r.attractors) {
+                    const AttractorScan& a = *r.attractors;
+                    cell.attractors = static_cast<unsigned char>(std::min<std::size_t>(a.attractors.size(), 255));
+                    cell.fixedPoints = static_cast<unsigned char>(std::min<std::size_t>(a.fixedPoints.size(), 255));
+                    for (const Attractor& at : a.attractors) {
+                        if (at.kind != AttractorKind::Cycle) continue;
+                        const float amp = static_cast<float>(at.amplitude);
+                        if (cell.smallestCycle == 0.0f || amp < cell.smallestCycle) cell.smallestCycle = amp;
+                        cell.largestCycle = std::max(cell.largestCycle, amp);
+                    }
+                    if (a.multistable()) cell.kind = CellKind::Multistable;
+                }
+                if (cell.motion == CellKind::LimitCycle && o.markBand && q.formulation == Formulation::KarnoppBand) {
+                    // The band's cycle when the ideal model has no stable cycle whatever the start.
                     Parameters ideal = q;
                     ideal.formulation = Formulation::Ideal;
-                    CycleOptions io = co;
-                    io.simulation.integrator = Integrator::Automatic;
-                    const CycleReport ir = limitCycle(ideal, o.initialState, io, cancel);
-                    if (ir.cancelled) break;
-                    cell.bandArtefact = ir.verdict == CycleVerdict::Settles;
+                    AttractorScanOptions ao = defaultAttractorScanOptions(ideal);
+                    ao.simulation = co.simulation;
+                    ao.simulation.integrator = Integrator::Automatic;
+                    ao.simulation.tEnd = 60.0;
+                    ao.simulation.recordSamples = false;
+                    ao.threads = 1;
+                    const AttractorScan is = scanAttractors(ideal, ao, cancel);
+                    if (is.cancelled) break;
+                    cell.bandArtefact = is.stableCycles() == 0;
                 }
             }
             std::lock_guard<std::mutex> lock(reporting);
@@ -201,7 +222,41 @@ AtlasResult gainAtlas(const Parameters& p, const AtlasOptions& o, const AtlasPro
     for (auto& t : pool) t.join();
     result.computed = done;
     result.cancelled = cancel.cancelled() && done < total;
+    if (o.attractors) result.folds = foldLines(result);
     return result;
+}
+
+std::vector<std::pair<PlanePoint, PlanePoint>> foldLines(const AtlasResult& atlas) {
+    std::vector<std::pair<PlanePoint, PlanePoint>> segments;
+    const AtlasAxis& ax = atlas.options.x;
+    const AtlasAxis& ay = atlas.options.y;
+    const int nx = ax.cells, ny = ay.cells;
+    // The value halfway between cells i and i + 1 (geometric on a logarithmic axis); the ends
+    // of the plane beyond the first and last cells.
+    const auto edge = [](const AtlasAxis& a, int i) {
+        if (i < 0) return a.value(0);
+        if (i >= a.cells - 1) return a.value(a.cells - 1);
+        return a.logarithmic ? std::sqrt(a.value(i) * a.value(i + 1)) : 0.5 * (a.value(i) + a.value(i + 1));
+    };
+    const auto known = [](const AtlasCell& c) {
+        return c.kind != CellKind::Pending && c.kind != CellKind::Invalid;
+    };
+    for (int iy = 0; iy < ny; ++iy)
+        for (int ix = 0; ix < nx; ++ix) {
+            const AtlasCell& c = atlas.cell(ix, iy);
+            if (!known(c)) continue;
+            if (ix + 1 < nx) {
+                const AtlasCell& r = atlas.cell(ix + 1, iy);
+                if (known(r) && r.fixedPoints != c.fixedPoints)
+                    segments.push_back({{edge(ax, ix), edge(ay, iy - 1)}, {edge(ax, ix), edge(ay, iy)}});
+            }
+            if (iy + 1 < ny) {
+                const AtlasCell& u = atlas.cell(ix, iy + 1);
+                if (known(u) && u.fixedPoints != c.fixedPoints)
+                    segments.push_back({{edge(ax, ix - 1), edge(ay, iy)}, {edge(ax, ix), edge(ay, iy)}});
+            }
+        }
+    return segments;
 }
 
 }  // namespace stickslip

@@ -1,7 +1,11 @@
 // The gain atlas: a plane of two parameters (K_p × K_i by default), each cell classified by the
-// limit-cycle report of core/cycle.h from one initial state: settles, limit cycle (with its
-// amplitude) or unstable. On the Karnopp band a cell whose cycle the ideal formulation at the same
-// parameters does not have is marked as the band's.
+// limit-cycle report of core/cycle.h from one initial state (AtlasOptions::initialState, stated
+// with every atlas): settles, limit cycle (with its amplitude) or unstable; and, whatever the
+// start, by every attractor of the motion's section map (core/attractors.h): a cell with more than
+// one attractor (two cycles, or a cycle beside rest or growth) is multistable, a class of its own,
+// whose motion from the initial state is kept in AtlasCell::motion. On the Karnopp band a cycling
+// cell is the band's when the ideal formulation at the same parameters has no stable cycle at all
+// (its section map's fixed points), not merely none reached from the initial state.
 //
 // Computation: on `threads` std::threads (0: all cores), coarse first: the cells on a grid of
 // stride 2^k come before those of stride 2^(k-1), so a view that fills every cell from the
@@ -21,8 +25,9 @@
 
 namespace stickslip {
 
-enum class CellKind : unsigned char { Pending, Settles, LimitCycle, Unstable, Undecided, Invalid };
-std::string_view name(CellKind);  // "pending", "settles", "limit cycle", "unstable", "undecided", "invalid"
+enum class CellKind : unsigned char { Pending, Settles, LimitCycle, Unstable, Undecided, Invalid, Multistable };
+// "pending", "settles", "limit cycle", "unstable", "undecided", "invalid", "multistable"
+std::string_view name(CellKind);
 
 struct AtlasAxis {
     const ParameterRow* row = nullptr;  // findSweepRow (core/sweep.h)
@@ -38,7 +43,8 @@ struct AtlasOptions {
     AtlasAxis x, y;
     State initialState = State(0.0, 0.2, 0.0);
     CycleOptions cycle;             // every cell's report (no period samples, no multiplier)
-    bool markBand = true;           // Karnopp band: run the ideal formulation on cycling cells
+    bool markBand = true;           // Karnopp band: the ideal map's fixed points on cycling cells
+    bool attractors = true;         // every attractor per cell (multistable cells, fold lines)
     int threads = 0;
 };
 constexpr int kMaxAtlasCells = 250000;
@@ -50,8 +56,13 @@ struct AtlasCell {
     CellKind kind = CellKind::Pending;
     double amplitude = 0.0;   // m, LimitCycle: x at the section
     double period = 0.0;      // s, LimitCycle
-    bool bandArtefact = false;  // Karnopp band: the ideal model has no cycle here
+    bool bandArtefact = false;  // Karnopp band: the ideal model has no stable cycle here
     int stride = 1;           // the coarse-to-fine level the cell was computed at
+    // The verdict of the motion from the initial state (equal to kind unless Multistable).
+    CellKind motion = CellKind::Pending;
+    unsigned char attractors = 0;    // attractors of the section map (with AtlasOptions::attractors)
+    unsigned char fixedPoints = 0;   // fixed points of the section map, stable and unstable
+    float smallestCycle = 0.0f, largestCycle = 0.0f;  // m, the stable cycles' amplitudes (0: none)
 };
 
 // One point of the Routh–Hurwitz boundary K_d K_p = m K_i in the plane's coordinates.
@@ -68,6 +79,11 @@ struct AtlasResult {
     std::vector<std::vector<PlanePoint>> routhHurwitz;
     bool cancelled = false;
     int computed = 0;
+    // Fold lines at the cells' resolution: edges between neighbouring computed cells whose
+    // section maps have different numbers of fixed points (a stable and an unstable cycle are
+    // born or meet between them: hunting appears or ends there). Each segment joins the two
+    // corners of the shared edge, halfway between the cells' values (foldLines()).
+    std::vector<std::pair<PlanePoint, PlanePoint>> folds;
 
     const AtlasCell& cell(int ix, int iy) const { return cells[static_cast<std::size_t>(iy * options.x.cells + ix)]; }
 };
@@ -83,6 +99,9 @@ std::vector<int> coarseToFineOrder(int nx, int ny, std::vector<int>* strides = n
 // The Routh–Hurwitz boundary for the plane of two axes, sampled on `samples` points of the x axis.
 std::vector<std::vector<PlanePoint>> routhHurwitzBoundary(const Parameters& p, const AtlasAxis& x,
                                                           const AtlasAxis& y, int samples = 256);
+
+// The fold segments of the computed cells (what AtlasResult::folds holds once the atlas is done).
+std::vector<std::pair<PlanePoint, PlanePoint>> foldLines(const AtlasResult& atlas);
 
 using AtlasProgress = std::function<void(int cell, const AtlasCell& result, int done, int total)>;
 

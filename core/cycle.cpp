@@ -1,5 +1,6 @@
 #include "core/cycle.h"
 
+#include "core/attractors.h"
 #include "core/geometry.h"
 #include "core/iteration_map.h"
 #include "core/simulation.h"
@@ -87,6 +88,13 @@ struct Judge {
     const CycleOptions& o;
     double floor;  // least tolerance (the fixed-step noise)
     int period = 0;
+    // Settling by contraction (x_n -> 0) is believed only where the section map contracts below
+    // its lowest fixed point (or no scan was made), or the section is zero to rounding.
+    const AttractorScan* scan = nullptr;
+    double zero = 0.0;  // m: a section this small is x = 0 to rounding (E_PID itself)
+    bool settleAllowed(double x) const {
+        return std::abs(x) <= zero || !scan || scan->contractsBelow;
+    }
     std::optional<double> ratio;   // the last reliable d_n / d_{n-1}
     std::optional<double> growth;
     std::optional<double> limit;   // the Aitken limit of the last three, when contracting
@@ -103,10 +111,12 @@ struct Judge {
             if (std::abs(xs[n - 1] - xs[n - 1 - k]) <= t && std::abs(xs[n - 2] - xs[n - 2 - k]) <= t) {
                 if (k > 1 && std::abs(xs[n - 1] - xs[n - 2]) <= 10 * t) continue;
                 period = static_cast<int>(k);
-                return std::abs(last) <= o.settleAmplitude ? Decision::Settles : Decision::Converged;
+                if (std::abs(last) <= o.settleAmplitude && settleAllowed(last)) return Decision::Settles;
+                if (std::abs(last) > o.settleAmplitude) return Decision::Converged;
+                break;
             }
         }
-        if (std::abs(last) <= o.settleAmplitude) return Decision::Settles;
+        if (std::abs(last) <= o.settleAmplitude && settleAllowed(last)) return Decision::Settles;
         if (n >= 3) {
             const double d2 = xs[n - 2] - xs[n - 3], d3 = xs[n - 1] - xs[n - 2];
             if (std::abs(d2) > 10 * t) {
@@ -119,7 +129,7 @@ struct Judge {
                 const bool strong = !previous && r > 0 && r < 0.5;
                 if (steady || strong) {
                     limit = last + d3 * r / (1.0 - r);
-                    if (std::abs(*limit) <= o.settleAmplitude) return Decision::Settles;
+                    if (std::abs(*limit) <= o.settleAmplitude && settleAllowed(last)) return Decision::Settles;
                 }
             }
         }
@@ -127,9 +137,11 @@ struct Judge {
         // its way from an unstable small cycle to a stable large one grows for a while too, at a
         // rate that falls below 1 as it nears the large one).
         if (n >= 8) {
+            // Growing amplitudes only: sections that fall faster and faster are on their way down
+            // (from an unstable cycle above to a stable one below, or to rest).
             bool growing = true;
             for (std::size_t k = n - 6; k < n && growing; ++k)
-                growing = std::abs(xs[k] - xs[k - 1]) > 1.001 * std::abs(xs[k - 1] - xs[k - 2]);
+                growing = xs[k] > xs[k - 1] && std::abs(xs[k] - xs[k - 1]) > 1.001 * std::abs(xs[k - 1] - xs[k - 2]);
             const double dLast = xs[n - 1] - xs[n - 2];
             const double rLast = dLast / (xs[n - 2] - xs[n - 3]);
             const double rBefore = (xs[n - 4] - xs[n - 5]) / (xs[n - 5] - xs[n - 6]);
@@ -252,11 +264,26 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     CycleReport r;
     r.warnings = stepWarnings(p, o.simulation);
     const bool fixedStep = isFixedStep(p, o.simulation);
-    Judge judge{o, fixedStep ? o.rk4NoiseTolerance : 0.0, 0, {}, {}, {}};
+    Judge judge{o, fixedStep ? o.rk4NoiseTolerance : 0.0, 0, nullptr, 0.0, {}, {}, {}};
     const bool pid = p.control == Control::PID && p.integralGain() > 0;
-    // The map replaces the trajectory once the motion sticks in S1: exactly for the ideal
-    // formulation, and for the band on the smooth engines when acceleration is asked for.
-    const bool mapMode = pid && (p.formulation == Formulation::Ideal || (o.accelerate && !fixedStep));
+    // The map replaces the trajectory once the motion sticks in S1 only where it is the motion
+    // exactly: the ideal formulation (the stuck mass does not move, so x_i fixes the next turn).
+    // On the Karnopp band the mass creeps at the velocity it entered the band with, and the
+    // paper's map (a restart at v = 0) is another cycle: the report follows the motion itself.
+    const bool mapMode = pid && p.formulation == Formulation::Ideal;
+    // Every attractor, whatever the start: the fixed points of the motion's section map. The
+    // verdict rules consult it (a contraction towards 0 settles only where the map contracts).
+    if (o.attractors && pid && p.Kp > 0 && !cancel.cancelled()) {
+        AttractorScanOptions ao = defaultAttractorScanOptions(p);
+        ao.simulation = o.simulation;
+        ao.simulation.tEnd = 60.0;
+        ao.simulation.recordSamples = false;
+        ao.map = SectionMap::Motion;
+        ao.threads = 1;
+        r.attractors = scanAttractors(p, ao, cancel);
+        judge.scan = &*r.attractors;
+    }
+    judge.zero = p.Kp > 0 ? 1e-9 * p.Fs / p.Kp : 1e-12;
 
     SimulationOptions s = o.simulation;
     s.recordSamples = false;
@@ -265,23 +292,18 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     // integrator's step): the search keeps just the last sample, so a coarse spacing will do.
     if (!fixedStep) s.step = std::max(s.step, o.maxTime / 200.0);
 
-    // Phase 1: the trajectory from z0, watched on the section.
+    // Phase 1: the motion from z0, watched on the section, its sticks followed to their end on
+    // the closed form of the stuck motion (core/follow.h): the budget bounds the motion, not the
+    // waiting of the integral term, so no finite stick reads as "settles".
     SectionRule rule{p};
     std::vector<Event> sectionEvents;
     Decision decision = Decision::Continue;
     bool toMap = false;
-    // Stuck at the start (no stick event then): |v| within the band (ideal: v = 0), |u| <= F_s.
-    const double band = p.formulation == Formulation::KarnoppBand ? p.alpha : 0.0;
-    double lastStuckAt = std::abs(z0[2]) <= band && std::abs(p.controlForce(z0)) <= p.Fs ? 0.0 : -1.0;
-    // Only the last state is kept: a motion that creeps to rest without an event (an overdamped
-    // slip towards v = 0) is told by it.
     State lastState = z0;
     SimulationOptions watch = s;
     watch.recordSamples = true;
     const SampleSink keepLast = [&](double, const State& z, double, double, Mode) { lastState = z; };
-    const Trajectory tr = simulate(p, z0, watch, cancel, [&](const Event& e) {
-        if (e.kind == EventKind::Stick) lastStuckAt = e.t;
-        if (e.kind == EventKind::BreakFree) lastStuckAt = -1.0;
+    const FollowResult f = followMotion(p, z0, watch, cancel, [&](const Event& e) {
         if (!rule(e)) return true;
         sectionEvents.push_back(e);
         r.sections.push_back(e.z[1]);
@@ -292,11 +314,15 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         decision = judge(r.sections);
         return decision == Decision::Continue && static_cast<int>(r.sections.size()) < o.maxCycles;
     }, keepLast);
-    r.stopReason = tr.stopReason;
-    // Without samples the fixed-step engine leaves tStop unset: a run to the end lasted tEnd.
-    const double tStop = tr.tStop > 0 ? tr.tStop
-                         : tr.stopReason == StopReason::EndTime ? s.tEnd
-                         : tr.events.empty() ? 0.0 : tr.events.back().t;
+    const Trajectory& tr = f.last;
+    bool stuckForGood = f.stuckForGood || tr.stopReason == StopReason::Settled;
+    const bool stuckNow = f.endedStuck;
+    const State stuckState = f.stuckState;
+    const double lastStuckAt = f.stuckAt;
+    const double longStick = f.longStick;
+    const double tStop = f.endTime;
+    const double lastEventAt = tr.events.empty() ? -1.0 : tStop - (tr.tStop - tr.events.back().t);
+    r.stopReason = stuckForGood ? StopReason::Settled : f.stopReason;
     r.timeSimulated = tStop;
     if (tr.stopReason == StopReason::Cancelled || cancel.cancelled()) {
         r.cancelled = true;
@@ -307,23 +333,20 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     bool mapRule = false;
     Event start;
     if (toMap) {
-        // Phase 2: turns on the map x_i -> x_{i+1} (core/iteration_map.h).
+        // Phase 2: turns on the map x_i -> x_{i+1} (core/iteration_map.h), each with the time
+        // limit of the budget for its motion (mapNext follows its sticks to their end).
         mapRule = true;
         double x = r.sections.back();
         decision = judge(r.sections);
         int retryAfter = 0;
+        SimulationOptions ms = s;
+        ms.tEnd = o.maxTime;
         while (decision == Decision::Continue && static_cast<int>(r.sections.size()) < o.maxCycles) {
             if (cancel.cancelled()) { r.cancelled = true; return r; }
-            SimulationOptions ms = s;
-            ms.tEnd = std::max(1.0, o.maxTime - r.timeSimulated);
             const MapStep step = mapNext(p, x, ms, cancel);
             r.stopReason = step.stopReason;
             if (!step.returned) {
-                // Stuck for the rest of the budget after contracting turns: the dwell grows
-                // like 1/x as the sections shrink towards E_PID.
-                const std::size_t m = r.sections.size();
-                if (step.stopReason == StopReason::EndTime && m >= 2 && r.sections[m - 1] < r.sections[m - 2])
-                    decision = Decision::Settles;
+                if (step.stopReason == StopReason::Settled) stuckForGood = true;
                 break;
             }
             r.timeSimulated += step.time;
@@ -367,11 +390,12 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             retryAfter = 4;
         }
         if (decision == Decision::Converged && !std::isfinite(fixedPoint)) fixedPoint = r.sections.back();
-        if (decision == Decision::Continue && r.stopReason == StopReason::Settled) decision = Decision::Settles;
     }
+    if (decision == Decision::Continue && stuckForGood) decision = Decision::Settles;
 
     // The verdict.
     if (cancel.cancelled()) { r.cancelled = true; return r; }
+    const std::string equilibrium = p.control == Control::PD ? "E_PD" : "E_PID";
     switch (decision) {
     case Decision::Converged: {
         r.verdict = CycleVerdict::LimitCycle;
@@ -406,18 +430,49 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         }
         measurePeriod(p, o, start, mapRule ? 1 : judge.period, mapRule, r, cancel);
         if (o.multiplier && !r.multiplier) {
-            if (pid && start.kind == EventKind::Stick && start.z[1] > 0 && judge.period == 1)
+            if (mapRule && judge.period == 1)
                 r.multiplier = mapSlope(p, r.amplitude, s, cancel);
-            else if (judge.ratio)
-                r.multiplier = judge.ratio;
+            else if (pid && !mapRule && judge.period == 1 && start.kind == EventKind::Stick && start.z[1] > 0 &&
+                     p.formulation == Formulation::KarnoppBand) {
+                // The motion's own return map (break-free from the creep in S1).
+                Event breakFree;
+                bool found = false;
+                SimulationOptions ps = s;
+                simulate(p, start.z, ps, cancel, [&](const Event& e) {
+                    if (e.kind == EventKind::BreakFree && e.z[1] > 0) { breakFree = e; found = true; return false; }
+                    return true;
+                });
+                if (found) r.multiplier = sectionSlope(p, SectionMap::Motion, breakFree.z[1], s, cancel);
+            }
+            if (!r.multiplier && judge.ratio) r.multiplier = judge.ratio;
+        }
+        r.sticks = r.sticksPositive || r.sticksNegative;
+        // Step noise: a "cycle" of a few fixed steps, or one whose section lies on the wrong side
+        // (the end of positive motion at x <= 0), is the integrator's, not the motion's.
+        const double h = o.simulation.step;
+        if (fixedStep && (r.period < kNoiseSteps * h || r.amplitude <= 0)) {
+            r.verdict = CycleVerdict::Undecided;
+            r.stepNoise = true;
+            r.reason = "step noise, not a limit cycle: the fixed step repeats a pattern of period " + fmt(r.period, 3) +
+                       " s (" + fmt(r.period / h, 3) + " steps of h = " + fmt(h, 3) + " s) at x = " + fmt(r.amplitude, 3) +
+                       " m; a smaller step or the Dormand–Prince integrator resolves the motion";
+            break;
         }
         r.reason = "converged to a periodic orbit after " + std::to_string(r.cyclesToConverge) +
                    " turns: x = " + fmt(r.amplitude, 6) + " m at the section, period " + fmt(r.period) + " s";
+        if (!r.sticks)
+            r.reason += "; it never sticks: the velocity touches zero only at the reversals (a periodic motion "
+                        "without a sticking interval)";
         break;
     }
     case Decision::Settles:
         r.verdict = CycleVerdict::Settles;
-        r.reason = "the section amplitude contracts to 0 (x_n -> 0): the motion comes to rest in E_PID";
+        r.reason = stuckForGood
+                       ? "the mass sticks for good in an equilibrium set (" + equilibrium + ") at t = " + fmt(lastStuckAt) +
+                             " s, x = " + fmt(stuckState[1]) + " m"
+                   : !r.sections.empty() && std::abs(r.sections.back()) <= judge.zero
+                       ? "the motion sticks at x = " + fmt(r.sections.back(), 3) + " m, zero to rounding: it lands in " + equilibrium
+                       : "the section amplitude contracts to 0 (x_n -> 0): the motion comes to rest in " + equilibrium;
         break;
     case Decision::Unstable:
         r.verdict = CycleVerdict::Unstable;
@@ -431,15 +486,14 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             r.reason = "the motion diverged: " + describeStop(tr);
         } else if (r.stopReason == StopReason::Settled) {
             r.verdict = CycleVerdict::Settles;
-            r.reason = "the mass sticks for good in an equilibrium set (" +
-                       std::string(p.control == Control::PD ? "E_PD" : "E_PID") + ")";
-        } else if (!mapRule && lastStuckAt >= 0 && tStop - lastStuckAt >= 0.5 * o.maxTime) {
-            r.verdict = CycleVerdict::Settles;
-            r.reason = "the mass sticks at t = " + fmt(lastStuckAt) + " s and stays stuck to the end (" +
-                       fmt(tStop) + " s)";
-        } else if (!mapRule && tr.stopReason == StopReason::EndTime && std::abs(lastState[2]) <= 1e-6 &&
-                   std::abs(p.controlForce(lastState)) <= p.Fs &&
-                   (tr.events.empty() || tStop - tr.events.back().t >= 0.5 * o.maxTime)) {
+            r.reason = "the mass sticks for good in an equilibrium set (" + equilibrium + ")" +
+                       (lastStuckAt >= 0 ? " at t = " + fmt(lastStuckAt) + " s, x = " + fmt(stuckState[1]) + " m" : std::string());
+        } else if (longStick > 0) {
+            r.verdict = CycleVerdict::Undecided;
+            r.reason = "the mass sticks at t = " + fmt(lastStuckAt) + " s and breaks free only " + fmt(longStick, 3) +
+                       " s later (longer than " + fmt(kLongestStick, 3) + " s is not followed)";
+        } else if (!mapRule && tr.stopReason == StopReason::EndTime && !stuckNow && std::abs(lastState[2]) <= 1e-6 &&
+                   std::abs(p.controlForce(lastState)) <= p.Fs && (lastEventAt < 0 || tStop - lastEventAt >= 0.5 * o.maxTime)) {
             r.verdict = CycleVerdict::Settles;
             r.reason = "the motion creeps to rest without sticking (|v| = " + fmt(std::abs(lastState[2]), 2) +
                        " m/s at " + fmt(tStop) + " s, |u| <= F_s)";
@@ -452,10 +506,19 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             r.reason = "the run stopped: " + stopSentence(r.stopReason);
         } else {
             r.verdict = CycleVerdict::Undecided;
-            r.reason = "no verdict within " + fmt(o.maxTime) + " s and " + std::to_string(o.maxCycles) +
+            r.reason = "no verdict within " + fmt(o.maxTime) + " s of motion and " + std::to_string(o.maxCycles) +
                        " turns (" + std::to_string(r.sections.size()) + " section points)";
         }
         break;
+    }
+
+    if (r.attractors && r.attractors->multistable()) r.reason += "; coexisting attractors: " + r.attractors->summary();
+    if (r.verdict == CycleVerdict::Settles && r.attractors && !r.attractors->contractsBelow && !r.attractors->attractors.empty()) {
+        const AttractorScan& a = *r.attractors;
+        r.reason += "; the equilibrium is not an attractor here: a start that misses it by more than rounding " +
+                    (a.attractors.size() == 1 && a.attractors.front().kind == AttractorKind::Cycle
+                         ? "hunts at x = " + fmt(a.attractors.front().amplitude) + " m"
+                         : "goes on (" + a.summary() + ")");
     }
     return r;
 }
@@ -476,6 +539,7 @@ BandOrigin bandOrigin(const Parameters& p, const State& z0, const BandOriginOpti
     co.simulation.integrator = p.law == SlipLaw::Exponential ? Integrator::DormandPrince : Integrator::Exact;
     co.recordPeriod = false;
     co.multiplier = false;
+    co.attractors = false;
     co.accelerate = true;
 
     Parameters ideal = p;
@@ -485,7 +549,8 @@ BandOrigin bandOrigin(const Parameters& p, const State& z0, const BandOriginOpti
 
     const double factor = std::pow(10.0, 1.0 / std::max(1, o.stepsPerDecade));
     State z = z0;
-    for (double alpha = p.alpha; alpha >= o.alphaMin * (1 - 1e-9); alpha /= factor) {
+    // The first point is p.alpha itself, also when it lies below alphaMin.
+    for (double alpha = p.alpha; out.sweep.empty() || alpha >= o.alphaMin * (1 - 1e-9); alpha /= factor) {
         if (cancel.cancelled()) { out.cancelled = true; return out; }
         Parameters q = p;
         q.alpha = alpha;
@@ -521,8 +586,9 @@ BandOrigin bandOrigin(const Parameters& p, const State& z0, const BandOriginOpti
                           fmt(ir.amplitude) + " m as α -> 0 (" + at(last) + ", " + fmt(100 * d1, 2) + " % away)";
         } else {
             out.origin = CycleOrigin::Undetermined;
-            out.summary = "undetermined: the ideal model cycles at x = " + fmt(ir.amplitude) +
-                          " m, but the band's cycle does not approach it (" + at(first) + "; " +
+            const std::string trend = d1 < d0 ? " m, and the band's cycle approaches it, but not within the sweep ("
+                                              : " m, but the band's cycle does not approach it (";
+            out.summary = "undetermined: the ideal model cycles at x = " + fmt(ir.amplitude) + trend + at(first) + "; " +
                           (last.verdict == CycleVerdict::LimitCycle ? at(last) : std::string(name(last.verdict)) + " at α = " + fmt(last.alpha, 3) + " m/s") + ")";
         }
         return out;

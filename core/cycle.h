@@ -26,6 +26,7 @@
 //   difference on the smooth engines, a local quadratic through 7 points within ±15 % on RK4).
 #pragma once
 
+#include "core/attractors.h"
 #include "core/cancel.h"
 #include "core/parameters.h"
 #include "core/trajectory.h"
@@ -50,7 +51,10 @@ struct CycleOptions {
     bool accelerate = true;         // Steffensen on the map (ideal formulation, PID)
     bool recordPeriod = true;       // samples of one period (for the views)
     bool multiplier = true;         // the map's slope at the fixed point
+    bool attractors = true;         // PID: every attractor of the motion's section map
 };
+// A fixed-step "cycle" of fewer steps than this is step noise (core/cycle.h, the verdict rules).
+constexpr double kNoiseSteps = 50.0;
 // Defaults fitted to the parameters (the fixed-step noise tolerance scales with alpha).
 CycleOptions defaultCycleOptions(const Parameters& p);
 
@@ -81,6 +85,11 @@ struct CycleReport {
     double timeSimulated = 0.0;      // s
     bool cancelled = false;
     std::vector<std::string> warnings;
+    bool sticks = true;              // LimitCycle: false for a periodic motion without sticking
+    bool stepNoise = false;          // Undecided: the fixed step's pattern, not a cycle
+    // Every attractor of the motion's section map (CycleOptions::attractors, PID), whatever the
+    // start: the cycles that coexist with this one and the boundaries of their basins.
+    std::optional<AttractorScan> attractors;
 };
 
 // Preconditions: validate(p, o.simulation). Does not throw on a failing run: a run that stops on

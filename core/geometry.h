@@ -38,4 +38,16 @@ Region classify(const Parameters& p, const State& z);
 // +inf on E_PID (x = 0) or under PD control.
 double breakFreeTime(const Parameters& p, const State& z0);
 
+// Stuck in either formulation: |u| <= F_s and v = 0 (ideal) or |v| <= alpha (Karnopp band, eq. 3:
+// the band holds the velocity, F_d = u, so the mass creeps at that v).
+bool isStuck(const Parameters& p, const State& z);
+
+// The stuck motion has a closed form: v constant, x(t) = x + v t, y(t) = y + x t + v t^2 / 2, so
+// u(t) = u(0) - (K_i x + K_p v) t - (K_i v / 2) t^2 (eqs. 2, 5). stickEndTime is the first t > 0
+// with |u(t)| = F_s: the ideal model's t_sf (breakFreeTime) for v = 0, and the end of the band's
+// creep otherwise. +inf when u never reaches +-F_s: stuck for good (E_PD with v = 0, E_PID).
+double stickEndTime(const Parameters& p, const State& stuck);
+// The stuck state t seconds on (the closed form above).
+State stuckStateAt(const State& stuck, double t);
+
 }  // namespace stickslip

@@ -1,5 +1,6 @@
 #include "core/iteration_map.h"
 
+#include "core/follow.h"
 #include "core/geometry.h"
 #include "core/rk4_batch.h"
 #include "core/simulation.h"
@@ -53,22 +54,24 @@ MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options
     o.recordSamples = false;
     MapStep step;
     bool leftStart = false;
-    bool stuck = false;
-    const Trajectory tr = simulate(p, mapStartState(p, xi), o, cancel, [&](const Event& e) {
+    // Sticks are followed to their end on the closed form (core/follow.h): the time limit of one
+    // return bounds the motion, not the waiting of the integral term.
+    const FollowResult f = followMotion(p, mapStartState(p, xi), o, cancel, [&](const Event& e) {
         if (e.kind == EventKind::BreakFree) leftStart = true;
-        if (e.kind == EventKind::Stick || e.kind == EventKind::BreakFree) stuck = e.kind == EventKind::Stick;
         if (e.kind != EventKind::Stick) return true;
         if (e.z[1] < 0 && step.xOpposite == 0.0) step.xOpposite = e.z[1];
         if (e.z[1] > 0 && (leftStart || e.t > 0)) {
             step.returned = true;
             step.next = e.z[1];
+            step.stickEntry = e.z[1];
             step.time = e.t;
             return false;
         }
         return true;
     });
-    step.stopReason = tr.stopReason;
-    step.endedStuck = !step.returned && stuck;
+    step.stopReason = f.stoppedByObserver ? StopReason::Observer : f.stopReason;
+    step.endedStuck = !step.returned && f.endedStuck;
+    step.stuckJumped = f.jumped;
     return step;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/cancel.h"
+#include "core/follow.h"
 #include "core/parameters.h"
 #include "core/trajectory.h"
 
@@ -33,11 +34,17 @@ State mapStartState(const Parameters& p, double xi);
 struct MapStep {
     bool returned = false;     // false: no return to S1 within the time limit
     double next = 0.0;         // x_{i+1} (m) when returned
+    double stickEntry = 0.0;   // m, x of the stick entry in S1 that ends the turn (= next here;
+                               // the motion's map of core/attractors.h returns at break-free)
     double time = 0.0;         // s from break-free at x_i to the stick entry at x_{i+1}
     StopReason stopReason = StopReason::Observer;
     double xOpposite = 0.0;    // x of the stick in S2 in between (0 when none)
     bool endedStuck = false;   // not returned: the run ended stuck (waiting for the integral term)
+    double stuckJumped = 0.0;  // s of sticks followed on their closed form past the time limit
 };
+// A stick is followed to its break-free on its closed form however long it lasts (core/follow.h):
+// the time limit of one return bounds the motion; a stick that never ends stops the return with
+// StopReason::Settled.
 // One application of the map. x_{i+1} is the x of the first stick entry with x > 0 after leaving
 // the start (normally after sticking once in S2).
 MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options,
@@ -80,7 +87,11 @@ struct FixedPoint {
     double x = 0.0;
     double slope = 0.0;
     bool stable = false;
+    // A jump of the map across the diagonal, not a root (core/attractors.h: |slope| above
+    // kJumpSlope): no cycle, but a basin boundary all the same.
+    bool jump = false;
 };
+constexpr double kJumpSlope = 1e4;
 
 struct MapResult {
     Parameters parameters;

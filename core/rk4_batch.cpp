@@ -171,6 +171,7 @@ std::vector<MapStep> runEigen(const Parameters& p, Slip slip, const std::vector<
                     if (x[j] > 0) {
                         s.returned = true;
                         s.next = x[j];
+                        s.stickEntry = x[j];
                         s.time = t[j];
                         s.stopReason = StopReason::Observer;
                         done = true;
@@ -252,9 +253,10 @@ BatchIsa bestBatchIsa() {
     return best;
 }
 
-std::vector<MapStep> mapNextBatchRK4(const Parameters& p, const std::vector<double>& xs,
-                                     const SimulationOptions& o, const CancelToken& cancel,
-                                     BatchIsa isa) {
+namespace {
+
+std::vector<MapStep> runBatch(const Parameters& p, const std::vector<double>& xs,
+                              const SimulationOptions& o, const CancelToken& cancel, BatchIsa isa) {
     if (isa == BatchIsa::Best) isa = bestBatchIsa();
     if (!available(isa)) throw std::invalid_argument("mapNextBatchRK4: this processor cannot run the kernel");
 
@@ -311,6 +313,7 @@ std::vector<MapStep> mapNextBatchRK4(const Parameters& p, const std::vector<doub
     for (std::size_t i = 0; i < xs.size(); ++i) {
         out[i].returned = raw[i].returned != 0;
         out[i].next = raw[i].next;
+        out[i].stickEntry = raw[i].next;
         out[i].time = raw[i].time;
         out[i].xOpposite = raw[i].xOpposite;
         out[i].endedStuck = raw[i].endedStuck != 0;
@@ -320,6 +323,19 @@ std::vector<MapStep> mapNextBatchRK4(const Parameters& p, const std::vector<doub
 #else
     return {};  // not reached: available() is false for AVX-512 here
 #endif
+}
+
+}  // namespace
+
+std::vector<MapStep> mapNextBatchRK4(const Parameters& p, const std::vector<double>& xs,
+                                     const SimulationOptions& o, const CancelToken& cancel,
+                                     BatchIsa isa) {
+    std::vector<MapStep> out = runBatch(p, xs, o, cancel, isa);
+    // A lane that ended stuck at the time limit waits for the integral term: the scalar engine
+    // follows its stick to the end on the closed form (mapNext), as every map evaluation does.
+    for (std::size_t i = 0; i < out.size() && !cancel.cancelled(); ++i)
+        if (out[i].endedStuck && out[i].stopReason == StopReason::EndTime) out[i] = mapNext(p, xs[i], o, cancel);
+    return out;
 }
 
 }  // namespace stickslip::detail

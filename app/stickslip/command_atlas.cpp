@@ -39,6 +39,7 @@ char glyph(const AtlasCell& c) {
     case CellKind::Unstable: return '#';
     case CellKind::Undecided: return '?';
     case CellKind::Invalid: return 'x';
+    case CellKind::Multistable: return 'm';
     }
     return ' ';
 }
@@ -51,7 +52,11 @@ std::string atlasText(const AtlasResult& r) {
     out += "  " + std::string(x.row->symbol) + " " + g(x.from) + " .. " + g(x.to) + " (" + std::to_string(x.cells) +
            (x.logarithmic ? ", logarithmic" : "") + ") across, " + std::string(y.row->symbol) + " " + g(y.from) + " .. " +
            g(y.to) + " (" + std::to_string(y.cells) + (y.logarithmic ? ", logarithmic" : "") + ") up\n";
-    out += "  . settles   o limit cycle   b the band's cycle (the ideal model settles)   # unstable   ? undecided   x invalid\n\n";
+    const State& z0 = r.options.initialState;
+    out += "  each cell: the motion from (y, x, v) = (" + g(z0[0]) + ", " + g(z0[1]) + ", " + g(z0[2]) +
+           "), and every attractor of its section map whatever the start\n";
+    out += "  . settles   o limit cycle   b the band's cycle (the ideal model has no stable cycle)   # unstable   ? undecided\n"
+           "  m multistable (two attractors or more: which one depends on the start)   x invalid\n\n";
     for (int iy = y.cells - 1; iy >= 0; --iy) {
         std::string line = g(y.value(iy), 4);
         line.resize(std::max<std::size_t>(line.size(), 10), ' ');
@@ -59,7 +64,7 @@ std::string atlasText(const AtlasResult& r) {
         for (int ix = 0; ix < x.cells; ++ix) line += glyph(r.cell(ix, iy));
         out += "  " + line + "\n";
     }
-    int counts[6] = {0, 0, 0, 0, 0, 0};
+    int counts[7] = {0, 0, 0, 0, 0, 0, 0};
     int band = 0;
     double lo = 0, hi = 0;
     bool any = false;
@@ -75,24 +80,30 @@ std::string atlasText(const AtlasResult& r) {
     out += "\n  " + std::to_string(counts[int(CellKind::Settles)]) + " settle, " +
            std::to_string(counts[int(CellKind::LimitCycle)]) + " cycle (" + std::to_string(band) + " of them the band's), " +
            std::to_string(counts[int(CellKind::Unstable)]) + " unstable, " + std::to_string(counts[int(CellKind::Undecided)]) +
-           " undecided, " + std::to_string(counts[int(CellKind::Invalid)]) + " invalid\n";
+           " undecided, " + std::to_string(counts[int(CellKind::Multistable)]) + " multistable, " +
+           std::to_string(counts[int(CellKind::Invalid)]) + " invalid\n";
     if (any) out += "  cycle amplitudes " + g(lo, 4) + " .. " + g(hi, 4) + " m\n";
     out += r.routhHurwitz.empty() ? "  the Routh–Hurwitz boundary K_d K_p = m K_i does not cross the plane\n"
                                   : "  the Routh–Hurwitz boundary K_d K_p = m K_i crosses the plane (see --json)\n";
+    if (!r.folds.empty())
+        out += "  fold lines (the number of cycles changes: hunting appears or ends there): " +
+               std::to_string(r.folds.size()) + " cell edges (see --json)\n";
     return out;
 }
 
 std::string atlasCsv(const AtlasResult& r) {
     std::string out = "ix,iy," + std::string(r.options.x.row->option) + "," + std::string(r.options.y.row->option) +
-                      ",kind,amplitude,period,band\n";
+                      ",kind,amplitude,period,band,motion,attractors,fixed_points,smallest_cycle,largest_cycle\n";
     for (int iy = 0; iy < r.options.y.cells; ++iy)
         for (int ix = 0; ix < r.options.x.cells; ++ix) {
             const AtlasCell& c = r.cell(ix, iy);
-            const bool cycle = c.kind == CellKind::LimitCycle;
+            const bool cycle = c.motion == CellKind::LimitCycle;
             out += std::to_string(ix) + "," + std::to_string(iy) + "," + roundTrip(r.options.x.value(ix)) + "," +
                    roundTrip(r.options.y.value(iy)) + "," + std::string(name(c.kind)) + "," +
                    (cycle ? roundTrip(c.amplitude) : "") + "," + (cycle ? roundTrip(c.period) : "") + "," +
-                   (c.bandArtefact ? "1" : "0") + "\n";
+                   (c.bandArtefact ? "1" : "0") + "," + std::string(name(c.motion)) + "," + std::to_string(c.attractors) +
+                   "," + std::to_string(c.fixedPoints) + "," + (c.smallestCycle > 0 ? roundTrip(c.smallestCycle) : "") + "," +
+                   (c.largestCycle > 0 ? roundTrip(c.largestCycle) : "") + "\n";
         }
     return out;
 }
@@ -145,6 +156,9 @@ int runAtlas(const std::vector<std::string>& args, Stage stage) {
         JsonWriter w;
         w.beginObject();
         writeParametersJson(w, p, ao.cycle.simulation);
+        w.key("initial_state").beginArray();
+        for (int k = 0; k < 3; ++k) w.value(ao.initialState[k]);
+        w.endArray();
         for (const AtlasAxis* a : {&ao.x, &ao.y}) {
             w.key(a == &ao.x ? "x" : "y").beginObject(true);
             w.field("param", a->row->option).field("from", a->from).field("to", a->to).field("cells", a->cells)
@@ -156,9 +170,12 @@ int runAtlas(const std::vector<std::string>& args, Stage stage) {
             for (int ix = 0; ix < ao.x.cells; ++ix) {
                 const AtlasCell& c = result.cell(ix, iy);
                 w.beginObject(true).field("ix", ix).field("iy", iy).field("x", ao.x.value(ix)).field("y", ao.y.value(iy))
-                    .field("kind", name(c.kind));
-                if (c.kind == CellKind::LimitCycle)
+                    .field("kind", name(c.kind)).field("motion", name(c.motion));
+                if (c.motion == CellKind::LimitCycle)
                     w.field("amplitude", c.amplitude).field("period", c.period).field("band", c.bandArtefact);
+                w.field("attractors", static_cast<int>(c.attractors)).field("fixed_points", static_cast<int>(c.fixedPoints));
+                if (c.smallestCycle > 0)
+                    w.field("smallest_cycle", static_cast<double>(c.smallestCycle)).field("largest_cycle", static_cast<double>(c.largestCycle));
                 w.endObject();
             }
         w.endArray();
@@ -170,6 +187,13 @@ int runAtlas(const std::vector<std::string>& args, Stage stage) {
                 w.value(pt.x).value(pt.y);
                 w.endArray();
             }
+            w.endArray();
+        }
+        w.endArray();
+        w.key("folds").beginArray();
+        for (const auto& [a, b] : result.folds) {
+            w.beginArray();
+            w.value(a.x).value(a.y).value(b.x).value(b.y);
             w.endArray();
         }
         w.endArray();

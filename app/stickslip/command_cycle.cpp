@@ -12,6 +12,7 @@
 
 #include "core/cycle.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -26,8 +27,41 @@ std::vector<OptionSpec> cycleOptionSpecs() {
 
 std::string g(double v, int digits = 6) { return significant(v, digits); }
 
+void writeAttractorsJson(JsonWriter& json, const std::optional<AttractorScan>& scan) {
+    json.key("attractors");
+    if (!scan) {
+        json.null();
+        return;
+    }
+    json.beginObject();
+    json.field("map", scan->map == SectionMap::Motion ? "motion" : "paper")
+        .field("from", scan->from)
+        .field("to", scan->to)
+        .field("multistable", scan->multistable())
+        .field("summary", scan->summary());
+    json.key("fixed_points").beginArray();
+    for (std::size_t i = 0; i < scan->fixedPoints.size(); ++i) {
+        const FixedPoint& fp = scan->fixedPoints[i];
+        json.beginObject(true).field("x", fp.x).field("amplitude", scan->amplitudes[i]).field("slope", fp.slope)
+            .field("stable", fp.stable).field("jump", fp.jump);
+        json.endObject();
+    }
+    json.endArray();
+    json.key("attractors").beginArray();
+    for (const Attractor& a : scan->attractors) {
+        json.beginObject(true).field("kind", name(a.kind));
+        if (a.kind == AttractorKind::Cycle) json.field("amplitude", a.amplitude).field("x", a.x).field("slope", a.slope);
+        json.field("basin_from", a.basinFrom).field("basin_to", a.basinTo);
+        json.endObject();
+    }
+    json.endArray();
+    json.endObject();
+}
+
 void writeCycleJson(JsonWriter& json, const CycleReport& r) {
     json.field("verdict", name(r.verdict)).field("reason", r.reason);
+    json.field("step_noise", r.stepNoise);
+    writeAttractorsJson(json, r.attractors);
     json.key("sections").beginArray();
     for (const double x : r.sections) json.value(x);
     json.endArray();
@@ -49,7 +83,8 @@ void writeCycleJson(JsonWriter& json, const CycleReport& r) {
         .field("peak_x", r.peakX)
         .field("peak_v", r.peakV)
         .field("multiplier", r.multiplier)
-        .field("cycles_to_converge", r.cyclesToConverge);
+        .field("cycles_to_converge", r.cyclesToConverge)
+        .field("sticks", r.sticks);
     json.key("section_state").beginArray();
     for (int k = 0; k < 3; ++k) json.value(r.sectionState[k]);
     json.endArray();
@@ -91,8 +126,23 @@ std::string cycleText(const Parameters& p, const SimulationOptions& s, const Sta
         t.addRow({"turns to converge", std::to_string(r.cyclesToConverge)});
         out += t.render();
     }
+    if (r.attractors) {
+        const AttractorScan& a = *r.attractors;
+        out += "\nEvery attractor, whatever the start (fixed points of the motion's section map over " + g(a.from, 3) +
+               " .. " + g(a.to, 3) + " m):\n  " + a.summary() + "\n";
+        if (!a.fixedPoints.empty()) {
+            TextTable t({"fixed point x (m)", "cycle amplitude (m)", "slope", "kind"});
+            for (std::size_t i = 0; i < a.fixedPoints.size(); ++i) {
+                const FixedPoint& fp = a.fixedPoints[i];
+                t.addRow({g(fp.x, 5), g(a.amplitudes[i], 5), std::isfinite(fp.slope) ? g(fp.slope, 4) : "not measured",
+                          fp.jump ? "a jump of the map (a basin boundary)"
+                          : fp.stable ? "stable cycle" : "unstable cycle (a basin boundary)"});
+            }
+            out += t.render();
+        }
+    }
     if (origin) {
-        out += "\nReal or the band's? (α swept on the event-located engine, turns on the map)\n  " + origin->summary + "\n";
+        out += "\nReal or the band's? (α swept on the event-located engine, the motion followed at each α)\n  " + origin->summary + "\n";
         TextTable t({"α (m/s)", "verdict", "amplitude (m)", "period (s)"});
         auto row = [&](const std::string& a, const AlphaPoint& pt) {
             const bool cycle = pt.verdict == CycleVerdict::LimitCycle;

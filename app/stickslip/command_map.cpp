@@ -8,9 +8,12 @@
 #include "number_format.h"
 #include "output_file.h"
 
+#include "core/attractors.h"
 #include "core/iteration_map.h"
 
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 namespace stickslip::cli {
@@ -20,6 +23,38 @@ std::vector<OptionSpec> mapOptionSpecs() {
     std::vector<OptionSpec> specs = optionSpecsOf(modelOptionSpecs());
     specs.insert(specs.end(), {{"from"}, {"to"}, {"points"}, {"json", false}});
     return specs;
+}
+
+std::string g(double v, int digits = 5) { return significant(v, digits); }
+
+// The fixed points of a wide scan, as text rows.
+std::string scanText(const AttractorScan& scan) {
+    std::string out;
+    if (scan.fixedPoints.empty()) return "  none\n";
+    for (std::size_t i = 0; i < scan.fixedPoints.size(); ++i) {
+        const FixedPoint& fp = scan.fixedPoints[i];
+        out += "  x = " + g(fp.x) + " m, slope " + (std::isfinite(fp.slope) ? g(fp.slope, 4) : std::string("not measured")) +
+               (fp.jump ? ", a jump of the map across the diagonal (a basin boundary, no cycle)"
+                        : fp.stable ? ", stable" : ", unstable");
+        if (scan.map == SectionMap::Motion && scan.amplitudes[i] != fp.x)
+            out += " (break-free at x; stick entry at " + g(scan.amplitudes[i]) + " m)";
+        out += "\n";
+    }
+    return out;
+}
+
+void writeScanJson(JsonWriter& json, std::string_view key, const AttractorScan& scan) {
+    json.key(key).beginObject();
+    json.field("from", scan.from).field("to", scan.to).field("summary", scan.summary());
+    json.key("fixed_points").beginArray();
+    for (std::size_t i = 0; i < scan.fixedPoints.size(); ++i) {
+        const FixedPoint& fp = scan.fixedPoints[i];
+        json.beginObject(true).field("x", fp.x).field("amplitude", scan.amplitudes[i]).field("slope", fp.slope)
+            .field("stable", fp.stable).field("jump", fp.jump);
+        json.endObject();
+    }
+    json.endArray();
+    json.endObject();
 }
 
 }  // namespace
@@ -57,15 +92,42 @@ int runMap(const std::vector<std::string>& args, Stage stage) {
     const MapResult result = iterationMap(setup.parameters, map);
     for (const std::string& w : result.warnings)
         std::fprintf(stderr, "stickslip: warning: %s\n", w.c_str());
+    // Beyond the paper's window: the map's fixed points over a range wide enough to hold them all,
+    // and on the Karnopp band those of the motion's own section map (the mass leaves each stick
+    // creeping at alpha, where the paper's map restarts at v = 0).
+    const Parameters& p = setup.parameters;
+    AttractorScanOptions wide = defaultAttractorScanOptions(p);
+    wide.simulation = map.simulation;
+    wide.simulation.recordSamples = false;
+    wide.threads = map.threads;
+    wide.map = SectionMap::Paper;
+    const AttractorScan paperScan = scanAttractors(p, wide);
+    std::optional<AttractorScan> motionScan;
+    if (p.formulation == Formulation::KarnoppBand) {
+        wide.map = SectionMap::Motion;
+        motionScan = scanAttractors(p, wide);
+    }
     if (json) {
         JsonWriter writer;
         writer.beginObject();
         writeParametersJson(writer, result.parameters, result.options.simulation);
         writeMapResultJson(writer, result);
+        writeScanJson(writer, "wide_fixed_points", paperScan);
+        if (motionScan) writeScanJson(writer, "motion_fixed_points", *motionScan);
+        else writer.key("motion_fixed_points").null();
         writer.endObject();
         out.write(writer.text());
     } else {
-        out.write(mapReportText(result));
+        std::string text = mapReportText(result);
+        text += "\nFixed points of the map over " + g(paperScan.from, 3) + " .. " + g(paperScan.to, 3) +
+                " m (a scan wide enough to hold them all, beyond the paper's window)\n" + scanText(paperScan);
+        text += "  " + paperScan.summary() + "\n";
+        if (motionScan) {
+            text += "\nThe motion's own cycles on the Karnopp band (section: break-free from the creep in S1 at v = α;"
+                    "\nthe paper's map restarts each turn at v = 0, so its fixed points are not the motion's)\n" +
+                    scanText(*motionScan) + "  " + motionScan->summary() + "\n";
+        }
+        out.write(text);
     }
     out.commit();
     return kExitOk;

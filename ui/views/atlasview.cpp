@@ -64,6 +64,15 @@ int cellIndex(const std::vector<double>& edges, double v) {
     return std::clamp(int(it - edges.begin()) - 1, 0, int(edges.size()) - 2);
 }
 
+QColor kindColour(const AtlasCell* c, const AtlasView::AmplitudeScale& scale);
+
+// The colour of a verdict of the motion (the multistable cell's own motion).
+QColor kindColour(CellKind motion, const AtlasView::AmplitudeScale& scale) {
+    AtlasCell c;
+    c.kind = motion == CellKind::Multistable ? CellKind::Undecided : motion;
+    return kindColour(&c, scale);
+}
+
 QColor kindColour(const AtlasCell* c, const AtlasView::AmplitudeScale& scale) {
     if (!c) return style::analysis::pendingCell();
     switch (c->kind) {
@@ -73,6 +82,9 @@ QColor kindColour(const AtlasCell* c, const AtlasView::AmplitudeScale& scale) {
     case CellKind::Invalid: return Qt::white;
     case CellKind::Pending: return style::analysis::pendingCell();
     case CellKind::LimitCycle: return style::analysis::amplitude(scale.fraction(c->amplitude));
+    case CellKind::Multistable:
+        return c->motion == CellKind::LimitCycle ? style::analysis::amplitude(scale.fraction(c->amplitude))
+                                                 : kindColour(c->motion, scale);
     }
     return style::analysis::pendingCell();
 }

@@ -1,0 +1,328 @@
+#include "core/attractors.h"
+
+#include "core/follow.h"
+#include "core/geometry.h"
+#include "core/simulation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <thread>
+
+namespace stickslip {
+
+std::string_view name(AttractorKind k) {
+    switch (k) {
+    case AttractorKind::Rest: return "settles";
+    case AttractorKind::Cycle: return "limit cycle";
+    case AttractorKind::Growth: return "grows";
+    }
+    return "";
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool isFixedStep(const Parameters& p, const SimulationOptions& s) {
+    return resolveIntegrator(p, s.integrator) == Integrator::RK4;
+}
+
+bool motionIsPaper(const Parameters& p, SectionMap map) {
+    return map == SectionMap::Paper || p.formulation == Formulation::Ideal;
+}
+
+std::string fmt(double v, int digits = 3) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    return buffer;
+}
+
+}  // namespace
+
+State motionSectionState(const Parameters& p, double xb) {
+    if (p.formulation == Formulation::Ideal) return mapStartState(p, xb);
+    const double v = p.alpha;
+    // u = -K_i y - K_p x - K_d v = -F_s (eq. 5): the creep in S1 ends here.
+    return State((p.Fs - p.Kp * xb - p.Kd * v) / p.integralGain(), xb, v);
+}
+
+MapStep sectionNext(const Parameters& p, SectionMap map, double x, const SimulationOptions& sim,
+                    const CancelToken& cancel) {
+    if (motionIsPaper(p, map)) return mapNext(p, x, sim, cancel);
+    // The band's motion: from break-free at x_b to the next break-free from a stick in S1,
+    // sticks followed to their end (core/follow.h).
+    SimulationOptions o = sim;
+    o.recordSamples = false;
+    MapStep step;
+    bool stuckInS1 = false;
+    const FollowResult f = followMotion(p, motionSectionState(p, x), o, cancel, [&](const Event& e) {
+        if (e.kind == EventKind::Stick) {
+            stuckInS1 = e.z[1] > 0 && e.t > 0;
+            if (stuckInS1) step.stickEntry = e.z[1];
+            if (e.z[1] < 0 && step.xOpposite == 0.0) step.xOpposite = e.z[1];
+            return true;
+        }
+        if (e.kind != EventKind::BreakFree) return true;
+        if (stuckInS1 && e.z[1] > 0) {
+            step.returned = true;
+            step.next = e.z[1];
+            step.time = e.t;
+            return false;
+        }
+        stuckInS1 = false;
+        return true;
+    });
+    step.stopReason = f.stoppedByObserver ? StopReason::Observer : f.stopReason;
+    step.endedStuck = !step.returned && f.endedStuck;
+    step.stuckJumped = f.jumped;
+    return step;
+}
+
+std::optional<double> sectionSlope(const Parameters& p, SectionMap map, double x, const SimulationOptions& sim,
+                                   const CancelToken& cancel) {
+    if (isFixedStep(p, sim)) {
+        std::vector<double> xs, ys;
+        for (int j = -3; j <= 3; ++j) {
+            const double xi = x * (1.0 + 0.05 * j);
+            const MapStep s = sectionNext(p, map, xi, sim, cancel);
+            if (!s.returned) return std::nullopt;
+            xs.push_back(xi);
+            ys.push_back(s.next);
+        }
+        const QuadraticFit fit = fitQuadratic(xs, ys);
+        if (!fit.valid) return std::nullopt;
+        return fit.a1 + 2 * fit.a2 * x;
+    }
+    const double h = 1e-4 * std::abs(x);
+    const MapStep a = sectionNext(p, map, x + h, sim, cancel), b = sectionNext(p, map, x - h, sim, cancel);
+    if (!a.returned || !b.returned) return std::nullopt;
+    return (a.next - b.next) / (2 * h);
+}
+
+AttractorScanOptions defaultAttractorScanOptions(const Parameters& p) {
+    AttractorScanOptions o;
+    o.simulation.tEnd = 60.0;
+    o.simulation.recordSamples = false;
+    (void)p;
+    return o;
+}
+
+int AttractorScan::stableCycles() const {
+    return static_cast<int>(std::count_if(attractors.begin(), attractors.end(),
+                                          [](const Attractor& a) { return a.kind == AttractorKind::Cycle; }));
+}
+
+const Attractor* AttractorScan::attractorOf(double x) const {
+    for (const Attractor& a : attractors)
+        if (x > a.basinFrom && x < a.basinTo) return &a;
+    return nullptr;
+}
+
+std::string AttractorScan::summary() const {
+    if (attractors.empty()) return "no attractor found in " + fmt(from) + " to " + fmt(to) + " m";
+    const auto what = [](const Attractor& a) {
+        switch (a.kind) {
+        case AttractorKind::Rest: return std::string("it settles");
+        case AttractorKind::Growth: return std::string("the oscillation grows");
+        case AttractorKind::Cycle: return "it hunts at x = " + fmt(a.amplitude) + " m";
+        }
+        return std::string();
+    };
+    if (attractors.size() == 1) {
+        const Attractor& a = attractors.front();
+        return "from every start " + what(a) + " (one attractor in " + fmt(from) + " to " + fmt(to) + " m)";
+    }
+    std::string s;
+    for (std::size_t i = 0; i < attractors.size(); ++i) {
+        const Attractor& a = attractors[i];
+        if (i == 0) s = "from a stick at x below " + fmt(a.basinTo) + " m " + what(a);
+        else if (i + 1 == attractors.size()) s += "; above " + fmt(a.basinFrom) + " m " + what(a);
+        else s += "; between " + fmt(a.basinFrom) + " and " + fmt(a.basinTo) + " m " + what(a);
+    }
+    return s;
+}
+
+AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o, const CancelToken& cancel) {
+    AttractorScan scan;
+    scan.map = o.map;
+    const bool fixedStep = isFixedStep(p, o.simulation);
+    const double scale = p.Fs / p.Kp;
+    const bool adaptive = !(o.from > 0 && o.to > o.from);
+    double lo = adaptive ? o.lowFactor * scale : o.from;
+    double hi = adaptive ? o.highFactor * scale : o.to;
+    const double lowest = 1e-7 * scale, highest = 1e3 * scale;
+
+    std::atomic<long> evaluations{0};
+    const auto evaluate = [&](std::vector<double> xs) {
+        std::vector<MapPoint> pts(xs.size());
+        std::atomic<std::size_t> next{0};
+        const auto worker = [&] {
+            for (std::size_t i = next++; i < xs.size() && !cancel.cancelled(); i = next++) {
+                const MapStep s = sectionNext(p, o.map, xs[i], o.simulation, cancel);
+                ++evaluations;
+                pts[i] = {xs[i], s.returned ? s.next : kNaN, s.returned};
+            }
+        };
+        int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+        threads = std::clamp(threads, 1, std::max(1, static_cast<int>(xs.size())));
+        std::vector<std::thread> pool;
+        for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+        worker();
+        for (auto& t : pool) t.join();
+        return pts;
+    };
+    const auto grid = [&](double a, double b, bool includeA, bool includeB) {
+        std::vector<double> xs;
+        const int n = std::max(2, static_cast<int>(std::ceil(o.pointsPerDecade * std::log10(b / a))) + 1);
+        for (int i = 0; i < n; ++i) {
+            if ((i == 0 && !includeA) || (i == n - 1 && !includeB)) continue;
+            xs.push_back(a * std::pow(b / a, static_cast<double>(i) / (n - 1)));
+        }
+        return xs;
+    };
+    std::vector<MapPoint> pts = evaluate(grid(lo, hi, true, true));
+    const auto g = [](const MapPoint& m) { return m.returned ? m.next - m.x : kNaN; };
+    if (adaptive && o.extend) {
+        while (!cancel.cancelled() && lo > lowest && !pts.empty() && pts.front().returned && g(pts.front()) > 0) {
+            const double a = std::max(lowest, lo / 10);
+            std::vector<MapPoint> more = evaluate(grid(a, lo, true, false));
+            pts.insert(pts.begin(), more.begin(), more.end());
+            lo = a;
+        }
+        while (!cancel.cancelled() && hi < highest && !pts.empty() && pts.back().returned && g(pts.back()) > 0) {
+            const double b = std::min(highest, hi * 4);
+            std::vector<MapPoint> more = evaluate(grid(hi, b, false, true));
+            pts.insert(pts.end(), more.begin(), more.end());
+            hi = b;
+        }
+    }
+    scan.from = lo;
+    scan.to = hi;
+    scan.grid = pts;
+    if (cancel.cancelled()) {
+        scan.cancelled = true;
+        scan.evaluations = evaluations;
+        return scan;
+    }
+
+    // Roots of g, refined; RK4 clusters merged.
+    const auto gx = [&](double x) {
+        ++evaluations;
+        const MapStep s = sectionNext(p, o.map, x, o.simulation, cancel);
+        return s.returned ? s.next - x : kNaN;
+    };
+    std::vector<double> roots = mapRoots(pts, gx, cancel);
+    if (fixedStep && roots.size() > 1) {
+        std::vector<double> merged;
+        std::size_t i = 0;
+        while (i < roots.size()) {
+            std::size_t j = i;
+            while (j + 1 < roots.size() && roots[j + 1] - roots[j] <= kRk4RootMerge * roots[j + 1]) ++j;
+            // An even number of sign changes in a cluster is noise around a root-free stretch
+            // unless g changes sign across the cluster as a whole: keep it only then.
+            const std::size_t count = j - i + 1;
+            if (count % 2 == 1) merged.push_back(roots[i + (j - i) / 2]);
+            i = j + 1;
+        }
+        roots = merged;
+    }
+    for (const double x : roots) {
+        if (cancel.cancelled()) break;
+        FixedPoint fp;
+        fp.x = x;
+        const std::optional<double> slope = sectionSlope(p, o.map, x, o.simulation, cancel);
+        evaluations += fixedStep ? 7 : 2;
+        fp.slope = slope.value_or(kNaN);
+        fp.stable = slope && std::abs(*slope) < 1.0;
+        fp.jump = slope && std::abs(*slope) > kJumpSlope;
+        scan.fixedPoints.push_back(fp);
+        double amplitude = x;
+        if (!motionIsPaper(p, o.map)) {
+            const MapStep s = sectionNext(p, o.map, x, o.simulation, cancel);
+            ++evaluations;
+            if (s.returned) amplitude = s.stickEntry;
+        }
+        scan.amplitudes.push_back(amplitude);
+    }
+
+    // The ends of the range.
+    const MapPoint* bottom = nullptr;
+    for (const MapPoint& m : pts) {
+        bottom = &m;
+        break;
+    }
+    const MapPoint* top = pts.empty() ? nullptr : &pts.back();
+    const double firstRoot = scan.fixedPoints.empty() ? kInf : scan.fixedPoints.front().x;
+    const double lastRoot = scan.fixedPoints.empty() ? 0.0 : scan.fixedPoints.back().x;
+    // The first returned point below the lowest root tells what happens below it.
+    scan.contractsBelow = false;
+    for (const MapPoint& m : pts) {
+        if (m.x >= firstRoot) break;
+        if (m.returned) {
+            scan.contractsBelow = g(m) < 0;
+            break;
+        }
+    }
+    if (bottom && !bottom->returned && firstRoot == kInf) scan.contractsBelow = false;
+    scan.growsAbove = false;
+    for (auto it = pts.rbegin(); it != pts.rend(); ++it) {
+        if (it->x <= lastRoot) break;
+        if (it->returned) {
+            scan.growsAbove = g(*it) > 0;
+            break;
+        }
+    }
+    // A top that does not return because the motion leaves: growth.
+    if (top && !top->returned) {
+        const MapStep s = sectionNext(p, o.map, top->x, o.simulation, cancel);
+        if (s.stopReason == StopReason::Diverged || s.stopReason == StopReason::NonFinite) scan.growsAbove = true;
+    }
+
+    // Attractors in order: Rest below, the stable cycles, Growth above; unstable points bound them.
+    double boundary = 0.0;
+    const auto add = [&](Attractor a) {
+        a.basinFrom = boundary;
+        scan.attractors.push_back(a);
+    };
+    bool open = false;  // an attractor whose basin has not been closed by an unstable point
+    if (scan.contractsBelow) {
+        add({AttractorKind::Rest, 0.0, 0.0, 0.0, 0.0, 0.0});
+        open = true;
+    }
+    for (std::size_t i = 0; i < scan.fixedPoints.size(); ++i) {
+        const FixedPoint& fp = scan.fixedPoints[i];
+        if (fp.stable) {
+            add({AttractorKind::Cycle, fp.x, scan.amplitudes[i], fp.slope, 0.0, 0.0});
+            open = true;
+        } else {
+            if (open) scan.attractors.back().basinTo = fp.x;
+            open = false;
+            boundary = fp.x;
+        }
+    }
+    if (scan.growsAbove) {
+        add({AttractorKind::Growth, 0.0, 0.0, 0.0, 0.0, 0.0});
+        open = true;
+    }
+    if (open) scan.attractors.back().basinTo = kInf;
+    // Two neighbouring attractors without an unstable point between them (a boundary the scan did
+    // not resolve, e.g. no return in between): split at the geometric middle.
+    for (std::size_t i = 0; i + 1 < scan.attractors.size(); ++i) {
+        Attractor& a = scan.attractors[i];
+        Attractor& b = scan.attractors[i + 1];
+        if (a.basinTo == 0.0 || a.basinTo > b.basinFrom) {
+            const double left = a.kind == AttractorKind::Cycle ? a.x : scan.from;
+            const double right = b.kind == AttractorKind::Cycle ? b.x : scan.to;
+            a.basinTo = b.basinFrom = std::sqrt(left * right);
+        }
+    }
+    scan.evaluations = evaluations;
+    scan.cancelled = cancel.cancelled();
+    return scan;
+}
+
+}  // namespace stickslip

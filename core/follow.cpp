@@ -1,0 +1,114 @@
+#include "core/follow.h"
+
+#include "core/geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip {
+
+FollowResult followMotion(const Parameters& p, const State& z0, const SimulationOptions& options,
+                          const CancelToken& cancel, const EventObserver& observer, const SampleSink& sink) {
+    FollowResult f;
+    const bool fixedStep = resolveIntegrator(p, options.integrator) == Integrator::RK4;
+    bool stuck = isStuck(p, z0);
+    if (stuck) {
+        f.stuckState = z0;
+        f.stuckAt = 0.0;
+    }
+    double offset = 0.0;  // s: the start of the current run since the start of the motion
+    State z = z0;
+    for (;; ++f.runs) {
+        SimulationOptions o = options;
+        o.tEnd = f.runs == 0 ? options.tEnd : std::max(options.tEnd - f.motionTime, 0.25 * options.tEnd);
+        double jumpDwell = -1.0;  // set when the run stopped at a stick to follow it
+        bool observerStopped = false;
+        const SampleSink shifted = sink ? SampleSink([&](double t, const State& s, double fd, double u, Mode m) {
+            sink(offset + t, s, fd, u, m);
+        }) : SampleSink{};
+        f.last = simulate(p, z, o, cancel, [&](const Event& local) {
+            Event e = local;
+            e.t += offset;
+            if (e.kind == EventKind::Stick) {
+                stuck = true;
+                f.stuckState = local.z;
+                f.stuckAt = e.t;
+            } else if (e.kind == EventKind::BreakFree) {
+                stuck = false;
+                f.stuckAt = -1.0;
+            }
+            if (observer && !observer(e)) {
+                observerStopped = true;
+                return false;
+            }
+            if (e.kind == EventKind::Stick && !fixedStep) {
+                const double dwell = stickEndTime(p, local.z);
+                if (!std::isfinite(dwell)) {
+                    f.stuckForGood = true;
+                    return false;
+                }
+                if (dwell > kJumpDwell * options.tEnd) {
+                    jumpDwell = dwell;
+                    return false;
+                }
+            }
+            return true;
+        }, shifted);
+        const double runTime = f.last.tStop > 0 ? f.last.tStop
+                               : f.last.stopReason == StopReason::EndTime ? o.tEnd
+                               : f.last.events.empty() ? 0.0 : f.last.events.back().t;
+        f.stopReason = f.last.stopReason;
+        if (observerStopped) {
+            f.stoppedByObserver = true;
+            f.motionTime += runTime;
+            f.endTime = offset + runTime;
+            break;
+        }
+        if (f.stuckForGood) {
+            f.stopReason = StopReason::Settled;
+            f.motionTime += runTime;
+            f.endTime = offset + runTime;
+            break;
+        }
+        double dwell = jumpDwell;
+        double stickLocal = 0.0;  // when the stick began in this run
+        if (dwell >= 0) {
+            stickLocal = f.stuckAt - offset;
+            f.motionTime += stickLocal;
+        } else {
+            f.motionTime += runTime;
+            if (f.last.stopReason != StopReason::EndTime || !stuck || cancel.cancelled()) {
+                f.endTime = offset + runTime;
+                break;
+            }
+            // Stuck at the end of the budget (RK4; or a stick shorter than kJumpDwell that the
+            // budget cut): follow it on its closed form.
+            dwell = stickEndTime(p, f.stuckState);
+            stickLocal = f.stuckAt - offset;
+            if (!std::isfinite(dwell)) {
+                f.stuckForGood = true;
+                f.stopReason = StopReason::Settled;
+                f.endTime = offset + runTime;
+                break;
+            }
+        }
+        if (dwell > kLongestStick || f.runs >= kMaxStickJumps) {
+            f.longStick = dwell > kLongestStick ? dwell : 0.0;
+            f.endTime = offset + runTime;
+            f.stopReason = StopReason::EndTime;
+            break;
+        }
+        // The stick's state at entry was f.stuckState at local time stickLocal.
+        const double lead = 1e-12 * dwell;
+        f.jumped += dwell;
+        z = stuckStateAt(f.stuckState, dwell - lead);
+        offset += stickLocal + dwell - lead;
+        f.stuckState = z;
+        f.stuckAt = offset;
+        stuck = true;
+    }
+    f.endedStuck = stuck || f.stuckForGood;
+    return f;
+}
+
+}  // namespace stickslip
