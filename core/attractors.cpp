@@ -79,6 +79,12 @@ MapStep sectionNext(const Parameters& p, SectionMap map, double x, const Simulat
     step.stopReason = f.stoppedByObserver ? StopReason::Observer : f.stopReason;
     step.endedStuck = !step.returned && f.endedStuck;
     step.stuckJumped = f.jumped;
+    if (!step.returned && f.rests) {
+        step.returned = true;
+        step.rests = true;
+        step.next = step.stickEntry = 0.0;
+        step.time = f.endTime;
+    }
     return step;
 }
 
@@ -132,17 +138,23 @@ std::string AttractorScan::summary() const {
         }
         return std::string();
     };
-    if (attractors.size() == 1) {
-        const Attractor& a = attractors.front();
-        return "from every start " + what(a) + " (one attractor in " + fmt(from) + " to " + fmt(to) + " m)";
-    }
+    std::vector<const Attractor*> sections, fromStart;
+    for (const Attractor& a : attractors) (a.fromStartOnly ? fromStart : sections).push_back(&a);
     std::string s;
-    for (std::size_t i = 0; i < attractors.size(); ++i) {
-        const Attractor& a = attractors[i];
-        if (i == 0) s = "from a stick at x below " + fmt(a.basinTo) + " m " + what(a);
-        else if (i + 1 == attractors.size()) s += "; above " + fmt(a.basinFrom) + " m " + what(a);
-        else s += "; between " + fmt(a.basinFrom) + " and " + fmt(a.basinTo) + " m " + what(a);
+    if (sections.size() == 1) {
+        s = "from every stick in S1 " + what(*sections.front());
+    } else {
+        for (std::size_t i = 0; i < sections.size(); ++i) {
+            const Attractor& a = *sections[i];
+            if (i == 0) s = "from a stick at x below " + fmt(a.basinTo) + " m " + what(a);
+            else if (i + 1 == sections.size()) s += "; above " + fmt(a.basinFrom) + " m " + what(a);
+            else s += "; between " + fmt(a.basinFrom) + " and " + fmt(a.basinTo) + " m " + what(a);
+        }
     }
+    for (const Attractor* a : fromStart)
+        s += std::string(s.empty() ? "" : "; ") + "from this start " + what(*a) +
+             (a->kind == AttractorKind::Rest ? " (its slip slides into E_PID, where no stick in S1 leads)"
+                                             : " (no stick in S1 leads there)");
     return s;
 }
 

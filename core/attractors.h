@@ -84,6 +84,9 @@ struct Attractor {
     // The basin in the section's x: (basinFrom, basinTo), bounded by unstable fixed points
     // (0 and +inf at the ends).
     double basinFrom = 0.0, basinTo = 0.0;
+    // Reached by the motion from the report's start, not by any stick in S1 (a first slip that
+    // slides into E_PID, say): no basin in the section's x (core/cycle.h adds it).
+    bool fromStartOnly = false;
 };
 
 struct AttractorScan {

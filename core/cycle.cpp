@@ -98,6 +98,10 @@ struct Judge {
     std::optional<double> ratio;   // the last reliable d_n / d_{n-1}
     std::optional<double> growth;
     std::optional<double> limit;   // the Aitken limit of the last three, when contracting
+    std::optional<double> lastLimit;  // the Aitken limit of the turn before
+    // Two successive Aitken limits of a steady geometric convergence that agree within the
+    // tolerance: where the sections go, when the budget ends before they meet.
+    std::optional<double> agreedLimit;
 
     double tol(double x) const { return std::max(o.absTolerance + o.relTolerance * std::abs(x), floor); }
 
@@ -105,6 +109,7 @@ struct Judge {
         const std::size_t n = xs.size();
         limit.reset();
         if (n == 0) return Decision::Continue;
+        if (n < 3) lastLimit.reset();
         const double last = xs[n - 1];
         const double t = tol(last);
         for (std::size_t k = 1; k <= 4 && n >= k + 2; ++k) {
@@ -119,7 +124,10 @@ struct Judge {
         if (std::abs(last) <= o.settleAmplitude && settleAllowed(last)) return Decision::Settles;
         if (n >= 3) {
             const double d2 = xs[n - 2] - xs[n - 3], d3 = xs[n - 1] - xs[n - 2];
-            if (std::abs(d2) > 10 * t) {
+            // Differences are read as a ratio while they stand well above the engine's noise:
+            // the fixed step's floor, or the event-located engines' ~1e-12 relative.
+            const double reliable = std::max(10 * floor, 1e-11 + 1e-9 * std::abs(last));
+            if (std::abs(d2) > reliable) {
                 const double r = d3 / d2;
                 const std::optional<double> previous = ratio;
                 ratio = r;
@@ -128,8 +136,19 @@ struct Judge {
                 const bool steady = previous && std::abs(r) < 0.999 && std::abs(r - *previous) <= 0.25 * (1.0 - std::abs(r));
                 const bool strong = !previous && r > 0 && r < 0.5;
                 if (steady || strong) {
+                    const std::optional<double> previousLimit = lastLimit;
                     limit = last + d3 * r / (1.0 - r);
+                    lastLimit = limit;
                     if (std::abs(*limit) <= o.settleAmplitude && settleAllowed(last)) return Decision::Settles;
+                    // Geometric convergence to a cycle: converged once the remaining distance
+                    // to the Aitken limit is within the tolerance (the amplitude is that limit).
+                    // Two successive Aitken limits that agree within the tolerance are the limit.
+                    // Kept for a budget that runs out before the sections themselves meet.
+                    if (steady && r > 0 && previousLimit && std::abs(*limit) > o.settleAmplitude &&
+                        std::abs(*limit - *previousLimit) <= t)
+                        agreedLimit = limit;
+                    else
+                        agreedLimit.reset();
                 }
             }
         }
@@ -264,7 +283,7 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     CycleReport r;
     r.warnings = stepWarnings(p, o.simulation);
     const bool fixedStep = isFixedStep(p, o.simulation);
-    Judge judge{o, fixedStep ? o.rk4NoiseTolerance : 0.0, 0, nullptr, 0.0, {}, {}, {}};
+    Judge judge{o, fixedStep ? o.rk4NoiseTolerance : 0.0, 0, nullptr, 0.0, {}, {}, {}, {}, {}};
     const bool pid = p.control == Control::PID && p.integralGain() > 0;
     // The map replaces the trajectory once the motion sticks in S1 only where it is the motion
     // exactly: the ideal formulation (the stuck mass does not move, so x_i fixes the next turn).
@@ -391,6 +410,15 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         }
         if (decision == Decision::Converged && !std::isfinite(fixedPoint)) fixedPoint = r.sections.back();
     }
+    bool extrapolated = false;
+    if (decision == Decision::Continue && judge.agreedLimit && !isFailure(r.stopReason) && !stuckForGood &&
+        r.stopReason != StopReason::Diverged && !sectionEvents.empty() && !mapRule) {
+        // The budget ran out during a steady geometric convergence: the cycle is its limit.
+        decision = Decision::Converged;
+        judge.period = 1;
+        fixedPoint = *judge.agreedLimit;
+        extrapolated = true;
+    }
     if (decision == Decision::Continue && stuckForGood) decision = Decision::Settles;
 
     // The verdict.
@@ -460,6 +488,10 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         }
         r.reason = "converged to a periodic orbit after " + std::to_string(r.cyclesToConverge) +
                    " turns: x = " + fmt(r.amplitude, 6) + " m at the section, period " + fmt(r.period) + " s";
+        if (extrapolated)
+            r.reason = "converges geometrically to a periodic orbit: x = " + fmt(r.amplitude, 6) +
+                       " m at the section (the limit of the sections, " + fmt(std::abs(r.amplitude - r.sections.back()), 2) +
+                       " m from the last of " + std::to_string(r.sections.size()) + " turns), period " + fmt(r.period) + " s";
         if (!r.sticks)
             r.reason += "; it never sticks: the velocity touches zero only at the reversals (a periodic motion "
                         "without a sticking interval)";
@@ -512,13 +544,32 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         break;
     }
 
-    if (r.attractors && r.attractors->multistable()) r.reason += "; coexisting attractors: " + r.attractors->summary();
-    if (r.verdict == CycleVerdict::Settles && r.attractors && !r.attractors->contractsBelow && !r.attractors->attractors.empty()) {
-        const AttractorScan& a = *r.attractors;
-        r.reason += "; the equilibrium is not an attractor here: a start that misses it by more than rounding " +
-                    (a.attractors.size() == 1 && a.attractors.front().kind == AttractorKind::Cycle
-                         ? "hunts at x = " + fmt(a.attractors.front().amplitude) + " m"
-                         : "goes on (" + a.summary() + ")");
+    // The attractors are those of the section map plus what the motion from this start reached:
+    // a first slip can slide into E_PID, or reach a cycle, where no stick in S1 leads.
+    if (r.attractors && !r.cancelled) {
+        AttractorScan& a = *r.attractors;
+        const auto has = [&](AttractorKind k) {
+            return std::any_of(a.attractors.begin(), a.attractors.end(), [&](const Attractor& at) {
+                return at.kind == k && (k != AttractorKind::Cycle || std::abs(at.amplitude - r.amplitude) <=
+                                                                     0.02 * std::abs(r.amplitude) + judge.tol(r.amplitude));
+            });
+        };
+        Attractor reached;
+        reached.fromStartOnly = true;
+        bool add = false;
+        if (r.verdict == CycleVerdict::Settles && !has(AttractorKind::Rest)) {
+            reached.kind = AttractorKind::Rest;
+            add = true;
+        } else if (r.verdict == CycleVerdict::LimitCycle && r.sticks && !has(AttractorKind::Cycle)) {
+            reached.kind = AttractorKind::Cycle;
+            reached.amplitude = reached.x = r.amplitude;
+            add = true;
+        } else if (r.verdict == CycleVerdict::Unstable && !has(AttractorKind::Growth)) {
+            reached.kind = AttractorKind::Growth;
+            add = true;
+        }
+        if (add) a.attractors.push_back(reached);
+        if (a.multistable()) r.reason += "; coexisting attractors: " + a.summary();
     }
     return r;
 }

@@ -18,14 +18,23 @@ FollowResult followMotion(const Parameters& p, const State& z0, const Simulation
     }
     double offset = 0.0;  // s: the start of the current run since the start of the motion
     State z = z0;
+    f.endState = z0;
+    // The state at the end: from the samples; where the caller records none, one sample per run
+    // on the event-located engines (their step is not bound by the sample spacing).
+    const bool ownSamples = !options.recordSamples && !fixedStep;
     for (;; ++f.runs) {
         SimulationOptions o = options;
         o.tEnd = f.runs == 0 ? options.tEnd : std::max(options.tEnd - f.motionTime, 0.25 * options.tEnd);
+        if (ownSamples) {
+            o.recordSamples = true;
+            o.step = o.tEnd;
+        }
         double jumpDwell = -1.0;  // set when the run stopped at a stick to follow it
         bool observerStopped = false;
-        const SampleSink shifted = sink ? SampleSink([&](double t, const State& s, double fd, double u, Mode m) {
-            sink(offset + t, s, fd, u, m);
-        }) : SampleSink{};
+        const SampleSink shifted = [&](double t, const State& s, double fd, double u, Mode m) {
+            f.endState = s;
+            if (sink && !ownSamples) sink(offset + t, s, fd, u, m);
+        };
         f.last = simulate(p, z, o, cancel, [&](const Event& local) {
             Event e = local;
             e.t += offset;
@@ -108,7 +117,15 @@ FollowResult followMotion(const Parameters& p, const State& z0, const Simulation
         stuck = true;
     }
     f.endedStuck = stuck || f.stuckForGood;
+    f.rests = !f.endedStuck && !f.stoppedByObserver && f.stopReason == StopReason::EndTime &&
+              p.control == Control::PID && atRestInEquilibrium(p, f.endState);
     return f;
+}
+
+bool atRestInEquilibrium(const Parameters& p, const State& z) {
+    const double scale = p.Kp > 0 ? p.Fs / p.Kp : 1.0;
+    return std::abs(z[1]) <= kRestTolerance * scale && std::abs(z[2]) <= kRestTolerance * scale &&
+           std::abs(p.controlForce(z)) <= p.Fs;
 }
 
 }  // namespace stickslip

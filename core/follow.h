@@ -40,7 +40,15 @@ struct FollowResult {
     double jumped = 0.0;         // s of sticks followed on the closed form
     int runs = 0;
     Trajectory last;             // the last run's trajectory (its times start at that run's start)
+    State endState = State::Zero();  // the state where the motion ended
+    // The motion ended at its budget while slipping, at rest inside E_PID to within kRestTolerance
+    // (of F_s/K_p in x, of F_s/K_p per second in v): it approaches the slip mode's own
+    // equilibrium, which lies in E_PID, without ever sticking (comesToRest()).
+    bool rests = false;
 };
+constexpr double kRestTolerance = 1e-7;
+// At rest in E_PID: |x| and |v| within kRestTolerance of F_s/K_p (per second), |u| <= F_s.
+bool atRestInEquilibrium(const Parameters& p, const State& z);
 
 // Preconditions: validate(p, options).
 FollowResult followMotion(const Parameters& p, const State& z0, const SimulationOptions& options,

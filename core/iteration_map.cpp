@@ -72,6 +72,13 @@ MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options
     step.stopReason = f.stoppedByObserver ? StopReason::Observer : f.stopReason;
     step.endedStuck = !step.returned && f.endedStuck;
     step.stuckJumped = f.jumped;
+    if (!step.returned && f.rests) {
+        // It slides into E_PID without sticking again: the section is 0, the motion at rest.
+        step.returned = true;
+        step.rests = true;
+        step.next = step.stickEntry = 0.0;
+        step.time = f.endTime;
+    }
     return step;
 }
 

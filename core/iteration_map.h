@@ -41,6 +41,9 @@ struct MapStep {
     double xOpposite = 0.0;    // x of the stick in S2 in between (0 when none)
     bool endedStuck = false;   // not returned: the run ended stuck (waiting for the integral term)
     double stuckJumped = 0.0;  // s of sticks followed on their closed form past the time limit
+    // Returned with next = 0: the motion slides into E_PID without sticking again (it approaches
+    // the slip mode's own equilibrium, inside E_PID; core/follow.h, FollowResult::rests).
+    bool rests = false;
 };
 // A stick is followed to its break-free on its closed form however long it lasts (core/follow.h):
 // the time limit of one return bounds the motion; a stick that never ends stops the return with

@@ -127,6 +127,7 @@ OrbitColumn orbitColumn(const Parameters& p, const SweepOptions& o, int index, d
     column.value = value;
     const MapRange range = mapRange(p, o);
     double x = o.orbitStart > 0 ? o.orbitStart : 0.5 * (range.from + range.to);
+    double older = 0.0;  // the iterate before `before`
     for (int k = 0; k < o.transients + o.orbitSamples && !cancel.cancelled(); ++k) {
         const MapStep s = mapNext(p, x, o.simulation, cancel);
         ++count;
@@ -137,11 +138,26 @@ OrbitColumn orbitColumn(const Parameters& p, const SweepOptions& o, int index, d
                              : OrbitEnd::NoReturn;
             break;
         }
+        const double before = x;
         x = s.next;
-        if (!(x > 1e-6)) {
+        if (s.rests || !(x > 1e-6)) {
             column.end = OrbitEnd::Settles;
             break;
         }
+        // Iterates that contract geometrically towards 0 settle (the ideal Coulomb loop's
+        // x_{i+1} = a_1 x_i): each stick is followed to its end, so they return for ever. Their
+        // Aitken limit lies at 0; a cycle's lies at its amplitude.
+        if (older > 0) {
+            const double d1 = before - older, d2 = x - before;
+            if (d1 < 0 && d2 < 0 && d2 > d1) {
+                const double limit = x - d2 * d2 / (d2 - d1);
+                if (std::abs(limit) <= 1e-2 * x) {
+                    column.end = OrbitEnd::Settles;
+                    break;
+                }
+            }
+        }
+        older = before;
         if (k >= o.transients) column.xs.push_back(x);
     }
     return column;

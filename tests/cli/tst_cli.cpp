@@ -431,7 +431,8 @@ void TestCli::mapJsonHasAllKeysAndTable4FixedPoint() {
     QCOMPARE(run.exitCode, 0);
     QVERIFY2(run.err.isEmpty(), run.err.constData());
     const QJsonObject root = parseObject(run.out);
-    const QStringList keys = {"parameters", "points", "fit", "fit_fixed_point", "fixed_points"};
+    const QStringList keys = {"parameters", "points", "fit", "fit_fixed_point", "fixed_points", "wide_fixed_points",
+                              "motion_fixed_points"};
     const QStringList rootKeys = root.keys();
     QCOMPARE(QSet<QString>(rootKeys.begin(), rootKeys.end()), QSet<QString>(keys.begin(), keys.end()));
 

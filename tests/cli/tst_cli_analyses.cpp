@@ -134,9 +134,56 @@ private slots:
         QCOMPARE(run.exitCode, 0);
         const QList<QByteArray> rows = run.out.trimmed().split('\n');
         QCOMPARE(rows.size(), 5);
-        QCOMPARE(rows[0], QByteArray("ix,iy,kp,ki,kind,amplitude,period,band"));
+        QCOMPARE(rows[0], QByteArray("ix,iy,kp,ki,kind,amplitude,period,band,motion,attractors,fixed_points,"
+                                     "smallest_cycle,largest_cycle"));
         QVERIFY2(rows[2].startsWith("1,0,10,100,limit cycle,"), rows[2].constData());
         QVERIFY2(rows[4].startsWith("1,1,10,300,unstable,"), rows[4].constData());
+    }
+
+    // Issue cases: the map finds fixed points outside the paper's window; the report is the
+    // motion's; no alpha crashes it; a multistable cell is a class of its own.
+    void mapFindsFixedPointsBelowThePapersWindow() {
+        const Run run = runStickslip({"map", "--model", "exponential", "--kp", "26.2", "--integrator", "dopri5", "--json"});
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject o = parseObject(run.out);
+        bool found = false;
+        for (const QJsonValue& v : o["wide_fixed_points"].toObject()["fixed_points"].toArray()) {
+            const QJsonObject fp = v.toObject();
+            if (fp["stable"].toBool() && std::abs(fp["x"].toDouble() - 0.0342) < 5e-4) found = true;
+        }
+        QVERIFY2(found, "expected the stable fixed point 0.0342 m below the paper's window [0.038, 0.17] m");
+    }
+
+    void cycleIsTheMotion() {
+        const Run run = runStickslip({"cycle", "--integrator", "dopri5", "--json"});
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject o = parseObject(run.out);
+        QCOMPARE(o["verdict"].toString(), QString("limit cycle"));
+        const QJsonObject cycle = o["cycle"].toObject();
+        QVERIFY2(std::abs(cycle["amplitude"].toDouble() - 0.23071) < 2e-5, "expected the motion's 0.23071 m");
+        QVERIFY(std::abs(cycle["stick_x_negative"].toDouble() + cycle["stick_x_positive"].toDouble()) < 1e-6);
+        QVERIFY(o["attractors"].isObject());
+        QCOMPARE(o["origin"].toObject()["verdict"].toString(), QString("physical"));
+    }
+
+    void cycleTinyAlpha() {
+        for (const char* alpha : {"1e-7", "1e-9"}) {
+            const Run run = runStickslip({"cycle", "--alpha", alpha});
+            QCOMPARE(run.exitCode, 0);
+            QVERIFY2(run.out.contains("Verdict:"), run.out.constData());
+        }
+    }
+
+    void atlasMultistableCell() {
+        const Run run = runStickslip({"atlas", "--formulation", "ideal", "--b", "0", "--x", "kp", "--x-range", "40,41",
+                                      "--nx", "1", "--y", "ki", "--y-range", "10,11", "--ny", "1", "--json"});
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject o = parseObject(run.out);
+        const QJsonObject cell = o["cells"].toArray()[0].toObject();
+        QCOMPARE(cell["kind"].toString(), QString("multistable"));
+        QCOMPARE(cell["motion"].toString(), QString("settles"));
+        QVERIFY(cell["attractors"].toInt() >= 2);
+        QVERIFY(o["initial_state"].isArray());
     }
 
     void atlasJson() {
