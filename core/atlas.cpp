@@ -41,6 +41,9 @@ AtlasOptions defaultAtlasOptions(const Parameters& p) {
     o.cycle.multiplier = false;
     o.cycle.maxTime = 200.0;
     o.cycle.maxCycles = 120;
+    // Every cell's attractors on a coarser scan: 4 points a decade, down to 1e-4 F_s/K_p.
+    o.cycle.attractorPointsPerDecade = 4;
+    o.cycle.attractorLowestFactor = 1e-4;
     // An atlas colours amplitudes: a micrometre is plenty.
     o.cycle.absTolerance = 1e-7;
     o.cycle.relTolerance = 1e-5;
@@ -203,6 +206,9 @@ AtlasResult gainAtlas(const Parameters& p, const AtlasOptions& o, const AtlasPro
                     ao.simulation.tEnd = 60.0;
                     ao.simulation.recordSamples = false;
                     ao.threads = 1;
+                    ao.pointsPerDecade = co.attractorPointsPerDecade;
+                    ao.lowestFactor = co.attractorLowestFactor;
+                    ao.highestFactor = co.attractorHighestFactor;
                     const AttractorScan is = scanAttractors(ideal, ao, cancel);
                     if (is.cancelled) break;
                     cell.bandArtefact = is.stableCycles() == 0;

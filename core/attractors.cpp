@@ -166,15 +166,19 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
     const bool adaptive = !(o.from > 0 && o.to > o.from);
     double lo = adaptive ? o.lowFactor * scale : o.from;
     double hi = adaptive ? o.highFactor * scale : o.to;
-    const double lowest = 1e-7 * scale, highest = 1e3 * scale;
+    const double lowest = o.lowestFactor * scale, highest = o.highestFactor * scale;
 
+    // A return that leaves far above the range is growth: no need to follow it to 1e6.
+    AttractorScanOptions bounded = o;
+    bounded.simulation.divergenceBound = std::min(o.simulation.divergenceBound, 1e3 * highest);
+    const SimulationOptions& sim = bounded.simulation;
     std::atomic<long> evaluations{0};
     const auto evaluate = [&](std::vector<double> xs) {
         std::vector<MapPoint> pts(xs.size());
         std::atomic<std::size_t> next{0};
         const auto worker = [&] {
             for (std::size_t i = next++; i < xs.size() && !cancel.cancelled(); i = next++) {
-                const MapStep s = sectionNext(p, o.map, xs[i], o.simulation, cancel);
+                const MapStep s = sectionNext(p, o.map, xs[i], sim, cancel);
                 ++evaluations;
                 pts[i] = {xs[i], s.returned ? s.next : kNaN, s.returned};
             }
@@ -224,7 +228,7 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
     // Roots of g, refined; RK4 clusters merged.
     const auto gx = [&](double x) {
         ++evaluations;
-        const MapStep s = sectionNext(p, o.map, x, o.simulation, cancel);
+        const MapStep s = sectionNext(p, o.map, x, sim, cancel);
         return s.returned ? s.next - x : kNaN;
     };
     std::vector<double> roots = mapRoots(pts, gx, cancel);
@@ -246,7 +250,7 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
         if (cancel.cancelled()) break;
         FixedPoint fp;
         fp.x = x;
-        const std::optional<double> slope = sectionSlope(p, o.map, x, o.simulation, cancel);
+        const std::optional<double> slope = sectionSlope(p, o.map, x, sim, cancel);
         evaluations += fixedStep ? 7 : 2;
         fp.slope = slope.value_or(kNaN);
         fp.stable = slope && std::abs(*slope) < 1.0;
@@ -254,7 +258,7 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
         scan.fixedPoints.push_back(fp);
         double amplitude = x;
         if (!motionIsPaper(p, o.map)) {
-            const MapStep s = sectionNext(p, o.map, x, o.simulation, cancel);
+            const MapStep s = sectionNext(p, o.map, x, sim, cancel);
             ++evaluations;
             if (s.returned) amplitude = s.stickEntry;
         }
@@ -290,7 +294,7 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
     }
     // A top that does not return because the motion leaves: growth.
     if (top && !top->returned) {
-        const MapStep s = sectionNext(p, o.map, top->x, o.simulation, cancel);
+        const MapStep s = sectionNext(p, o.map, top->x, sim, cancel);
         if (s.stopReason == StopReason::Diverged || s.stopReason == StopReason::NonFinite) scan.growsAbove = true;
     }
 

@@ -17,8 +17,9 @@
 // - g(x) = map(x) - x on a logarithmic grid of `pointsPerDecade` from lowFactor F_s/K_p to
 //   highFactor F_s/K_p, unless a range is given. Adaptive: while g > 0 at the bottom (small
 //   sections grow, so something attracts below) the range is extended down by decades to
-//   1e-7 F_s/K_p; while g > 0 at the top and the top returns (large sections grow, so a larger
-//   cycle may attract) it is extended up by factors of 4 to 1e3 F_s/K_p.
+//   lowestFactor F_s/K_p (1e-7); while g > 0 at the top and the top returns (large sections
+//   grow, so a larger cycle may attract) it is extended up by factors of 4 to highestFactor
+//   F_s/K_p (1e3).
 // - Every sign change of g between neighbouring returned grid points is refined (Brent, to
 //   1e-12 relative). On the fixed-step RK4 engine g carries step noise of about a millimetre: a
 //   cluster of sign changes closer than the noise (kRk4RootMerge of x) is one fixed point, taken
@@ -68,6 +69,7 @@ struct AttractorScanOptions {
     int pointsPerDecade = 8;
     double lowFactor = 1e-3, highFactor = 4.0;
     bool extend = true;            // the adaptive extension down and up
+    double lowestFactor = 1e-7, highestFactor = 1e3;  // of F_s/K_p: how far it extends
     int threads = 1;               // 0: all hardware threads
 };
 constexpr double kRk4RootMerge = 0.02;  // relative distance of roots that are one on RK4

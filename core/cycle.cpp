@@ -299,6 +299,9 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         ao.simulation.recordSamples = false;
         ao.map = SectionMap::Motion;
         ao.threads = 1;
+        ao.pointsPerDecade = o.attractorPointsPerDecade;
+        ao.lowestFactor = o.attractorLowestFactor;
+        ao.highestFactor = o.attractorHighestFactor;
         r.attractors = scanAttractors(p, ao, cancel);
         judge.scan = &*r.attractors;
     }

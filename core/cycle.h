@@ -2,28 +2,40 @@
 // orbit, or diverge? And for the Karnopp band: is a cycle physical or the band's artefact?
 //
 // Numerical contract
+// - The report is the motion: the same engine and initial state as simulate(), its sticks followed
+//   to their end on the closed form of the stuck motion (core/follow.h), so a time budget never
+//   cuts a stick. Only on the ideal formulation under PID, where the stuck mass does not move and
+//   x_i at stick entry in S1 fixes the next turn exactly, are further turns computed on the map
+//   (mapNext), accelerated by Steffensen's method (every accelerated fixed point is checked:
+//   |map(x*) - x*| <= tol and |map'(x*)| < 1). On the Karnopp band the mass leaves each stick
+//   creeping at the velocity it entered the band with, so the paper's v = 0 map is another cycle.
 // - The motion is watched on the Poincaré section v = 0, x > 0 at the end of positive motion: a
 //   stick entry with x > 0 (the paper's S1, eq. 10) or a reversal from v > 0 to v < 0 at x > 0.
 //   One section point per turn (a section point counts only after the motion has ended once on
 //   the negative side). Its x is the cycle's amplitude in the paper's sense (x at stick entry).
 // - Converged with period k (k = 1..4 section points): |x_n - x_{n-k}| <= tol and
 //   |x_{n-1} - x_{n-1-k}| <= tol, tol = absTolerance + relTolerance |x_n| (for the fixed-step RK4
-//   engine, whose stick entries carry step noise, tol is at least rk4NoiseTolerance).
-// - Settles: the run stops stuck in E_PD or E_PID (StopReason::Settled), stays stuck for the
-//   rest of the time budget, or the section amplitudes contract geometrically towards x = 0 (the
-//   Aitken limit of the last three is below settleAmplitude): the ideal Coulomb loop's x_i -> 0.
-// - Unstable: a state beyond the divergence bound; or successive differences d_n = x_n - x_{n-1}
-//   that grow six times in a row at a rate d_n/d_{n-1} that does not fall off (a motion heading
-//   from an unstable small cycle to a stable large one grows for a while at a falling rate); or
-//   sections still growing when the budget runs out. A slowly growing oscillation that has not
-//   yet left the bound is unstable, not settled.
-// - Undecided: the time or cycle budget ran out before any of these.
-// - Ideal formulation under PID: once the motion sticks in S1 at x_i, the next motion depends on
-//   x_i alone (the mass slides to break free at y_H - (K_p/K_i) x_i), so further turns are the
-//   iteration map's mapNext(x_i), accelerated by Steffensen's method where the iterates contract;
-//   every accelerated fixed point is checked: |map(x*) - x*| <= tol and |map'(x*)| < 1.
-// - The multiplier is the slope of the map x_i -> x_{i+1} at the fixed point (central
-//   difference on the smooth engines, a local quadratic through 7 points within ±15 % on RK4).
+//   engine, whose stick entries carry step noise, tol is at least rk4NoiseTolerance). When the
+//   budget ends during a steady geometric convergence whose successive Aitken limits agree within
+//   tol, the cycle is that limit (the reason says so).
+// - Settles, by rule only: the mass sticks for good (a stick whose closed-form end is +inf: E_PD
+//   with v = 0, E_PID); or it sticks at x = 0 to rounding (1e-9 F_s/K_p: it lands in E_PID); or
+//   the section amplitudes contract geometrically to 0 (their Aitken limit below settleAmplitude)
+//   where the section map contracts below its lowest fixed point (the ideal Coulomb loop's x_i ->
+//   0); or the motion slides into E_PID without sticking (core/follow.h, rests).
+// - Unstable: a state beyond the divergence bound; or growing sections, x_n > x_{n-1}, whose
+//   differences grow six times in a row at a rate that does not fall off; or sections still
+//   growing when the budget runs out. Sections that fall faster and faster are not unstable.
+// - Step noise (fixed step only): a "cycle" of fewer than kNoiseSteps steps, or whose section lies
+//   at x <= 0, is the integrator's pattern: Undecided with stepNoise.
+// - A periodic motion without a sticking interval (the velocity touches zero only at reversals)
+//   is a limit cycle with sticks = false.
+// - Undecided: the budget ran out before any of these (the reason says which), a failure of the
+//   run, or a stick longer than kLongestStick.
+// - Every attractor, whatever the start (attractors): the fixed points of the motion's section map
+//   (core/attractors.h) plus what the motion from this start reached where no stick in S1 leads.
+// - The multiplier is the slope of the section map at the fixed point (central difference on the
+//   smooth engines, a local quadratic through 7 points within ±15 % on RK4).
 #pragma once
 
 #include "core/attractors.h"
@@ -52,6 +64,9 @@ struct CycleOptions {
     bool recordPeriod = true;       // samples of one period (for the views)
     bool multiplier = true;         // the map's slope at the fixed point
     bool attractors = true;         // PID: every attractor of the motion's section map
+    int attractorPointsPerDecade = 8;   // its scan (core/attractors.h)
+    double attractorLowestFactor = 1e-7;
+    double attractorHighestFactor = 1e3;
 };
 // A fixed-step "cycle" of fewer steps than this is step noise (core/cycle.h, the verdict rules).
 constexpr double kNoiseSteps = 50.0;
