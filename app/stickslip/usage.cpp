@@ -72,26 +72,38 @@ Commands:
             stopped, and the exit status is 0.
   map       The iteration map x_i -> x_{i+1} between stick entries in S1, its quadratic fit
             x_{i+1} = a0 + a1 x_i + a2 x_i^2, the fit's fixed point x ± ε, and the map's own
-            fixed points with slope and stability (|slope| < 1: stable limit cycle).
+            fixed points with slope and stability (|slope| < 1: stable limit cycle); then
+            every fixed point over a range wide enough to hold them all (found adaptively
+            beyond the paper's window) and, on the Karnopp band, the motion's own cycles
+            (each stick is left creeping at α, where the paper's map restarts at v = 0).
               --from X, --to X  range of x_i in m (default [F_s/(4 K_p), 9 F_s/(8 K_p)])
               --points N        number of evenly spaced x_i, at least 3 (default 36)
               --json            one JSON object instead of the table
   tables    Recompute the paper's Tables 1, 3, 4 and 5 for the Karnopp band and the ideal
             formulation, beside the paper's values. --json: one object instead.
-  cycle     From the initial state (--ic, default 0,0.2,0): does the motion settle, converge
-            to a limit cycle, or grow (unstable)? For a cycle: amplitude (x at stick entry),
-            period, dwell and slip times, peak |x| and |v|, the map's multiplier and the
-            turns it took. On the Karnopp band, a sweep of α down to 1e-6 m/s beside the
-            ideal formulation says whether the cycle is physical or the band's.
+  cycle     From the initial state (--ic, default 0,0.2,0): the motion itself, as simulate
+            computes it, with every stick followed to its end. Verdicts: "settles" only when
+            the mass sticks for good in E_PD/E_PID, lands in E_PID, or its sections contract
+            to 0; "limit cycle" when the section (x at the end of positive motion) repeats
+            (amplitude, period, dwell and slip times, peaks, multiplier, turns); "unstable"
+            only when the amplitudes grow; "undecided" with its reason (step noise: a fixed-
+            step pattern of a few steps). Then every attractor whatever the start: the fixed
+            points of the motion's section map, stable and unstable, the basins in words. On
+            the Karnopp band, a sweep of α down to 1e-6 m/s beside the ideal formulation says
+            whether the cycle is physical or the band's.
   sweep     The map's fixed points continued along one parameter NAME (m, Fs, Fk, b, v0,
             alpha, Kp, Ki, Kd; key or option name) over --points values (default 50) from
             A to B, --log for geometric spacing, and the orbit diagram (the map's iterates
             after 60 transients) beside them.
   atlas     A plane of two parameters (default --x Kp --x-range 1,40 --y Ki --y-range 10,400,
-            32 × 32 cells, ends included), each cell: settles (.), limit cycle (o), the
-            band's cycle (b: the ideal model settles there), unstable (#), undecided (?);
-            computed on all cores, at most 65536 cells. --csv: one row per cell; --json
-            adds the Routh–Hurwitz boundary K_d K_p = m K_i as polylines.
+            32 × 32 cells, ends included), each cell the verdict of the motion from --ic
+            (default 0,0.2,0): settles (.), limit cycle (o), the band's cycle (b: the ideal
+            model has no stable cycle there), unstable (#), undecided (?); and multistable
+            (m) where the section map has two attractors or more, whatever the start (the
+            motion's own verdict is the CSV/JSON "motion"). Computed on all cores, at most
+            65536 cells. --csv: one row per cell; --json adds the Routh–Hurwitz boundary
+            K_d K_p = m K_i as polylines and the fold lines (cell edges where the number of
+            fixed points changes: hunting appears or ends there).
 
 Model options (defaults: Table 2 of the paper, stiction, PID, Karnopp band), the same for
 stickslip-explorer:
