@@ -49,9 +49,9 @@ bool sameSweepInputs(const SweepInputs& a, const SweepInputs& b) {
     if (x.row != y.row) return false;
     if (withoutFields(a.parameters, {x.row}) != withoutFields(b.parameters, {y.row})) return false;
     return std::tie(x.from, x.to, x.points, x.logarithmic, x.mapFrom, x.mapTo, x.scanPoints,
-                    x.rescanEvery, x.orbit, x.transients, x.orbitSamples, x.orbitStart, x.threads) ==
+                    x.orbit, x.transients, x.orbitSamples, x.orbitStart, x.threads) ==
                std::tie(y.from, y.to, y.points, y.logarithmic, y.mapFrom, y.mapTo, y.scanPoints,
-                        y.rescanEvery, y.orbit, y.transients, y.orbitSamples, y.orbitStart, y.threads) &&
+                        y.orbit, y.transients, y.orbitSamples, y.orbitStart, y.threads) &&
            x.simulation == y.simulation;
 }
 

@@ -11,6 +11,7 @@
 #include <QTest>
 
 #include <atomic>
+#include <random>
 
 using namespace stickslip;
 
@@ -31,6 +32,82 @@ std::vector<FixedPoint> bruteForce(const Parameters& p, double from, double to) 
     m.to = to;
     m.points = 60;
     return iterationMap(p, m).fixedPoints;
+}
+
+// The parameters of a sweep at one of its values.
+Parameters at(const SweepResult& r, double value) {
+    Parameters q = r.parameters;
+    SimulationOptions unused;
+    r.options.row->set(q, unused, value);
+    return q;
+}
+
+// Whether the sign change of g in [a, b] is a jump of the map, not a root: bisected to a width of
+// 1e-9 a, g is still large at both ends (above 1e-3 of x).
+bool jumpIn(const Parameters& q, const SimulationOptions& sim, double a, double ga, double b, double gb) {
+    while (b - a > 1e-9 * a) {
+        const double m = 0.5 * (a + b);
+        const MapStep s = mapNext(q, m, sim);
+        if (!s.returned) return true;  // the map is not continuous there either
+        const double gm = s.next - m;
+        if ((gm > 0) == (ga > 0)) {
+            a = m;
+            ga = gm;
+        } else {
+            b = m;
+            gb = gm;
+        }
+    }
+    return std::min(std::abs(ga), std::abs(gb)) > 1e-3 * a;
+}
+
+// An independent fine scan of g = map(x) - x at one value: the cells [a, b] of a grid even in
+// log x (not the sweep's grid) between returned points where g changes sign, jumps left out.
+std::vector<std::pair<double, double>> signChanges(const Parameters& q, const SimulationOptions& sim, double from,
+                                                    double to, int points) {
+    std::vector<std::pair<double, double>> cells;
+    double xa = 0.0, ga = std::nan("");
+    for (int i = 0; i < points; ++i) {
+        const double x = from * std::pow(to / from, double(i) / (points - 1));
+        const MapStep s = mapNext(q, x, sim);
+        const double gx = s.returned ? s.next - x : std::nan("");
+        if (std::isfinite(ga) && std::isfinite(gx) && ((ga > 0) != (gx > 0) || gx == 0.0) && !jumpIn(q, sim, xa, ga, x, gx))
+            cells.emplace_back(xa, x);
+        xa = x;
+        ga = gx;
+    }
+    return cells;
+}
+
+// Every sign change of the fine scan at every valid value lies within tol of a branch point at
+// that value; "where" names the sweep in the failure.
+void everySignChangeOnABranch(const SweepResult& r, int points, double tol, const QString& where) {
+    for (std::size_t j = 0; j < r.values.size(); ++j) {
+        const Parameters q = at(r, r.values[j]);
+        if (validate(q)) continue;
+        const MapRange range = sweepScanRange(q, r.options);
+        for (const auto& [a, b] : signChanges(q, r.options.simulation, range.from, range.to, points)) {
+            bool on = false;
+            for (const Branch& br : r.branches)
+                for (const BranchPoint& bp : br.points)
+                    on = on || (bp.index == int(j) && bp.x >= a - tol && bp.x <= b + tol);
+            QVERIFY2(on, qPrintable(QStringLiteral("%1, %2 = %3: g changes sign in [%4, %5] m, no branch point there")
+                                        .arg(where, QString::fromUtf8(r.options.row->key.data(), int(r.options.row->key.size())))
+                                        .arg(r.values[j]).arg(a, 0, 'g', 8).arg(b, 0, 'g', 8)));
+        }
+    }
+}
+
+// The brute-force pair test at a value: the smallest phi = sigma g on a fine even grid of
+// [lo, hi] (sigma: phi < 0 between the pair), negative when the pair is there.
+double gridMinimum(const Parameters& q, const SimulationOptions& sim, double lo, double hi, double sigma, int points) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < points; ++i) {
+        const double x = lo + (hi - lo) * i / (points - 1);
+        const MapStep s = mapNext(q, x, sim);
+        if (s.returned) best = std::min(best, sigma * (s.next - x));
+    }
+    return best;
 }
 
 }  // namespace
@@ -137,17 +214,141 @@ private slots:
         }
     }
 
-    // A branch is followed where the scan grid is too coarse to see it: Ki from 20 to 60 with
-    // no rescan after the first value.
-    void continuesBetweenScans() {
+    // The issue's sweeps that lost branches: K_p from 5 to 20 on dopri5 (the paper's cycle at
+    // K_p = 10 printed "none"), and K_p from 100 to 800, ideal ("none" at 200 .. 550). Every
+    // sign change of g at every value has a fixed point on a branch.
+    void issueSweepsKeepEveryBranch_data() {
+        QTest::addColumn<int>("formulation");
+        QTest::addColumn<int>("integrator");
+        QTest::addColumn<double>("from");
+        QTest::addColumn<double>("to");
+        QTest::addColumn<int>("points");
+        QTest::newRow("Kp 5..20, Karnopp band, dopri5") << int(Formulation::KarnoppBand) << int(Integrator::DormandPrince)
+                                                         << 5.0 << 20.0 << 16;
+        QTest::newRow("Kp 100..800, ideal") << int(Formulation::Ideal) << int(Integrator::Automatic) << 100.0 << 800.0 << 15;
+    }
+    void issueSweepsKeepEveryBranch() {
+        QFETCH(int, formulation);
+        QFETCH(int, integrator);
+        QFETCH(double, from);
+        QFETCH(double, to);
+        QFETCH(int, points);
+        Parameters p;  // Table 2, stiction
+        p.formulation = Formulation(formulation);
+        SweepOptions o = defaultSweepOptions();
+        o.row = findSweepRow("Kp");
+        o.from = from;
+        o.to = to;
+        o.points = points;
+        o.simulation.integrator = Integrator(integrator);
+        o.orbit = false;
+        const SweepResult r = continueFixedPoints(p, o);
+        QVERIFY(r.skipped.empty());
+        everySignChangeOnABranch(r, testscale::count(120, 40), 1e-6, QString::fromUtf8(QTest::currentDataTag()));
+        if (p.formulation == Formulation::KarnoppBand) {
+            // K_p = 10: the paper's Table 4 cycle (b = 0), stable.
+            const PaperCase* pc = findPaperCase("table4-b0");
+            bool found = false;
+            for (const Branch& b : r.branches)
+                for (const BranchPoint& bp : b.points)
+                    if (bp.value == 10.0 && bp.stable && std::abs(bp.x - pc->x) <= pc->epsilon + tolerance::table4Extra)
+                        found = true;
+            QVERIFY2(found, "K_p = 10: no stable fixed point at the paper's x = 0.219 m");
+        }
+    }
+
+    // A fold located by the sweep against an independent bisection on the parameter, whose test
+    // at each trial is a brute-force fine grid of g around the pair (not the sweep's golden
+    // section): the two agree to 1e-4 relative, and the fine grid sees the pair on the side the
+    // fold says and not on the other.
+    // The case: Coulomb friction on a wide Karnopp band (alpha = 0.3 m/s), dopri5, K_p from 4.5
+    // to 6: a small stable cycle (x ~ 0.013 m) and an unstable one beside it appear together near
+    // K_p = 4.93.
+    void foldLocatedAgainstBruteForce() {
+        Parameters p;
+        p.law = SlipLaw::Coulomb;
+        p.alpha = 0.3;
+        SweepOptions o = defaultSweepOptions();
+        o.row = findSweepRow("Kp");
+        o.from = 4.5;
+        o.to = 6.0;
+        o.points = 16;
+        o.simulation.integrator = Integrator::DormandPrince;
+        o.orbit = false;
+        const SweepResult r = continueFixedPoints(p, o);
+        QCOMPARE(r.folds.size(), std::size_t(1));
+        QVERIFY(r.folds[0].cyclesAbove);
+        QCOMPARE(r.branches.size(), std::size_t(2));
+        for (const Branch& b : r.branches) QCOMPARE(b.points.size(), std::size_t(11));  // K_p = 5 .. 6
+        for (const Fold& f : r.folds) {
+            QVERIFY(f.located);
+            QVERIFY(f.valueError <= 5e-5 * std::abs(f.value));
+            QVERIFY(f.branches[0] >= 0 && f.branches[1] >= 0 && f.branches[0] != f.branches[1]);
+            QVERIFY2(f.stable[0] != f.stable[1], "a stable and an unstable branch meet");
+            // The bracket: the sweep values either side.
+            double present = 0, absent = 0;
+            for (const double v : r.values) {
+                if ((v > f.value) == f.cyclesAbove && (present == 0 || std::abs(v - f.value) < std::abs(present - f.value))) present = v;
+                if ((v > f.value) != f.cyclesAbove && (absent == 0 || std::abs(v - f.value) < std::abs(absent - f.value))) absent = v;
+            }
+            QVERIFY(present != 0 && absent != 0);
+            const double lo = 0.7 * f.x, hi = 1.3 * f.x;
+            const MapStep mid = mapNext(at(r, present), f.x, r.options.simulation);
+            QVERIFY(mid.returned);
+            const double sigma = mid.next - f.x > 0 ? -1.0 : 1.0;
+            const int grid = testscale::count(401, 201);
+            QVERIFY2(gridMinimum(at(r, present), r.options.simulation, lo, hi, sigma, grid) < 0, "the pair at the sweep value");
+            QVERIFY2(gridMinimum(at(r, absent), r.options.simulation, lo, hi, sigma, grid) > 0, "no pair at the other value");
+            double a = present, b = absent;
+            while (std::abs(b - a) > 2e-5 * std::abs(f.value)) {
+                const double m = 0.5 * (a + b);
+                (gridMinimum(at(r, m), r.options.simulation, lo, hi, sigma, grid) < 0 ? a : b) = m;
+            }
+            EXPECT_NEAR_MSG("fold against brute-force bisection", f.value, 0.5 * (a + b), 1e-4 * std::abs(f.value));
+        }
+    }
+
+    // Randomized: over random parameter sets (seeded; STICKSLIP_TEST_SCALE scales the count),
+    // every sign change of g found by an independent fine scan at a sweep value lies on a branch.
+    void randomSweepsKeepEverySignChange() {
+        std::mt19937_64 rng(20261224);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        const int cases = testscale::count(6, 2);
+        for (int c = 0; c < cases; ++c) {
+            Parameters p;
+            p.formulation = Formulation::Ideal;
+            p.law = u(rng) < 0.5 ? SlipLaw::Stiction : SlipLaw::Exponential;
+            p.Kp = 5.0 * std::pow(20.0, u(rng));
+            p.b = 2.0 * u(rng);
+            SweepOptions o = defaultSweepOptions();
+            const char* rows[] = {"Kp", "b", "Ki", "Kd"};
+            o.row = findSweepRow(rows[std::uniform_int_distribution<int>(0, 3)(rng)]);
+            SimulationOptions unused;
+            const double v = o.row->value(p, unused);
+            o.from = v > 0 ? 0.5 * v : 0.0;
+            o.to = v > 0 ? 2.0 * v : 2.0;
+            o.points = 7;
+            o.orbit = false;
+            if (validate(p, o)) continue;
+            const SweepResult r = continueFixedPoints(p, o);
+            everySignChangeOnABranch(r, testscale::count(100, 40), 1e-6,
+                                     QStringLiteral("case %1 (%2 = %3 .. %4, K_p = %5, b = %6)")
+                                         .arg(c).arg(QString::fromUtf8(o.row->key.data(), int(o.row->key.size())))
+                                         .arg(o.from).arg(o.to).arg(p.Kp).arg(p.b));
+            if (QTest::currentTestFailed()) return;
+        }
+    }
+
+    // A branch is followed where the steps of the parameter are coarse: K_i from 60 to 100 in
+    // steps of 5.
+    void continuesWithCoarseSteps() {
         Parameters p = paperCase("table4-b0");
         p.formulation = Formulation::Ideal;
         SweepOptions o = defaultSweepOptions();
         o.row = findSweepRow("Ki");
         o.from = 60.0;
         o.to = 100.0;
-        o.points = 9;  // steps of 5 in K_i: continuation needs neighbouring values close
-        o.rescanEvery = 1000;
+        o.points = 9;  // steps of 5 in K_i
         o.orbit = false;
         const SweepResult r = continueFixedPoints(p, o);
         QCOMPARE(r.branches.size(), std::size_t(1));
