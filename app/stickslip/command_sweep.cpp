@@ -62,13 +62,35 @@ std::string orbitText(const OrbitColumn& c) {
     return g(distinct.front(), 4) + " .. " + g(distinct.back(), 4) + " (" + std::to_string(distinct.size()) + " values)";
 }
 
+// "fold at K_p = 12.345: a stable and an unstable cycle meet at x = 0.123 m; below it ..."
+std::string foldText(const Fold& f, const ParameterRow& row) {
+    const std::string sym(row.symbol);
+    const std::string unit = row.unit.empty() ? "" : " " + std::string(row.unit);
+    const std::string pair = f.stable[0] != f.stable[1] ? "a stable and an unstable cycle"
+                             : f.stable[0]              ? "two stable cycles"
+                                                        : "two unstable cycles";
+    std::string text = f.located ? "fold at " + sym + " = " + g(f.value, 6) + unit
+                                 : "fold between " + sym + " = " + g(f.value - f.valueError) + " and " +
+                                       g(f.value + f.valueError) + unit +
+                                       " (not located closer: the fixed-step map's step noise; dopri5 locates it)";
+    text += ": " + pair + " (branches " + std::to_string(f.branches[0] + 1) + " and " + std::to_string(f.branches[1] + 1) +
+            ") meet at x = " + g(f.x, 4) + " m; ";
+    const bool hunting = f.stable[0] != f.stable[1];
+    const std::string what = hunting ? "the stable one (hunting)" : "they";
+    text += f.cyclesAbove ? "below it neither exists, above it both: " + what + " appears as " + sym +
+                                " rises through it, ends as it falls"
+                          : "below it both exist, above it neither: " + what + " ends as " + sym +
+                                " rises through it, appears as it falls";
+    return text;
+}
+
 std::string sweepText(const SweepResult& r) {
     const ParameterRow& row = *r.options.row;
     const std::string unit = row.unit.empty() ? "" : " " + std::string(row.unit);
     std::string out = "Sweep of " + std::string(row.symbol) + " from " + g(r.options.from) + " to " + g(r.options.to) + unit +
                       " (" + std::to_string(r.values.size()) + " values, " + (r.options.logarithmic ? "logarithmic" : "linear") +
                       "): " + modelSummary(r.parameters, r.options.simulation) + "\n\n";
-    out += "Branches of fixed points of the map (continued; |slope| < 1 is a stable limit cycle)\n";
+    out += "Branches of fixed points of the map (scanned at every value, continued both ways; |slope| < 1 is a stable limit cycle)\n";
     if (r.branches.empty()) out += "  none found\n";
     for (std::size_t b = 0; b < r.branches.size(); ++b) {
         const Branch& br = r.branches[b];
@@ -79,6 +101,10 @@ std::string sweepText(const SweepResult& r) {
                g(f.x, 4) + " .. " + g(l.x, 4) + " m, " + std::to_string(br.points.size()) + " values, " +
                (stable == static_cast<int>(br.points.size()) ? std::string("stable")
                 : stable == 0 ? std::string("unstable") : std::to_string(stable) + " stable") + "\n";
+    }
+    if (!r.folds.empty()) {
+        out += "\nFolds (two cycles meet and vanish; the parameter located to 1e-4 relative where said)\n";
+        for (const Fold& f : r.folds) out += "  " + foldText(f, row) + "\n";
     }
     out += "\n";
     const std::string heading = std::string(row.symbol) + (unit.empty() ? "" : " (" + std::string(row.unit) + ")");
@@ -157,6 +183,15 @@ int runSweep(const std::vector<std::string>& args, Stage stage) {
             w.beginObject(true).field("value", c.value).field("end", endName(c.end)).key("x").beginArray();
             for (const double x : c.xs) w.value(x);
             w.endArray();
+            w.endObject();
+        }
+        w.endArray();
+        w.key("folds").beginArray();
+        for (const Fold& f : result.folds) {
+            w.beginObject(true).field("value", f.value).field("valueError", f.valueError).field("located", f.located)
+                .field("x", f.x).field("cyclesAbove", f.cyclesAbove);
+            w.key("branches").beginArray().value(f.branches[0]).value(f.branches[1]).endArray();
+            w.key("stable").beginArray().value(f.stable[0]).value(f.stable[1]).endArray();
             w.endObject();
         }
         w.endArray();

@@ -83,10 +83,15 @@ Commands:
             period, dwell and slip times, peak |x| and |v|, the map's multiplier and the
             turns it took. On the Karnopp band, a sweep of α down to 1e-6 m/s beside the
             ideal formulation says whether the cycle is physical or the band's.
-  sweep     The map's fixed points continued along one parameter NAME (m, Fs, Fk, b, v0,
-            alpha, Kp, Ki, Kd; key or option name) over --points values (default 50) from
-            A to B, --log for geometric spacing, and the orbit diagram (the map's iterates
-            after 60 transients) beside them.
+  sweep     The map's fixed points along one parameter NAME (m, Fs, Fk, b, v0, alpha, Kp,
+            Ki, Kd; key or option name) over --points values (default 50) from A to B,
+            --log for geometric spacing: g(x) = map(x) - x scanned at every value for x from
+            F_s/(1000 K_p) to 2 F_s/K_p, every root kept, and the roots linked into branches
+            (continued both ways; |slope| < 1 is a stable limit cycle). Folds, where a
+            stable and an unstable cycle meet and vanish (hunting appears or ends there),
+            are located to 1e-4 relative on the smooth engines (exact, dopri5), between two
+            values on RK4. Beside them the orbit diagram (the map's iterates after 60
+            transients): returns, settles, diverges, or no return in time.
   atlas     A plane of two parameters (default --x Kp --x-range 1,40 --y Ki --y-range 10,400,
             32 × 32 cells, ends included), each cell: settles (.), limit cycle (o), the
             band's cycle (b: the ideal model settles there), unstable (#), undecided (?);

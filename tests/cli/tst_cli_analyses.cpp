@@ -126,6 +126,32 @@ private slots:
         for (const QJsonValue& v : branches[0].toArray()) QVERIFY(v.toObject()["stable"].toBool());
         QCOMPARE(o["orbit"].toArray().size(), 5);
         QCOMPARE(o["sweep"].toObject()["param"].toString(), QString("b"));
+        QCOMPARE(o["folds"].toArray().size(), 0);  // one stable branch throughout
+    }
+
+    // The sweep that printed "none" at K_p = 10 .. 14 beside an orbit column showing
+    // the cycle: every value with a returning orbit has its fixed point, K_p = 10 the paper's
+    // cycle (x = 0.219 m, Table 4, b = 0); --json has the folds.
+    void sweepKeepsEveryBranch() {
+        const Run run = runStickslip({"sweep", "--integrator", "dopri5", "--param", "Kp", "--from", "5", "--to", "20",
+                                      "--points", "16"});
+        QCOMPARE(run.exitCode, 0);
+        for (const QByteArray& line : run.out.split('\n')) {
+            const QList<QByteArray> words = line.simplified().split(' ');
+            if (words.size() < 2) continue;
+            bool ok = false;
+            const double kp = words[0].toDouble(&ok);
+            if (!ok || kp < 10 || kp > 20) continue;
+            QVERIFY2(!line.contains("none"), line.constData());
+            if (kp == 10) QVERIFY2(line.contains("0.2258 (0.835, stable)"), line.constData());
+        }
+        const Run json = runStickslip({"sweep", "--integrator", "dopri5", "--param", "Kp", "--from", "5", "--to", "20",
+                                       "--points", "16", "--json"});
+        QCOMPARE(json.exitCode, 0);
+        const QJsonObject o = parseObject(json.out);
+        QVERIFY(o.contains("folds"));
+        QVERIFY(o["folds"].isArray());
+        QCOMPARE(o["values"].toArray().size(), 16);
     }
 
     void atlasCsv() {
