@@ -169,14 +169,26 @@ struct Value {
     std::vector<ScanRoot> roots;  // sorted by x
 };
 
-// A sign change across which g jumps (the map is discontinuous there: below it the motion comes
-// to rest, above it hunts, say) is not a fixed point: g just beside it, at x -+ (1e-6 x + w),
-// exceeds 1e-2 x + 10 nu (a root would need |g'| above 1e4 for that).
-bool isJump(const Evaluator& g, double x, double width, double noise) {
+// The slope map'(x) at a refined root, nullopt when x is no fixed point: a sign change across
+// which g jumps (the map is discontinuous there: below it the motion comes to rest, above it
+// hunts, say) or a probe that does not return. Smooth engines: the central difference of mapSlope
+// (h = 1e-4 max(x, 1e-3 m)), whose two probes also decide the jump: |g(x -+ h)| > 0.1 x (a root
+// would need |map'| > 1000 for that). RK4: |g| at x -+ (1e-6 x + w) above 1e-2 x + 10 nu is a
+// jump; then mapSlope's local quadratic.
+std::optional<double> rootSlope(const Evaluator& g, double x, double width, double noise, bool rk4) {
+    if (!rk4) {
+        const double h = 1e-4 * std::max(std::abs(x), 1e-3);
+        const double gp = g(x + h), gm = g(x - h);
+        if (!std::isfinite(gp) || !std::isfinite(gm) || std::max(std::abs(gp), std::abs(gm)) > 0.1 * x) return std::nullopt;
+        return 1.0 + (gp - gm) / (2 * h);
+    }
     const double d = 1e-6 * x + width;
     const double gl = g(x - d), gr = g(x + d);
-    if (!std::isfinite(gl) || !std::isfinite(gr)) return true;
-    return std::max(std::abs(gl), std::abs(gr)) > 1e-2 * x + 10.0 * noise;
+    if (!std::isfinite(gl) || !std::isfinite(gr) || std::max(std::abs(gl), std::abs(gr)) > 1e-2 * x + 10.0 * noise)
+        return std::nullopt;
+    *g.count += 7;
+    const std::optional<double> slope = mapSlope(g.p, x, g.sim, g.cancel);
+    return slope ? slope : std::optional<double>(kNaN);
 }
 
 double clusterWidth(const Parameters& q, const SweepOptions& o, double* noise) {
@@ -221,13 +233,12 @@ void scanValue(Value& v, const SweepOptions& o, const CancelToken& cancel, std::
     if (!found.empty()) merged.push_back(0.5 * (first + last));
     for (const double x : merged) {
         if (cancel.cancelled()) break;
-        if (isJump(g, x, v.width, v.noise)) continue;
+        const std::optional<double> slope = rootSlope(g, x, v.width, v.noise, rk4);
+        if (!slope) continue;
         ScanRoot r;
         r.x = x;
-        const std::optional<double> slope = mapSlope(q, x, o.simulation, cancel);
-        count += rk4 ? 7 : 2;
-        r.slope = slope.value_or(kNaN);
-        r.stable = slope && std::abs(*slope) < 1.0;
+        r.slope = *slope;
+        r.stable = std::abs(*slope) < 1.0;  // false for NaN
         v.roots.push_back(r);
     }
 }
@@ -400,12 +411,13 @@ SweepResult continueFixedPoints(const Parameters& base, const SweepOptions& o, c
                 if (v.roots[r].branch >= 0) return std::nullopt;
                 return r;
             }
+        Evaluator g{v.q, o.simulation, cancel, &count};
+        const std::optional<double> slope = rootSlope(g, x, v.width, v.noise, !smooth);
+        if (!slope) return std::nullopt;
         ScanRoot root;
         root.x = x;
-        const std::optional<double> slope = mapSlope(v.q, x, o.simulation, cancel);
-        count += smooth ? 2 : 7;
-        root.slope = slope.value_or(kNaN);
-        root.stable = slope && std::abs(*slope) < 1.0;
+        root.slope = *slope;
+        root.stable = std::abs(*slope) < 1.0;
         const auto it = std::lower_bound(v.roots.begin(), v.roots.end(), x,
                                          [](const ScanRoot& a, double y) { return a.x < y; });
         const std::size_t r = static_cast<std::size_t>(it - v.roots.begin());
@@ -484,7 +496,7 @@ SweepResult continueFixedPoints(const Parameters& base, const SweepOptions& o, c
         const double xp = predict(w, forward, result.values[static_cast<std::size_t>(jt)]);
         Evaluator g{at(jt).q, o.simulation, cancel, &count};
         const std::optional<double> x = continueRoot(g, xp, std::max(0.02 * xp, at(jt).width), cancel);
-        if (!x || isJump(g, *x, at(jt).width, at(jt).noise)) return std::nullopt;
+        if (!x) return std::nullopt;
         return addRoot(jt, *x);
     };
 
@@ -577,7 +589,7 @@ SweepResult continueFixedPoints(const Parameters& base, const SweepOptions& o, c
             const double xp = predict(w, false, result.values[static_cast<std::size_t>(pv)]);
             Evaluator g{at(pv).q, o.simulation, cancel, &count};
             const std::optional<double> x = continueRoot(g, xp, std::max(0.02 * xp, at(pv).width), cancel);
-            if (!x || isJump(g, *x, at(pv).width, at(pv).noise)) {
+            if (!x) {
                 done[b] = true;
                 continue;
             }

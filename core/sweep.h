@@ -19,9 +19,10 @@
 //   On the smooth engines (exact, dopri5) w = 1e-9 of the range's top (roots distinct beyond
 //   Brent's tolerance are distinct).
 // - Not a fixed point: a sign change across which g jumps (the map is discontinuous there, e.g.
-//   below it the motion comes to rest in E_PID and above it hunts): g just beside the refined x,
-//   at x -+ (1e-6 x + w), exceeds 1e-2 x + 10 nu (a root would need |g'| > 1e4 for that). Gap
-//   closing keeps such points out the same way.
+//   below it the motion comes to rest in E_PID and above it hunts). On the smooth engines the two
+//   probes of the slope's central difference, at x -+ h (h = 1e-4 max(x, 1e-3 m)), decide it:
+//   |g| above 0.1 x at either (a root would need |map'| > 1000 for that). On RK4 g at
+//   x -+ (1e-6 x + w) above 1e-2 x + 10 nu. Gap closing keeps such points out the same way.
 // - Branches: the roots of neighbouring valid values are linked by continuation. Each branch
 //   that reached the previous valid value predicts its root by linear extrapolation in the
 //   parameter (from its last two points) and takes the nearest unclaimed root within
@@ -35,7 +36,7 @@
 //   (both roots bracketed against that minimum). Invalid values are stepped over (the next valid
 //   value is the neighbour). A root that no branch reached starts a branch, and a branch that
 //   starts after the first valid value is continued backwards in the same way; one that runs
-//   into the end of another is joined to it. Stability: |map'(x)| < 1 (mapSlope of core/cycle.h).
+//   into the end of another is joined to it. Stability: |map'(x)| < 1 (the central difference of mapSlope, core/cycle.h; on RK4 mapSlope).
 // - Folds (saddle-nodes of the map): a pair of neighbouring branches, one with map' > 1
 //   (unstable) and one with map' < 1 (stable when > -1), that both end between two values j and
 //   j + 1 (or both start there), where the pair's minimum phi >= -nu at the other value: the two
@@ -81,7 +82,7 @@ struct SweepOptions {
     int points = 50;                    // >= 2, <= kMaxSweepPoints
     bool logarithmic = false;
     double mapFrom = 0.0, mapTo = 0.0;  // m; both 0: sweepScanRange's default at each value
-    int scanPoints = 40;                // the scan at every value
+    int scanPoints = 32;                // the scan at every value
     SimulationOptions simulation;       // tEnd: time limit for one return to S1
     bool orbit = true;
     int transients = 60;
