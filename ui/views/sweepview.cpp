@@ -81,6 +81,11 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
     leaves_->setStyle(QwtPlotCurve::NoCurve);
     leaves_->setSymbol(makeSymbol(QwtSymbol::DTriangle, style::analysis::unstable(), style::ink(), 10, 1.0));
     leaves_->setItemAttribute(QwtPlotItem::Legend, true);
+    folds_ = addCurve(plot(), tr("fold: a stable and an unstable cycle meet"), QPen(Qt::NoPen), 40);
+    folds_->setStyle(QwtPlotCurve::NoCurve);
+    folds_->setSymbol(makeSymbol(QwtSymbol::Diamond, style::background(), style::ink(), 13, 2.0));
+    folds_->setItemAttribute(QwtPlotItem::Legend, true);
+    folds_->setItemAttribute(QwtPlotItem::AutoScale, false);
     // The legend in the upper right corner of the canvas (a legend below the plot folds away in
     // a dock); the fixed points fall with the gain there in most sweeps.
     setCanvasLegend(Qt::AlignTop | Qt::AlignRight);
@@ -396,6 +401,49 @@ void SweepView::redraw() {
         }
     }
     for (std::size_t k = used; k < branchCurves_.size(); ++k) branchCurves_[k]->hide();
+    // Folds: a diamond where the pair meets, its value beside it (above when the branches near it
+    // lie below the fold's x, else below; towards the middle of the swept range).
+    std::vector<QPointF> folds;
+    std::size_t labels = 0;
+    if (r && row) {
+        for (const Fold& f : r->folds) {
+            folds.emplace_back(f.value, f.x);
+            if (labels == foldLabels_.size()) {
+                auto* m = new QwtPlotMarker();
+                m->setLineStyle(QwtPlotMarker::NoLine);
+                m->setZ(41);
+                m->setItemAttribute(QwtPlotItem::Legend, false);
+                m->attach(plot());
+                foldLabels_.push_back(m);
+            }
+            QwtPlotMarker* m = foldLabels_[labels++];
+            m->setValue(f.value, f.x);
+            // Above the diamond (below it in the top quarter), away from the row of orbit-end
+            // symbols at x = 0; on the side where the pair does not exist (the branches run on
+            // the other), unless that is the edge of the swept range.
+            const double lo = std::min(r->options.from, r->options.to), hi = std::max(r->options.from, r->options.to);
+            const double along = logarithmic && lo > 0 && f.value > 0 ? std::log(f.value / lo) / std::log(hi / lo)
+                                                                      : (f.value - lo) / (hi - lo);
+            bool left = f.cyclesAbove;
+            if (along < 0.2) left = false;
+            if (along > 0.8) left = true;
+            const Qt::Alignment vertical = f.x > 0.75 * yMax ? Qt::AlignBottom : Qt::AlignTop;
+            m->setLabelAlignment(vertical | (left ? Qt::AlignLeft : Qt::AlignRight));
+            m->setSpacing(9);
+            const QString text = f.located ? tr("fold %1 = %2").arg(rich(*row), num(f.value))
+                                           : tr("fold %1 ≈ %2").arg(rich(*row), num(f.value));
+            QwtText label(text, QwtText::RichText);
+            label.setColor(style::ink());
+            QColor fill = style::panel(225);
+            label.setBackgroundBrush(fill);
+            label.setBorderRadius(3);
+            m->setLabel(label);
+            m->show();
+        }
+    }
+    for (std::size_t k = labels; k < foldLabels_.size(); ++k) foldLabels_[k]->hide();
+    setPoints(folds_, folds);
+    setItemShown(folds_, !folds.empty());
     setPoints(orbit_, orbit);
     setPoints(settled_, settled);
     setItemShown(orbit_, !orbit.empty());
@@ -455,13 +503,19 @@ QString SweepView::plotDetails(const Scene&) const {
     const SweepResult* r = result_.get();
     if (!r) return {};
     const SweepOptions& o = r->options;
-    QString s = tr("The iteration map's fixed points continued over %1 values of %2 (%3), %4 returns "
+    QString s = tr("The iteration map's fixed points (g = map(x) − x scanned at every value, every root kept) over %1 values of %2 (%3), %4 returns "
                    "computed; the orbit diagram: %5 iterates kept after %6.")
                     .arg(r->values.size())
                     .arg(o.row ? rich(*o.row) : QString(), o.logarithmic ? tr("logarithmic") : tr("linear"))
                     .arg(r->mapEvaluations)
                     .arg(o.orbitSamples)
                     .arg(o.transients);
+    for (const Fold& f : r->folds)
+        s += tr(" Fold at %1 = %2%3: %4 meet at x = %5 m; %6.")
+                 .arg(o.row ? rich(*o.row) : QString(), num(f.value), o.row ? unitSuffix(*o.row) : QString(),
+                      f.stable[0] != f.stable[1] ? tr("a stable and an unstable cycle") : tr("two cycles"), num(f.x),
+                      f.cyclesAbove ? tr("they exist above it (hunting appears as the value rises)")
+                                    : tr("they exist below it (hunting ends as the value rises)"));
     if (!r->skipped.empty()) s += tr(" %1 values skipped (refused by the model).").arg(r->skipped.size());
     return s;
 }

@@ -1,6 +1,9 @@
 // sweep: the bifurcation diagram of hunting. The iteration map's fixed points continued along one
 // parameter (core/sweep.h continueFixedPoints): stable branches solid (a limit cycle of that
-// amplitude), unstable ones dashed; the brute-force orbit diagram as dots (the stick positions
+// amplitude), unstable ones dashed; folds (a stable and an unstable branch meet: hunting appears
+// or ends there) as open diamonds on the branches, each labelled with its parameter value (beside
+// the diamond, on the side away from the branches' run, kept inside the canvas); the brute-force
+// orbit diagram as dots (the stick positions
 // x in S1 after the transients), so that what continuation misses still shows; the model's
 // current value of the parameter as a vertical marker. Clicking sets the parameter to the value
 // under the pointer (rounded to 3 significant digits) through the model, one undo step; the
@@ -108,6 +111,8 @@ private:
     QwtPlotCurve* settled_ = nullptr;   // columns whose orbit settles
     QwtPlotCurve* noReturn_ = nullptr;  // whose orbit does not return within the time limit
     QwtPlotCurve* leaves_ = nullptr;    // whose orbit diverges
+    QwtPlotCurve* folds_ = nullptr;             // the fold diamonds (and their legend entry)
+    std::vector<QwtPlotMarker*> foldLabels_;   // pooled, one label per fold
     QwtPlotMarker* marker_ = nullptr;
     QwtPlotItem* veil_ = nullptr;
 };
