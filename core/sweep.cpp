@@ -623,6 +623,12 @@ SweepResult continueFixedPoints(const Parameters& base, const SweepOptions& o, c
     // Folds: the parameter by bisection on whether the pair is still there (smooth engines).
     for (const FoldCandidate& fc : candidates) {
         if (cancel.cancelled()) break;
+        // A branch of the pair that a later join carried on to the other value: no fold there.
+        const auto reaches = [&](int b) {
+            const std::vector<BranchPoint>& pts = work[static_cast<std::size_t>(b)].points;
+            return std::any_of(pts.begin(), pts.end(), [&](const BranchPoint& bp) { return bp.index == fc.absent; });
+        };
+        if (reaches(fc.lower) || reaches(fc.upper)) continue;
         Fold f;
         double a = result.values[static_cast<std::size_t>(fc.present)], b = result.values[static_cast<std::size_t>(fc.absent)];
         f.cyclesAbove = a > b;

@@ -21,6 +21,9 @@
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_symbol.h>
+#include <qwt_text.h>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -167,6 +170,47 @@ private slots:
                 onCurve += found ? 1 : 0;
             }
         QCOMPARE(std::size_t(onCurve), stable + unstable);
+    }
+
+    // A fold is drawn on the branches, labelled with its value: Coulomb friction on a wide band
+    // (alpha = 0.3 m/s, dopri5), K_p from 4.5 to 6, where a stable and an unstable cycle appear
+    // together near K_p = 4.93 (tests/core/tst_sweep checks where).
+    void sweepDrawsFoldsWithTheirValue() {
+        ComputeRequest r;
+        r.parameters.law = SlipLaw::Coulomb;
+        r.parameters.alpha = 0.3;
+        r.parameters.Kp = 5.0;
+        r.simulation.integrator = Integrator::DormandPrince;
+        r.generation = 1;
+        const ScenePtr scene = sceneOf(r);
+        SweepView view;
+        view.setAutoRun(false);
+        view.setScene(scene);
+        SweepView::Settings settings;
+        settings.row = findSweepRow("Kp");
+        settings.from = 4.5;
+        settings.to = 6.0;
+        settings.points = 16;
+        QVERIFY(view.setSettings(settings));
+        QVERIFY(view.runToCompletion());
+        QVERIFY(view.resultCurrent());
+        const SweepResult& shown = *view.result();
+        QCOMPARE(shown.folds.size(), std::size_t(1));
+        const Fold& f = shown.folds.front();
+        bool diamond = false;
+        for (QwtPlotItem* item : view.plot()->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+            auto* c = static_cast<QwtPlotCurve*>(item);
+            if (!c->isVisible() || !c->symbol() || c->symbol()->style() != QwtSymbol::Diamond) continue;
+            for (size_t i = 0; i < c->dataSize(); ++i) diamond = diamond || c->sample(i) == QPointF(f.value, f.x);
+        }
+        QVERIFY2(diamond, "the fold's diamond at (value, x)");
+        bool label = false;
+        for (QwtPlotItem* item : view.plot()->itemList(QwtPlotItem::Rtti_PlotMarker)) {
+            auto* m = static_cast<QwtPlotMarker*>(item);
+            if (m->isVisible() && m->value() == QPointF(f.value, f.x))
+                label = m->label().text().contains(QStringLiteral("4.93"));
+        }
+        QVERIFY2(label, "the fold's label with its value");
     }
 
     void sweepClickSetsTheParameterAndUndoRestoresIt() {
