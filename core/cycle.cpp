@@ -297,6 +297,9 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         ao.simulation = o.simulation;
         ao.simulation.tEnd = 60.0;
         ao.simulation.recordSamples = false;
+        // On the fixed step the scan runs on Dormand–Prince: the step's noise would cluster fixed
+        // points, and a fixed step enters the band below alpha, not at the section's v = alpha.
+        if (fixedStep) ao.simulation.integrator = Integrator::DormandPrince;
         ao.map = SectionMap::Motion;
         ao.threads = 1;
         ao.pointsPerDecade = o.attractorPointsPerDecade;
@@ -553,8 +556,9 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         AttractorScan& a = *r.attractors;
         const auto has = [&](AttractorKind k) {
             return std::any_of(a.attractors.begin(), a.attractors.end(), [&](const Attractor& at) {
-                return at.kind == k && (k != AttractorKind::Cycle || std::abs(at.amplitude - r.amplitude) <=
-                                                                     0.02 * std::abs(r.amplitude) + judge.tol(r.amplitude));
+                // The fixed step's cycle differs from the event-located scan's by its band error.
+                const double same = (fixedStep ? 0.05 : 0.02) * std::abs(r.amplitude) + judge.tol(r.amplitude);
+                return at.kind == k && (k != AttractorKind::Cycle || std::abs(at.amplitude - r.amplitude) <= same);
             });
         };
         Attractor reached;
