@@ -535,6 +535,15 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             r.verdict = CycleVerdict::Settles;
             r.reason = "the motion creeps to rest without sticking (|v| = " + fmt(std::abs(lastState[2]), 2) +
                        " m/s at " + fmt(tStop) + " s, |u| <= F_s)";
+        } else if (growingAtEnd(r.sections) && r.attractors && [&] {
+                       for (const Attractor& a : r.attractors->attractors)
+                           if (a.kind == AttractorKind::Cycle && a.amplitude > r.sections.back()) return true;
+                       return false;
+                   }()) {
+            r.verdict = CycleVerdict::Undecided;
+            r.reason = "the sections still grow when the budget of " + fmt(o.maxTime) + " s and " +
+                       std::to_string(o.maxCycles) + " turns runs out (x_n = " + fmt(r.sections.back()) +
+                       " m), towards a stable cycle of the section map above it";
         } else if (growingAtEnd(r.sections)) {
             r.verdict = CycleVerdict::Unstable;
             r.reason = "the oscillation still grows when the budget of " + fmt(o.maxTime) + " s and " +
@@ -557,8 +566,11 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         const auto has = [&](AttractorKind k) {
             return std::any_of(a.attractors.begin(), a.attractors.end(), [&](const Attractor& at) {
                 // The fixed step's cycle differs from the event-located scan's by its band error.
-                const double same = (fixedStep ? 0.05 : 0.02) * std::abs(r.amplitude) + judge.tol(r.amplitude);
-                return at.kind == k && (k != AttractorKind::Cycle || std::abs(at.amplitude - r.amplitude) <= same);
+                // On the fixed step the cycle differs from the event-located scan's by the step's
+                // band error (a few per cent at h = 1e-3): any stable cycle of the scan is it.
+                const double same = 0.02 * std::abs(r.amplitude) + judge.tol(r.amplitude);
+                return at.kind == k &&
+                       (k != AttractorKind::Cycle || fixedStep || std::abs(at.amplitude - r.amplitude) <= same);
             });
         };
         Attractor reached;

@@ -185,6 +185,45 @@ private slots:
         const AtlasAxis v0{findSweepRow("v0"), 0.05, 0.2, 4, false};
         QVERIFY(routhHurwitzBoundary(p, b, v0).empty());
     }
+
+    // A multistable cell has a stable cycle and a start that does not reach it: the motion from
+    // the atlas's initial state settles or grows (or cycles elsewhere), while a start on the
+    // scanned cycle's stick entry hunts there (the second method: limitCycle from another start).
+    void multistableCells() {
+        Parameters p = findPaperCase("table4-b0")->parameters();
+        p.formulation = Formulation::Ideal;
+        AtlasOptions o = defaultAtlasOptions(p);
+        o.x = {findSweepRow("Kp"), 15.0, 40.0, testscale::count(6, 3), false};
+        o.y = {findSweepRow("Ki"), 10.0, 30.0, 3, false};
+        const AtlasResult a = gainAtlas(p, o);
+        int multistable = 0;
+        for (int iy = 0; iy < o.y.cells; ++iy)
+            for (int ix = 0; ix < o.x.cells; ++ix) {
+                const AtlasCell& c = a.cell(ix, iy);
+                if (c.kind != CellKind::Multistable) continue;
+                ++multistable;
+                QVERIFY2(c.attractors >= 2, "a multistable cell with fewer than two attractors");
+                QVERIFY2(c.smallestCycle > 0, "a multistable cell without a stable cycle");
+                Parameters q = p;
+                q.Kp = o.x.value(ix);
+                q.Ki = o.y.value(iy);
+                CycleOptions co = defaultCycleOptions(q);
+                co.attractors = false;
+                const CycleReport onCycle = limitCycle(q, mapStartState(q, c.smallestCycle), co);
+                EXPECT_TRUE_MSG(onCycle.verdict == CycleVerdict::LimitCycle,
+                                "from the scanned cycle's stick entry the motion should hunt: " + onCycle.reason);
+                EXPECT_NEAR_MSG("the cycle reached from its stick entry (m)", onCycle.amplitude, c.smallestCycle, 1e-4);
+                QVERIFY2(c.motion != CellKind::LimitCycle || std::abs(c.amplitude - c.smallestCycle) > 1e-4 ||
+                             c.largestCycle > c.smallestCycle * 1.001,
+                         "the motion from the initial state reaches the only cycle: not multistable");
+            }
+        QVERIFY2(multistable > 0, "expected multistable cells at K_i = 10 (a first slip slides into E_PID)");
+        // The fold lines run along the cells' edges inside the plane.
+        for (const auto& [s, e] : a.folds) {
+            QVERIFY(s.x >= o.x.from - 1e-9 && e.x <= o.x.to + 1e-9);
+            QVERIFY(s.y >= o.y.from - 1e-9 && e.y <= o.y.to + 1e-9);
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestAtlas)
