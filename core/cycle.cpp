@@ -458,6 +458,10 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             });
             if (!found) { r.verdict = CycleVerdict::Undecided; r.reason = "the cycle's stick entry was not found"; return r; }
             start = entry;
+            // The period in closed form: the slip from break-free to this entry and the dwell
+            // in S1 until the next break-free (t_sf); measurePeriod then runs long enough.
+            const double dwell = stickEndTime(p, entry.z);
+            if (std::isfinite(dwell)) r.period = entry.t + dwell;
         } else {
             start = sectionEvents.back();
             r.period = sectionEvents.back().t - sectionEvents[sectionEvents.size() - 1 - static_cast<std::size_t>(judge.period)].t;
@@ -479,6 +483,12 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
                 if (found) r.multiplier = sectionSlope(p, SectionMap::Motion, breakFree.z[1], s, cancel);
             }
             if (!r.multiplier && judge.ratio) r.multiplier = judge.ratio;
+        }
+        if (!(r.period > 0)) {
+            r.verdict = CycleVerdict::Undecided;
+            r.reason = "the sections converge (x = " + fmt(r.amplitude, 6) + " m), but one period could not be "
+                       "followed to its end";
+            break;
         }
         r.sticks = r.sticksPositive || r.sticksNegative;
         // Step noise: a "cycle" of a few fixed steps, or one whose section lies on the wrong side
