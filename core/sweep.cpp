@@ -218,6 +218,21 @@ void scanValue(Value& v, const SweepOptions& o, const CancelToken& cancel, std::
         }
     }
     count += static_cast<long>(xs.size());
+    // Found adaptively above the range: while the largest sections still grow (g > 0 at the
+    // top), a larger cycle may attract; the grid goes on up by factors of 4 to 1e3 F_s/K_p.
+    const double highest = 1e3 * q.Fs / q.Kp;
+    while (!cancel.cancelled() && !grid.empty() && grid.back().returned && grid.back().next > grid.back().x &&
+           grid.back().x < highest) {
+        const double top = grid.back().x;
+        const int n = std::max(3, o.scanPoints / 4);
+        std::vector<double> more;
+        for (int i = 1; i <= n; ++i) more.push_back(top * std::pow(4.0, static_cast<double>(i) / n));
+        for (const double x : more) {
+            const MapStep s = mapNext(q, x, o.simulation, cancel);
+            grid.push_back({x, s.next, s.returned});
+        }
+        count += static_cast<long>(more.size());
+    }
     Evaluator g{q, o.simulation, cancel, &count};
     const std::vector<double> found = mapRoots(grid, g, cancel);
     // Clusters: roots closer than w to the previous one are one root, at the cluster's middle.
