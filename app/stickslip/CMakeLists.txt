@@ -26,7 +26,7 @@ add_library(stickslip_cli STATIC
 set_target_properties(stickslip_cli PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 target_include_directories(stickslip_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(stickslip_cli PUBLIC stickslip_options stickslip_core Threads::Threads)
+target_link_libraries(stickslip_cli PUBLIC stickslip_options stickslip_files stickslip_core Threads::Threads)
 if(TARGET stickslip_warnings)
   target_link_libraries(stickslip_cli PRIVATE stickslip_warnings)
 endif()

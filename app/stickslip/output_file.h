@@ -1,7 +1,11 @@
 // An output destination that never leaves a partial file behind: standard output for "-",
-// otherwise a temporary file beside the target, renamed over it only by commit(). An existing
-// device or pipe (/dev/null, a FIFO) is written in place instead.
+// otherwise the all-or-nothing writer both programs share (app/common/atomic_file.h): a temporary
+// file beside the target, renamed over it only by commit(). An existing character device or FIFO
+// (/dev/null, /dev/stdout, a pipe) is written in place, never replaced; a block device, socket or
+// folder is refused.
 #pragma once
+
+#include "atomic_file.h"
 
 #include <cstddef>
 #include <string>
@@ -11,13 +15,14 @@ namespace stickslip::cli {
 class OutputFile {
 public:
     // Opens the destination ("-" is standard output). Throws UsageError when the file cannot be
-    // created (missing directory, no permission), so callers open every output before computing.
+    // created (missing directory, no permission, a device that cannot be written), so callers
+    // open every output before computing.
     explicit OutputFile(std::string path);
     ~OutputFile();  // discards the temporary file unless commit() succeeded
     OutputFile(const OutputFile&) = delete;
     OutputFile& operator=(const OutputFile&) = delete;
 
-    // Throws RunError when the write fails (e.g. the disk is full).
+    // Throws RunError when the write fails (e.g. "no space left on device").
     void write(const char* data, std::size_t size);
     void write(const std::string& text) { write(text.data(), text.size()); }
     // Renames the temporary file to the target (or flushes standard output). Throws RunError.
@@ -30,11 +35,7 @@ public:
 
 private:
     std::string path_;
-    std::string targetPath_;     // path_ with a symbolic link resolved
-    std::string temporaryPath_;  // beside targetPath_, renamed over it by commit()
-    int fd_ = -1;
-    bool direct_ = false;        // a device or pipe, written in place
-    bool committed_ = false;
+    files::AtomicFile file_;
 };
 
 }  // namespace stickslip::cli
