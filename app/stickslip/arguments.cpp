@@ -36,6 +36,9 @@ std::vector<Option> splitOptions(const std::vector<std::string>& args,
             throw UsageError("unknown option " + quoted("--" + name) + " for '" +
                              std::string(command) + "' (see stickslip --help)");
         }
+        // The explorer's parser refuses a repeated option with the same line (one rule for both).
+        for (const Option& earlier : options)
+            if (earlier.name == name) throw UsageError("--" + name + " given more than once");
         Option option{name, {}};
         if (equals != std::string::npos) {
             if (!spec->takesValue) throw UsageError("option --" + name + " takes no value");

@@ -16,8 +16,8 @@ struct OptionSpec {
 };
 
 // Reads "--name value" and "--name=value" (a value may start with '-', e.g. "--ic -1,0,0").
-// Throws UsageError for an unknown option, a missing value, a value given to a flag, or a
-// positional argument. `command` names the subcommand in the messages.
+// Throws UsageError for an unknown option, a missing value, a value given to a flag, an option
+// given twice ("--kp given more than once", as stickslip-explorer says), or a positional argument. `command` names the subcommand in the messages.
 std::vector<Option> splitOptions(const std::vector<std::string>& args,
                                  const std::vector<OptionSpec>& allowed, std::string_view command);
 
