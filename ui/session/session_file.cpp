@@ -2,17 +2,23 @@
 
 #include "core/parameter_table.h"
 #include "core/presets.h"
+#include "ui/session/file_writer.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
 #include <QJsonValue>
-#include <QSaveFile>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <string>
 #include <string_view>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace stickslip::ui {
 
@@ -236,30 +242,57 @@ std::optional<Session> readSession(const QByteArray& bytes, const QString& fileN
 std::optional<Session> loadSessionFile(const QString& fileName, QString* error) {
     QString dummy;
     if (!error) error = &dummy;
-    QFile file(fileName);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("cannot read %1: %2").arg(fileName, file.errorString());
+    const QByteArray native = QFile::encodeName(fileName);
+    auto refuse = [&](const QString& why) {
+        *error = QStringLiteral("cannot read %1: %2").arg(fileName, why);
+        return std::nullopt;
+    };
+    auto notRegular = [&](mode_t mode) {
+        const QString kind = S_ISDIR(mode)    ? QStringLiteral("it is a folder")
+                             : S_ISFIFO(mode) ? QStringLiteral("it is a FIFO")
+                             : S_ISSOCK(mode) ? QStringLiteral("it is a socket")
+                                              : QStringLiteral("it is a device");
+        return refuse(kind + QStringLiteral(" (a session is a regular file)"));
+    };
+    // Only a regular file is opened: a FIFO would block the window for ever, a device such as
+    // /dev/zero would never end. Checked before opening (opening some devices does something),
+    // and again on what was opened (O_NONBLOCK: a FIFO put there meanwhile cannot block).
+    struct stat before {};
+    if (::stat(native.constData(), &before) != 0) return refuse(QString::fromLocal8Bit(files::reasonText(errno).c_str()));
+    if (!S_ISREG(before.st_mode)) return notRegular(before.st_mode);
+    const int fd = ::open(native.constData(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return refuse(QString::fromLocal8Bit(files::reasonText(errno).c_str()));
+    struct stat opened {};
+    if (::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+        ::close(fd);
+        return notRegular(opened.st_mode);
+    }
+    // At most the limit and one byte more: enough to tell "too large" without reading it all.
+    QByteArray bytes;
+    bytes.resize(qsizetype(std::min<qint64>(opened.st_size, sessionMaxBytes) + 1));
+    qsizetype have = 0;
+    int readError = 0;
+    while (have < bytes.size()) {
+        const ssize_t n = ::read(fd, bytes.data() + have, std::size_t(bytes.size() - have));
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) readError = errno;
+        if (n <= 0) break;
+        have += n;
+        if (have == bytes.size() && have <= sessionMaxBytes) bytes.resize(std::min<qsizetype>(have * 2, sessionMaxBytes + 1));
+    }
+    ::close(fd);
+    if (readError != 0) return refuse(QString::fromLocal8Bit(files::reasonText(readError).c_str()));
+    if (have > sessionMaxBytes) {
+        *error = QStringLiteral("%1 is too large to be a session file (more than %2 bytes)").arg(fileName).arg(sessionMaxBytes);
         return std::nullopt;
     }
-    if (file.size() > sessionMaxBytes) {
-        *error = QStringLiteral("%1 is too large to be a session file").arg(fileName);
-        return std::nullopt;
-    }
-    return readSession(file.readAll(), fileName, error);
+    bytes.resize(have);
+    return readSession(bytes, fileName, error);
 }
 
-bool saveSessionFile(const Session& session, const QString& fileName, QString* error) {
-    QSaveFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error) *error = QStringLiteral("cannot write %1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    file.write(sessionToText(session));
-    if (!file.commit()) {
-        if (error) *error = QStringLiteral("cannot write %1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    return true;
+bool saveSessionFile(const Session& session, const QString& fileName, QString* error, files::SpecialFiles special) {
+    // Synced: a saved session survives a crash right after the save.
+    return writeFileAtomically(fileName, sessionToText(session), files::Durability::Synced, special, error);
 }
 
 }  // namespace stickslip::ui

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "core/parameters.h"
+#include "atomic_file.h"
 
 #include <QByteArray>
 #include <QJsonObject>
@@ -54,9 +55,13 @@ std::optional<Session> sessionFromJson(const QJsonObject& json, QString* error);
 // JSON, not an object, or refused by sessionFromJson. *error is one line starting with the name.
 std::optional<Session> readSession(const QByteArray& bytes, const QString& fileName, QString* error);
 
-// Reads the file (at most sessionMaxBytes) and its text.
+// Reads the file and its text. Only a regular file is read (a FIFO, a device, a socket or a folder
+// is refused with one line, never waited for), at most sessionMaxBytes + 1 bytes of it.
 std::optional<Session> loadSessionFile(const QString& fileName, QString* error);
-// Writes atomically (QSaveFile); false with *error on failure.
-bool saveSessionFile(const Session& session, const QString& fileName, QString* error);
+// Writes all or nothing, synced to disk (ui/session/file_writer.h): on failure false with *error
+// naming the file and the reason, and the old file untouched. `special`: whether a character
+// device or FIFO is written in place (--save-session /dev/stdout) or refused (the autosave).
+bool saveSessionFile(const Session& session, const QString& fileName, QString* error,
+                     files::SpecialFiles special = files::SpecialFiles::WriteInPlace);
 
 }  // namespace stickslip::ui
