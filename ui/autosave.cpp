@@ -17,7 +17,14 @@ Autosave::Autosave(ExplorerModel* model, const QString& fileName, QObject* paren
     timer_.setSingleShot(true);
     timer_.setInterval(delayMs);
     connect(&timer_, &QTimer::timeout, this, [this] {
-        if (unsaved()) writeNow();
+        if (!unsaved()) return;
+        QString error;
+        // The previous autosave stays as it was (the write is all or nothing); said once until a
+        // write succeeds again, not after every change.
+        if (!writeNow(&error) && !warned_) {
+            warned_ = true;
+            emit failed(error);
+        }
     });
     connect(model_, &ExplorerModel::stateChanged, this, &Autosave::onChanged);
     connect(model_, &ExplorerModel::launchedCountChanged, this, &Autosave::onChanged);
@@ -55,7 +62,9 @@ bool Autosave::writeNow(QString* error) {
         if (error) *error = QStringLiteral("cannot create %1").arg(info.absolutePath());
         return false;
     }
-    if (!model_->saveSession(fileName_, error)) return false;
+    // Only a regular file is ever the autosave: a device or FIFO at its name is refused.
+    if (!model_->saveSession(fileName_, error, files::SpecialFiles::Refuse)) return false;
+    warned_ = false;
     emit written();
     return true;
 }

@@ -1,7 +1,9 @@
 // Autosave: a crash-safe copy of unsaved work. While the model differs from its baseline (the last
 // session saved or opened, or the state the window started with), the session is written a few
-// seconds after each change to one file (by default in the application's data location), atomically
-// (QSaveFile through ExplorerModel::saveSession): a crash never leaves half a file. The file is
+// seconds after each change to one file (by default in the application's data location), all or
+// nothing and synced (ui/session/file_writer.h through ExplorerModel::saveSession): a crash, a full
+// disk or a signal never leaves half a file, and a failed write keeps the previous autosave (and
+// is reported once by failed() until a write succeeds again). Only a regular file is written. The file is
 // removed when the model is back at its baseline, on a clean exit, and when the user declines to
 // restore it. At the next start the window offers it back (MainWindow::offerRestore).
 #pragma once
@@ -45,6 +47,8 @@ public:
 
 signals:
     void written();
+    // A timed write failed (the previous autosave is kept): once until a write succeeds again.
+    void failed(const QString& error);
 
 private:
     void onChanged();
@@ -53,6 +57,7 @@ private:
     QString fileName_;
     ModelSnapshot baseline_;
     QTimer timer_;
+    bool warned_ = false;  // failed() said since the last good write
 };
 
 }  // namespace stickslip::ui

@@ -511,8 +511,8 @@ void ExplorerModel::applySession(Session s) {
     scheduleCompute();
 }
 
-bool ExplorerModel::saveSession(const QString& fileName, QString* error) const {
-    return saveSessionFile(currentSession(), fileName, error);
+bool ExplorerModel::saveSession(const QString& fileName, QString* error, files::SpecialFiles special) const {
+    return saveSessionFile(currentSession(), fileName, error, special);
 }
 
 bool ExplorerModel::loadSession(const QString& fileName, QString* error) {

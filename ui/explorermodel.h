@@ -126,7 +126,8 @@ public:
     QJsonObject toJson() const;
     // Validates everything first; on any problem returns false with *error set, model unchanged.
     bool fromJson(const QJsonObject& json, QString* error);
-    bool saveSession(const QString& fileName, QString* error) const;
+    bool saveSession(const QString& fileName, QString* error,
+                     files::SpecialFiles special = files::SpecialFiles::WriteInPlace) const;
     bool loadSession(const QString& fileName, QString* error);
 
     // The last good scene (never null after construction's first compute has been delivered or
@@ -180,9 +181,13 @@ signals:
 protected:
     bool event(QEvent* event) override;
 
-private:
-    // The session file's view of the state (ui/session/session_file.h), and applying a checked one.
+public:
+    // The session file's view of the state (ui/session/session_file.h): what saveSession writes
+    // (--save-session - writes its text to standard output).
     Session currentSession() const;
+
+private:
+    // Applying a checked session.
     void applySession(Session s);
     void scheduleCompute();
     void submitNow();

@@ -499,7 +499,10 @@ void MainWindow::copyViewToClipboard(const QString& viewName) {
 }
 
 bool MainWindow::saveSessionTo(const QString& fileName, QString* error) {
-    const bool ok = model_->saveSession(fileName, error);
+    QString why;
+    const bool ok = model_->saveSession(fileName, &why);
+    if (error) *error = why;
+    if (!ok) statusBar()->showMessage(tr("Session not saved: %1").arg(why), 10000);
     if (ok) {
         rememberSession(fileName);
         sessionFile_ = fileName;
@@ -550,21 +553,25 @@ void MainWindow::exportInteractive() {
     QString error;
     if (exportViewTo(dialog.viewName(), dialog.fileName(), dialog.sizePx(), dialog.dpi(), &error))
         statusBar()->showMessage(tr("Exported to %1").arg(QDir::toNativeSeparators(dialog.fileName())), 5000);
-    else
-        QMessageBox::warning(this, tr("Export failed"), error);
+    else {
+        statusBar()->showMessage(tr("Export failed: %1").arg(error), 10000);
+        ask(tr("Export failed"), error, QMessageBox::Ok);
+    }
 }
 
 void MainWindow::saveInteractive() {
     const QString dir = lastDirectory_.isEmpty() ? QDir::homePath() : lastDirectory_;
-    const QString f = QFileDialog::getSaveFileName(this, tr("Save session"),
-                                                   QDir(dir).filePath(QStringLiteral("session.json")),
-                                                   tr("Session (*.json)"));
+    const QString f = saveFileChooser_ ? saveFileChooser_()
+                                       : QFileDialog::getSaveFileName(this, tr("Save session"),
+                                                                      QDir(dir).filePath(QStringLiteral("session.json")),
+                                                                      tr("Session (*.json)"));
     if (f.isEmpty()) return;
     QString error;
     if (saveSessionTo(f, &error))
         statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(f)), 4000);
-    else
-        QMessageBox::warning(this, tr("Session not saved"), error);
+    else  // the status bar says it too (saveSessionTo)
+        ask(tr("Session not saved"), tr("The session was not saved; the file is as it was.\n\n%1").arg(error),
+            QMessageBox::Ok);
 }
 
 void MainWindow::loadInteractive() {

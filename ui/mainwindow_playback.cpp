@@ -94,8 +94,10 @@ void MainWindow::exportAnimationInteractive() {
         statusBar()->showMessage(tr("Animation exported to %1").arg(QDir::toNativeSeparators(dialog.target())), 5000);
     else if (cancelled)
         statusBar()->showMessage(tr("Animation export cancelled; nothing written"), 5000);
-    else
-        QMessageBox::warning(this, tr("Export failed"), error);
+    else {
+        statusBar()->showMessage(tr("Export failed: %1").arg(error), 10000);
+        ask(tr("Export failed"), error, QMessageBox::Ok);
+    }
 }
 
 }  // namespace stickslip::ui

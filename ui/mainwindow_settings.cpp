@@ -70,6 +70,12 @@ QMessageBox::StandardButton MainWindow::ask(const QString& title, const QString&
 void MainWindow::useAutosave(const QString& fileName) {
     delete autosave_;
     autosave_ = fileName.isEmpty() ? nullptr : new Autosave(model_, fileName, this);
+    if (autosave_)
+        connect(autosave_, &Autosave::failed, this, [this](const QString& error) {
+            const QString text = tr("Autosave failed, the previous autosave is kept: %1").arg(error);
+            statusBar()->showMessage(text, 10000);
+            ask(tr("Autosave failed"), text, QMessageBox::Ok);
+        });
 }
 
 bool MainWindow::hasUnsavedChanges() const { return autosave_ && autosave_->unsaved(); }
