@@ -1,19 +1,19 @@
 #include "ui/animation.h"
 
 #include "ui/scene.h"
+#include "ui/session/file_writer.h"
 #include "ui/style.h"
 #include "ui/view.h"
 
 #include <gif_lib.h>
 
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QHash>
 #include <QImage>
 #include <QPainter>
-#include <QSaveFile>
-#include <QTemporaryDir>
 
 #include <algorithm>
 #include <cmath>
@@ -52,17 +52,18 @@ private:
     QHash<QRgb, unsigned char> cache_;
 };
 
-int writeToSaveFile(GifFileType* gif, const GifByteType* data, int length) {
-    auto* file = static_cast<QSaveFile*>(gif->UserData);
-    return int(file->write(reinterpret_cast<const char*>(data), length));
+// giflib's output: the all-or-nothing writer, every write checked (a failure makes giflib fail).
+int writeToAtomicFile(GifFileType* gif, const GifByteType* data, int length) {
+    auto* file = static_cast<files::AtomicFile*>(gif->UserData);
+    return file->write(data, std::size_t(length)) ? length : 0;
 }
 
-// Writes indexed frames to a GIF through a QSaveFile.
+// Writes indexed frames to a GIF through the one writer (ui/session/file_writer.h).
 class GifWriter {
 public:
-    GifWriter(QSaveFile* file, QSize size, const QVector<QRgb>& palette) : size_(size) {
+    GifWriter(files::AtomicFile* file, QSize size, const QVector<QRgb>& palette) : size_(size) {
         int err = 0;
-        gif_ = EGifOpen(file, writeToSaveFile, &err);
+        gif_ = EGifOpen(file, writeToAtomicFile, &err);
         if (!gif_) return;
         EGifSetGifVersion(gif_, true);
         GifColorType colours[256];
@@ -194,6 +195,9 @@ bool checkAnimationTarget(const QString& target, QString* error) {
         setError(error, QStringLiteral("cannot write \"%1\": the file is not writable").arg(target));
         return false;
     }
+    // The one writer's rule: a device or FIFO is written in place, a socket or block device refused.
+    if (format == AnimationFormat::Gif && !checkWritable(target, files::SpecialFiles::WriteInPlace, error))
+        return false;
     if (format == AnimationFormat::PngFrames && info.exists()) {
         if (!info.isDir()) {
             setError(error, QStringLiteral("cannot write frames to \"%1\": it is a file").arg(target));
@@ -319,9 +323,10 @@ bool exportAnimation(const std::vector<View*>& views, const Scene& scene, const 
     };
 
     if (format == AnimationFormat::Gif) {
-        QSaveFile file(target);
-        if (!file.open(QIODevice::WriteOnly)) {
-            setError(error, QStringLiteral("cannot write \"%1\": %2").arg(target, file.errorString()));
+        // Streamed to a temporary file beside the target (removed on failure, cancel or signal).
+        files::AtomicFile file;
+        if (!file.open(nativePath(target), files::Durability::Fast, files::SpecialFiles::WriteInPlace)) {
+            setError(error, QString::fromLocal8Bit(file.message().c_str()));
             return finish(false);
         }
         const QVector<QRgb> palette = animationPalette();
@@ -343,52 +348,52 @@ bool exportAnimation(const std::vector<View*>& views, const Scene& scene, const 
                 ok = gif.add(pixels, std::max(delay, 2));
                 if (ok && progress && !progress(k + 1, total)) {
                     gif.close();
-                    file.cancelWriting();
+                    file.discard();
                     return cancel();
                 }
             }
             ok = gif.close() && ok;
         }
         if (!ok || !file.commit()) {
-            file.cancelWriting();
-            setError(error, QStringLiteral("cannot write \"%1\": %2")
-                                .arg(target, file.errorString().isEmpty() ? QStringLiteral("GIF encoding failed")
-                                                                          : file.errorString()));
+            setError(error, file.failure() != files::Failure::None
+                                ? QString::fromLocal8Bit(file.message().c_str())
+                                : QStringLiteral("cannot write '%1': GIF encoding failed").arg(target));
+            file.discard();
             return finish(false);
         }
         return finish(true);
     }
 
-    // PNG frames: into a temporary folder beside the target, renamed at the end.
+    // PNG frames: into a temporary folder beside the target (removed on failure, cancel or
+    // signal), renamed at the end. Each frame is encoded in memory and written checked.
     QString path = target;
     while (path.size() > 1 && path.endsWith(QLatin1Char('/'))) path.chop(1);
     const QFileInfo info(path);
-    QTemporaryDir temp(info.absolutePath() + QStringLiteral("/.") + info.fileName() + QStringLiteral("-XXXXXX"));
-    if (!temp.isValid()) {
-        setError(error, QStringLiteral("cannot write frames next to \"%1\": %2").arg(target, temp.errorString()));
+    files::TemporaryFolder temp;
+    if (!temp.create(nativePath(info.absoluteFilePath()))) {
+        setError(error, QString::fromLocal8Bit(temp.message().c_str()));
         return finish(false);
     }
     const int digits = std::max(4, int(QString::number(total).size()));
     for (int k = 0; k < total; ++k) {
-        const QString name = QStringLiteral("%1/frame-%2.png").arg(temp.path()).arg(k + 1, digits, 10, QLatin1Char('0'));
-        if (!frame(k).save(name, "PNG")) {
-            setError(error, QStringLiteral("cannot write frame %1 of \"%2\"").arg(k + 1).arg(target));
+        const QString name = QStringLiteral("frame-%1.png").arg(k + 1, digits, 10, QLatin1Char('0'));
+        QByteArray bytes;
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        if (!frame(k).save(&buffer, "PNG")) {
+            setError(error, QStringLiteral("cannot write frame %1 of '%2': PNG encoding failed").arg(k + 1).arg(target));
+            return finish(false);
+        }
+        if (!temp.writeFile(name.toStdString(), bytes.constData(), std::size_t(bytes.size()))) {
+            setError(error, QString::fromLocal8Bit(temp.message().c_str()));
             return finish(false);
         }
         if (progress && !progress(k + 1, total)) return cancel();
     }
-    if (info.exists() && !QDir(info.absolutePath()).rmdir(info.fileName())) {
-        setError(error, QStringLiteral("cannot replace the empty folder \"%1\"").arg(target));
+    if (!temp.commit()) {
+        setError(error, QString::fromLocal8Bit(temp.message().c_str()));
         return finish(false);
     }
-    if (!QDir().rename(temp.path(), info.absoluteFilePath())) {
-        setError(error, QStringLiteral("cannot move the frames into \"%1\"").arg(target));
-        return finish(false);
-    }
-    temp.setAutoRemove(false);
-    QFile::setPermissions(info.absoluteFilePath(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner |
-                                                       QFile::ReadGroup | QFile::ExeGroup | QFile::ReadOther |
-                                                       QFile::ExeOther);
     return finish(true);
 }
 

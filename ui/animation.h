@@ -13,9 +13,11 @@
 //   to the frame times (centiseconds, the GIF unit); it loops forever.
 // - A target ending in .gif (any case) is a GIF; a target that is an empty folder, or a name
 //   without a suffix, is a folder of frame-0001.png, frame-0002.png, ...
-// - Nothing partial is left behind: the GIF is written through QSaveFile, the frames into a
-//   temporary folder beside the target that is renamed at the end. Failure or cancellation leaves
-//   the target as it was, and returns false with *error set to one sentence.
+// - Nothing partial is left behind: the GIF is streamed through the one all-or-nothing writer
+//   (ui/session/file_writer.h), the frames are written into a temporary folder beside the target
+//   that is renamed at the end, every write checked. Failure, cancellation or SIGINT / SIGTERM
+//   leaves the target as it was and no temporary file or folder; failure and cancellation return
+//   false with *error set to one sentence naming the file and the reason.
 #pragma once
 
 #include "ui/export.h"

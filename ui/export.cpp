@@ -2,13 +2,14 @@
 
 #include "ui/style.h"
 
+#include "ui/session/file_writer.h"
 #include "ui/view.h"
 
+#include <QBuffer>
 #include <QFileInfo>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 
 #include <cmath>
@@ -106,7 +107,7 @@ bool exportPainting(const PaintFunction& paint, const QString& fileName, QSize s
     const Format format = formatOf(fileName);
     if (format == Format::Unknown) {
         const QString suffix = QFileInfo(fileName).suffix();
-        setError(error, QStringLiteral("cannot export to \"%1\": unsupported file type %2 "
+        setError(error, QStringLiteral("cannot export to '%1': unsupported file type %2 "
                                        "(use .png, .svg or .pdf)")
                             .arg(fileName,
                                  suffix.isEmpty() ? QStringLiteral("(no suffix)")
@@ -115,11 +116,11 @@ bool exportPainting(const PaintFunction& paint, const QString& fileName, QSize s
     }
     if (!checkSize(sizePx, dpi, error)) return false;
 
-    QSaveFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly)) {
-        setError(error, QStringLiteral("cannot write \"%1\": %2").arg(fileName, file.errorString()));
-        return false;
-    }
+    // Rendered into memory first, then written all or nothing by the one writer (file_writer.h):
+    // every write checked, libpng never sees the disk (no stray "libpng error" line on a full one).
+    QByteArray bytes;
+    QBuffer file(&bytes);
+    file.open(QIODevice::WriteOnly);
     const QRectF target(QPointF(0, 0), QSizeF(sizePx));
     bool ok = true;
     switch (format) {
@@ -164,18 +165,12 @@ bool exportPainting(const PaintFunction& paint, const QString& fileName, QSize s
     }
     case Format::Unknown: break;
     }
-    if (!ok || file.error() != QFileDevice::NoError) {
-        const QString why = file.error() != QFileDevice::NoError ? file.errorString()
-                                                                 : QStringLiteral("rendering failed");
-        file.cancelWriting();
-        setError(error, QStringLiteral("cannot write \"%1\": %2").arg(fileName, why));
+    file.close();
+    if (!ok || bytes.isEmpty()) {
+        setError(error, QStringLiteral("cannot write '%1': rendering failed").arg(fileName));
         return false;
     }
-    if (!file.commit()) {
-        setError(error, QStringLiteral("cannot write \"%1\": %2").arg(fileName, file.errorString()));
-        return false;
-    }
-    return true;
+    return writeFileAtomically(fileName, bytes, files::Durability::Fast, files::SpecialFiles::WriteInPlace, error);
 }
 
 bool exportView(const View& view, const QString& fileName, QSize sizePx, int dpi, QString* error) {

@@ -8,9 +8,11 @@
 //   the size of text and lines in pixels (a 12 pt label is 12/72 * dpi pixels high).
 //   SVG and PDF: the same picture as the PNG would be, at sizePx / dpi inches (SVG view box
 //   sizePx, PDF page sizePx / dpi * 25.4 mm, no margins).
-// - Nothing partial is left behind: the output is written to a temporary file next to the target
-//   (QSaveFile) and renamed over it only when rendering and writing succeeded. On failure the
-//   function returns false, sets *error (when given) to one sentence, and the target is untouched.
+// - Nothing partial is left behind: the picture is rendered into memory, then written by the one
+//   all-or-nothing writer (ui/session/file_writer.h: a temporary file beside the target, every
+//   write checked, renamed over it only when complete; a device or FIFO written in place, never
+//   replaced). On failure the function returns false, sets *error (when given) to one sentence
+//   naming the file and the reason, and the target is untouched.
 // - Every view is drawn by its one paint entry, View::paint (the Qwt plots through QwtPlotRenderer
 //   at the requested size, the widget on screen not resized; the 3-D view by its QPainter routine).
 #pragma once

@@ -3,6 +3,7 @@
 #include "ui/figures.h"
 
 #include "ui/computeworker.h"
+#include "ui/session/file_writer.h"
 #include "ui/style.h"
 #include "ui/view.h"
 
@@ -24,7 +25,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QPainter>
-#include <QSaveFile>
 #include <QTemporaryFile>
 #include <QTextStream>
 
@@ -527,9 +527,10 @@ bool exportPaperFigures(const QString& dir, const QStringList& formats, QSize si
     const QDir out(dir);
 
     auto writeText = [&](const QString& fileName, const QString& text) {
-        QSaveFile file(out.filePath(fileName));
-        if (!file.open(QIODevice::WriteOnly | QIODevice::Text) || file.write(text.toUtf8()) < 0 || !file.commit())
-            return fail(QStringLiteral("cannot write '%1': %2").arg(out.filePath(fileName), file.errorString()));
+        QString why;
+        if (!writeFileAtomically(out.filePath(fileName), text.toUtf8(), files::Durability::Fast,
+                                 files::SpecialFiles::WriteInPlace, &why))
+            return fail(why);
         if (written) *written << out.filePath(fileName);
         return true;
     };
