@@ -34,7 +34,8 @@ void parseSizeAndDpi(const QCommandLineParser& parser, const QCommandLineOption&
         const int w = m.hasMatch() ? m.captured(1).toInt() : 0;
         const int h = m.hasMatch() ? m.captured(2).toInt() : 0;
         if (!m.hasMatch() || w < 16 || h < 16 || w > 16000 || h > 16000 || double(w) * h > 1e8)
-            throw Fail{QStringLiteral("--size expects WxH in pixels, each 16..16000 (e.g. 1600x1000), got '%1'")
+            throw Fail{QStringLiteral("--size expects WxH in pixels, each 16..16000 and at most 100000000 "
+                                          "pixels in all (e.g. 1600x1000), got '%1'")
                            .arg(parser.value(sizeOpt))};
         r.size = QSize(w, h);
     }

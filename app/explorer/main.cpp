@@ -1,8 +1,10 @@
 // stickslip-explorer: the window, one view rendered headless (--export), or the paper's figures
 // (--export-figures).
 //
-// Exit status: 0 done; 2 bad input or no display (exactly one line on stderr,
-// "stickslip-explorer: <problem>", and no file written); 1 the export itself failed.
+// Exit status: 0 done; 2 bad input, an output that cannot be written at all, or no display
+// (exactly one line on stderr, "stickslip-explorer: <problem>", and no file written); 1 the export
+// itself failed (a full disk, a run that failed numerically: one line); 130 / 143 / 129 after
+// SIGINT / SIGTERM / SIGHUP (the temporary file or folder of the write removed).
 #include "display_check.h"
 #include "explorer_options.h"
 
@@ -18,8 +20,13 @@
 #include "ui/views/analysisplotview.h"
 
 #include "core/presets.h"
+#include "core/trajectory.h"
+#include "ui/session/file_writer.h"
+#include "atomic_file.h"
 
 #include <QApplication>
+#include <QBuffer>
+#include <QDir>
 #include <QFileInfo>
 #include <QFont>
 #include <QIcon>
@@ -27,6 +34,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -48,6 +56,27 @@ int fail(const QString& message, int status = 2) {
 }
 
 bool envSet(const char* name) { return !qEnvironmentVariableIsEmpty(name); }
+
+// What went to standard output must have arrived: --help into a full disk is a failure (1).
+int flushStandardOutput(int status) {
+    if (std::fflush(stdout) != 0 || std::ferror(stdout))
+        return fail(QStringLiteral("cannot write to standard output: %1")
+                        .arg(QString::fromLocal8Bit(stickslip::files::reasonText(errno ? errno : EIO).c_str())),
+                    status == 0 ? 1 : status);
+    return status;
+}
+
+// A run that failed numerically (a NaN or infinity, the step underflowing): the picture is still
+// written, with the failure in its caption, and the export says so with status 1.
+int reportNumericalFailure(const stickslip::ui::Scene& scene, const QString& file) {
+    using stickslip::StopReason;
+    const StopReason reason = scene.main->stopReason;
+    if (reason != StopReason::NonFinite && reason != StopReason::StepUnderflow)
+        return 0;
+    return fail(QStringLiteral("the run failed numerically (%1); %2 was written with the failure in its caption")
+                    .arg(QString::fromStdString(stickslip::describeStop(*scene.main)), file),
+                1);
+}
 
 // Harmless noise of the offscreen platform that would break "one line on stderr".
 void quietHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
@@ -236,15 +265,28 @@ int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
     QString error;
     if (!ui::exportView(*view, o.exportFile, o.size, o.dpi, &error))
         return fail(error.isEmpty() ? QStringLiteral("export to %1 failed").arg(o.exportFile) : error, 1);
-    return 0;
+    return reportNumericalFailure(*scene, o.exportFile);
 }
 
 // The paper's figures and tables into o.figuresDir (checked writable by the parser).
 int exportFigures(const stickslip::explorer::ExplorerOptions& o) {
     QString error;
-    if (!stickslip::ui::preparePaperFiguresDir(o.figuresDir, &error)) return fail(error);
-    if (!stickslip::ui::exportPaperFigures(o.figuresDir, o.figureFormats, o.size, o.dpi, &error))
+    // A folder this run creates is removed again when the export fails (with what it wrote).
+    const bool existed = QFileInfo::exists(o.figuresDir);
+    auto removeCreated = [&](const QStringList& written) {
+        if (existed) return;
+        for (const QString& f : written) QFile::remove(f);
+        QDir().rmdir(o.figuresDir);
+    };
+    if (!stickslip::ui::preparePaperFiguresDir(o.figuresDir, &error)) {
+        removeCreated({});
+        return fail(error);
+    }
+    QStringList written;
+    if (!stickslip::ui::exportPaperFigures(o.figuresDir, o.figureFormats, o.size, o.dpi, &error, &written)) {
+        removeCreated(written);
         return fail(error, 1);
+    }
     return 0;
 }
 
@@ -254,8 +296,18 @@ int saveSession(const stickslip::explorer::ExplorerOptions& o) {
     if (!o.preset.isEmpty()) model.applyPreset(o.preset);
     if (!model.setAll(o.parameters, o.simulation, o.initialState))
         return fail(QStringLiteral("the model options were refused"));
+    if (o.saveSessionFile == QLatin1String("-")) {
+        // Standard output: the text as it is, the flush checked.
+        const QByteArray text = stickslip::ui::sessionToText(model.currentSession());
+        std::fwrite(text.constData(), 1, std::size_t(text.size()), stdout);
+        return flushStandardOutput(0);
+    }
     QString error;
-    if (!model.saveSession(o.saveSessionFile, &error)) return fail(error);
+    stickslip::files::Failure failure = stickslip::files::Failure::None;
+    if (!stickslip::ui::writeFileAtomically(o.saveSessionFile, stickslip::ui::sessionToText(model.currentSession()),
+                                            stickslip::files::Durability::Synced,
+                                            stickslip::files::SpecialFiles::WriteInPlace, &error, &failure))
+        return fail(error, failure == stickslip::files::Failure::Open ? 2 : 1);
     return 0;
 }
 
@@ -287,7 +339,7 @@ int exportAnimationHeadless(const stickslip::explorer::ExplorerOptions& o) {
     QString error;
     if (!ui::exportAnimation(views, *scene, settings, o.exportFile, &error))
         return fail(error.isEmpty() ? QStringLiteral("animation export to %1 failed").arg(o.exportFile) : error, 1);
-    return 0;
+    return reportNumericalFailure(*scene, o.exportFile);
 }
 
 }  // namespace
@@ -299,6 +351,9 @@ int main(int argc, char** argv) {
     // pipe on stdout) makes a write fail with EPIPE instead of killing the process: the failure is
     // then reported like any other (the one-line "no display" message and status 2).
     std::signal(SIGPIPE, SIG_IGN);
+    // SIGINT, SIGTERM, SIGHUP during a write: its temporary file or folder is removed and the exit
+    // status is 128 + the signal (app/common/atomic_file.h); the target is never half written.
+    files::installInterruptCleanup();
 
     QCoreApplication::setApplicationName(QString::fromLatin1(programName));
     QCoreApplication::setOrganizationName(QStringLiteral("stickslip"));
@@ -315,13 +370,13 @@ int main(int argc, char** argv) {
     switch (o.mode) {
     case Mode::Help:
         std::fputs(o.helpText.toLocal8Bit().constData(), stdout);
-        return 0;
+        return flushStandardOutput(0);
     case Mode::Version:
         std::printf("%s %s\n", programName, "0.1.0");
-        return 0;
+        return flushStandardOutput(0);
     case Mode::ListPresets:
         for (const Preset& p : presets()) std::printf("%s\n", p.name.c_str());
-        return 0;
+        return flushStandardOutput(0);
     default:
         break;
     }
@@ -357,7 +412,18 @@ int main(int argc, char** argv) {
 
     if (o.mode == Mode::ListViews) {
         for (const QString& name : ui::viewNames()) std::printf("%s\n", name.toLocal8Bit().constData());
-        return 0;
+        return flushStandardOutput(0);
+    }
+    // Every output is checked writable before anything is computed: an unwritable path is bad
+    // input (status 2), as in stickslip; a write that fails later is status 1.
+    for (const QString& target : {o.mode == Mode::Export || o.mode == Mode::ExportAnimation ? o.exportFile : QString(),
+                                  o.mode == Mode::SaveSession && o.saveSessionFile != QLatin1String("-") ? o.saveSessionFile
+                                                                                                      : QString()}) {
+        if (target.isEmpty() || (o.mode == Mode::ExportAnimation &&
+                                 ui::animationFormat(target, nullptr) != ui::AnimationFormat::Gif))
+            continue;
+        QString why;
+        if (!ui::checkWritable(target, files::SpecialFiles::WriteInPlace, &why)) return fail(why);
     }
     if (o.mode == Mode::Export) return exportHeadless(o);
     if (o.mode == Mode::ExportAnimation) return exportAnimationHeadless(o);
@@ -409,9 +475,15 @@ int main(int argc, char** argv) {
             poll->stop();
             QTimer::singleShot(700, &window, [&window, file] {
                 const QImage image = window.grab().toImage();
-                if (!image.save(file))
-                    std::fprintf(stderr, "%s: cannot write %s\n", programName,
-                                 file.toLocal8Bit().constData());
+                // Encoded in memory, then written all or nothing like every other output.
+                QByteArray bytes;
+                QBuffer buffer(&bytes);
+                buffer.open(QIODevice::WriteOnly);
+                QString why = QStringLiteral("cannot write '%1': PNG encoding failed").arg(file);
+                if (!image.save(&buffer, "PNG") ||
+                    !ui::writeFileAtomically(file, bytes, files::Durability::Fast,
+                                             files::SpecialFiles::WriteInPlace, &why))
+                    fail(why, 1);
                 QApplication::quit();
             });
         });
