@@ -61,6 +61,20 @@ set_tests_properties(tst_classroom PROPERTIES
   LABELS "ui"
   TIMEOUT 300)
 
+# Issue 17 in the window: a failed save (status bar and dialog), a failed autosave (the previous
+# one kept, one warning), Restore from a FIFO or device autosave refused, a cancelled animation
+# export leaving nothing. The full disk is a tmpfs the test mounts (root; skipped otherwise).
+add_executable(tst_window_nothing_lost tst_window_nothing_lost.cpp ${PROJECT_SOURCE_DIR}/tests/files/small_tmpfs.h)
+target_link_libraries(tst_window_nothing_lost PRIVATE stickslip_ui Qt6::Test)
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_window_nothing_lost PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_window_nothing_lost COMMAND tst_window_nothing_lost)
+set_tests_properties(tst_window_nothing_lost PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+  LABELS "ui"
+  TIMEOUT 300)
+
 # Themes: every view in each theme (contrast, background, mode colours), the window's theme, the
 # mechanism figure's layout.
 add_executable(tst_themes tst_themes.cpp classroom_tolerances.h)
