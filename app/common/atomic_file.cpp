@@ -2,12 +2,10 @@
 
 #include <atomic>
 #include <cerrno>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
 
-#include <dirent.h>
 #include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
@@ -59,7 +57,9 @@ void removeEntriesSignalSafe(int dirFd) {
             if (n <= 0) break;
             for (long offset = 0; offset < n;) {
                 // struct linux_dirent64: u64 ino, s64 off, u16 reclen, u8 type, char name[].
-                const unsigned short reclen = *reinterpret_cast<unsigned short*>(buffer + offset + 16);
+                unsigned short reclen = 0;
+                std::memcpy(&reclen, buffer + offset + 16, sizeof reclen);
+                if (reclen == 0) break;
                 const char* name = buffer + offset + 19;
                 if (!(name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))))
                     removed = ::unlinkat(dirFd, name, 0) == 0 || removed;
@@ -255,6 +255,9 @@ bool AtomicFile::open(const std::string& path, Durability durability, SpecialFil
         mode = 0666 & ~mask;
     }
     ::fchmod(fd_, mode);
+    // And its owner, where allowed (root replacing a user's file); refused otherwise, harmlessly.
+    if (exists && (existing.st_uid != ::geteuid() || existing.st_gid != ::getegid()))
+        (void)!::fchown(fd_, existing.st_uid, existing.st_gid);
     return true;
 }
 
