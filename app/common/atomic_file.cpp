@@ -147,7 +147,7 @@ std::string resolveLinks(const std::string& path) {
 }
 
 const char* kindOf(mode_t mode) {
-    if (S_ISDIR(mode)) return "it is a folder";
+    if (S_ISDIR(mode)) return "it is a directory";
     if (S_ISBLK(mode)) return "it is a block device (only regular files are replaced)";
     if (S_ISSOCK(mode)) return "it is a socket (only regular files are replaced)";
     if (S_ISCHR(mode)) return "it is a device (only regular files are written)";

@@ -155,7 +155,7 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         QStringLiteral("FILE"));
     const auto saveSessionOpt = valueOption(
         QStringLiteral("save-session"),
-        QStringLiteral("Write --preset and the model options as a session FILE, headless, and exit."),
+        QStringLiteral("Write --preset and the model options as a session FILE (- for standard output), headless, and exit."),
         QStringLiteral("FILE"));
     const QCommandLineOption listPresets(QStringLiteral("list-presets"), QStringLiteral("Print the preset names."));
     const QCommandLineOption listViews(QStringLiteral("list-views"), QStringLiteral("Print the view names."));

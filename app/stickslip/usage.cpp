@@ -95,11 +95,15 @@ Commands:
 
 Model options (defaults: Table 2 of the paper, stiction, PID, Karnopp band), the same for
 stickslip-explorer:
-@MODEL_OPTIONS@  Options are written "--name value" or "--name=value".
+@MODEL_OPTIONS@  Options are written "--name value" or "--name=value", each at most once.
 
-Exit status: 0 success; 2 bad input (unknown option or command, a value that is not a
-finite number or is out of range, an unwritable file), with one line "stickslip: ..." on
-standard error and no output file written; 1 the run failed (e.g. a write error).
+Files are written all or nothing: on a failure or a signal the old file is untouched and no
+temporary file remains; a device or FIFO (/dev/null, a pipe) is written in place, never replaced.
+
+Exit status: 0 success; 2 bad input (unknown or repeated option or command, a value that is not
+a finite number or is out of range, an unwritable file), with one line "stickslip: ..." on
+standard error and no output file written; 1 the run failed (e.g. no space left on device);
+130 / 143 interrupted by SIGINT / SIGTERM.
 )";
     text.replace(text.find("@MODEL_OPTIONS@"), 15, modelOptionsHelp());
     text += "\nPresets:\n";

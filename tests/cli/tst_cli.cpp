@@ -176,7 +176,8 @@ void TestCli::badInputFailsWithOneLineAndNoOutput_data() {
         << (sim + QStringList{"--model", "exponential", "--v0", "0"}) << "v0";
     QTest::newRow("zero step out of range") << (sim + QStringList{"--step", "0"}) << "step";
     QTest::newRow("negative t-end out of range") << (sim + QStringList{"--t-end", "-1"}) << "t-end";
-    QTest::newRow("too many samples") << (sim + QStringList{"--step", "1e-9", "--t-end", "100"})
+    // An option is given once (a repeated one is refused), so this row names its own --t-end.
+    QTest::newRow("too many samples") << QStringList{"simulate", "--csv", "@OUT@", "--step", "1e-9", "--t-end", "100"}
                                       << "step";
     QTest::newRow("unknown model") << (sim + QStringList{"--model", "gauss"}) << "gauss";
     QTest::newRow("unknown control") << (sim + QStringList{"--control", "pi"}) << "--control";

@@ -464,6 +464,11 @@ private slots:
         QCOMPARE(lineCount(r.err), 1);
         QVERIFY2(r.err.contains("failed numerically") && r.err.contains(QFile::encodeName(png)), r.err.constData());
         QVERIFY(QFileInfo(png).size() > 0);
+        // The caption of the picture names the failure (an SVG's text can be read back).
+        const QString svg = dir.filePath(QStringLiteral("a.svg"));
+        const Run drawn = runGui({"--export", svg, "--view", "time", "--ic", "1e308,1e308,1e308"});
+        QVERIFY2(drawn.exitCode == 1, qPrintable(describe(drawn)));
+        QVERIFY2(readAll(svg).contains("numerical failure"), "the caption names the numerical failure");
         const Run cli = runCli({"simulate", "--ic", "1e308,1e308,1e308", "--csv", "/dev/null"});
         QVERIFY2(!cli.err.isEmpty(), "simulate reports the failure too");
     }

@@ -248,7 +248,7 @@ std::optional<Session> loadSessionFile(const QString& fileName, QString* error) 
         return std::nullopt;
     };
     auto notRegular = [&](mode_t mode) {
-        const QString kind = S_ISDIR(mode)    ? QStringLiteral("it is a folder")
+        const QString kind = S_ISDIR(mode)    ? QStringLiteral("it is a directory")
                              : S_ISFIFO(mode) ? QStringLiteral("it is a FIFO")
                              : S_ISSOCK(mode) ? QStringLiteral("it is a socket")
                                               : QStringLiteral("it is a device");
