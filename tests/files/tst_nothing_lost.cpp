@@ -38,6 +38,13 @@ constexpr const char* kLongAnimationSeconds = "30";
 // A temporary file must have grown to this size before the signal is sent (mid-write).
 constexpr qint64 kGrownBytes = 64 * 1024;
 
+// Built without the GUI (STICKSLIP_GUI=OFF, the sanitizer build), only stickslip is run.
+bool haveExplorer() { return !QStringLiteral(STICKSLIP_EXPLORER_EXE).isEmpty(); }
+#define REQUIRE_EXPLORER() \
+    do { \
+        if (!haveExplorer()) QSKIP("built without stickslip-explorer (STICKSLIP_GUI=OFF)"); \
+    } while (false)
+
 struct Run {
     int exitCode = -1;
     QProcess::ExitStatus status = QProcess::NormalExit;
@@ -120,6 +127,7 @@ class TstNothingLost : public QObject {
 private slots:
     // ---- 1. a full disk ----------------------------------------------------------------------
     void fullDiskKeepsTheSavedSession() {
+        REQUIRE_EXPLORER();
         SmallTmpfs fs;
         if (!fs.mounted()) QSKIP(qPrintable(fs.whyNot()));
         const QString session = fs.filePath(QStringLiteral("s.json"));
@@ -169,6 +177,7 @@ private slots:
     // libpng line, nothing under the name and no temporary file or folder.
     void fullDiskFailsEveryExport() {
         QFETCH(QString, program);
+        if (program != QLatin1String("stickslip")) REQUIRE_EXPLORER();
         QFETCH(QString, target);
         QFETCH(QStringList, args);
         SmallTmpfs fs;
@@ -224,6 +233,7 @@ private slots:
     // signal, no temporary file or folder, the old outputs untouched.
     void signalDuringAWriteLeavesNothing() {
         QFETCH(QString, program);
+        if (program != QLatin1String("stickslip")) REQUIRE_EXPLORER();
         QFETCH(int, signal);
         QFETCH(QString, target);
         QFETCH(QString, temporaryPrefix);
@@ -291,6 +301,7 @@ private slots:
     }
 
     void devicesAreWrittenInPlaceNeverReplaced() {
+        REQUIRE_EXPLORER();
         QFETCH(int, minor);
         QFETCH(bool, throughLink);
         QFETCH(QStringList, args);
@@ -318,7 +329,7 @@ private slots:
         QTemporaryDir dir;
         const QString fifo = dir.filePath(QStringLiteral("pipe"));
         QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
-        for (const QStringList& args : {QStringList{"--save-session", fifo}}) {
+        for (const QStringList& args : haveExplorer() ? QList<QStringList>{{"--save-session", fifo}} : QList<QStringList>{}) {
             QElapsedTimer clock;
             clock.start();
             const Run r = runGui(args);
@@ -334,6 +345,7 @@ private slots:
         QVERIFY2(cli.exitCode == 2, qPrintable(describe(cli)));
         QVERIFY2(cli.err.contains("FIFO"), cli.err.constData());
         QVERIFY(isFifo(fifo));
+        if (!haveExplorer()) return;
         // Read as a session: refused, not waited for.
         const Run open = runGui({"--session", fifo, "--export", dir.filePath("x.png"), "--view", "time"});
         QVERIFY2(open.exitCode == 2, qPrintable(describe(open)));
@@ -346,6 +358,7 @@ private slots:
         QVERIFY(QDir().mkdir(folder));
         const Run cli = runCli({"simulate", "--t-end", "1", "--csv", folder});
         QVERIFY2(cli.exitCode == 2, qPrintable(describe(cli)));
+        if (!haveExplorer()) return;
         const Run gui = runGui({"--save-session", folder});
         QVERIFY2(gui.exitCode == 2, qPrintable(describe(gui)));
     }
@@ -371,6 +384,7 @@ private slots:
 
     // A regular file behind a symbolic link is replaced through the link; "-" is standard output.
     void sessionThroughALinkAndToStandardOutput() {
+        REQUIRE_EXPLORER();
         QTemporaryDir dir;
         const QString target = dir.filePath(QStringLiteral("real.json"));
         const QString link = dir.filePath(QStringLiteral("link.json"));
@@ -400,6 +414,7 @@ private slots:
 
     void standardOutputFullIsAFailure() {
         QFETCH(QString, program);
+        if (program != QLatin1String("stickslip")) REQUIRE_EXPLORER();
         QFETCH(QStringList, args);
         if (!QFileInfo::exists(QStringLiteral("/dev/full"))) QSKIP("no /dev/full on this system");
         const Run r = program == QLatin1String("stickslip") ? runCli(args, QStringLiteral("/dev/full"))
@@ -410,6 +425,7 @@ private slots:
     }
 
     void repeatedOptionRefusedByBoth() {
+        REQUIRE_EXPLORER();
         const Run cli = runCli({"simulate", "--kp", "1", "--kp", "2", "--csv", "/dev/null"});
         const Run gui = runGui({"--save-session", "/dev/null", "--kp", "1", "--kp", "2"});
         QCOMPARE(cli.exitCode, 2);
@@ -441,6 +457,7 @@ private slots:
             {"explorer", {"--export-animation", dir.filePath("l.gif"), "--view", "time"}},
         };
         for (const auto& [program, args] : runs + linked) {
+            if (program != QLatin1String("stickslip") && !haveExplorer()) continue;
             const Run r = program == QLatin1String("stickslip") ? runCli(args) : runGui(args);
             QVERIFY2(r.exitCode == 2, qPrintable(args.join(' ') + ": " + describe(r)));
             QCOMPARE(lineCount(r.err), 1);
@@ -449,6 +466,7 @@ private slots:
     }
 
     void sizeMessageStatesBothLimits() {
+        REQUIRE_EXPLORER();
         const Run r = runGui({"--export", "/dev/null.png", "--view", "time", "--size", "16000x16000"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("16..16000") && r.err.contains("100000000 pixels"), r.err.constData());
@@ -457,6 +475,7 @@ private slots:
     // A run that fails numerically: the picture is written (with the failure in its caption),
     // the export says so and exits 1, as simulate reports it.
     void numericalFailureIsReported() {
+        REQUIRE_EXPLORER();
         QTemporaryDir dir;
         const QString png = dir.filePath(QStringLiteral("a.png"));
         const Run r = runGui({"--export", png, "--view", "time", "--ic", "1e308,1e308,1e308"});
