@@ -34,7 +34,8 @@ void parseSizeAndDpi(const QCommandLineParser& parser, const QCommandLineOption&
         const int w = m.hasMatch() ? m.captured(1).toInt() : 0;
         const int h = m.hasMatch() ? m.captured(2).toInt() : 0;
         if (!m.hasMatch() || w < 16 || h < 16 || w > 16000 || h > 16000 || double(w) * h > 1e8)
-            throw Fail{QStringLiteral("--size expects WxH in pixels, each 16..16000 (e.g. 1600x1000), got '%1'")
+            throw Fail{QStringLiteral("--size expects WxH in pixels, each 16..16000 and at most 100000000 "
+                                          "pixels in all (e.g. 1600x1000), got '%1'")
                            .arg(parser.value(sizeOpt))};
         r.size = QSize(w, h);
     }
@@ -154,7 +155,7 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
         QStringLiteral("FILE"));
     const auto saveSessionOpt = valueOption(
         QStringLiteral("save-session"),
-        QStringLiteral("Write --preset and the model options as a session FILE, headless, and exit."),
+        QStringLiteral("Write --preset and the model options as a session FILE (- for standard output), headless, and exit."),
         QStringLiteral("FILE"));
     const QCommandLineOption listPresets(QStringLiteral("list-presets"), QStringLiteral("Print the preset names."));
     const QCommandLineOption listViews(QStringLiteral("list-views"), QStringLiteral("Print the view names."));
