@@ -358,6 +358,10 @@ CycleOptions cycleOptionsFor(const ComputeRequest& r) {
     // The analysis simulates up to maxTime at the step: at most the 2e7 samples of a run
     // (validate), so a very small step gets a shorter budget (h = 1e-5: 190 s, not 400 s).
     o.maxTime = std::min(o.maxTime, 1.9e7 * o.simulation.step);
+    // The report runs on every step of a dragged slider: its attractor scan at the atlas's
+    // coarseness (4 points a decade, down to 1e-4 F_s/K_p) keeps it within the frame.
+    o.attractorPointsPerDecade = 4;
+    o.attractorLowestFactor = 1e-4;
     return o;
 }
 
