@@ -201,6 +201,47 @@ double clusterWidth(const Parameters& q, const SweepOptions& o, double* noise) {
     return 1e-9 * range.to;
 }
 
+// Cells of the grid that may hide a pair of roots (g of one sign at both ends, but the parabola
+// through the cell and a neighbour has its vertex inside the cell, at a value of the other sign
+// or within a quarter of the smaller end's |g|) get their midpoint, up to four passes: a pair
+// closer than a grid cell, as next to a fold, is seen. Smooth engines only (on RK4 the step
+// noise would subdivide everywhere).
+void refineHiddenPairs(std::vector<MapPoint>& grid, const Evaluator& g, const CancelToken& cancel) {
+    auto gv = [](const MapPoint& m) { return m.next - m.x; };
+    for (int pass = 0; pass < 4 && !cancel.cancelled(); ++pass) {
+        std::vector<double> mids;
+        for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
+            const MapPoint& a = grid[i];
+            const MapPoint& b = grid[i + 1];
+            if (!a.returned || !b.returned) continue;
+            const double ga = gv(a), gb = gv(b);
+            if ((ga > 0) != (gb > 0) || ga == 0.0 || gb == 0.0) continue;
+            bool suspect = false;
+            for (const std::size_t k : {i > 0 ? i - 1 : grid.size(), i + 2}) {
+                if (k >= grid.size() || !grid[k].returned) continue;
+                // The parabola through (a, b, grid[k]) in Newton form; its vertex.
+                const double x0 = a.x, x1 = b.x, x2 = grid[k].x;
+                const double f01 = (gb - ga) / (x1 - x0), f12 = (gv(grid[k]) - gb) / (x2 - x1);
+                const double c2 = (f12 - f01) / (x2 - x0);
+                if (c2 == 0.0) continue;
+                const double xv = 0.5 * (x0 + x1) - f01 / (2 * c2);
+                if (!(xv > x0 && xv < x1)) continue;
+                const double gvx = ga + f01 * (xv - x0) + c2 * (xv - x0) * (xv - x1);
+                const double side = ga > 0 ? 1.0 : -1.0;
+                if (side * gvx < 0.25 * std::min(std::abs(ga), std::abs(gb))) suspect = true;
+            }
+            if (suspect) mids.push_back(0.5 * (a.x + b.x));
+        }
+        if (mids.empty()) return;
+        for (const double x : mids) {
+            const MapStep st = mapNext(g.p, x, g.sim, g.cancel);
+            ++*g.count;
+            grid.push_back({x, st.next, st.returned});
+        }
+        std::sort(grid.begin(), grid.end(), [](const MapPoint& l, const MapPoint& r) { return l.x < r.x; });
+    }
+}
+
 // The scan of one value: g on the grid, every sign change refined, clusters merged, slopes.
 void scanValue(Value& v, const SweepOptions& o, const CancelToken& cancel, std::atomic<long>& count) {
     const Parameters& q = v.q;
@@ -219,6 +260,7 @@ void scanValue(Value& v, const SweepOptions& o, const CancelToken& cancel, std::
     }
     count += static_cast<long>(xs.size());
     Evaluator g{q, o.simulation, cancel, &count};
+    if (!rk4) refineHiddenPairs(grid, g, cancel);
     const std::vector<double> found = mapRoots(grid, g, cancel);
     // Clusters: roots closer than w to the previous one are one root, at the cluster's middle.
     std::vector<double> merged;

@@ -10,6 +10,10 @@
 //   [F_s/(1000 K_p), 2 F_s/K_p]; the grid of sweepScanGrid, even in log(x + c), c = 1/40 of the
 //   range's top: geometric near the small end, nearly even at the large one), and every sign
 //   change between neighbouring returned grid points is refined by Brent's method (mapRoots).
+//   On the smooth engines a cell with g of one sign at both ends is halved (up to four times)
+//   where the parabola through it and a neighbouring point has its vertex inside at a value of
+//   the other sign or within a quarter of the smaller end's |g|: a pair of roots closer than a
+//   cell (next to a fold) is not missed for want of grid points.
 //   The values are scanned in parallel (`threads`).
 // - One root per cluster: roots closer than w to the previous one are one root, at the middle of
 //   the cluster. On the fixed-step engine (RK4) g carries step noise of about
@@ -82,7 +86,7 @@ struct SweepOptions {
     int points = 50;                    // >= 2, <= kMaxSweepPoints
     bool logarithmic = false;
     double mapFrom = 0.0, mapTo = 0.0;  // m; both 0: sweepScanRange's default at each value
-    int scanPoints = 32;                // the scan at every value
+    int scanPoints = 20;                // the scan at every value (before refineHiddenPairs)
     SimulationOptions simulation;       // tEnd: time limit for one return to S1
     bool orbit = true;
     int transients = 60;
