@@ -360,6 +360,31 @@ private slots:
         EXPECT_NEAR_MSG("continued to Ki = 100", r.branches[0].points.back().x, brute[0].x, tolerance::sweepSmooth);
     }
 
+    // Beside a stable cycle the orbit diagram must not say "settles": at K_p = 550 and 560
+    // (ideal, Table 2) it does, because a stick there outlasts mapNext's time limit for one
+    // return (core/iteration_map.cpp, fixed separately). Expected to fail until then; an XPASS
+    // says the QEXPECT_FAIL is to go.
+    void orbitBesideAStableCycleDoesNotSettle() {
+        Parameters p;
+        p.formulation = Formulation::Ideal;
+        SweepOptions o = defaultSweepOptions();
+        o.row = findSweepRow("Kp");
+        o.from = 500.0;
+        o.to = 560.0;
+        o.points = 7;
+        const SweepResult r = continueFixedPoints(p, o);
+        QString settles;
+        for (const OrbitColumn& c : r.orbit) {
+            bool stable = false;
+            for (const Branch& b : r.branches)
+                for (const BranchPoint& bp : b.points) stable = stable || (bp.index == c.index && bp.stable);
+            QVERIFY2(stable, "a stable branch point at every value");
+            if (c.end == OrbitEnd::Settles) settles += QStringLiteral(" %1").arg(c.value);
+        }
+        QEXPECT_FAIL("", "mapNext's per-return time limit ends a long stick as settled (fixed separately)", Abort);
+        QVERIFY2(settles.isEmpty(), qPrintable(QStringLiteral("orbit settles beside a stable cycle at K_p =") + settles));
+    }
+
     void invalidValuesSkipped() {
         Parameters p = paperCase("table4-b0");
         p.formulation = Formulation::Ideal;
