@@ -361,9 +361,8 @@ private slots:
     }
 
     // Beside a stable cycle the orbit diagram must not say "settles": at K_p = 550 and 560
-    // (ideal, Table 2) it does, because a stick there outlasts mapNext's time limit for one
-    // return (core/iteration_map.cpp, fixed separately). Expected to fail until then; an XPASS
-    // says the QEXPECT_FAIL is to go.
+    // (ideal, Table 2) it did, when a stick that outlasted mapNext's time limit for one return
+    // ended the column as settled; sticks are now followed to their end (core/follow.h).
     void orbitBesideAStableCycleDoesNotSettle() {
         Parameters p;
         p.formulation = Formulation::Ideal;
@@ -381,7 +380,6 @@ private slots:
             QVERIFY2(stable, "a stable branch point at every value");
             if (c.end == OrbitEnd::Settles) settles += QStringLiteral(" %1").arg(c.value);
         }
-        QEXPECT_FAIL("", "mapNext's per-return time limit ends a long stick as settled (fixed separately)", Abort);
         QVERIFY2(settles.isEmpty(), qPrintable(QStringLiteral("orbit settles beside a stable cycle at K_p =") + settles));
     }
 
