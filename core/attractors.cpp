@@ -76,15 +76,7 @@ MapStep sectionNext(const Parameters& p, SectionMap map, double x, const Simulat
         stuckInS1 = false;
         return true;
     });
-    step.stopReason = f.stoppedByObserver ? StopReason::Observer : f.stopReason;
-    step.endedStuck = !step.returned && f.endedStuck;
-    step.stuckJumped = f.jumped;
-    if (!step.returned && f.rests) {
-        step.returned = true;
-        step.rests = true;
-        step.next = step.stickEntry = 0.0;
-        step.time = f.endTime;
-    }
+    detail::finishReturn(step, f);
     return step;
 }
 

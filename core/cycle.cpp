@@ -259,23 +259,7 @@ std::string stopSentence(StopReason s) { return std::string(name(s)); }
 
 std::optional<double> mapSlope(const Parameters& p, double x, const SimulationOptions& sim,
                                const CancelToken& cancel) {
-    if (isFixedStep(p, sim)) {
-        std::vector<double> xs, ys;
-        for (int j = -3; j <= 3; ++j) {
-            const double xi = x * (1.0 + 0.05 * j);
-            const MapStep s = mapNext(p, xi, sim, cancel);
-            if (!s.returned) return std::nullopt;
-            xs.push_back(xi);
-            ys.push_back(s.next);
-        }
-        const QuadraticFit fit = fitQuadratic(xs, ys);
-        if (!fit.valid) return std::nullopt;
-        return fit.a1 + 2 * fit.a2 * x;
-    }
-    const double h = 1e-4 * std::max(std::abs(x), 1e-3);
-    const MapStep a = mapNext(p, x + h, sim, cancel), b = mapNext(p, x - h, sim, cancel);
-    if (!a.returned || !b.returned) return std::nullopt;
-    return (a.next - b.next) / (2 * h);
+    return sectionSlope(p, SectionMap::Paper, x, sim, cancel);
 }
 
 CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions& o,

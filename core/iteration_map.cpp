@@ -69,6 +69,13 @@ MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options
         }
         return true;
     });
+    detail::finishReturn(step, f);
+    return step;
+}
+
+namespace detail {
+
+void finishReturn(MapStep& step, const FollowResult& f) {
     step.stopReason = f.stoppedByObserver ? StopReason::Observer : f.stopReason;
     step.endedStuck = !step.returned && f.endedStuck;
     step.stuckJumped = f.jumped;
@@ -79,8 +86,9 @@ MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options
         step.next = step.stickEntry = 0.0;
         step.time = f.endTime;
     }
-    return step;
 }
+
+}  // namespace detail
 
 QuadraticFit fitQuadratic(const std::vector<double>& xs, const std::vector<double>& ys) {
     QuadraticFit fit;

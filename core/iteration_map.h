@@ -48,6 +48,12 @@ struct MapStep {
 // A stick is followed to its break-free on its closed form however long it lasts (core/follow.h):
 // the time limit of one return bounds the motion; a stick that never ends stops the return with
 // StopReason::Settled.
+
+namespace detail {
+// The end of a return from its followed motion: stop reason, stuck, the sticks jumped, and a
+// motion that slid into E_PID without sticking returned as next = 0 (shared by the section maps).
+void finishReturn(MapStep& step, const FollowResult& f);
+}  // namespace detail
 // One application of the map. x_{i+1} is the x of the first stick entry with x > 0 after leaving
 // the start (normally after sticking once in S2).
 MapStep mapNext(const Parameters& p, double xi, const SimulationOptions& options,
