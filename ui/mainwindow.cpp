@@ -405,7 +405,7 @@ void MainWindow::rebuildViews() {
         if (!v) continue;
         v->setObjectName(old->objectName());
         v->setMinimumSize(old->minimumSize());
-        connect(v, &View::launchRequested, model_, &ExplorerModel::launch);
+        wireView(v);  // as a view made with the window: launches, and the sweep's and atlas's clicks
         dockVisible_.insert(v, dockVisible_.value(old, true));
         dockVisible_.remove(old);
         shown_.remove(old);

@@ -174,6 +174,9 @@ private:
     void buildPlayback();  // the transport bar, the clock to the views, File ▸ Export animation
     // New views in place of the old ones (a theme or the presentation scale changed).
     void rebuildViews();
+    // The view's requests to the model (launch a trajectory; the sweep's and the atlas's clicks
+    // set parameters): every view, made with the window or rebuilt for a theme, is wired here.
+    void wireView(View* v);
     void showPresentationBar(bool on);
     void applyWindowPalette();  // the theme's palette (dark), or the desktop's
     QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);

@@ -82,8 +82,7 @@ void MainWindow::buildDocks() {
         views_ << v;
         dockVisible_.insert(v, true);
         makeDock(name, v->viewTitle(), v, true);
-        connect(v, &View::launchRequested, model_, &ExplorerModel::launch);
-        connectAnalysisView(v, model_);  // the sweep's and the atlas's clicks set parameters
+        wireView(v);
         // `this` as context: disconnected (and the docks deleted) in ~MainWindow before any
         // member goes; the guard covers anything that still gets through.
         connect(docks_.value(name), &QDockWidget::visibilityChanged, this,
@@ -99,6 +98,11 @@ void MainWindow::buildDocks() {
                     updateMapWanted();
                 });
     }
+}
+
+void MainWindow::wireView(View* v) {
+    connect(v, &View::launchRequested, model_, &ExplorerModel::launch);
+    connectAnalysisView(v, model_);  // the sweep's and the atlas's clicks set parameters
 }
 
 bool MainWindow::isCompactSize(QSize size) {

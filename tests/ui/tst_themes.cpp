@@ -13,6 +13,7 @@
 #include "ui/style.h"
 #include "ui/theme.h"
 #include "ui/view.h"
+#include "ui/views/analysisplotview.h"
 #include "ui/views/mechanismview.h"
 #include "ui/views/plotview.h"
 
@@ -265,6 +266,41 @@ private slots:
                                     .arg(r)
                                     .arg(T::minProjectorLineScale)
                                     .arg(T::maxProjectorLineScale)));
+        }
+    }
+
+    // After a theme switch and after presentation mode the views are rebuilt: the sweep's and the
+    // atlas's clicks must still set the model's parameters (they said "Loaded K_p = …" and
+    // changed nothing when only launchRequested was reconnected).
+    void rebuiltAnalysisViewsSetParameters() {
+        ExplorerModel model;
+        model.computeNow();
+        MainWindow window(&model);
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QAction* dark = window.action(QStringLiteral("theme_dark"));
+        QVERIFY(dark);
+        double kp = 11.0;
+        for (int round = 0; round < 2; ++round) {
+            if (round == 0) {
+                dark->trigger();
+            } else {
+                window.setPresentationMode(true);
+                window.setPresentationMode(false);
+            }
+            for (const char* name : {"sweep", "atlas"}) {
+                auto* v = qobject_cast<AnalysisPlotView*>(window.view(QString::fromLatin1(name)));
+                QVERIFY2(v, name);
+                kp += 1.5;
+                emit v->valuesRequested({QStringLiteral("Kp")}, {kp});
+                QVERIFY2(std::abs(model.parameters().Kp - kp) < 1e-12,
+                         qPrintable(QStringLiteral("%1 after %2: K_p is %3, expected %4")
+                                        .arg(QString::fromLatin1(name), round == 0 ? QStringLiteral("a theme switch")
+                                                                                   : QStringLiteral("presentation mode"))
+                                        .arg(model.parameters().Kp)
+                                        .arg(kp)));
+            }
         }
     }
 
