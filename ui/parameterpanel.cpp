@@ -6,11 +6,15 @@
 
 #include "core/parameter_table.h"
 
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
 #include <QApplication>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QGroupBox>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
@@ -103,6 +107,41 @@ QString normalised(const QString& name) {
     n.remove(u'-');
     return n;
 }
+
+// The panel's controls in a lecture: the wheel scrolls the panel unless the control under the
+// pointer has the keyboard focus (a click or Tab gives it), so scrolling past a slider, spin box or
+// combo box never changes it; and Undo/Redo from a focused spin box reach the window's undo stack
+// instead of the spin box's own line edit (Ctrl+Z after typing a value and Enter undoes it).
+class PanelInputGuard : public QObject {
+public:
+    PanelInputGuard(QScrollArea* scroll, QObject* parent) : QObject(parent), scroll_(scroll) {}
+
+    void guard(QWidget* w) {
+        w->setFocusPolicy(Qt::StrongFocus);  // no focus from the wheel
+        w->installEventFilter(this);
+    }
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        auto* w = qobject_cast<QWidget*>(watched);
+        if (!w) return false;
+        if (event->type() == QEvent::Wheel && !w->hasFocus()) {
+            QCoreApplication::sendEvent(scroll_->verticalScrollBar(), event);
+            return true;
+        }
+        if (event->type() == QEvent::ShortcutOverride) {
+            auto* key = static_cast<QKeyEvent*>(event);
+            if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) {
+                event->ignore();  // not the line edit's: the window's shortcut takes it
+                return true;
+            }
+        }
+        return false;
+    }
+
+private:
+    QScrollArea* scroll_;
+};
 
 void setItemEnabled(QComboBox* combo, int index, bool enabled) {
     if (auto* m = qobject_cast<QStandardItemModel*>(combo->model()))
@@ -278,6 +317,10 @@ ParameterPanel::ParameterPanel(ExplorerModel* model, QWidget* parent)
     connect(reset, &QPushButton::clicked, model_, &ExplorerModel::resetToPreset);
     column->addWidget(reset);
     column->addStretch(1);
+    auto* inputGuard = new PanelInputGuard(scroll, this);
+    for (QWidget* w : content->findChildren<QWidget*>())
+        if (qobject_cast<QAbstractSlider*>(w) || qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w))
+            inputGuard->guard(w);
     // Never clip the controls: the panel is at least as wide as its content.
     scroll->setMinimumWidth(content->minimumSizeHint().width() +
                             scroll->verticalScrollBar()->sizeHint().width() + 4);

@@ -1,5 +1,6 @@
 // The parameter table in the explorer (panel, session), undo and redo, and the settings, under
 // QT_QPA_PLATFORM=offscreen. Settings go to a file of the test's own: never the user's.
+#include "ui/computeworker.h"
 #include "ui/explorermodel.h"
 #include "ui/mainwindow.h"
 #include "ui/parameterpanel.h"
@@ -9,6 +10,7 @@
 #include "core/parameter_table.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -20,6 +22,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QtTest>
 
 #include <cmath>
@@ -295,6 +298,68 @@ private slots:
         QCOMPARE(m.parameters().Ki, ki);
         redo->trigger();
         QVERIFY(m.parameters().Ki > ki);
+    }
+
+    // In a lecture: the wheel over the panel scrolls it and changes no control it passes (8
+    // notches over the step combo set h from 0.001 to 0.02 s); a focused control takes the wheel.
+    void wheelOverThePanelChangesNothing() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.resize(1280, 720);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const Parameters before = m.parameters();
+        const SimulationOptions sim = m.simulation();
+        ParameterPanel* panel = w.parameterPanel();
+        QList<QWidget*> controls;
+        for (QWidget* c : panel->findChildren<QWidget*>())
+            if (qobject_cast<QSlider*>(c) || qobject_cast<QDoubleSpinBox*>(c) || qobject_cast<QComboBox*>(c))
+                controls << c;
+        QVERIFY(controls.size() > 5);
+        for (QWidget* c : std::as_const(controls)) {
+            if (!c->isVisible() || !c->isEnabled()) continue;
+            for (int notch = 0; notch < 8; ++notch) {
+                const QPointF at(c->width() / 2.0, c->height() / 2.0);
+                QWheelEvent wheel(at, c->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                                  Qt::NoScrollPhase, false);
+                QApplication::sendEvent(c, &wheel);
+            }
+        }
+        QVERIFY2(sameParameters(m.parameters(), before), "a wheel over an unfocused control changed a parameter");
+        QCOMPARE(m.simulation().step, sim.step);
+        QCOMPARE(w.undoController()->stack()->count(), 0);
+        // A focused slider takes the wheel.
+        QSlider* kp = panel->slider(QStringLiteral("Kp"));
+        kp->setFocus();
+        QTRY_VERIFY(kp->hasFocus());
+        const QPointF at(kp->width() / 2.0, kp->height() / 2.0);
+        QWheelEvent wheel(at, kp->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(kp, &wheel);
+        QVERIFY2(m.parameters().Kp != before.Kp, "the focused slider ignored the wheel");
+    }
+
+    // Ctrl+Z in a focused spin box after typing a value and Enter undoes that change (the spin
+    // box's own line edit took the key before).
+    void undoFromAFocusedSpinBox() {
+        ExplorerModel m;
+        MainWindow w(&m);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QApplication::setActiveWindow(&w);
+        const double kp = m.parameters().Kp;
+        QDoubleSpinBox* spin = w.parameterPanel()->spinBox(QStringLiteral("Kp"));
+        QVERIFY(spin);
+        spin->setFocus();
+        QTRY_VERIFY(spin->hasFocus());
+        spin->selectAll();
+        QTest::keyClicks(spin, QStringLiteral("12.5"));
+        QTest::keyClick(spin, Qt::Key_Return);
+        QTRY_COMPARE(m.parameters().Kp, 12.5);
+        QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier);
+        QTRY_COMPARE(m.parameters().Kp, kp);
+        QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QTRY_COMPARE(m.parameters().Kp, 12.5);
     }
 
     // Geometry, dock layout, last directory and recent sessions survive a restart.
