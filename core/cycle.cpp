@@ -193,9 +193,17 @@ void measurePeriod(const Parameters& p, const CycleOptions& o, const Event& star
     if (r.period <= 0) s.tEnd = o.maxTime;
     s.recordSamples = true;
     if (!isFixedStep(p, s)) s.step = std::max(o.simulation.step, s.tEnd / 1e6);
+    // A period longer than a recorded run may be (validate: 2e7 samples) is measured from its
+    // events alone, its samples not kept.
+    const double longest = 1.9e7 * s.step;
+    const bool keepSamples = o.recordPeriod && s.tEnd <= longest;
+    if (s.tEnd > longest) {
+        s.tEnd = std::max(1.0, 1.05 * r.period + 1.0);
+        if (s.tEnd > longest) s.recordSamples = false;
+    }
     double peakX = std::abs(start.z[1]), peakV = std::abs(start.z[2]);
     SampleSink sink;
-    if (!o.recordPeriod)
+    if (!keepSamples)
         sink = [&](double, const State& z, double, double, Mode) {
             peakX = std::max(peakX, std::abs(z[1]));
             peakV = std::max(peakV, std::abs(z[2]));
@@ -250,7 +258,7 @@ void measurePeriod(const Parameters& p, const CycleOptions& o, const Event& star
     }
     r.peakX = peakX;
     r.peakV = peakV;
-    if (o.recordPeriod) r.periodSamples = tr;
+    if (keepSamples) r.periodSamples = tr;
 }
 
 std::string stopSentence(StopReason s) { return std::string(name(s)); }
@@ -312,7 +320,32 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     SimulationOptions watch = s;
     watch.recordSamples = true;
     const SampleSink keepLast = [&](double, const State& z, double, double, Mode) { lastState = z; };
+    // Under PD on the Karnopp band nothing breaks a creeping mass free but its own creep: when
+    // the creep speeds at stick entry contract geometrically (five in a row, a steady ratio
+    // below 1), the mass crawls to rest across E_PD ever more slowly (each dwell ~ 1/v): it
+    // settles, although no stick is for good.
+    const bool creepCanSettle = p.formulation == Formulation::KarnoppBand && !pid;
+    std::vector<double> creep;
+    bool creepSettles = false;
     const FollowResult f = followMotion(p, z0, watch, cancel, [&](const Event& e) {
+        if (creepCanSettle && e.kind == EventKind::Stick) {
+            creep.push_back(std::abs(e.z[2]));
+            const std::size_t n = creep.size();
+            if (n >= 5) {
+                double lo = 1.0, hi = 0.0;
+                bool falling = true;
+                for (std::size_t k = n - 4; k < n && falling; ++k) {
+                    const double ratio = creep[k - 1] > 0 ? creep[k] / creep[k - 1] : 1.0;
+                    falling = ratio < 0.97;
+                    lo = std::min(lo, ratio);
+                    hi = std::max(hi, ratio);
+                }
+                if (falling && hi - lo <= 0.05) {
+                    creepSettles = true;
+                    return false;
+                }
+            }
+        }
         if (!rule(e)) return true;
         sectionEvents.push_back(e);
         r.sections.push_back(e.z[1]);
@@ -410,6 +443,7 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         extrapolated = true;
     }
     if (decision == Decision::Continue && stuckForGood) decision = Decision::Settles;
+    if (creepSettles) decision = Decision::Settles;
 
     // The verdict.
     if (cancel.cancelled()) { r.cancelled = true; return r; }
@@ -499,7 +533,11 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     }
     case Decision::Settles:
         r.verdict = CycleVerdict::Settles;
-        r.reason = stuckForGood
+        r.reason = creepSettles
+                       ? "the mass crawls to rest: on the Karnopp band it creeps across E_PD at speeds that shrink "
+                         "geometrically (" + fmt(creep[creep.size() - 3], 3) + ", " + fmt(creep[creep.size() - 2], 3) + ", " +
+                             fmt(creep.back(), 3) + " m/s at successive sticks), each stick lasting longer"
+                   : stuckForGood
                        ? "the mass sticks for good in an equilibrium set (" + equilibrium + ") at t = " + fmt(lastStuckAt) +
                              " s, x = " + fmt(stuckState[1]) + " m"
                    : !r.sections.empty() && std::abs(r.sections.back()) <= judge.zero
