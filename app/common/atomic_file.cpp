@@ -280,14 +280,27 @@ bool AtomicFile::commit() {
         return true;
     }
     {
+        // The signals are blocked meanwhile, so an interrupt cannot fall between the calls.
         const InterruptBlock block;
+        bool replaced = false;
         if (durability_ == Durability::Fast) {
-            // Removing the file being replaced first is markedly faster on ext4 (renaming over a
-            // file makes auto_da_alloc write the new one out at once). The signals are blocked
-            // meanwhile, so an interrupt cannot fall between the two calls.
-            ::unlink(targetPath_.c_str());
+            // Renaming over a file makes ext4 (auto_da_alloc) write the new one out at once, a
+            // quarter of a 200,000-row simulate run: the old file is moved aside first instead
+            // (no rename replaces anything then), put back if the new one cannot take its name,
+            // and removed once it has.
+            const std::string aside = temporaryPath_ + ".old";
+            if (::rename(targetPath_.c_str(), aside.c_str()) == 0) {
+                if (::rename(temporaryPath_.c_str(), targetPath_.c_str()) != 0) {
+                    const int error = errno;
+                    ::rename(aside.c_str(), targetPath_.c_str());
+                    return fail(Failure::Write, reasonText(error));
+                }
+                ::unlink(aside.c_str());
+                replaced = true;
+            }
         }
-        if (::rename(temporaryPath_.c_str(), targetPath_.c_str()) != 0) return fail(Failure::Write, reasonText(errno));
+        if (!replaced && ::rename(temporaryPath_.c_str(), targetPath_.c_str()) != 0)
+            return fail(Failure::Write, reasonText(errno));
         unregisterPath(slot_);
         slot_ = -1;
     }

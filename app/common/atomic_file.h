@@ -7,9 +7,10 @@
 // - A regular file (or a name not yet taken) is written to a temporary file beside the real
 //   target (".NAME.XXXXXX" in the target's folder, a symbolic link resolved first, so a regular
 //   file behind a link is replaced through the link). Every write() is checked, and so are the
-//   final fsync() (Durability::Synced) and close(); only then is the temporary file renamed over
-//   the target (Synced: the folder is synced too, so a crash cannot lose a saved session). On any
-//   failure the temporary file is removed and the old target is untouched.
+//   final fsync() (Durability::Synced) and close(); only then does the temporary file take the
+//   target's name (Synced: renamed over it and the folder synced, so a crash cannot lose a saved
+//   session; Fast: the old file is moved aside first and removed after, put back if the rename
+//   fails). On any failure the temporary file is removed and the old target is untouched.
 // - A character device or a FIFO (/dev/null, /dev/stdout, a pipe of the shell) is never replaced:
 //   it is written in place (SpecialFiles::WriteInPlace), opened without blocking (a FIFO nobody
 //   reads is refused, not waited for), or refused (SpecialFiles::Refuse, e.g. the autosave). A
