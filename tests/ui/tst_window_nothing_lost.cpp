@@ -27,6 +27,8 @@ namespace {
 
 // A refused autosave must be refused at once, never waited for.
 constexpr int kRefuseWithinMs = 5000;
+// How late a timed autosave may come on a busy machine.
+constexpr int kTimerSlackMs = 4000;
 
 struct Answers {
     QMessageBox::StandardButton answer = QMessageBox::Ok;
@@ -101,10 +103,11 @@ private slots:
         QVERIFY(fs.fill());
 
         QSignalSpy failed(window.autosave(), &Autosave::failed);
-        for (double kp : {8.5, 9.5}) {
-            model.setValue(QStringLiteral("Kp"), kp);
-            QTest::qWait(Autosave::delayMs + 500);  // the timed write
-        }
+        model.setValue(QStringLiteral("Kp"), 8.5);
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, Autosave::delayMs + kTimerSlackMs);
+        // The next timed write fails too, silently.
+        model.setValue(QStringLiteral("Kp"), 9.5);
+        QTest::qWait(Autosave::delayMs + kTimerSlackMs / 4);
         QCOMPARE(failed.count(), 1);
         QCOMPARE(answers.titles, QStringList{QStringLiteral("Autosave failed")});
         QVERIFY2(answers.texts.first().contains(QLatin1String("no space left on device")), qPrintable(answers.texts.first()));
