@@ -267,12 +267,16 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
             r.saveSessionFile = parser.value(saveSessionOpt);
             const QFileInfo info(r.saveSessionFile);
             if (r.saveSessionFile.isEmpty()) throw Fail{QStringLiteral("--save-session needs a file name")};
-            if (info.isDir()) throw Fail{QStringLiteral("--save-session: '%1' is a directory").arg(r.saveSessionFile)};
-            const QFileInfo dir(info.absolutePath());
-            if (!dir.isDir())
-                throw Fail{QStringLiteral("--save-session: directory '%1' does not exist").arg(info.path())};
-            if (!dir.isWritable())
-                throw Fail{QStringLiteral("--save-session: directory '%1' is not writable").arg(info.path())};
+            // "-" is standard output: no folder to check.
+            if (r.saveSessionFile != QLatin1String("-")) {
+                if (info.isDir())
+                    throw Fail{QStringLiteral("--save-session: '%1' is a directory").arg(r.saveSessionFile)};
+                const QFileInfo dir(info.absolutePath());
+                if (!dir.isDir())
+                    throw Fail{QStringLiteral("--save-session: directory '%1' does not exist").arg(info.path())};
+                if (!dir.isWritable())
+                    throw Fail{QStringLiteral("--save-session: directory '%1' is not writable").arg(info.path())};
+            }
         }
 
         // The model: --preset (Table 2 when none) first, then the explicit options, read by the
