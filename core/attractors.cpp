@@ -163,6 +163,8 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
     // A return that leaves far above the range is growth: no need to follow it to 1e6.
     AttractorScanOptions bounded = o;
     bounded.simulation.divergenceBound = std::min(o.simulation.divergenceBound, 1e3 * highest);
+    // On the event-located engines the step only spaces samples, none of which a return keeps.
+    if (!fixedStep) bounded.simulation.step = std::max(o.simulation.step, o.simulation.tEnd / 1e6);
     const SimulationOptions& sim = bounded.simulation;
     std::atomic<long> evaluations{0};
     const auto evaluate = [&](std::vector<double> xs) {

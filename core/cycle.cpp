@@ -304,7 +304,9 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
 
     SimulationOptions s = o.simulation;
     s.recordSamples = false;
-    s.tEnd = o.maxTime;
+    // The motion is watched with its samples (the last state tells a creep to rest): at most the
+    // 2e7 samples of a run (validate), so a very small fixed step gets a shorter budget.
+    s.tEnd = fixedStep ? std::min(o.maxTime, 1.9e7 * s.step) : o.maxTime;
     // On the event-located engines the step is only the sample spacing (and a bound on the
     // integrator's step): the search keeps just the last sample, so a coarse spacing will do.
     if (!fixedStep) s.step = std::max(s.step, o.maxTime / 200.0);
@@ -434,7 +436,9 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
         if (decision == Decision::Converged && !std::isfinite(fixedPoint)) fixedPoint = r.sections.back();
     }
     bool extrapolated = false;
+    // Extrapolated only a little way (1 % of the limit): the period is measured on the last turn.
     if (decision == Decision::Continue && judge.agreedLimit && !isFailure(r.stopReason) && !stuckForGood &&
+        !r.sections.empty() && std::abs(*judge.agreedLimit - r.sections.back()) <= 0.01 * std::abs(*judge.agreedLimit) &&
         r.stopReason != StopReason::Diverged && !sectionEvents.empty() && !mapRule) {
         // The budget ran out during a steady geometric convergence: the cycle is its limit.
         decision = Decision::Converged;
@@ -563,7 +567,7 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             r.reason = "the mass sticks at t = " + fmt(lastStuckAt) + " s and breaks free only " + fmt(longStick, 3) +
                        " s later (longer than " + fmt(kLongestStick, 3) + " s is not followed)";
         } else if (!mapRule && tr.stopReason == StopReason::EndTime && !stuckNow && std::abs(lastState[2]) <= 1e-6 &&
-                   std::abs(p.controlForce(lastState)) <= p.Fs && (lastEventAt < 0 || tStop - lastEventAt >= 0.5 * o.maxTime)) {
+                   std::abs(p.controlForce(lastState)) <= p.Fs && (lastEventAt < 0 || tStop - lastEventAt >= 0.5 * s.tEnd)) {
             r.verdict = CycleVerdict::Settles;
             r.reason = "the motion creeps to rest without sticking (|v| = " + fmt(std::abs(lastState[2]), 2) +
                        " m/s at " + fmt(tStop) + " s, |u| <= F_s)";
@@ -573,19 +577,19 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
                        return false;
                    }()) {
             r.verdict = CycleVerdict::Undecided;
-            r.reason = "the sections still grow when the budget of " + fmt(o.maxTime) + " s and " +
+            r.reason = "the sections still grow when the budget of " + fmt(s.tEnd) + " s and " +
                        std::to_string(o.maxCycles) + " turns runs out (x_n = " + fmt(r.sections.back()) +
                        " m), towards a stable cycle of the section map above it";
         } else if (growingAtEnd(r.sections)) {
             r.verdict = CycleVerdict::Unstable;
-            r.reason = "the oscillation still grows when the budget of " + fmt(o.maxTime) + " s and " +
+            r.reason = "the oscillation still grows when the budget of " + fmt(s.tEnd) + " s and " +
                        std::to_string(o.maxCycles) + " turns runs out (x_n = " + fmt(r.sections.back()) + " m)";
         } else if (isFailure(r.stopReason)) {
             r.verdict = CycleVerdict::Undecided;
             r.reason = "the run stopped: " + stopSentence(r.stopReason);
         } else {
             r.verdict = CycleVerdict::Undecided;
-            r.reason = "no verdict within " + fmt(o.maxTime) + " s of motion and " + std::to_string(o.maxCycles) +
+            r.reason = "no verdict within " + fmt(s.tEnd) + " s of motion and " + std::to_string(o.maxCycles) +
                        " turns (" + std::to_string(r.sections.size()) + " section points)";
         }
         break;
