@@ -200,6 +200,14 @@ private slots:
         }
     }
 
+    // A very small fixed step is a shorter budget, not an error (t-end / step at most 2e7).
+    void cycleSmallStep() {
+        const Run run = runStickslip({"cycle", "--step", "1e-6"});
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(run.out.contains("Verdict:"), run.err.constData());
+        QVERIFY2(!run.err.contains("out of range"), run.err.constData());
+    }
+
     void atlasMultistableCell() {
         const Run run = runStickslip({"atlas", "--formulation", "ideal", "--b", "0", "--x", "kp", "--x-range", "40,41",
                                       "--nx", "1", "--y", "ki", "--y-range", "10,11", "--ny", "1", "--json"});
