@@ -431,4 +431,11 @@ void installInterruptCleanup() {
     }
 }
 
+InterruptRemovesFolder::InterruptRemovesFolder(const std::string& path) : slot_(registerPath(path, kFolder)) {}
+
+void InterruptRemovesFolder::release() {
+    unregisterPath(slot_);
+    slot_ = -1;
+}
+
 }  // namespace stickslip::files

@@ -128,6 +128,20 @@ private:
     std::string message_;
 };
 
+// A folder this run created (--export-figures into a new folder): until release(), SIGINT,
+// SIGTERM and SIGHUP remove it with the files in it, as they remove a TemporaryFolder.
+class InterruptRemovesFolder {
+public:
+    explicit InterruptRemovesFolder(const std::string& path);
+    ~InterruptRemovesFolder() { release(); }
+    InterruptRemovesFolder(const InterruptRemovesFolder&) = delete;
+    InterruptRemovesFolder& operator=(const InterruptRemovesFolder&) = delete;
+    void release();
+
+private:
+    int slot_ = -1;
+};
+
 // Installs the SIGINT / SIGTERM / SIGHUP handler described above (once; later calls do nothing).
 void installInterruptCleanup();
 

@@ -282,8 +282,12 @@ int exportFigures(const stickslip::explorer::ExplorerOptions& o) {
         removeCreated({});
         return fail(error);
     }
+    // A signal during the export removes a folder it created, with what is in it.
+    std::optional<stickslip::files::InterruptRemovesFolder> onSignal;
+    if (!existed) onSignal.emplace(QFileInfo(o.figuresDir).absoluteFilePath().toStdString());
     QStringList written;
     if (!stickslip::ui::exportPaperFigures(o.figuresDir, o.figureFormats, o.size, o.dpi, &error, &written)) {
+        if (onSignal) onSignal->release();
         removeCreated(written);
         return fail(error, 1);
     }

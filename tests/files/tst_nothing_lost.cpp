@@ -283,6 +283,36 @@ private slots:
         if (program == QLatin1String("stickslip")) QCOMPARE(readAll(dir.filePath(QStringLiteral("ev.csv"))), QByteArray("old events\n"));
     }
 
+    // --export-figures into a folder the run creates: a signal during the export removes the
+    // folder with the figures already written in it (a folder that existed is left as it was).
+    void signalDuringFiguresRemovesTheNewFolder() {
+        REQUIRE_EXPLORER();
+        QTemporaryDir dir;
+        const QString figures = dir.filePath(QStringLiteral("figures"));
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(STICKSLIP_EXPLORER_EXE),
+                {"--export-figures", figures, "--format", "png,svg,pdf", "--size", "4000x3000"});
+        QVERIFY(p.waitForStarted());
+        QElapsedTimer clock;
+        clock.start();
+        int files = 0;
+        while (files < 2 && clock.elapsed() < kRunTimeoutMs && p.state() == QProcess::Running) {
+            files = int(QDir(figures).entryList(QDir::Files).size());
+            if (files < 2) QTest::qSleep(10);
+        }
+        if (p.state() != QProcess::Running) QSKIP("the export finished before the signal could be sent");
+        QVERIFY2(files >= 2, "no figure appeared in the new folder");
+        QCOMPARE(::kill(pid_t(p.processId()), SIGTERM), 0);
+        QVERIFY(p.waitForFinished(kRunTimeoutMs));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 128 + SIGTERM);
+        QVERIFY2(!QFileInfo::exists(figures), "the folder the export created was left behind");
+        QVERIFY2(debris(dir.path()).isEmpty(), qPrintable(debris(dir.path()).join(QStringLiteral(", "))));
+    }
+
     // ---- 3. devices and FIFOs ----------------------------------------------------------------
     // A device node made here (the numbers of /dev/null and /dev/full): written in place, never
     // replaced by a regular file, also through a symbolic link; /dev/full's ENOSPC is exit 1.
