@@ -39,7 +39,7 @@ AtlasOptions defaultAtlasOptions(const Parameters& p) {
     o.cycle = defaultCycleOptions(p);
     o.cycle.recordPeriod = false;
     o.cycle.multiplier = false;
-    o.cycle.maxTime = 200.0;
+    o.cycle.maxTime = std::max(200.0, 200.0 / 60.0 * returnTimeLimit(p));
     o.cycle.maxCycles = 120;
     // Every cell's attractors on a coarser scan: 4 points a decade, down to 1e-4 F_s/K_p.
     o.cycle.attractorPointsPerDecade = 4;
@@ -173,7 +173,15 @@ AtlasResult gainAtlas(const Parameters& p, const AtlasOptions& o, const AtlasPro
             if (validate(q) || validate(q, co.simulation)) {
                 cell.kind = CellKind::Invalid;
             } else {
-                const CycleReport r = limitCycle(q, o.initialState, co, cancel);
+                CycleReport r;
+                try {
+                    r = limitCycle(q, o.initialState, co, cancel);
+                } catch (const std::exception&) {
+                    // A cell the engines refuse (a run past a limit) is invalid, not the atlas's end.
+                    r = CycleReport{};
+                    r.verdict = CycleVerdict::Undecided;
+                    r.reason = "refused";
+                }
                 if (r.cancelled) break;
                 switch (r.verdict) {
                 case CycleVerdict::Settles: cell.kind = CellKind::Settles; break;
@@ -196,20 +204,26 @@ AtlasResult gainAtlas(const Parameters& p, const AtlasOptions& o, const AtlasPro
                     }
                     if (a.multistable()) cell.kind = CellKind::Multistable;
                 }
-                if (cell.motion == CellKind::LimitCycle && o.markBand && q.formulation == Formulation::KarnoppBand) {
+                if (cell.motion == CellKind::LimitCycle && o.markBand && q.formulation == Formulation::KarnoppBand &&
+                    q.control == Control::PID && q.integralGain() > 0 && q.Kp > 0 && q.Fs > 0) {
                     // The band's cycle when the ideal model has no stable cycle whatever the start.
                     Parameters ideal = q;
                     ideal.formulation = Formulation::Ideal;
                     AttractorScanOptions ao = defaultAttractorScanOptions(ideal);
                     ao.simulation = co.simulation;
                     ao.simulation.integrator = Integrator::Automatic;
-                    ao.simulation.tEnd = 60.0;
+                    ao.simulation.tEnd = returnTimeLimit(ideal);
                     ao.simulation.recordSamples = false;
                     ao.threads = 1;
                     ao.pointsPerDecade = co.attractorPointsPerDecade;
                     ao.lowestFactor = co.attractorLowestFactor;
                     ao.highestFactor = co.attractorHighestFactor;
-                    const AttractorScan is = scanAttractors(ideal, ao, cancel);
+                    AttractorScan is;
+                    try {
+                        is = scanAttractors(ideal, ao, cancel);
+                    } catch (const std::exception&) {
+                        is = AttractorScan{};
+                    }
                     if (is.cancelled) break;
                     cell.bandArtefact = is.stableCycles() == 0;
                 }

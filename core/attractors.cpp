@@ -101,11 +101,17 @@ std::optional<double> sectionSlope(const Parameters& p, SectionMap map, double x
     return (a.next - b.next) / (2 * h);
 }
 
+double returnTimeLimit(const Parameters& p) {
+    // Several time constants of the slip mode's loop (eq. 2): its natural period and its
+    // damping's time scale; 60 s for the paper's parameters.
+    const double tau = std::max(p.Kp > 0 ? std::sqrt(p.m / p.Kp) : 1.0, p.Kp > 0 ? (p.Kd + p.b) / p.Kp : 1.0);
+    return std::clamp(60.0 * tau, 60.0, 1e5);
+}
+
 AttractorScanOptions defaultAttractorScanOptions(const Parameters& p) {
     AttractorScanOptions o;
-    o.simulation.tEnd = 60.0;
+    o.simulation.tEnd = returnTimeLimit(p);
     o.simulation.recordSamples = false;
-    (void)p;
     return o;
 }
 
@@ -145,7 +151,7 @@ std::string AttractorScan::summary() const {
     }
     for (const Attractor* a : fromStart)
         s += std::string(s.empty() ? "" : "; ") + "from this start " + what(*a) +
-             (a->kind == AttractorKind::Rest ? " (its slip slides into E_PID, where no stick in S1 leads)"
+             (a->kind == AttractorKind::Rest ? " (it comes to rest in E_PID, where no stick in S1 leads)"
                                              : " (no stick in S1 leads there)");
     return s;
 }
@@ -155,6 +161,10 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
     scan.map = o.map;
     const bool fixedStep = isFixedStep(p, o.simulation);
     const double scale = p.Fs / p.Kp;
+    if (!(scale > 0) || !std::isfinite(scale) || p.control != Control::PID || !(p.integralGain() > 0)) {
+        scan.from = scan.to = 0.0;
+        return scan;  // no sticking band S1 to take sections on
+    }
     const bool adaptive = !(o.from > 0 && o.to > o.from);
     double lo = adaptive ? o.lowFactor * scale : o.from;
     double hi = adaptive ? o.highFactor * scale : o.to;
@@ -163,6 +173,9 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
     // A return that leaves far above the range is growth: no need to follow it to 1e6.
     AttractorScanOptions bounded = o;
     bounded.simulation.divergenceBound = std::min(o.simulation.divergenceBound, 1e3 * highest);
+    // One return takes a few events: a motion that creeps across x = 0 and never returns to S1
+    // is not followed through thousands of them.
+    bounded.simulation.maxEvents = std::min<long>(o.simulation.maxEvents, 2000);
     // On the event-located engines the step only spaces samples, none of which a return keeps.
     if (!fixedStep) bounded.simulation.step = std::max(o.simulation.step, o.simulation.tEnd / 1e6);
     const SimulationOptions& sim = bounded.simulation;
@@ -172,7 +185,12 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
         std::atomic<std::size_t> next{0};
         const auto worker = [&] {
             for (std::size_t i = next++; i < xs.size() && !cancel.cancelled(); i = next++) {
-                const MapStep s = sectionNext(p, o.map, xs[i], sim, cancel);
+                MapStep s;
+                try {
+                    s = sectionNext(p, o.map, xs[i], sim, cancel);
+                } catch (const std::exception&) {
+                    s = MapStep{};  // a start the engine refuses does not return
+                }
                 ++evaluations;
                 pts[i] = {xs[i], s.returned ? s.next : kNaN, s.returned};
             }
@@ -278,14 +296,9 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
         }
     }
     if (bottom && !bottom->returned && firstRoot == kInf) scan.contractsBelow = false;
-    scan.growsAbove = false;
-    for (auto it = pts.rbegin(); it != pts.rend(); ++it) {
-        if (it->x <= lastRoot) break;
-        if (it->returned) {
-            scan.growsAbove = g(*it) > 0;
-            break;
-        }
-    }
+    // Growth is read at the top itself: a top that did not return within its time limit says
+    // nothing (a fixed point may lie beyond the points that did return).
+    scan.growsAbove = top && top->returned && top->x > lastRoot && g(*top) > 0;
     // A top that does not return because the motion leaves: growth.
     if (top && !top->returned) {
         const MapStep s = sectionNext(p, o.map, top->x, sim, cancel);

@@ -34,9 +34,9 @@
 // a period-2 orbit that this reading does not list)
 // - every stable fixed point is a limit cycle (amplitude: x at the stick entry in S1);
 // - Rest ("settles") when g < 0 below the lowest fixed point: the sections shrink to 0, the mass
-//   comes to rest in E_PID (ideal) — also when the smallest section sticks for good;
-// - Growth ("grows") when g > 0 above the highest fixed point, or the top does not return
-//   because the motion diverges;
+//   comes to rest in E_PID (ideal);
+// - Growth ("grows") when g > 0 at the top of the range above the highest fixed point, or the top
+//   does not return because the motion diverges (a top that only ran out of time says nothing);
 // - the unstable fixed points are the boundaries of their basins (in the section's x).
 #pragma once
 
@@ -74,6 +74,9 @@ struct AttractorScanOptions {
 };
 constexpr double kRk4RootMerge = 0.02;  // relative distance of roots that are one on RK4
 AttractorScanOptions defaultAttractorScanOptions(const Parameters& p);
+// The time limit of one return's motion: 60 times the slip loop's slowest time scale
+// (sqrt(m/K_p), (K_d + b)/K_p), at least 60 s (the paper's parameters), at most 1e5 s.
+double returnTimeLimit(const Parameters& p);
 
 enum class AttractorKind { Rest, Cycle, Growth };
 std::string_view name(AttractorKind);  // "settles", "limit cycle", "grows"

@@ -39,6 +39,9 @@ CycleOptions defaultCycleOptions(const Parameters& p) {
     // A fixed-step stick entry in the band is seen with the creep of up to alpha over the dwell:
     // the section carries noise of order alpha x (a second or so).
     o.rk4NoiseTolerance = std::max(1e-6, 0.2 * p.alpha);
+    // The budget in the loop's own time scale (core/attractors.h, returnTimeLimit): 400 s for
+    // the paper's parameters, longer for a slow loop.
+    o.maxTime = std::max(400.0, 400.0 / 60.0 * returnTimeLimit(p));
     return o;
 }
 
@@ -103,7 +106,10 @@ struct Judge {
     // tolerance: where the sections go, when the budget ends before they meet.
     std::optional<double> agreedLimit;
 
-    double tol(double x) const { return std::max(o.absTolerance + o.relTolerance * std::abs(x), floor); }
+    // Absolute tolerances in the units of the problem: at most their value for F_s/K_p = 0.4 m
+    // (the paper's), smaller in proportion below (a cycle of a micrometre is still a cycle).
+    double absTol = 0.0, settle = 0.0;
+    double tol(double x) const { return std::max(absTol + o.relTolerance * std::abs(x), floor); }
 
     Decision operator()(const std::vector<double>& xs) {
         const std::size_t n = xs.size();
@@ -116,12 +122,11 @@ struct Judge {
             if (std::abs(xs[n - 1] - xs[n - 1 - k]) <= t && std::abs(xs[n - 2] - xs[n - 2 - k]) <= t) {
                 if (k > 1 && std::abs(xs[n - 1] - xs[n - 2]) <= 10 * t) continue;
                 period = static_cast<int>(k);
-                if (std::abs(last) <= o.settleAmplitude && settleAllowed(last)) return Decision::Settles;
-                if (std::abs(last) > o.settleAmplitude) return Decision::Converged;
-                break;
+                if (std::abs(last) <= settle && settleAllowed(last)) return Decision::Settles;
+                return Decision::Converged;
             }
         }
-        if (std::abs(last) <= o.settleAmplitude && settleAllowed(last)) return Decision::Settles;
+        if (std::abs(last) <= settle && settleAllowed(last)) return Decision::Settles;
         if (n >= 3) {
             const double d2 = xs[n - 2] - xs[n - 3], d3 = xs[n - 1] - xs[n - 2];
             // Differences are read as a ratio while they stand well above the engine's noise:
@@ -139,12 +144,12 @@ struct Judge {
                     const std::optional<double> previousLimit = lastLimit;
                     limit = last + d3 * r / (1.0 - r);
                     lastLimit = limit;
-                    if (std::abs(*limit) <= o.settleAmplitude && settleAllowed(last)) return Decision::Settles;
+                    if (std::abs(*limit) <= settle && settleAllowed(last)) return Decision::Settles;
                     // Geometric convergence to a cycle: converged once the remaining distance
                     // to the Aitken limit is within the tolerance (the amplitude is that limit).
                     // Two successive Aitken limits that agree within the tolerance are the limit.
                     // Kept for a budget that runs out before the sections themselves meet.
-                    if (steady && r > 0 && previousLimit && std::abs(*limit) > o.settleAmplitude &&
+                    if (steady && r > 0 && previousLimit && std::abs(*limit) > settle &&
                         std::abs(*limit - *previousLimit) <= t)
                         agreedLimit = limit;
                     else
@@ -197,10 +202,7 @@ void measurePeriod(const Parameters& p, const CycleOptions& o, const Event& star
     // events alone, its samples not kept.
     const double longest = 1.9e7 * s.step;
     const bool keepSamples = o.recordPeriod && s.tEnd <= longest;
-    if (s.tEnd > longest) {
-        s.tEnd = std::max(1.0, 1.05 * r.period + 1.0);
-        if (s.tEnd > longest) s.recordSamples = false;
-    }
+    if (s.tEnd > longest) s.tEnd = std::min(longest, std::max(1.0, 1.05 * r.period + 1.0));
     double peakX = std::abs(start.z[1]), peakV = std::abs(start.z[2]);
     SampleSink sink;
     if (!keepSamples)
@@ -275,7 +277,12 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     CycleReport r;
     r.warnings = stepWarnings(p, o.simulation);
     const bool fixedStep = isFixedStep(p, o.simulation);
-    Judge judge{o, fixedStep ? o.rk4NoiseTolerance : 0.0, 0, nullptr, 0.0, {}, {}, {}, {}, {}};
+    const double scale = p.Kp > 0 && p.Fs > 0 ? p.Fs / p.Kp : 0.4;
+    // The fixed step's floor: the band's creep noise, but never a tenth of a cycle (large alpha).
+    const double floor = fixedStep ? std::min(o.rk4NoiseTolerance, 2e-3 * scale) : 0.0;
+    Judge judge{o, floor, 0, nullptr, 0.0, {}, {}, {}, {}, {}};
+    judge.absTol = std::min(o.absTolerance, o.absTolerance * scale / 0.4);
+    judge.settle = std::min(o.settleAmplitude, o.settleAmplitude * scale / 0.4);
     const bool pid = p.control == Control::PID && p.integralGain() > 0;
     // The map replaces the trajectory once the motion sticks in S1 only where it is the motion
     // exactly: the ideal formulation (the stuck mass does not move, so x_i fixes the next turn).
@@ -284,10 +291,10 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
     const bool mapMode = pid && p.formulation == Formulation::Ideal;
     // Every attractor, whatever the start: the fixed points of the motion's section map. The
     // verdict rules consult it (a contraction towards 0 settles only where the map contracts).
-    if (o.attractors && pid && p.Kp > 0 && !cancel.cancelled()) {
+    if (o.attractors && pid && p.Kp > 0 && p.Fs > 0 && !cancel.cancelled()) {
         AttractorScanOptions ao = defaultAttractorScanOptions(p);
         ao.simulation = o.simulation;
-        ao.simulation.tEnd = 60.0;
+        ao.simulation.tEnd = returnTimeLimit(p);
         ao.simulation.recordSamples = false;
         // On the fixed step the scan runs on Dormand–Prince: the step's noise would cluster fixed
         // points, and a fixed step enters the band below alpha, not at the section's v = alpha.
@@ -420,7 +427,8 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
                 if (slope && std::abs(*slope) < 1.0) {
                     r.multiplier = slope;
                     judge.period = 1;
-                    decision = std::abs(fixedPoint) <= o.settleAmplitude ? Decision::Settles : Decision::Converged;
+                    decision = std::abs(fixedPoint) <= judge.settle && judge.settleAllowed(fixedPoint) ? Decision::Settles
+                                                                                                      : Decision::Converged;
                     const double d0 = std::abs(r.sections.back() - fixedPoint);
                     const double rate = std::abs(*slope);
                     const int more = (d0 > judge.tol(fixedPoint) && rate > 0)
@@ -469,7 +477,7 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             Event entry;
             bool found = false;
             bool left = false;
-            simulate(p, mapStartState(p, r.amplitude), ps, cancel, [&](const Event& e) {
+            followMotion(p, mapStartState(p, r.amplitude), ps, cancel, [&](const Event& e) {
                 if (e.kind == EventKind::BreakFree) left = true;
                 if (e.kind == EventKind::Stick && e.z[1] > 0 && (left || e.t > 0)) {
                     entry = e;
@@ -498,7 +506,7 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
                 Event breakFree;
                 bool found = false;
                 SimulationOptions ps = s;
-                simulate(p, start.z, ps, cancel, [&](const Event& e) {
+                followMotion(p, start.z, ps, cancel, [&](const Event& e) {
                     if (e.kind == EventKind::BreakFree && e.z[1] > 0) { breakFree = e; found = true; return false; }
                     return true;
                 });
@@ -512,7 +520,8 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
                        "followed to its end";
             break;
         }
-        r.sticks = r.sticksPositive || r.sticksNegative;
+        r.sticks = r.sticksPositive || r.sticksNegative || start.kind == EventKind::Stick;
+        const bool measured = r.sticksPositive || r.sticksNegative || r.dwellPositive + r.slipNegative > 0 || r.peakV > 0;
         // Step noise: a "cycle" of a few fixed steps, or one whose section lies on the wrong side
         // (the end of positive motion at x <= 0), is the integrator's, not the motion's.
         const double h = o.simulation.step;
@@ -530,6 +539,8 @@ CycleReport limitCycle(const Parameters& p, const State& z0, const CycleOptions&
             r.reason = "converges geometrically to a periodic orbit: x = " + fmt(r.amplitude, 6) +
                        " m at the section (the limit of the sections, " + fmt(std::abs(r.amplitude - r.sections.back()), 2) +
                        " m from the last of " + std::to_string(r.sections.size()) + " turns), period " + fmt(r.period) + " s";
+        if (!measured)
+            r.reason += " (one period is longer than a run may record: its dwell and slip times are not measured)";
         if (!r.sticks)
             r.reason += "; it never sticks: the velocity touches zero only at the reversals (a periodic motion "
                         "without a sticking interval)";

@@ -19,6 +19,20 @@ FollowResult followMotion(const Parameters& p, const State& z0, const Simulation
     double offset = 0.0;  // s: the start of the current run since the start of the motion
     State z = z0;
     f.endState = z0;
+    // A start that is already stuck has no stick event: its stick is followed here.
+    if (stuck) {
+        // (A start on the border of the band, a section state, may read as never ending to
+        // rounding: the engine decides those, and a stick for good, itself.)
+        const double dwell = stickEndTime(p, z0);
+        if (std::isfinite(dwell) && dwell > kJumpDwell * options.tEnd && dwell <= kLongestStick) {
+            const double lead = 1e-12 * dwell;
+            z = stuckStateAt(z0, dwell - lead);
+            offset = dwell - lead;
+            f.jumped += dwell;
+            f.stuckState = z;
+            f.stuckAt = offset;
+        }
+    }
     // The state at the end: from the samples; where the caller records none, one sample per run
     // on the event-located engines (their step is not bound by the sample spacing).
     const bool ownSamples = !options.recordSamples && !fixedStep;

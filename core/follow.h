@@ -9,7 +9,10 @@
 //   the break-free (1e-12 of the dwell earlier, so that the break-free is an event of the new run).
 //   A stick that never ends (E_PD with v = 0, E_PID) ends the motion: stuckForGood.
 // - Fixed-step RK4: a run that ends stuck at its budget is followed the same way (the engine's
-//   step grid is kept otherwise, so its results are those of one simulate() run).
+//   step grid is kept otherwise, so up to that point its results are those of one simulate() run).
+// - A start that is already stuck (no stick event) is followed the same way before the first run.
+// - Each run after a followed stick has at least a quarter of the budget, so the motion simulated
+//   in all is at most (1 + kMaxStickJumps / 4) budgets.
 // - Events reach the observer with their time since the start (sticks followed included);
 //   returning false stops the motion. Samples reach the sink the same way.
 // - At most kMaxStickJumps jumps and sticks of at most kLongestStick s;

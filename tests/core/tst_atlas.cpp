@@ -224,6 +224,30 @@ private slots:
             QVERIFY(s.y >= o.y.from - 1e-9 && e.y <= o.y.to + 1e-9);
         }
     }
+
+    // Cells the engines refuse, or with no band S1 to take sections on, never end the atlas:
+    // PD on the Karnopp band (the ideal map needs K_i > 0), F_s = 0, an RK4 period past a run.
+    void awkwardPlanesComplete() {
+        Parameters pd;
+        pd.control = Control::PD;
+        AtlasOptions o = defaultAtlasOptions(pd);
+        o.cycle.simulation.integrator = Integrator::Exact;
+        o.x = {findSweepRow("Kp"), 1.0, 40.0, 3, false};
+        o.y = {findSweepRow("Kd"), 0.0, 2.0, 3, false};
+        QCOMPARE(gainAtlas(pd, o).computed, 9);
+        Parameters noFriction;
+        noFriction.Fs = 0;
+        noFriction.Fk = 0;
+        AtlasOptions f = defaultAtlasOptions(noFriction);
+        f.x.cells = 2;
+        f.y.cells = 2;
+        QCOMPARE(gainAtlas(noFriction, f).computed, 4);
+        Parameters slow;
+        AtlasOptions s = defaultAtlasOptions(slow);
+        s.x = {findSweepRow("Kp"), 10.0, 11.0, 2, false};
+        s.y = {findSweepRow("Ki"), 0.001, 0.002, 2, false};
+        QCOMPARE(gainAtlas(slow, s).computed, 4);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestAtlas)

@@ -272,6 +272,32 @@ private slots:
         c.Ki = 10;
         QTest::newRow("karnopp small Ki cycles") << c << State(0, 0.2, 0) << Integrator::DormandPrince
                                                  << CycleVerdict::LimitCycle << 0.0;
+        // A review's cases: a start already stuck (no stick event: its 400 s dwell is followed),
+        // a slow loop (63 s a return), a micrometre cycle, a 640 s dwell on the ideal map, and an
+        // RK4 period longer than a run may record.
+        QTest::newRow("stuck start is followed") << Parameters{} << State(0, 1e-4, 0) << Integrator::RK4
+                                                 << CycleVerdict::LimitCycle << 0.0;
+        Parameters slow;
+        slow.Kd = 200;
+        slow.Ki = 1;
+        QTest::newRow("slow loop") << slow << State(0, 0.5, 0) << Integrator::Exact << CycleVerdict::LimitCycle
+                                   << 0.0742543;
+        Parameters tiny;
+        tiny.formulation = Formulation::Ideal;
+        tiny.b = 2;
+        tiny.Fs = 4e-5;
+        tiny.Fk = 2e-5;
+        QTest::newRow("micrometre cycle") << tiny << State(0, 1e-6, 0) << Integrator::Automatic
+                                          << CycleVerdict::LimitCycle << 0.0;
+        Parameters longDwell;
+        longDwell.formulation = Formulation::Ideal;
+        longDwell.Ki = 0.1;
+        QTest::newRow("ideal 640 s dwell") << longDwell << State(0, 0.2, 0) << Integrator::Automatic
+                                           << CycleVerdict::LimitCycle << 0.0985377;
+        Parameters longPeriod;
+        longPeriod.Ki = 0.002;
+        QTest::newRow("rk4 period beyond a recorded run") << longPeriod << State(0, 0.2, 0) << Integrator::RK4
+                                                          << CycleVerdict::LimitCycle << 0.0;
         Parameters d;
         d.control = Control::PD;
         // PD on the band: the mass creeps 0.6 m "stuck" for 600 s, then sticks for good in E_PD.
@@ -291,6 +317,7 @@ private slots:
         EXPECT_TRUE_MSG(r.verdict == verdict, "expected " + std::string(name(verdict)) + ", got " +
                                                   std::string(name(r.verdict)) + ": " + r.reason);
         if (amplitude > 0) EXPECT_NEAR_MSG("amplitude (m)", r.amplitude, amplitude, 1e-5);
+        if (p.Fs < 1e-3) EXPECT_NEAR_MSG("micrometre amplitude (m)", r.amplitude, 1.23538e-6, 1e-9);
         if (p.control == Control::PD) {
             QVERIFY2(r.timeSimulated > 600.0, "the creep was not followed to its end");
             QVERIFY2(r.reason.find("E_PD") != std::string::npos, r.reason.c_str());
