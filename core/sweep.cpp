@@ -301,7 +301,7 @@ void scanValue(Value& v, const SweepOptions& o, const CancelToken& cancel, std::
 }
 
 OrbitColumn orbitColumn(const Parameters& p, const SweepOptions& o, int index, double value,
-                        const CancelToken& cancel, std::atomic<long>& count) {
+                        const std::vector<double>& stableRoots, const CancelToken& cancel, std::atomic<long>& count) {
     OrbitColumn column;
     column.index = index;
     column.value = value;
@@ -326,7 +326,9 @@ OrbitColumn orbitColumn(const Parameters& p, const SweepOptions& o, int index, d
         // Iterates that contract geometrically towards 0 settle (the ideal Coulomb loop's
         // x_{i+1} = a_1 x_i): each stick is followed to its end, so they return for ever. Their
         // Aitken limit lies at 0; a cycle's lies at its amplitude.
-        if (older > 0) {
+        // Not while a stable fixed point of this value lies below: the iterates go there.
+        const bool stableBelow = std::any_of(stableRoots.begin(), stableRoots.end(), [&](double r) { return r < x; });
+        if (older > 0 && !stableBelow) {
             const double d1 = before - older, d2 = x - before;
             if (d1 < 0 && d2 < 0 && d2 > d1) {
                 const double limit = x - d2 * d2 / (d2 - d1);
@@ -759,7 +761,10 @@ SweepResult continueFixedPoints(const Parameters& base, const SweepOptions& o, c
                     result.orbit[k] = OrbitColumn{j, result.values[k], {}, OrbitEnd::Leaves};
                     continue;
                 }
-                result.orbit[k] = orbitColumn(vs[k].q, o, j, result.values[k], cancel, count);
+                std::vector<double> stable;
+                for (const ScanRoot& r : vs[k].roots)
+                    if (r.stable) stable.push_back(r.x);
+                result.orbit[k] = orbitColumn(vs[k].q, o, j, result.values[k], stable, cancel, count);
             }
         };
         std::vector<std::thread> pool;

@@ -454,6 +454,23 @@ private slots:
         QVERIFY(r.cancelled);
         QCOMPARE(calls, 3);
     }
+
+    // A convex contraction towards a stable cycle is no settling: the Karnopp Coulomb cycle along
+    // alpha (its Aitken limit from far above lands near 0, the iterates go to the cycle).
+    void orbitDoesNotSettleAboveAStableCycle() {
+        Parameters p = findPaperCase("table3-b0")->parameters();
+        SweepOptions o = defaultSweepOptions();
+        o.row = findSweepRow("alpha");
+        o.from = 1e-5;
+        o.to = 1e-3;
+        o.points = 3;
+        o.logarithmic = true;
+        o.simulation.integrator = Integrator::Exact;
+        const SweepResult r = continueFixedPoints(p, o);
+        for (const OrbitColumn& c : r.orbit)
+            QVERIFY2(c.end != OrbitEnd::Settles,
+                     qPrintable(QStringLiteral("alpha = %1: the orbit was said to settle beside a stable cycle").arg(c.value)));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSweep)
