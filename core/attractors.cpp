@@ -266,7 +266,19 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
         evaluations += fixedStep ? 7 : 2;
         fp.slope = slope.value_or(kNaN);
         fp.stable = slope && std::abs(*slope) < 1.0;
-        fp.jump = slope && std::abs(*slope) > kJumpSlope;
+        // A jump shows as a huge slope, or as |g| large at both sides of the "root" (on RK4 the
+        // local quadratic smooths the slope of a jump down to hundreds). Iterates on both sides
+        // of a jump from g > 0 below to g < 0 above are driven towards it: it attracts (they
+        // bounce around it), a jump the other way repels.
+        {
+            const double d = 1e-3 * x;
+            const double gl = gx(x - d), gr = gx(x + d);
+            const bool steep = slope && std::abs(*slope) > kJumpSlope;
+            const bool apart = std::isfinite(gl) && std::isfinite(gr) && (gl > 0) != (gr > 0) &&
+                               std::abs(gl) > 0.05 * x && std::abs(gr) > 0.05 * x;
+            fp.jump = steep || apart;
+            if (fp.jump) fp.stable = std::isfinite(gl) && std::isfinite(gr) && gl > 0 && gr < 0;
+        }
         scan.fixedPoints.push_back(fp);
         double amplitude = x;
         if (!motionIsPaper(p, o.map)) {

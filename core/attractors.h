@@ -26,8 +26,10 @@
 //   at the cluster's middle root.
 // - Stability: the slope of the map at the fixed point, central difference on the smooth engines,
 //   a least-squares quadratic through 7 points within +-15 % on RK4; |slope| < 1 is stable. A
-//   "root" with |slope| > kJumpSlope is a jump of the map across the diagonal (the motion changes
-//   its sequence of sticks there): FixedPoint::jump, no cycle, but a basin boundary all the same.
+//   "root" with |slope| > kJumpSlope, or with |g| above 5 % of x on both sides at x (1 -+ 1e-3),
+//   is a jump of the map across the diagonal (the motion changes its sequence of sticks there):
+//   FixedPoint::jump. A jump from g < 0 below to g > 0 above repels (a basin boundary); one from
+//   g > 0 below to g < 0 above attracts (the iterates bounce around it: a cycle near x, stable).
 //
 // Attractors, read off the fixed points (exact for a continuous increasing map, which the maps of
 // all three slip laws are in the tested ranges; a map with slope < -1 at a fixed point may have

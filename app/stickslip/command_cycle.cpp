@@ -135,7 +135,7 @@ std::string cycleText(const Parameters& p, const SimulationOptions& s, const Sta
             for (std::size_t i = 0; i < a.fixedPoints.size(); ++i) {
                 const FixedPoint& fp = a.fixedPoints[i];
                 t.addRow({g(fp.x, 5), g(a.amplitudes[i], 5), std::isfinite(fp.slope) ? g(fp.slope, 4) : "not measured",
-                          fp.jump ? "a jump of the map (a basin boundary)"
+                          fp.jump ? (fp.stable ? "a jump of the map that attracts" : "a jump of the map (a basin boundary)")
                           : fp.stable ? "stable cycle" : "unstable cycle (a basin boundary)"});
             }
             out += t.render();

@@ -34,7 +34,8 @@ std::string scanText(const AttractorScan& scan) {
     for (std::size_t i = 0; i < scan.fixedPoints.size(); ++i) {
         const FixedPoint& fp = scan.fixedPoints[i];
         out += "  x = " + g(fp.x) + " m, slope " + (std::isfinite(fp.slope) ? g(fp.slope, 4) : std::string("not measured")) +
-               (fp.jump ? ", a jump of the map across the diagonal (a basin boundary, no cycle)"
+               (fp.jump ? (fp.stable ? ", a jump of the map across the diagonal that attracts (iterates bounce around it)"
+                                     : ", a jump of the map across the diagonal (a basin boundary, no cycle)")
                         : fp.stable ? ", stable" : ", unstable");
         if (scan.map == SectionMap::Motion && scan.amplitudes[i] != fp.x)
             out += " (break-free at x; stick entry at " + g(scan.amplitudes[i]) + " m)";
