@@ -21,6 +21,7 @@
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
+#include <qwt_text.h>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -579,6 +580,102 @@ private slots:
         const double share = double(view->plot()->canvas()->height()) / view->height();
         QVERIFY2(share >= T::minCanvasHeightShare,
                  qPrintable(QStringLiteral("canvas %1 of the height, expected at least %2").arg(share).arg(T::minCanvasHeightShare)));
+    }
+
+    // A made-up atlas (no job): settles everywhere, one column multistable (its motion settles),
+    // one fold segment along that column's left edge. The multistable cells show the dot pattern
+    // over the settles colour, the others are plain; the fold line is drawn in its own ink; the
+    // legend lists the dots, the fold and the initial state; the hover and the counts say it.
+    void atlasDrawsMultistableDotsFoldsAndTheirLegend() {
+        const ScenePtr scene = sceneOf(quickRequest());
+        AtlasView view;
+        view.setAutoRun(false);
+        view.resize(T::renderSize);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setScene(scene);
+        QVERIFY(view.setSettings(smallAtlas(6, 5)));
+        auto atlas = std::make_shared<AtlasResult>();
+        atlas->parameters = scene->parameters;
+        atlas->options = defaultAtlasOptions(scene->parameters);
+        atlas->options.x = smallAtlas(6, 5).x;
+        atlas->options.y = smallAtlas(6, 5).y;
+        atlas->options.initialState = scene->initialState;
+        atlas->cells.resize(30);
+        const int multiColumn = 4;
+        for (int iy = 0; iy < 5; ++iy)
+            for (int ix = 0; ix < 6; ++ix) {
+                AtlasCell& c = atlas->cells[std::size_t(iy * 6 + ix)];
+                c.kind = ix == multiColumn ? CellKind::Multistable : CellKind::Settles;
+                c.motion = CellKind::Settles;
+                c.attractors = ix == multiColumn ? 2 : 1;
+                c.fixedPoints = ix == multiColumn ? 2 : 0;
+                if (ix == multiColumn) c.smallestCycle = c.largestCycle = 0.12f;
+            }
+        atlas->computed = 30;
+        atlas->folds = foldLines(*atlas);
+        QVERIFY(!atlas->folds.empty());
+        view.drawPartial(atlas);
+        view.plot()->replot();
+        const QImage canvas = view.plot()->canvas()->grab().toImage().convertToFormat(QImage::Format_RGB32);
+        const double dpr = canvas.devicePixelRatio();
+        const QColor plain = style::analysis::settles();
+        // The share of pixels in a cell's inner square (away from its edges, the fold and the
+        // cross-hair) that are not the settles colour.
+        auto dotted = [&](int ix, int iy) {
+            const AtlasAxis& ax = atlas->options.x;
+            const AtlasAxis& ay = atlas->options.y;
+            const double cx = view.plot()->transform(QwtAxis::XBottom, ax.value(ix));
+            const double cy = view.plot()->transform(QwtAxis::YLeft, ay.value(iy));
+            const double hw = 0.25 * std::abs(view.plot()->transform(QwtAxis::XBottom, ax.value(1)) -
+                                              view.plot()->transform(QwtAxis::XBottom, ax.value(0)));
+            const double hh = 0.25 * std::abs(view.plot()->transform(QwtAxis::YLeft, ay.value(1)) -
+                                              view.plot()->transform(QwtAxis::YLeft, ay.value(0)));
+            int other = 0, all = 0;
+            for (int j = int((cy - hh) * dpr); j <= int((cy + hh) * dpr); ++j)
+                for (int i = int((cx - hw) * dpr); i <= int((cx + hw) * dpr); ++i) {
+                    if (i < 0 || j < 0 || i >= canvas.width() || j >= canvas.height()) continue;
+                    const QColor got = canvas.pixelColor(i, j);
+                    ++all;
+                    if (std::abs(got.red() - plain.red()) + std::abs(got.green() - plain.green()) +
+                            std::abs(got.blue() - plain.blue()) > 30)
+                        ++other;
+                }
+            return all ? double(other) / all : 0.0;
+        };
+        // The bottom row (away from the legend in the upper left), columns away from the
+        // cross-hair at K_p = 10.
+        const double multi = dotted(multiColumn, 0), plainShare = dotted(2, 0);
+        QVERIFY2(multi > 0.04 && multi < 0.5,
+                 qPrintable(QStringLiteral("dots cover %1 of a multistable cell, expected 4 %..50 %").arg(multi)));
+        QVERIFY2(plainShare < 0.02, qPrintable(QStringLiteral("a settles cell has %1 other pixels").arg(plainShare)));
+        // The fold: its ink on the column's left edge, halfway up the plane.
+        {
+            const double ex = 0.5 * (atlas->options.x.value(multiColumn - 1) + atlas->options.x.value(multiColumn));
+            const double px = view.plot()->transform(QwtAxis::XBottom, ex);
+            const double py = view.plot()->transform(QwtAxis::YLeft, atlas->options.y.value(0));
+            bool ink = false;
+            for (int di = -3; di <= 3 && !ink; ++di) {
+                const QColor got = canvas.pixelColor(int((px + di) * dpr), int(py * dpr));
+                ink = got.red() > 150 && got.green() < 60 && got.blue() > 80;  // magenta
+            }
+            QVERIFY2(ink, "the fold line is drawn on the cell edge");
+        }
+        // The legend lists them.
+        QStringList legend;
+        for (QwtPlotItem* item : view.plot()->itemList())
+            if (item->isVisible() && item->testItemAttribute(QwtPlotItem::Legend)) legend << item->title().text();
+        const QString all = legend.join(QStringLiteral(" | "));
+        QVERIFY2(all.contains(QStringLiteral("multistable")), qPrintable(all));
+        QVERIFY2(all.contains(QStringLiteral("fold")), qPrintable(all));
+        QVERIFY2(all.contains(QStringLiteral("(y, x, v) = ")), qPrintable(all));
+        // The hover names the attractors and the motion from the initial state; the counts too.
+        const QString hover = view.describeAt(QPointF(atlas->options.x.value(multiColumn), atlas->options.y.value(2)));
+        QVERIFY2(hover.contains(QStringLiteral("multistable: 2 attractors")) && hover.contains(QStringLiteral("the motion: settles")),
+                 qPrintable(hover));
+        const QString counts = AtlasView::countsText(*atlas);
+        QVERIFY2(counts.contains(QStringLiteral("5 multistable")) && counts.contains(QStringLiteral("(y, x, v) =")),
+                 qPrintable(counts));
     }
 
     void headlessExportHasContent_data() {

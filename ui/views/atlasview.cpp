@@ -66,6 +66,36 @@ int cellIndex(const std::vector<double>& edges, double v) {
 
 QColor kindColour(const AtlasCell* c, const AtlasView::AmplitudeScale& scale);
 
+// A cell's motion from the initial state cycles (a limit cycle, or a multistable cell whose
+// motion is one).
+bool motionCycles(const AtlasCell* c) {
+    return c && (c->kind == CellKind::LimitCycle || (c->kind == CellKind::Multistable && c->motion == CellKind::LimitCycle));
+}
+// Hatched: the motion's cycle is the band's (the ideal model has no stable cycle here).
+bool bandCell(const AtlasCell* c) { return motionCycles(c) && c->bandArtefact; }
+bool multistableCell(const AtlasCell* c) { return c && c->kind == CellKind::Multistable; }
+
+// The multistable cells' pattern: dots on a fixed grid of the canvas (so that neighbouring runs
+// line up), dark on light cells and light on dark ones; the cells' colour shows between them.
+constexpr int kDotPitch = 7;   // px between dots
+constexpr double kDotRadius = 1.6;
+QColor dotInk(const QColor& under) {
+    return style::luminance(under) < 0.3 ? QColor(255, 255, 255, 230) : QColor(0, 0, 0, 210);
+}
+void paintDots(QPainter* painter, const QRectF& r, const QColor& under) {
+    painter->save();
+    painter->setClipRect(r, Qt::IntersectClip);
+    painter->setRenderHint(QPainter::Antialiasing, true);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(dotInk(under));
+    const int x0 = int(std::floor(r.left() / kDotPitch)) * kDotPitch;
+    const int y0 = int(std::floor(r.top() / kDotPitch)) * kDotPitch;
+    for (int y = y0; y <= r.bottom() + kDotPitch; y += kDotPitch)
+        for (int x = x0 + ((y / kDotPitch) % 2 ? kDotPitch / 2 : 0); x <= r.right() + kDotPitch; x += kDotPitch)
+            painter->drawEllipse(QPointF(x + 0.5, y + 0.5), kDotRadius, kDotRadius);
+    painter->restore();
+}
+
 // The colour of a verdict of the motion (the multistable cell's own motion).
 QColor kindColour(CellKind motion, const AtlasView::AmplitudeScale& scale) {
     AtlasCell c;
@@ -137,13 +167,13 @@ public:
                 // Runs of one colour and marking: one rectangle each.
                 const AtlasCell* c = coveringCell(*atlas, ix, iy);
                 const QColor colour = kindColour(c, scale);
-                const bool band = c && c->kind == CellKind::LimitCycle && c->bandArtefact;
+                const bool band = bandCell(c);
+                const bool multi = multistableCell(c);
                 const bool bad = c && c->kind == CellKind::Invalid;
                 int end = ix + 1;
                 while (end < ax.cells) {
                     const AtlasCell* d = coveringCell(*atlas, end, iy);
-                    if (kindColour(d, scale) != colour ||
-                        (d && d->kind == CellKind::LimitCycle && d->bandArtefact) != band ||
+                    if (kindColour(d, scale) != colour || bandCell(d) != band || multistableCell(d) != multi ||
                         (d && d->kind == CellKind::Invalid) != bad)
                         break;
                     ++end;
@@ -158,6 +188,7 @@ public:
                     if (style::luminance(colour) < 0.25) ink = QColor(255, 255, 255, 190);
                     painter->fillRect(r, QBrush(ink, Qt::BDiagPattern));
                 }
+                if (multi) paintDots(painter, r, colour);
                 if (bad) painter->fillRect(r, invalid);
                 ix = end;
             }
@@ -200,6 +231,39 @@ public:
     }
 };
 
+// The fold lines (AtlasResult::folds): cell edges where the section map's number of fixed points
+// changes, so that a stable and an unstable cycle are born or meet there (hunting starts or
+// stops). A solid magenta line on a white halo: neither the Routh–Hurwitz boundary's black dashes
+// nor any cell colour.
+QColor foldInk() { return QColor(0xC2, 0x00, 0x78); }
+QPen foldPen() { return QPen(foldInk(), 2.5, Qt::SolidLine, Qt::RoundCap); }
+QPen foldHalo() { return QPen(QColor(255, 255, 255, 210), 5.5, Qt::SolidLine, Qt::RoundCap); }
+
+class FoldLinesItem : public QwtPlotItem {
+public:
+    FoldLinesItem() {
+        setZ(55);  // over the cells, under the Routh–Hurwitz line and the cross-hair
+        setItemAttribute(QwtPlotItem::AutoScale, false);
+        setItemAttribute(QwtPlotItem::Legend, false);
+    }
+    AtlasResultPtr atlas;
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF&) const override {
+        if (!atlas || atlas->folds.empty()) return;
+        std::vector<QLineF> lines;
+        lines.reserve(atlas->folds.size());
+        for (const auto& [a, b] : atlas->folds)
+            lines.emplace_back(QPointF(xMap.transform(a.x), yMap.transform(a.y)),
+                               QPointF(xMap.transform(b.x), yMap.transform(b.y)));
+        painter->save();
+        painter->setRenderHint(QPainter::Antialiasing, true);
+        painter->setPen(foldHalo());
+        painter->drawLines(lines.data(), int(lines.size()));
+        painter->setPen(foldPen());
+        painter->drawLines(lines.data(), int(lines.size()));
+        painter->restore();
+    }
+};
+
 AtlasView::AtlasView(QWidget* parent) : AnalysisPlotView(parent) {
     addAxisControls(QStringLiteral("x"), xc_);
     addAxisControls(QStringLiteral("y"), yc_);
@@ -238,6 +302,30 @@ AtlasView::AtlasView(QWidget* parent) : AnalysisPlotView(parent) {
     swatch(tr("undecided"), style::analysis::undecided());
     swatch(tr("the band's cycle"), style::analysis::bandArtefactHatch(), Qt::BDiagPattern);
     swatch(tr("invalid"), style::analysis::undecided(), Qt::DiagCrossPattern);
+    {
+        // Multistable: the dots over a cell colour (here a mid one of the amplitude map).
+        QwtPlotCurve* c = addCurve(plot(), tr("multistable (dots: more than one attractor)"), QPen(Qt::NoPen), 0);
+        c->setStyle(QwtPlotCurve::NoCurve);
+        QPixmap dots(14, 14);
+        dots.fill(style::analysis::settles());
+        {
+            QPainter painter(&dots);
+            paintDots(&painter, QRectF(0, 0, 14, 14), style::analysis::settles());
+        }
+        auto* symbol = new QwtSymbol(QwtSymbol::Pixmap);
+        symbol->setPixmap(dots);
+        symbol->setSize(14, 14);
+        c->setSymbol(symbol);
+        swatches_.push_back(c);
+    }
+    folds_ = new FoldLinesItem();
+    folds_->attach(plot());
+    foldLegend_ = addCurve(plot(), tr("fold: hunting starts or stops"), foldPen(), 0);
+    foldLegend_->setItemAttribute(QwtPlotItem::Legend, true);
+    // The state every cell's motion starts from (the colours; the dots hold whatever the start).
+    startLegend_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 0);
+    startLegend_->setStyle(QwtPlotCurve::NoCurve);
+    startLegend_->setItemAttribute(QwtPlotItem::Legend, true);
 
     boundaryLegend_ = addCurve(plot(), QString(), QPen(style::analysis::routhHurwitz(), 2.5, Qt::DashLine), 0);
     boundaryLegend_->setTitle(QwtText(tr("K<sub>d</sub>K<sub>p</sub> = m K<sub>i</sub>"), QwtText::RichText));
@@ -533,7 +621,7 @@ AtlasView::AmplitudeScale AtlasView::amplitudeScaleFor(const AtlasResult& atlas)
     AmplitudeScale scale;
     bool any = false;
     for (const AtlasCell& c : atlas.cells)
-        if (c.kind == CellKind::LimitCycle && std::isfinite(c.amplitude) && c.amplitude > 0) {
+        if (motionCycles(&c) && std::isfinite(c.amplitude) && c.amplitude > 0) {
             scale.lo = any ? std::min(scale.lo, c.amplitude) : c.amplitude;
             scale.hi = any ? std::max(scale.hi, c.amplitude) : c.amplitude;
             any = true;
@@ -620,22 +708,25 @@ void AtlasView::redraw() {
     setItemShown(boundaryLegend_, used > 0);
 
     // Legend entries for the kinds present.
-    bool present[5] = {false, false, false, false, false};
-    int counts[6] = {0, 0, 0, 0, 0, 0};
-    int band = 0;
+    bool present[6] = {false, false, false, false, false, false};
     if (shown_)
         for (const AtlasCell& c : shown_->cells) {
-            ++counts[int(c.kind)];
-            if (c.kind == CellKind::Settles) present[0] = true;
-            if (c.kind == CellKind::Unstable) present[1] = true;
-            if (c.kind == CellKind::Undecided) present[2] = true;
-            if (c.kind == CellKind::LimitCycle && c.bandArtefact) {
-                present[3] = true;
-                ++band;
-            }
+            if (c.kind == CellKind::Settles || (c.kind == CellKind::Multistable && c.motion == CellKind::Settles))
+                present[0] = true;
+            if (c.kind == CellKind::Unstable || (c.kind == CellKind::Multistable && c.motion == CellKind::Unstable))
+                present[1] = true;
+            if (c.kind == CellKind::Undecided || (c.kind == CellKind::Multistable && c.motion == CellKind::Undecided))
+                present[2] = true;
+            if (bandCell(&c)) present[3] = true;
             if (c.kind == CellKind::Invalid) present[4] = true;
+            if (c.kind == CellKind::Multistable) present[5] = true;
         }
-    for (int i = 0; i < 5; ++i) setItemShown(swatches_[std::size_t(i)], present[i]);
+    for (int i = 0; i < 6; ++i) setItemShown(swatches_[std::size_t(i)], present[i]);
+    folds_->atlas = shown_;
+    setItemShown(foldLegend_, shown_ && !shown_->folds.empty());
+    const State z0 = shown_ ? shown_->options.initialState : scene() ? scene()->initialState : State(0.0, 0.2, 0.0);
+    startLegend_->setTitle(QwtText(tr("colours: the motion from (y, x, v) = %1").arg(stateText(z0)), QwtText::PlainText));
+    setItemShown(startLegend_, bool(shown_));
 
     veil_->setVisible(shown_ && !shownCurrent);
     const int total = shown_ ? int(shown_->cells.size()) : 0;
@@ -679,22 +770,56 @@ QString AtlasView::plotTitle(const Scene& scene) const {
 QString AtlasView::plotDetails(const Scene&) const {
     const AtlasResult* r = result_.get();
     if (!r) return {};
-    int counts[6] = {0, 0, 0, 0, 0, 0};
+    return countsText(*r);
+}
+
+QString AtlasView::stateText(const State& z) {
+    return QStringLiteral("(%1, %2, %3)").arg(num(z[0]), num(z[1]), num(z[2]));
+}
+
+QString AtlasView::countsText(const AtlasResult& r) {
+    int counts[7] = {0, 0, 0, 0, 0, 0, 0};
     int band = 0;
-    for (const AtlasCell& c : r->cells) {
+    for (const AtlasCell& c : r.cells) {
         ++counts[int(c.kind)];
-        if (c.kind == CellKind::LimitCycle && c.bandArtefact) ++band;
+        if (bandCell(&c)) ++band;
     }
-    QString s = tr("Each cell: the motion from the initial state, %1 settle, %2 cycle (%3 of them the band's), "
-                   "%4 unstable, %5 undecided")
+    QString s = tr("Each cell: the motion from (y, x, v) = %1, %2 settle, %3 cycle (%4 of them the band's), "
+                   "%5 unstable, %6 undecided; %7 multistable (more than one attractor, whatever the start)")
+                    .arg(stateText(r.options.initialState))
                     .arg(counts[int(CellKind::Settles)])
                     .arg(counts[int(CellKind::LimitCycle)])
                     .arg(band)
                     .arg(counts[int(CellKind::Unstable)])
-                    .arg(counts[int(CellKind::Undecided)]);
+                    .arg(counts[int(CellKind::Undecided)])
+                    .arg(counts[int(CellKind::Multistable)]);
     if (counts[int(CellKind::Invalid)]) s += tr(", %1 invalid").arg(counts[int(CellKind::Invalid)]);
-    if (r->cancelled) s += tr("; cancelled after %1 cells").arg(r->computed);
+    if (!r.folds.empty()) s += tr("; fold lines on %1 cell edges").arg(r.folds.size());
+    if (r.cancelled) s += tr("; cancelled after %1 cells").arg(r.computed);
     return s + QStringLiteral(".");
+}
+
+QString AtlasView::cellText(const AtlasCell& c, const State& z0) {
+    QString s;
+    auto motion = [&](CellKind k) {
+        QString m = qs(name(k));
+        if (k == CellKind::LimitCycle) m += tr(", amplitude %1 m, period %2 s").arg(num(c.amplitude), num(c.period));
+        if (k == CellKind::LimitCycle && c.bandArtefact) m += tr(" (the band's: the ideal model has no stable cycle)");
+        return m;
+    };
+    if (c.kind == CellKind::Multistable) {
+        s = tr("multistable: %1 attractors").arg(int(c.attractors));
+        if (c.largestCycle > 0) {
+            if (c.smallestCycle > 0 && c.smallestCycle < c.largestCycle)
+                s += tr(", cycles %1–%2 m").arg(num(c.smallestCycle), num(c.largestCycle));
+            else
+                s += tr(", a cycle of %1 m").arg(num(c.largestCycle));
+        }
+        s += tr("; from (y, x, v) = %1 the motion: %2").arg(stateText(z0), motion(c.motion));
+    } else {
+        s = motion(c.kind);
+    }
+    return s;
 }
 
 bool AtlasView::cellAt(QPointF p, int* ix, int* iy) const {
@@ -722,10 +847,7 @@ QString AtlasView::describeAt(QPointF p) const {
         if (!c) {
             s += tr(": pending");
         } else {
-            s += QStringLiteral(": ") + qs(name(c->kind));
-            if (c->kind == CellKind::LimitCycle)
-                s += tr(", amplitude %1 m, period %2 s").arg(num(c->amplitude), num(c->period));
-            if (c->kind == CellKind::LimitCycle && c->bandArtefact) s += tr(" (the band's: the ideal model settles)");
+            s += QStringLiteral(": ") + cellText(*c, shown_->options.initialState);
             if (own.kind == CellKind::Pending) s += tr(" <i>(pending: its coarser cell's)</i>");
         }
     }

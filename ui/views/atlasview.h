@@ -3,7 +3,11 @@
 // colours, a limit cycle coloured by its amplitude on a perceptual map (viridis, logarithmic when
 // the amplitudes span more than a decade) with a colour
 // bar "cycle amplitude (m)", undecided grey; on the Karnopp band the cells whose cycle the ideal
-// model does not have are hatched (the band's). Over it the Routh–Hurwitz boundary
+// model has no stable cycle at all are hatched (the band's); the multistable cells (more than one
+// attractor of the motion's section map, whatever the start) are dotted over their motion's
+// colour, and the fold lines (cell edges where the map's number of fixed points changes: hunting
+// starts or stops) are drawn solid magenta on a white halo. The colours are the motion from the
+// atlas's initial state, which the legend states. Over it the Routh–Hurwitz boundary
 // K_d K_p = m K_i of the frictionless loop (when it crosses the plane) and the model's current
 // parameters as a cross-hair. The legend (a box in the upper left corner) names the verdicts
 // present, the band's hatching and the boundary; the colour bar the amplitudes. Hovering shows a cell's values; clicking a cell loads its two
@@ -34,6 +38,7 @@ namespace stickslip::ui {
 
 class AtlasCellsItem;
 class CrossHairItem;
+class FoldLinesItem;
 
 class AtlasView : public AnalysisPlotView {
     Q_OBJECT
@@ -79,6 +84,15 @@ public:
     // One frame of the refining picture: the cells computed so far, the rest drawn from their
     // covering cells (the job's cellsArrived, at most at frame rate; benchmarks).
     void drawPartial(const AtlasResultPtr& partial);
+
+    // "(y, x, v)" of a state, the view's numbers.
+    static QString stateText(const State& z);
+    // The status counts: the kinds, the band's cycles, multistable cells, folds, and the initial
+    // state the colours' motion starts from.
+    static QString countsText(const AtlasResult& atlas);
+    // A cell's verdict in words: its motion, and for a multistable cell its attractors first
+    // ("multistable: 2 attractors, cycles 0.025–0.2 m; from (y, x, v) = (…) the motion: …").
+    static QString cellText(const AtlasCell& c, const State& initialState);
 
     // The cell under plot coordinates (false outside the plane).
     bool cellAt(QPointF p, int* ix, int* iy) const;
@@ -135,7 +149,11 @@ private:
     CrossHairItem* crossHair_ = nullptr;
     std::vector<QwtPlotCurve*> boundary_;  // pooled: halo and line per polyline
     QwtPlotCurve* boundaryLegend_ = nullptr;
-    std::vector<QwtPlotCurve*> swatches_;  // legend-only: settles, unstable, undecided, the band's
+    // legend-only: settles, unstable, undecided, the band's, invalid, multistable
+    std::vector<QwtPlotCurve*> swatches_;
+    FoldLinesItem* folds_ = nullptr;
+    QwtPlotCurve* foldLegend_ = nullptr;   // legend-only
+    QwtPlotCurve* startLegend_ = nullptr;  // legend-only: "cells: the motion from (y, x, v) = …"
     QwtPlotItem* veil_ = nullptr;
 };
 
