@@ -292,6 +292,21 @@ void finishMapSection(Scene& s) {
         lo = std::min(lo, fp.x);
         hi = std::max(hi, fp.x);
     }
+    // Every fixed point of the wide scan is marked, so the picture holds them (with a margin
+    // that keeps the outermost off the frame).
+    if (s.mapScan)
+        for (const FixedPoint& fp : s.mapScan->fixedPoints)
+            if (std::isfinite(fp.x) && fp.x > 0) {
+                lo = std::min(lo, fp.x);
+                hi = std::max(hi, 1.08 * fp.x);
+            }
+    // The motion's own cycles (the report's attractors) beside the paper's fixed points.
+    if (s.cycle && s.cycle->attractors && s.parameters.formulation == Formulation::KarnoppBand)
+        for (const Attractor& at : s.cycle->attractors->attractors)
+            if (at.kind == AttractorKind::Cycle && std::isfinite(at.amplitude) && at.amplitude > 0) {
+                lo = std::min(lo, at.amplitude);
+                hi = std::max(hi, 1.08 * at.amplitude);
+            }
     const FitFixedPoint& ff = m.fitFixed;
     if (ff.found && std::isfinite(ff.x) && ff.x > lo - (hi - lo) && ff.x < hi + (hi - lo)) {
         lo = std::min(lo, ff.x - ff.epsilon);
@@ -306,9 +321,11 @@ void finishMapSection(Scene& s) {
 void markMapPending(const Scene* previous, Scene& out) {
     if (previous && previous->map && previous->mapShown()) {
         out.map = previous->map;
+        out.mapScan = previous->mapScan;
         out.mapStatus = MapStatus::Stale;
     } else {
         out.map.reset();
+        out.mapScan.reset();
         out.mapStatus = MapStatus::Computing;
     }
     out.mapReason.clear();
@@ -320,16 +337,37 @@ bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const
     return computeMapSection(r, cancel, previous, out, nullptr);
 }
 
+std::shared_ptr<const AttractorScan> mapScanFor(const ComputeRequest& r, const CancelToken& cancel) {
+    const Parameters& p = r.parameters;
+    if (p.control != Control::PID || !(p.Ki > 0) || !(p.Kp > 0)) return nullptr;
+    AttractorScanOptions o = defaultAttractorScanOptions(p);
+    o.map = SectionMap::Paper;
+    o.simulation = mapOptionsFor(r).simulation;  // the map's engine, step and per-return limit
+    o.simulation.recordSamples = false;
+    o.threads = 1;
+    try {
+        AttractorScan scan = scanAttractors(p, o, cancel);
+        if (scan.cancelled || cancel.cancelled()) return nullptr;
+        return std::make_shared<const AttractorScan>(std::move(scan));
+    } catch (const std::exception&) {
+        return nullptr;  // the map stands without it
+    }
+}
+
 bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
-                       Scene& out, MapResult* computed) {
+                       Scene& out, MapResult* computed, std::shared_ptr<const AttractorScan> computedScan) {
     out.mapReason.clear();
+    const std::shared_ptr<const AttractorScan> previousScan = previous ? previous->mapScan : nullptr;  // previous may be &out
+    out.mapScan.reset();
     if (computed) {  // computed beforehand for this request (the worker's map job)
         if (computed->cancelled || cancel.cancelled()) return false;
         out.map = std::move(*computed);
         out.mapStatus = MapStatus::Ready;
+        out.mapScan = computedScan ? std::move(computedScan) : mapScanFor(r, cancel);
     } else if (const MapResult* reuse = reusableMap(r, previous)) {
         out.map = *reuse;
         out.mapStatus = MapStatus::Ready;
+        out.mapScan = previousScan ? previousScan : mapScanFor(r, cancel);
     } else if (!r.wantMap) {
         out.map.reset();
         out.mapStatus = MapStatus::NotWanted;
@@ -344,7 +382,9 @@ bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const
         if (result.cancelled || cancel.cancelled()) return false;
         out.map = std::move(result);
         out.mapStatus = MapStatus::Ready;
+        out.mapScan = mapScanFor(r, cancel);
     }
+    if (cancel.cancelled()) return false;
     finishMapSection(out);
     return true;
 }
@@ -483,7 +523,7 @@ struct ComputeWorker::SideJob {
     std::shared_ptr<std::atomic<bool>> cancel;  // the request's
     bool map = false;
     std::promise<std::shared_ptr<Scene>> motion;  // computeMotion's scene; null when cancelled
-    std::promise<MapResult> mapDone;
+    std::promise<ComputedMap> mapDone;
 };
 
 ComputeWorker::ComputeWorker(QObject* parent) : QObject(parent) {
@@ -581,8 +621,10 @@ void ComputeWorker::runSide() {
         }
         if (!job->map) continue;
         try {
-            job->mapDone.set_value(
-                iterationMap(job->request.parameters, mapOptionsFor(job->request), cancel));
+            ComputedMap done;
+            done.map = iterationMap(job->request.parameters, mapOptionsFor(job->request), cancel);
+            if (!done.map.cancelled && !cancel.cancelled()) done.scan = mapScanFor(job->request, cancel);
+            job->mapDone.set_value(std::move(done));
         } catch (...) {
             job->mapDone.set_exception(std::current_exception());
         }
@@ -597,7 +639,7 @@ void ComputeWorker::run() {
         ComputeRequest request;
         std::shared_ptr<std::atomic<bool>> cancelFlag;
         std::future<std::shared_ptr<Scene>> motionJob;  // the side thread's trajectories
-        std::future<MapResult> mapJob;  // and its map, when submit() asked for one
+        std::future<ComputedMap> mapJob;  // and its map, when submit() asked for one
         {
             QMutexLocker lock(&mutex_);
             while (!quit_ && !pending_) wake_.wait(&mutex_);
@@ -649,8 +691,8 @@ void ComputeWorker::run() {
             }
             if (mapToCompute) {
                 // Waited for even when the rest was cancelled (it is cancelled with the request).
-                MapResult map = mapJob.get();
-                if (ok) ok = computeMapSection(request, cancel, last.get(), *scene, &map);
+                ComputedMap map = mapJob.get();
+                if (ok) ok = computeMapSection(request, cancel, last.get(), *scene, &map.map, std::move(map.scan));
             } else if (ok) {
                 ok = computeMapSection(request, cancel, last.get(), *scene);
             }

@@ -99,9 +99,19 @@ bool computeMotion(const ComputeRequest& request, const CancelToken& cancel, con
 bool computeMapSection(const ComputeRequest& request, const CancelToken& cancel,
                        const Scene* previous, Scene& out);
 // The same with the map already computed for `request` (moved into `out`; false when it was
-// cancelled).
+// cancelled), and its wide scan when computed with it (else computed here).
 bool computeMapSection(const ComputeRequest& request, const CancelToken& cancel,
-                       const Scene* previous, Scene& out, MapResult* computed);
+                       const Scene* previous, Scene& out, MapResult* computed,
+                       std::shared_ptr<const AttractorScan> computedScan = nullptr);
+// Every fixed point of the paper's map over the wide range (Scene::mapScan): scanAttractors with
+// SectionMap::Paper on the map's engine and per-return time limit, on the calling thread. Null
+// when cancelled or when the parameters have no map.
+std::shared_ptr<const AttractorScan> mapScanFor(const ComputeRequest& request, const CancelToken& cancel = {});
+// The map and its scan, computed together on the worker's side thread.
+struct ComputedMap {
+    MapResult map;
+    std::shared_ptr<const AttractorScan> scan;
+};
 // 3. The limit-cycle report of the initial state and its span on the main run (reused from
 //    `previous` when parameters, options and initial state are the same). False when cancelled.
 bool computeCycleSection(const ComputeRequest& request, const CancelToken& cancel,
@@ -175,7 +185,7 @@ private:
     // mutex_).
     std::shared_ptr<std::atomic<bool>> pendingCancel_;
     std::future<std::shared_ptr<Scene>> pendingMotion_;
-    std::future<MapResult> pendingMap_;
+    std::future<ComputedMap> pendingMap_;
     std::deque<std::shared_ptr<SideJob>> sideQueue_;  // guarded by mutex_
     QWaitCondition sideWake_;
     ScenePtr last_;  // the worker's last complete scene, guarded by mutex_

@@ -8,6 +8,7 @@
 // map later) shares them with the complete one.
 #pragma once
 
+#include "core/attractors.h"
 #include "core/cobweb.h"
 #include "core/cycle.h"
 #include "core/direction_field.h"
@@ -103,6 +104,10 @@ struct Scene {
     DirectionField directionField;       // (x', v') over the (x, v) bounds, at y = initial y
 
     std::optional<MapResult> map;        // see mapStatus
+    // Every fixed point of the paper's map (SectionMap::Paper, restart at v = 0) over the wide
+    // adaptive range of core/attractors.h, stable and unstable, with the attractors it implies;
+    // computed beside `map` (and kept with it when it is Stale), null without a map.
+    std::shared_ptr<const AttractorScan> mapScan;
     MapStatus mapStatus = MapStatus::NotWanted;
     std::string mapReason;               // when Unavailable: why (names the parameter)
     double cobwebStart = 0.3;            // m, x_0 of the cobweb drawn on the map

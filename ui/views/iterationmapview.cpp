@@ -61,6 +61,56 @@ public:
     }
 };
 
+// The map's fixed points in the points' range and the wide scan's (one of two closer than 1 %:
+// the range's), ascending.
+std::vector<FixedPoint> allFixedPoints(const Scene& scene) {
+    std::vector<FixedPoint> all;
+    if (scene.map) all = scene.map->fixedPoints;
+    if (scene.mapScan)
+        for (const FixedPoint& fp : scene.mapScan->fixedPoints) {
+            const bool known = std::any_of(all.begin(), all.end(), [&](const FixedPoint& q) {
+                return std::abs(q.x - fp.x) <= 0.01 * std::max(std::abs(fp.x), 1e-12);
+            });
+            if (!known) all.push_back(fp);
+        }
+    std::sort(all.begin(), all.end(), [](const FixedPoint& a, const FixedPoint& b) { return a.x < b.x; });
+    return all;
+}
+
+// The motion's stable cycles (amplitude: x at the stick entry in S1): the report's attractors
+// (the motion's section map), else its cycle.
+std::vector<double> motionCycleAmplitudes(const Scene& scene) {
+    std::vector<double> out;
+    if (!scene.cycle) return out;
+    if (scene.cycle->attractors)
+        for (const Attractor& at : scene.cycle->attractors->attractors)
+            if (at.kind == AttractorKind::Cycle && std::isfinite(at.amplitude) && at.amplitude > 0) out.push_back(at.amplitude);
+    if (out.empty() && scene.cycle->verdict == CycleVerdict::LimitCycle && scene.cycle->amplitude > 0)
+        out.push_back(scene.cycle->amplitude);
+    return out;
+}
+
+QString pm(double x, double eps);
+}  // namespace
+
+// Karnopp band: "paper's map x* = 0.2258 m; the motion: 0.2307 m (it leaves each stick creeping
+// at α = 0.001 m/s; the map restarts each turn at v = 0)". Empty on the ideal formulation, where
+// the map is the motion's own return map.
+QString IterationMapView::paperVersusMotion(const Scene& scene) {
+    if (scene.parameters.formulation != Formulation::KarnoppBand || !scene.map) return {};
+    QStringList paper, motion;
+    for (const FixedPoint& fp : allFixedPoints(scene))
+        if (fp.stable && !fp.jump) paper << num(fp.x, 4);
+    for (double x : motionCycleAmplitudes(scene)) motion << num(x, 4);
+    if (paper.isEmpty() && motion.isEmpty()) return {};
+    return QStringLiteral("paper's map x* = %1; the motion: %2<br><small>(the motion leaves each stick creeping "
+                          "at α = %3 m/s; the map restarts each turn at v = 0)</small>")
+        .arg(paper.isEmpty() ? QStringLiteral("none") : paper.join(QStringLiteral(", ")) + QStringLiteral(" m"),
+             motion.isEmpty() ? QStringLiteral("no cycle") : motion.join(QStringLiteral(", ")) + QStringLiteral(" m"),
+             num(scene.parameters.alpha));
+}
+
+namespace {
 QString pm(double x, double eps) {
     return QStringLiteral("%1 ± %2").arg(PlotView::num(x), PlotView::num(eps, 2));
 }
@@ -138,6 +188,21 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     unstable_->setStyle(QwtPlotCurve::NoCurve);
     unstable_->setSymbol(makeSymbol(QwtSymbol::Ellipse, style::background(), style::ink(), 16, 2.5));
 
+    jumps_ = addCurve(plot(), QStringLiteral("jump across the diagonal (basin boundary)"), QPen(Qt::NoPen), 26);
+    jumps_->setStyle(QwtPlotCurve::NoCurve);
+    jumps_->setSymbol(makeSymbol(QwtSymbol::XCross, style::ink(), style::ink(), 14, 2.5));
+    {
+        QColor thin = style::fitCurve();
+        thin.setAlpha(150);
+        wideMap_ = addCurve(plot(), QStringLiteral("the map beyond the points (wide scan)"),
+                            QPen(thin, style::plotPenWidth(1.2), Qt::DotLine), 10);
+        wideMap_->setItemAttribute(QwtPlotItem::AutoScale, false);
+    }
+    motionCycles_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 28);
+    motionCycles_->setStyle(QwtPlotCurve::NoCurve);
+    motionCycles_->setSymbol(makeSymbol(QwtSymbol::Triangle, QColor(255, 255, 255, 0), style::ink(), 18, 2.2));
+    for (QwtPlotCurve* c : {jumps_, wideMap_, motionCycles_}) setItemShown(c, false);
+
     fixedLabel_ = new LargeCanvasMarker();
     fixedLabel_->setLineStyle(QwtPlotMarker::NoLine);
     fixedLabel_->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
@@ -200,7 +265,7 @@ QString IterationMapView::plotDetails(const Scene& scene) const {
 void IterationMapView::showMapItems(bool on) {
     for (QwtPlotItem* item : std::initializer_list<QwtPlotItem*>{
              residualBand_, fit_, paperFit_, points_, cobweb_, cobwebStart_, fitFixedBar_,
-             fitFixed_, stable_, unstable_, fixedLabel_})
+             fitFixed_, stable_, unstable_, fixedLabel_, jumps_, wideMap_, motionCycles_})
         setItemShown(item, on);
 }
 
@@ -322,19 +387,46 @@ void IterationMapView::updateItems(const Scene& scene) {
     setItemShown(fitFixedBar_, false);
     fitFixedBar_->setVisible(ff.found);
 
-    // The map's own fixed points.
-    std::vector<QPointF> st, un;
-    for (const FixedPoint& fp : map->fixedPoints) (fp.stable ? st : un).emplace_back(fp.x, fp.x);
+    // The map's own fixed points: those in the points' range and every one of the wide scan.
+    const std::vector<FixedPoint> fixedPoints = allFixedPoints(scene);
+    std::vector<QPointF> st, un, jumps;
+    for (const FixedPoint& fp : fixedPoints) (fp.jump ? jumps : fp.stable ? st : un).emplace_back(fp.x, fp.x);
     setPoints(stable_, st);
     setPoints(unstable_, un);
+    setPoints(jumps_, jumps);
     setItemShown(stable_, !st.empty());
     setItemShown(unstable_, !un.empty());
+    setItemShown(jumps_, !jumps.empty());
+
+    // The wide scan's map beyond the points: a thin dotted line where it returned.
+    const AttractorScan* scan = scene.mapScan.get();
+    {
+        std::vector<QPointF> wide;
+        if (scan)
+            for (const MapPoint& mp : scan->grid)
+                if (mp.returned && std::isfinite(mp.next) && mp.x <= 1.5 * bounds_.right()) wide.emplace_back(mp.x, mp.next);
+        setPoints(wideMap_, wide);
+        setItemShown(wideMap_, wide.size() >= 2);
+    }
+
+    // Karnopp band: the motion's own cycles (its section map, the report's attractors) beside
+    // the paper's fixed points.
+    const bool band = scene.parameters.formulation == Formulation::KarnoppBand;
+    std::vector<double> motion = motionCycleAmplitudes(scene);
+    {
+        std::vector<QPointF> tri;
+        for (double x : motion) tri.emplace_back(x, x);
+        setPoints(motionCycles_, tri);
+        motionCycles_->setTitle(QwtText(QStringLiteral("the motion's cycle (creeps off each stick at α)"),
+                                        QwtText::PlainText));
+        setItemShown(motionCycles_, band && !tri.empty());
+    }
 
     // Label the limit cycle on the plot itself: the first stable fixed point, else the fit's.
     {
         const FixedPoint* shown = nullptr;
         for (const FixedPoint& fp : map->fixedPoints)
-            if (fp.stable && !shown) shown = &fp;
+            if (fp.stable && !fp.jump && !shown) shown = &fp;
         QString text;
         double at = 0.0;
         if (shown) {
@@ -399,18 +491,28 @@ void IterationMapView::updateItems(const Scene& scene) {
         paper ? pm(paper->x, paper->epsilon) : QString());
     html += QStringLiteral("</table>");
 
-    if (map->fixedPoints.empty()) {
-        html += QStringLiteral("map fixed points: none in [%1, %2] m").arg(num(a), num(b));
+    if (fixedPoints.empty()) {
+        html += scan ? QStringLiteral("map fixed points: none in [%1, %2] m").arg(num(scan->from), num(scan->to))
+                     : QStringLiteral("map fixed points: none in [%1, %2] m").arg(num(a), num(b));
     } else {
         QStringList fps;
-        for (const FixedPoint& fp : map->fixedPoints)
-            fps << QStringLiteral("x* = %1 m, slope %2 (%3)")
-                       .arg(num(fp.x, 4), num(fp.slope, 2),
-                            fp.stable ? QStringLiteral("stable limit cycle")
-                                      : QStringLiteral("unstable"));
-        html += QStringLiteral("map fixed point%1: ").arg(fps.size() > 1 ? QStringLiteral("s") : QString()) +
+        for (const FixedPoint& fp : fixedPoints)
+            fps << (fp.jump ? QStringLiteral("x = %1 m: a jump across the diagonal (basin boundary)").arg(num(fp.x, 4))
+                            : QStringLiteral("x* = %1 m, slope %2 (%3)")
+                                  .arg(num(fp.x, 4), num(fp.slope, 2),
+                                       fp.stable ? QStringLiteral("stable limit cycle") : QStringLiteral("unstable")));
+        html += QStringLiteral("map fixed point%1%2: ")
+                    .arg(fps.size() > 1 ? QStringLiteral("s") : QString(),
+                         scan ? QStringLiteral(" in [%1, %2] m").arg(num(scan->from, 2), num(scan->to, 2)) : QString()) +
                 fps.join(QStringLiteral("<br>&nbsp;&nbsp;&nbsp;&nbsp;"));
     }
+    if (scan && !scan->summary().empty())
+        html += QStringLiteral("<br>%1%2")
+                    .arg(scan->multistable() ? QStringLiteral("<b>multistable</b>: ") : QString(),
+                         QString::fromStdString(scan->summary()).toHtmlEscaped());
+    // The paper's map and the motion side by side (they differ on the Karnopp band).
+    const QString versus = paperVersusMotion(scene);
+    if (!versus.isEmpty()) html += QStringLiteral("<br>") + versus;
     html += QStringLiteral("<br><small>%1 points, x<sub>i</sub> ∈ [%2, %3] m%4</small>")
                 .arg(map->points.size())
                 .arg(num(a), num(b),
@@ -421,9 +523,10 @@ void IterationMapView::updateItems(const Scene& scene) {
     if (paper) compact += QStringLiteral(" (paper %1)").arg(pm(paper->x, paper->epsilon));
     QString shown;
     for (const FixedPoint& fp : map->fixedPoints)
-        if (shown.isEmpty() && fp.stable)
+        if (shown.isEmpty() && fp.stable && !fp.jump)
             shown = QStringLiteral("x* = %1 m, slope %2: stable").arg(num(fp.x, 4), num(fp.slope, 2));
     if (!shown.isEmpty()) compact += QStringLiteral("<br>") + shown;
+    if (band && !motion.empty()) compact += QStringLiteral("<br>the motion's cycle: %1 m").arg(num(motion.front(), 4));
     const QString minimal =
         ff.found ? QStringLiteral("x ± ε = %1 m").arg(pm(ff.x, ff.epsilon)) : QStringLiteral("no fixed point");
     // The box goes where it covers none of the drawn data.
@@ -434,7 +537,9 @@ void IterationMapView::updateItems(const Scene& scene) {
             const double s = a + (b - a) * i / 40.0;
             avoid_.emplace_back(s, fit(s));
         }
-    for (const FixedPoint& fp : map->fixedPoints) avoid_.emplace_back(fp.x, fp.x);
+    for (const FixedPoint& fp : fixedPoints) avoid_.emplace_back(fp.x, fp.x);
+    if (band)
+        for (double x : motion) avoid_.emplace_back(x, x);
     setTextBox(Numbers, Qt::AlignTop | Qt::AlignLeft, html, {compact, minimal},
                [this](const QRectF& box, const QwtScaleMap& xMap, const QwtScaleMap& yMap) {
                    const QRectF r = box.adjusted(-6, -6, 6, 6);

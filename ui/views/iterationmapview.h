@@ -1,7 +1,12 @@
 // iteration-map: the paper's Figs. 7-9 for the active parameters. The points (x_i, x_{i+1}) of
 // Scene::map (x_i in S1 mapped to the next x in S1), the diagonal x_{i+1} = x_i, the quadratic fit
 // with its band fit ± max residual, the fit's fixed point x with its error bar ±ε, the map's own
-// fixed points (filled: stable, |slope| < 1; hollow: unstable), the Scene's cobweb and a box with
+// fixed points over the wide range of Scene::mapScan as well as the points' range (filled:
+// stable, |slope| < 1; hollow: unstable; a cross: a jump of the map across the diagonal, a basin
+// boundary but no cycle) with the scan's map as a thin line beyond the points; on the Karnopp band
+// the motion's own cycles (the report's attractors, hollow triangles) beside the paper's fixed
+// point, with a line in the box saying why they differ (the motion leaves each stick creeping at
+// α, the map restarts at v = 0); the Scene's cobweb and a box with
 // the numbers, beside the paper's when Scene::paperCase is set (with the paper's fitted curve
 // dashed). A Stale map (the previous parameters', while the new one is computed) is drawn greyed
 // under "updating…". Without a map: "computing…", or the Scene's reason (PD control, K_i = 0).
@@ -29,6 +34,10 @@ public:
     QString viewName() const override { return QStringLiteral("iteration-map"); }
     QString viewTitle() const override { return QStringLiteral("Iteration map"); }
     bool needsMap() const override { return true; }
+
+    // Karnopp band: the paper's map fixed point and the motion's cycle side by side, and why they
+    // differ (rich text; empty on the ideal formulation or without either).
+    static QString paperVersusMotion(const Scene& scene);
 
     // Whether the map drawn is the previous parameters' (greyed, "updating…").
     bool showsStaleMap() const { return stale_; }
@@ -62,6 +71,9 @@ private:
     QwtPlotMarker* currentStick_ = nullptr;
     QwtPlotMarker* currentStickLine_ = nullptr;
     QwtPlotCurve* cycleFixed_ = nullptr;        // the limit cycle's x* on the diagonal, ringed
+    QwtPlotCurve* jumps_ = nullptr;             // the wide scan's jumps across the diagonal
+    QwtPlotCurve* wideMap_ = nullptr;           // the wide scan's grid: the map beyond the points
+    QwtPlotCurve* motionCycles_ = nullptr;      // Karnopp band: the motion's own cycles (triangles)
     QwtPlotCurve* referencePoints_ = nullptr;   // the reference's map, muted
     QwtPlotCurve* referenceFit_ = nullptr;
     QwtPlotCurve* referenceFixed_ = nullptr;
