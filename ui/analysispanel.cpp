@@ -3,6 +3,7 @@
 #include "ui/compare.h"
 #include "ui/computeworker.h"
 #include "ui/style.h"
+#include "ui/views/iterationmapview.h"
 
 #include "core/display_trajectory.h"
 
@@ -310,6 +311,68 @@ QString verdictColour(CycleVerdict v) {
 
 QString m4(double v) { return formatNumber(v, 4); }
 
+QString attractorName(const Attractor& a) {
+    switch (a.kind) {
+    case AttractorKind::Rest: return AnalysisPanel::tr("settles (comes to rest)");
+    case AttractorKind::Cycle: return AnalysisPanel::tr("limit cycle, amplitude <b>%1 m</b>").arg(m4(a.amplitude));
+    case AttractorKind::Growth: return AnalysisPanel::tr("grows without bound");
+    }
+    return {};
+}
+
+QString basinText(const Attractor& a) {
+    const bool from = a.basinFrom > 0, to = std::isfinite(a.basinTo) && a.basinTo > 0;
+    if (from && to) return AnalysisPanel::tr("from a stick at x between %1 and %2 m").arg(m4(a.basinFrom), m4(a.basinTo));
+    if (to) return AnalysisPanel::tr("from a stick at x below %1 m").arg(m4(a.basinTo));
+    if (from) return AnalysisPanel::tr("from a stick at x above %1 m").arg(m4(a.basinFrom));
+    return AnalysisPanel::tr("from every stick");
+}
+
+}  // namespace
+
+// The report's attractors (the motion's section map, whatever the start): each one with its
+// basin, the basin boundaries in words, and "multistable" said plainly.
+QString AnalysisPanel::attractorsHtml(const CycleReport& r) {
+    if (!r.attractors || r.attractors->cancelled) return {};
+    const AttractorScan& a = *r.attractors;
+    QString html = QStringLiteral("<p style='margin-top:0; margin-bottom:4px'>");
+    if (a.multistable())
+        html += tr("<b>Multistable: %1 attractors.</b> Which one the motion reaches depends on where it "
+                   "starts; this verdict is the one from the initial state.")
+                    .arg(a.attractors.size());
+    else if (a.attractors.size() == 1)
+        html += tr("<b>One attractor, whatever the start</b>: every motion ends the same way.");
+    else
+        html += tr("<b>No attractor found</b> in %1 … %2 m.").arg(m4(a.from), m4(a.to));
+    html += QStringLiteral("</p>");
+    if (a.attractors.size() >= 1) {
+        html += QStringLiteral("<table>");
+        for (const Attractor& at : a.attractors) html += row(attractorName(at), basinText(at));
+        int unstable = 0, jumps = 0;
+        for (const FixedPoint& fp : a.fixedPoints) {
+            if (fp.jump) ++jumps;
+            else if (!fp.stable) ++unstable;
+        }
+        if (unstable + jumps > 0) {
+            QStringList bounds;
+            for (const FixedPoint& fp : a.fixedPoints)
+                if (fp.jump || !fp.stable)
+                    bounds << (fp.jump ? tr("%1 m (a jump of the map)").arg(m4(fp.x))
+                                       : tr("%1 m (an unstable cycle)").arg(m4(fp.x)));
+            html += row(tr("basin boundaries"), bounds.join(QStringLiteral(", ")));
+        }
+        html += QStringLiteral("</table>");
+    }
+    const std::string words = a.summary();
+    if (!words.empty())
+        html += QStringLiteral("<p style='margin-top:2px; margin-bottom:4px'><small>%1 "
+                               "(x: where the mass sticks in S<sub>1</sub>, searched over %2 … %3 m)</small></p>")
+                    .arg(QString::fromStdString(words).toHtmlEscaped(), m4(a.from), m4(a.to));
+    return html;
+}
+
+namespace {
+
 }  // namespace
 
 void AnalysisPanel::rebuildCycle() {
@@ -326,6 +389,18 @@ void AnalysisPanel::rebuildCycle() {
                         .arg(verdictColour(r.verdict), qs(name(r.verdict)).toHtmlEscaped());
             html += QStringLiteral("<p style='margin-top:2px; margin-bottom:4px'>%1</p>")
                         .arg(QString::fromStdString(r.reason).toHtmlEscaped());
+            // The cases a student may misread, in plain words.
+            if (r.stepNoise)
+                html += tr("<p style='margin-top:0; margin-bottom:4px'><small><b>Step noise, not a cycle:</b> the "
+                           "fixed RK4 step repeats a pattern only a few steps long. That is how the step rounds "
+                           "the stick, not how the mass moves. Take a smaller step, or the exact or "
+                           "Dormand–Prince engine, for an answer.</small></p>");
+            if (r.verdict == CycleVerdict::LimitCycle && !r.sticks)
+                html += tr("<p style='margin-top:0; margin-bottom:4px'><small><b>It never sticks:</b> the mass "
+                           "keeps moving through the whole period (it only reverses), so friction is sliding "
+                           "friction all the time. The paper's map goes from stick to stick and does not see "
+                           "this cycle.</small></p>");
+            html += attractorsHtml(r);
             QString t = QStringLiteral("<table>");
             if (r.verdict == CycleVerdict::LimitCycle) {
                 t += row(tr("amplitude x* (stick entry in S<sub>1</sub>)"),
@@ -513,6 +588,23 @@ void AnalysisPanel::rebuildMap() {
                                     f.stable ? ink(QColor(0x00, 0x7A, 0x4D)) : ink(QColor(0xC0, 0x00, 0x00)),
                                     f.stable ? tr("stable limit cycle") : tr("unstable"));
                 html += row(tr("map fixed points"), fps.join(QStringLiteral("<br>")));
+            }
+            if (s.mapScan) {
+                QStringList fps;
+                for (const FixedPoint& f : s.mapScan->fixedPoints)
+                    fps << (f.jump ? tr("x = %1 m: a jump (basin boundary)").arg(formatNumber(f.x, 4))
+                                   : tr("x = %1 m, slope %2: <span style='color:%3'>%4</span>")
+                                         .arg(formatNumber(f.x, 4), formatNumber(f.slope),
+                                              f.stable ? ink(QColor(0x00, 0x7A, 0x4D)) : ink(QColor(0xC0, 0x00, 0x00)),
+                                              f.stable ? tr("stable limit cycle") : tr("unstable")));
+                html += row(tr("wide scan %1 … %2 m").arg(formatNumber(s.mapScan->from, 2), formatNumber(s.mapScan->to, 2)),
+                            (fps.isEmpty() ? tr("no fixed point") : fps.join(QStringLiteral("<br>"))) +
+                                QStringLiteral("<br><small>%1</small>")
+                                    .arg(QString::fromStdString(s.mapScan->summary()).toHtmlEscaped()));
+            }
+            {
+                const QString versus = IterationMapView::paperVersusMotion(s);
+                if (!versus.isEmpty()) html += row(tr("paper's map vs the motion"), versus);
             }
             if (s.paperCase) {
                 const PaperCase& c = *s.paperCase;

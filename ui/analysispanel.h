@@ -40,6 +40,9 @@ public:
     QString text() const;
     QString html() const;  // the document shown
     ScenePtr scene() const { return scene_; }
+    // The report's attractors whatever the start (CycleReport::attractors): each with its basin,
+    // the basin boundaries, "multistable" said plainly; empty without them.
+    static QString attractorsHtml(const CycleReport& report);
     // How many times a scene's document was laid out (tests).
     int rebuildCount() const { return rebuilds_; }
 
