@@ -1,4 +1,4 @@
-// ui/lessons.h: six short lessons on the paper's claims, and their dialog.
+// ui/lessons.h: seven short lessons on the paper's claims, and their dialog.
 #include "ui/lessons.h"
 
 #include "ui/explorermodel.h"
@@ -109,6 +109,33 @@ const std::vector<Lesson>& lessons() {
                 "cobweb converges to it from either side: the cycle is stable.");
             v.push_back(l);
         }
+        {
+            Lesson l;
+            l.title = QStringLiteral("7. Up and down in K_p: do cycles coexist?");
+            l.preset = QStringLiteral("table4-b0");
+            l.formulation = Formulation::Ideal;
+            l.values = {{QStringLiteral("Kp"), 12.0}};
+            l.question = QStringLiteral(
+                "Raise K_p step by step from 12 to 40 N/m, then lower it again to 12. Does the block "
+                "start hunting at one K_p on the way up and stop at another on the way down (hysteresis)? "
+                "What would the iteration map need for that?");
+            l.change = QStringLiteral(
+                "Step K_p up by 4 at a time and read the analysis panel (its attractors, whatever the "
+                "start) and the iteration map; then step back down. Open the gain atlas: look for dotted "
+                "(multistable) cells and magenta fold lines.");
+            l.reveal = QStringLiteral(
+                "Not here: the answers are the same both ways. At every K_p the map has one fixed point, "
+                "a stable cycle, and every start ends on it: x* = 0.113 m at K_p = 12, 0.070 m at 16, "
+                "0.053 m at 20, 0.038 m at 28 and 0.027 m at 40 N/m (ideal stiction, b = 0). Hysteresis "
+                "needs two attractors at the same K_p: a stable cycle beside rest or another cycle, with "
+                "an unstable cycle between them as the basin boundary. Where such a pair is born or "
+                "destroyed (a fold: the number of fixed points changes) hunting starts on the way up at "
+                "one K_p and stops on the way down at another, because the motion stays on the attractor "
+                "it is on until that attractor vanishes. The atlas dots multistable cells and draws folds "
+                "in magenta; over K_p 1-40 x K_i 10-400 with the paper's stiction law (b = 0, 1, 2) none "
+                "of its cells is multistable, so this servo has no such memory.");
+            v.push_back(l);
+        }
         return v;
     }();
     return all;
@@ -122,6 +149,8 @@ bool applyLesson(ExplorerModel& model, const Lesson& lesson, QString* error) {
     if (!model.applyPreset(lesson.preset)) return fail(QStringLiteral("unknown preset %1").arg(lesson.preset));
     if (lesson.control && !model.setControl(*lesson.control)) return fail(QStringLiteral("control refused"));
     if (lesson.law && !model.setLaw(*lesson.law)) return fail(QStringLiteral("slip law refused"));
+    if (lesson.formulation && !model.setFormulation(*lesson.formulation))
+        return fail(QStringLiteral("formulation refused"));
     for (const auto& [key, value] : lesson.values)
         if (!model.setValue(key, value)) return fail(QStringLiteral("%1 = %2 refused").arg(key).arg(value));
     return true;

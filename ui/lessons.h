@@ -30,6 +30,7 @@ struct Lesson {
     // ... and choices.
     std::optional<Control> control;
     std::optional<SlipLaw> law;
+    std::optional<Formulation> formulation;
 };
 
 const std::vector<Lesson>& lessons();

@@ -44,6 +44,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+
 #include <memory>
 
 using namespace stickslip;
@@ -111,14 +113,17 @@ private slots:
         QCOMPARE(model.presetName(), lesson.preset);
         const Preset* preset = findPreset(lesson.preset.toStdString());
         QVERIFY(preset);
-        QCOMPARE(model.parameters().Kp, preset->parameters.Kp);
+        const bool setsKp = std::any_of(lesson.values.begin(), lesson.values.end(),
+                                        [](const auto& kv) { return kv.first == QStringLiteral("Kp"); });
+        if (!setsKp) QCOMPARE(model.parameters().Kp, preset->parameters.Kp);
+        QCOMPARE(model.parameters().formulation, lesson.formulation.value_or(preset->parameters.formulation));
         QCOMPARE(model.parameters().law, lesson.law.value_or(preset->parameters.law));
         QCOMPARE(model.parameters().control, lesson.control.value_or(preset->parameters.control));
         for (const auto& [key, value] : lesson.values) QCOMPARE(model.value(key), value);
         // The lesson's starting point computes.
         QVERIFY(model.computeNow());
     }
-    void sixLessons() { QCOMPARE(int(lessons().size()), 6); }
+    void sevenLessons() { QCOMPARE(int(lessons().size()), 7); }
 
     // Predict, then reveal: the answer is not on screen until Reveal (or R), and is hidden again
     // for the next lesson.
