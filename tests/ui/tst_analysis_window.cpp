@@ -23,6 +23,12 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+
+#include <algorithm>
+#include <limits>
+
 #include <cmath>
 #include <memory>
 
@@ -130,6 +136,99 @@ private slots:
         for (const char* unit : {" m", " s", " m/s"})
             QVERIFY2(text.contains(QLatin1String(unit)), unit);
         QVERIFY(text.contains(QStringLiteral("stable")));
+    }
+
+    // Table 2 on Dormand–Prince: the scene carries the paper's map's wide scan; the panel names
+    // the report's attractors and sets the paper's map fixed point beside the motion's cycle
+    // (model-notes: map 0.2258 m, motion 0.2307 m); the iteration map marks every fixed point of
+    // the wide scan and the motion's cycle.
+    void panelAndMapSetThePapersMapBesideTheMotion() {
+        auto m = modelOn(QStringLiteral("table2"));
+        QVERIFY(m);
+        QVERIFY(m->setIntegrator(Integrator::DormandPrince));
+        m->computeNow();
+        const ScenePtr s = m->scene();
+        QVERIFY(s->cycle && s->cycle->attractors);
+        QVERIFY2(s->mapScan, "the worker scans the paper's map over the wide range beside the map");
+        QCOMPARE(int(s->mapScan->map), int(SectionMap::Paper));
+        const QString text = panelText(s);
+        QVERIFY2(text.contains(QStringLiteral("attractor")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("paper's map x* = 0.2258 m; the motion: 0.2307 m")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("creeping")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("wide scan")), qPrintable(text));
+
+        std::unique_ptr<View> v(createView(QStringLiteral("iteration-map")));
+        v->resize(1280, 720);
+        v->setScene(s);
+        (void)v->renderImage(QSize(1280, 720));
+        auto* plot = v->findChild<QwtPlot*>();
+        QVERIFY(plot);
+        // Every fixed point of the scan lies on a drawn marker curve; the motion's cycle too.
+        std::vector<QPointF> drawn;
+        for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+            auto* c = static_cast<QwtPlotCurve*>(item);
+            if (!c->isVisible() || c->style() != QwtPlotCurve::NoCurve) continue;
+            for (size_t i = 0; i < c->dataSize(); ++i) drawn.push_back(c->sample(i));
+        }
+        auto onMarker = [&](double x) {
+            return std::any_of(drawn.begin(), drawn.end(), [&](const QPointF& q) {
+                return std::abs(q.x() - x) <= 1e-12 * std::max(1.0, x) && std::abs(q.y() - x) <= 1e-12 * std::max(1.0, x);
+            });
+        };
+        for (const FixedPoint& fp : s->mapScan->fixedPoints)
+            QVERIFY2(onMarker(fp.x), qPrintable(QStringLiteral("fixed point %1 m not marked").arg(fp.x)));
+        for (const Attractor& a : s->cycle->attractors->attractors)
+            if (a.kind == AttractorKind::Cycle)
+                QVERIFY2(onMarker(a.amplitude), qPrintable(QStringLiteral("the motion's cycle %1 m not marked").arg(a.amplitude)));
+    }
+
+    // The cases a student may misread get plain words: step noise, a cycle that never sticks,
+    // and a multistable report (two attractors, a basin boundary).
+    void panelWordsStepNoiseNeverSticksAndMultistable() {
+        auto scene = std::make_shared<Scene>();
+        CycleReport r;
+        r.verdict = CycleVerdict::Undecided;
+        r.reason = "a fixed-step pattern";
+        r.stepNoise = true;
+        scene->cycle = r;
+        scene->cycleStatus = CycleStatus::Ready;
+        QVERIFY(panelText(scene).contains(QStringLiteral("Step noise, not a cycle")));
+
+        auto cycling = std::make_shared<Scene>();
+        CycleReport c;
+        c.verdict = CycleVerdict::LimitCycle;
+        c.amplitude = 0.1;
+        c.period = 2.0;
+        c.sticks = false;
+        AttractorScan a;
+        a.from = 1e-4;
+        a.to = 1.0;
+        FixedPoint unstable;
+        unstable.x = 0.05;
+        unstable.slope = 1.5;
+        FixedPoint stable;
+        stable.x = 0.1;
+        stable.slope = 0.5;
+        stable.stable = true;
+        a.fixedPoints = {unstable, stable};
+        Attractor rest;
+        rest.kind = AttractorKind::Rest;
+        rest.basinTo = 0.05;
+        Attractor cycle;
+        cycle.kind = AttractorKind::Cycle;
+        cycle.x = cycle.amplitude = 0.1;
+        cycle.basinFrom = 0.05;
+        cycle.basinTo = std::numeric_limits<double>::infinity();
+        a.attractors = {rest, cycle};
+        c.attractors = a;
+        cycling->cycle = c;
+        cycling->cycleStatus = CycleStatus::Ready;
+        const QString text = panelText(cycling);
+        QVERIFY2(text.contains(QStringLiteral("It never sticks")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("Multistable: 2 attractors")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("basin boundaries")) && text.contains(QStringLiteral("0.05 m (an unstable cycle)")),
+                 qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("from a stick at x below 0.05 m")), qPrintable(text));
     }
 
     // A settling case says so: the ideal Coulomb loop (Table 3's claim) and PD control (Fig. 4).

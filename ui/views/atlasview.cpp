@@ -784,8 +784,8 @@ QString AtlasView::countsText(const AtlasResult& r) {
         ++counts[int(c.kind)];
         if (bandCell(&c)) ++band;
     }
-    QString s = tr("Each cell: the motion from (y, x, v) = %1, %2 settle, %3 cycle (%4 of them the band's), "
-                   "%5 unstable, %6 undecided; %7 multistable (more than one attractor, whatever the start)")
+    QString s = tr("Each cell: the motion from (y, x, v) = %1: %2 settle, %3 cycle (%4 the band's), "
+                   "%5 unstable, %6 undecided; %7 multistable")
                     .arg(stateText(r.options.initialState))
                     .arg(counts[int(CellKind::Settles)])
                     .arg(counts[int(CellKind::LimitCycle)])
@@ -794,7 +794,7 @@ QString AtlasView::countsText(const AtlasResult& r) {
                     .arg(counts[int(CellKind::Undecided)])
                     .arg(counts[int(CellKind::Multistable)]);
     if (counts[int(CellKind::Invalid)]) s += tr(", %1 invalid").arg(counts[int(CellKind::Invalid)]);
-    if (!r.folds.empty()) s += tr("; fold lines on %1 cell edges").arg(r.folds.size());
+    if (!r.folds.empty()) s += tr("; folds on %1 edges").arg(r.folds.size());
     if (r.cancelled) s += tr("; cancelled after %1 cells").arg(r.computed);
     return s + QStringLiteral(".");
 }

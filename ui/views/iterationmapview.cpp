@@ -193,14 +193,17 @@ IterationMapView::IterationMapView(QWidget* parent) : PlotView(parent) {
     jumps_->setSymbol(makeSymbol(QwtSymbol::XCross, style::ink(), style::ink(), 14, 2.5));
     {
         QColor thin = style::fitCurve();
-        thin.setAlpha(150);
+        thin.setAlpha(200);
         wideMap_ = addCurve(plot(), QStringLiteral("the map beyond the points (wide scan)"),
-                            QPen(thin, style::plotPenWidth(1.2), Qt::DotLine), 10);
+                            QPen(thin, style::plotPenWidth(1.6), Qt::DotLine), 10);
         wideMap_->setItemAttribute(QwtPlotItem::AutoScale, false);
     }
     motionCycles_ = addCurve(plot(), QString(), QPen(Qt::NoPen), 28);
     motionCycles_->setStyle(QwtPlotCurve::NoCurve);
     motionCycles_->setSymbol(makeSymbol(QwtSymbol::Triangle, QColor(255, 255, 255, 0), style::ink(), 18, 2.2));
+    // The symbols scaled into the legend's rows, not rows of their own size.
+    jumps_->setLegendIconSize(QSize(16, 16));
+    motionCycles_->setLegendIconSize(QSize(16, 16));
     for (QwtPlotCurve* c : {jumps_, wideMap_, motionCycles_}) setItemShown(c, false);
 
     fixedLabel_ = new LargeCanvasMarker();
