@@ -9,6 +9,7 @@
 #include "core/paper_tables.h"
 #include "core/simulation.h"
 
+#include <QElapsedTimer>
 #include <QtTest>
 
 #include <cmath>
@@ -203,6 +204,43 @@ private slots:
         QCOMPARE(s->mapStatus, MapStatus::NotWanted);
         QVERIFY(!s->map);
         QVERIFY(s->cobweb.path.empty());
+    }
+
+    // The wide scan of the paper's map comes with the map (and stays with it, stale or reused):
+    // it holds the map's own stable fixed point. Its cost beside the map's is printed (the
+    // worker computes it on every slider step, on one thread).
+    void mapScanComesWithTheMap() {
+        ComputeRequest r = table2();
+        r.mapThreads = 1;
+        QElapsedTimer clock;
+        clock.start();
+        const MapResult map = iterationMap(r.parameters, mapOptionsFor(r));
+        const double mapMs = clock.nsecsElapsed() / 1e6;
+        clock.restart();
+        const std::shared_ptr<const AttractorScan> scan = mapScanFor(r);
+        const double scanMs = clock.nsecsElapsed() / 1e6;
+        qInfo("Table 2 on RK4: map %.1f ms (%zu points), wide scan %.1f ms (%ld returns), one thread", mapMs,
+              map.points.size(), scanMs, scan ? scan->evaluations : 0L);
+        QVERIFY(scan);
+        QCOMPARE(int(scan->map), int(SectionMap::Paper));
+        for (const FixedPoint& fp : map.fixedPoints) {
+            if (!fp.stable) continue;
+            bool found = false;
+            for (const FixedPoint& q : scan->fixedPoints) found = found || (q.stable && std::abs(q.x - fp.x) <= 0.02 * fp.x);
+            QVERIFY2(found, qPrintable(QStringLiteral("the map's fixed point %1 m is not in the scan").arg(fp.x)));
+        }
+        const ScenePtr s = computeScene(r);
+        QVERIFY(s->mapScan);
+        Scene partial;
+        QVERIFY(computeMotion(r, {}, s.get(), partial));
+        markMapPending(s.get(), partial);
+        QCOMPARE(partial.mapScan, s->mapScan);  // kept with the stale map
+        Scene again;
+        QVERIFY(computeMotion(r, {}, s.get(), again));
+        QVERIFY(computeMapSection(r, {}, s.get(), again));
+        QCOMPARE(again.mapScan, s->mapScan);  // reused with the map
+        r.wantMap = false;
+        QVERIFY(!computeScene(r)->mapScan);
     }
 
     void partialDeliveryMarksThePreviousMapStale() {
