@@ -618,6 +618,9 @@ private slots:
         view.drawPartial(atlas);
         view.plot()->replot();
         const QImage canvas = view.plot()->canvas()->grab().toImage().convertToFormat(QImage::Format_RGB32);
+        // To look at it: STICKSLIP_SAVE_IMAGES=DIR writes the whole view there.
+        if (const QString dir = qEnvironmentVariable("STICKSLIP_SAVE_IMAGES"); !dir.isEmpty())
+            view.grab().save(QDir(dir).filePath(QStringLiteral("atlas-multistable.png")));
         const double dpr = canvas.devicePixelRatio();
         const QColor plain = style::analysis::settles();
         // The share of pixels in a cell's inner square (away from its edges, the fold and the
