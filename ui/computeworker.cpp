@@ -333,8 +333,8 @@ void markMapPending(const Scene* previous, Scene& out) {
 }
 
 bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
-                       Scene& out) {
-    return computeMapSection(r, cancel, previous, out, nullptr);
+                       Scene& out, bool scanNow) {
+    return computeMapSection(r, cancel, previous, out, nullptr, nullptr, scanNow);
 }
 
 std::shared_ptr<const AttractorScan> mapScanFor(const ComputeRequest& r, const CancelToken& cancel) {
@@ -355,7 +355,8 @@ std::shared_ptr<const AttractorScan> mapScanFor(const ComputeRequest& r, const C
 }
 
 bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
-                       Scene& out, MapResult* computed, std::shared_ptr<const AttractorScan> computedScan) {
+                       Scene& out, MapResult* computed, std::shared_ptr<const AttractorScan> computedScan,
+                       bool scanNow) {
     out.mapReason.clear();
     const std::shared_ptr<const AttractorScan> previousScan = previous ? previous->mapScan : nullptr;  // previous may be &out
     out.mapScan.reset();
@@ -363,11 +364,11 @@ bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const
         if (computed->cancelled || cancel.cancelled()) return false;
         out.map = std::move(*computed);
         out.mapStatus = MapStatus::Ready;
-        out.mapScan = computedScan ? std::move(computedScan) : mapScanFor(r, cancel);
+        out.mapScan = std::move(computedScan);  // null: the worker adds it once requests pause
     } else if (const MapResult* reuse = reusableMap(r, previous)) {
         out.map = *reuse;
         out.mapStatus = MapStatus::Ready;
-        out.mapScan = previousScan ? previousScan : mapScanFor(r, cancel);
+        out.mapScan = previousScan ? previousScan : scanNow ? mapScanFor(r, cancel) : nullptr;
     } else if (!r.wantMap) {
         out.map.reset();
         out.mapStatus = MapStatus::NotWanted;
@@ -382,7 +383,7 @@ bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const
         if (result.cancelled || cancel.cancelled()) return false;
         out.map = std::move(result);
         out.mapStatus = MapStatus::Ready;
-        out.mapScan = mapScanFor(r, cancel);
+        if (scanNow) out.mapScan = mapScanFor(r, cancel);
     }
     if (cancel.cancelled()) return false;
     finishMapSection(out);
@@ -463,6 +464,20 @@ bool computeCycleSection(const ComputeRequest& r, const CancelToken& cancel, con
                          Scene& out) {
     if (!computeCycleReport(r, cancel, previous, out)) return false;
     cycleSpan(*out.main, out);
+    return true;
+}
+
+bool scanPending(const Scene& s) {
+    const Parameters& p = s.parameters;
+    return s.mapStatus == MapStatus::Ready && s.map && !s.map->cancelled && !s.mapScan &&
+           p.control == Control::PID && p.Ki > 0 && p.Kp > 0;
+}
+
+bool computeScanSection(const ComputeRequest& r, const CancelToken& cancel, Scene& out) {
+    if (!scanPending(out)) return true;
+    out.mapScan = mapScanFor(r, cancel);
+    if (cancel.cancelled()) return false;
+    finishMapSection(out);  // the picture holds every fixed point
     return true;
 }
 
@@ -621,9 +636,9 @@ void ComputeWorker::runSide() {
         }
         if (!job->map) continue;
         try {
+            // The wide scan is left to the worker, after the complete scene (scanPending).
             ComputedMap done;
             done.map = iterationMap(job->request.parameters, mapOptionsFor(job->request), cancel);
-            if (!done.map.cancelled && !cancel.cancelled()) done.scan = mapScanFor(job->request, cancel);
             job->mapDone.set_value(std::move(done));
         } catch (...) {
             job->mapDone.set_exception(std::current_exception());
@@ -694,7 +709,7 @@ void ComputeWorker::run() {
                 ComputedMap map = mapJob.get();
                 if (ok) ok = computeMapSection(request, cancel, last.get(), *scene, &map.map, std::move(map.scan));
             } else if (ok) {
-                ok = computeMapSection(request, cancel, last.get(), *scene);
+                ok = computeMapSection(request, cancel, last.get(), *scene, false);
             }
             if (ok) ok = computeOriginSection(request, cancel, last.get(), *scene, false);
             if (ok && !cancel.cancelled()) {
@@ -709,17 +724,25 @@ void ComputeWorker::run() {
                 // The slower "real or the band's?" goes out after the complete scene, once the
                 // requests pause: while a slider is dragged it would only take the CPU from the
                 // GUI thread's drawing and be cancelled by the next request.
+                // The wide scan of the map (every fixed point) likewise: it takes several times
+                // the map's own time, so a drag's scenes go out without it and the scene the
+                // drag ends on gets it.
                 bool newer = false;
-                if (originPending(*scene)) {
+                if (originPending(*scene) || scanPending(*scene)) {
                     QMutexLocker lock(&mutex_);
                     if (!pending_ && !quit_) wake_.wait(&mutex_, originDelayMs);
                     newer = pending_.has_value() || quit_;
                 }
-                if (originPending(*scene) && !newer && !cancel.cancelled()) {
+                if ((originPending(*scene) || scanPending(*scene)) && !newer && !cancel.cancelled()) {
                     auto withOrigin = std::make_shared<Scene>(*scene);
-                    if (computeOriginSection(request, cancel, previous.get(), *withOrigin) &&
+                    const bool scanned = scanPending(*withOrigin);
+                    if (computeScanSection(request, cancel, *withOrigin) &&
+                        computeOriginSection(request, cancel, previous.get(), *withOrigin) &&
                         !cancel.cancelled()) {
+                        // Only the origin added: the views need not redraw; with the scan, those
+                        // that show the map do.
                         withOrigin->originUpdate = true;
+                        withOrigin->mapScanUpdate = scanned;
                         last = withOrigin;
                         {
                             QMutexLocker lock(&mutex_);

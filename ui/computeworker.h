@@ -17,7 +17,9 @@
 //      Karnopp band, "real or the band's?" (core bandOrigin) is computed after that, once no newer
 //      request has come for originDelayMs, and sent as
 //      one more sceneReady(scene, complete = true) with Scene::originUpdate set: the complete
-//      scene with the origin added, which the views need not redraw.
+//      scene with the origin added, which the views need not redraw; in the same pause the wide
+//      scan of the map (Scene::mapScan, several times the map's cost) is added when the scene
+//      lacks it, and then the views redraw (originUpdate false).
 // Two threads share a request. submit() queues its trajectories and then its map (which need only
 // the request) for the side thread, so that they start at once, while the worker thread, once it
 // has woken, computes the limit-cycle report (core limitCycle, which needs only the parameters and
@@ -97,12 +99,19 @@ bool computeMotion(const ComputeRequest& request, const CancelToken& cancel, con
                    Scene& out);
 // 2. The iteration map with its status, reason, cobweb and bounds. False when cancelled.
 bool computeMapSection(const ComputeRequest& request, const CancelToken& cancel,
-                       const Scene* previous, Scene& out);
+                       const Scene* previous, Scene& out, bool scanNow = true);
 // The same with the map already computed for `request` (moved into `out`; false when it was
-// cancelled), and its wide scan when computed with it (else computed here).
+// cancelled), and its wide scan when computed with it. The wide scan (Scene::mapScan) is reused
+// from `previous` with its map; otherwise computed here when scanNow (computeScene), or left
+// null (the worker adds it with computeScanSection once requests pause).
 bool computeMapSection(const ComputeRequest& request, const CancelToken& cancel,
                        const Scene* previous, Scene& out, MapResult* computed,
-                       std::shared_ptr<const AttractorScan> computedScan = nullptr);
+                       std::shared_ptr<const AttractorScan> computedScan = nullptr, bool scanNow = false);
+// Whether `s` has a map without its wide scan (which these parameters can have).
+bool scanPending(const Scene& s);
+// Adds the wide scan to a scene that lacks it (and fits the map's bounds to its fixed points).
+// False when cancelled.
+bool computeScanSection(const ComputeRequest& request, const CancelToken& cancel, Scene& out);
 // Every fixed point of the paper's map over the wide range (Scene::mapScan): scanAttractors with
 // SectionMap::Paper on the map's engine and per-return time limit, on the calling thread. Null
 // when cancelled or when the parameters have no map.

@@ -204,7 +204,7 @@ void MainWindow::showScene(const ScenePtr& scene) {
     if (!scene) return;
     // The complete scene again with "real or the band's?": only the panel shows it (the views
     // keep what they drew; it is not another scene shown).
-    if (scene->originUpdate) {
+    if (scene->originUpdate && !scene->mapScanUpdate) {
         if (model_->sceneComplete()) analysis_->setScene(scene);
         return;
     }
@@ -240,9 +240,10 @@ void MainWindow::pushScene(View* v, bool force) {
     const bool complete = model_->sceneComplete();
     Shown& shown = shown_[v];
     if (shown.scene == scene) return;
-    // The complete scene again with "real or the band's?" added: no view draws that.
-    if (!force && scene->originUpdate && shown.scene && shown.complete &&
-        shown.scene->generation == scene->generation) {
+    // The complete scene again with "real or the band's?" added: no view draws that; with the
+    // map's wide scan added, only the views that show the map do.
+    if (!force && scene->originUpdate && (!scene->mapScanUpdate || !v->needsMap()) && shown.scene &&
+        shown.complete && shown.scene->generation == scene->generation) {
         shown.scene = scene;
         return;
     }

@@ -130,6 +130,9 @@ struct Scene {
     // This scene is the complete one of its request with `origin` added, nothing else changed: a
     // view that showed the complete scene need not redraw.
     bool originUpdate = false;
+    // With originUpdate: the map's wide scan (mapScan) was added too, so the views that show the
+    // map (and the panel) redraw; the others need not.
+    bool mapScanUpdate = false;
 
     // Compare (ui/compare.h): the pinned reference run, drawn muted and dashed under the current
     // one in every view; null when none is pinned. Its own `reference` is always null.

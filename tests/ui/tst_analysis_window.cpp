@@ -16,6 +16,7 @@
 #include "core/paper_tables.h"
 
 #include <QAction>
+#include <QDir>
 #include <QDockWidget>
 #include <QImage>
 #include <QRegularExpression>
@@ -160,7 +161,16 @@ private slots:
         std::unique_ptr<View> v(createView(QStringLiteral("iteration-map")));
         v->resize(1280, 720);
         v->setScene(s);
-        (void)v->renderImage(QSize(1280, 720));
+        const QImage map = v->renderImage(QSize(1280, 720));
+        // To look at them: STICKSLIP_SAVE_IMAGES=DIR writes the panel and the map there.
+        if (const QString dir = qEnvironmentVariable("STICKSLIP_SAVE_IMAGES"); !dir.isEmpty()) {
+            AnalysisPanel panel;
+            panel.resize(420, 1000);
+            panel.setScene(s);
+            (void)panel.html();
+            panel.grab().save(QDir(dir).filePath(QStringLiteral("panel-table2-dopri5.png")));
+            map.save(QDir(dir).filePath(QStringLiteral("map-table2-dopri5.png")));
+        }
         auto* plot = v->findChild<QwtPlot*>();
         QVERIFY(plot);
         // Every fixed point of the scan lies on a drawn marker curve; the motion's cycle too.

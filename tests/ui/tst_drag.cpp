@@ -127,6 +127,15 @@ private slots:
                                     .arg(intermediate)
                                     .arg(Thresholds::minIntermediateScenes)));
         }
+        // The drag's scenes go without the map's wide scan (several times the map's cost); the
+        // pause after it brings the scan, and the iteration map shows it.
+        if (model.scene()->mapStatus == MapStatus::Ready) {
+            QTRY_VERIFY_WITH_TIMEOUT(model.scene()->mapScan != nullptr, 20000);
+            for (View* v : window.views())
+                if (auto* p = qobject_cast<PlotView*>(v);
+                    p && v->viewName() == QStringLiteral("iteration-map") && window.isViewShown(v->viewName()))
+                    QTRY_VERIFY_WITH_TIMEOUT(p->scene() && p->scene()->mapScan, 5000);
+        }
     }
 
     void requestsBehindALongComputationAreDroppedButTheNewest() {
