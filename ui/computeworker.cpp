@@ -292,6 +292,21 @@ void finishMapSection(Scene& s) {
         lo = std::min(lo, fp.x);
         hi = std::max(hi, fp.x);
     }
+    // Every fixed point of the wide scan is marked, so the picture holds them (with a margin
+    // that keeps the outermost off the frame).
+    if (s.mapScan)
+        for (const FixedPoint& fp : s.mapScan->fixedPoints)
+            if (std::isfinite(fp.x) && fp.x > 0) {
+                lo = std::min(lo, fp.x);
+                hi = std::max(hi, 1.08 * fp.x);
+            }
+    // The motion's own cycles (the report's attractors) beside the paper's fixed points.
+    if (s.cycle && s.cycle->attractors && s.parameters.formulation == Formulation::KarnoppBand)
+        for (const Attractor& at : s.cycle->attractors->attractors)
+            if (at.kind == AttractorKind::Cycle && std::isfinite(at.amplitude) && at.amplitude > 0) {
+                lo = std::min(lo, at.amplitude);
+                hi = std::max(hi, 1.08 * at.amplitude);
+            }
     const FitFixedPoint& ff = m.fitFixed;
     if (ff.found && std::isfinite(ff.x) && ff.x > lo - (hi - lo) && ff.x < hi + (hi - lo)) {
         lo = std::min(lo, ff.x - ff.epsilon);
@@ -306,9 +321,11 @@ void finishMapSection(Scene& s) {
 void markMapPending(const Scene* previous, Scene& out) {
     if (previous && previous->map && previous->mapShown()) {
         out.map = previous->map;
+        out.mapScan = previous->mapScan;
         out.mapStatus = MapStatus::Stale;
     } else {
         out.map.reset();
+        out.mapScan.reset();
         out.mapStatus = MapStatus::Computing;
     }
     out.mapReason.clear();
@@ -316,20 +333,42 @@ void markMapPending(const Scene* previous, Scene& out) {
 }
 
 bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
-                       Scene& out) {
-    return computeMapSection(r, cancel, previous, out, nullptr);
+                       Scene& out, bool scanNow) {
+    return computeMapSection(r, cancel, previous, out, nullptr, nullptr, scanNow);
+}
+
+std::shared_ptr<const AttractorScan> mapScanFor(const ComputeRequest& r, const CancelToken& cancel) {
+    const Parameters& p = r.parameters;
+    if (p.control != Control::PID || !(p.Ki > 0) || !(p.Kp > 0)) return nullptr;
+    AttractorScanOptions o = defaultAttractorScanOptions(p);
+    o.map = SectionMap::Paper;
+    o.simulation = mapOptionsFor(r).simulation;  // the map's engine, step and per-return limit
+    o.simulation.recordSamples = false;
+    o.threads = 1;
+    try {
+        AttractorScan scan = scanAttractors(p, o, cancel);
+        if (scan.cancelled || cancel.cancelled()) return nullptr;
+        return std::make_shared<const AttractorScan>(std::move(scan));
+    } catch (const std::exception&) {
+        return nullptr;  // the map stands without it
+    }
 }
 
 bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
-                       Scene& out, MapResult* computed) {
+                       Scene& out, MapResult* computed, std::shared_ptr<const AttractorScan> computedScan,
+                       bool scanNow) {
     out.mapReason.clear();
+    const std::shared_ptr<const AttractorScan> previousScan = previous ? previous->mapScan : nullptr;  // previous may be &out
+    out.mapScan.reset();
     if (computed) {  // computed beforehand for this request (the worker's map job)
         if (computed->cancelled || cancel.cancelled()) return false;
         out.map = std::move(*computed);
         out.mapStatus = MapStatus::Ready;
+        out.mapScan = std::move(computedScan);  // null: the worker adds it once requests pause
     } else if (const MapResult* reuse = reusableMap(r, previous)) {
         out.map = *reuse;
         out.mapStatus = MapStatus::Ready;
+        out.mapScan = previousScan ? previousScan : scanNow ? mapScanFor(r, cancel) : nullptr;
     } else if (!r.wantMap) {
         out.map.reset();
         out.mapStatus = MapStatus::NotWanted;
@@ -344,7 +383,9 @@ bool computeMapSection(const ComputeRequest& r, const CancelToken& cancel, const
         if (result.cancelled || cancel.cancelled()) return false;
         out.map = std::move(result);
         out.mapStatus = MapStatus::Ready;
+        if (scanNow) out.mapScan = mapScanFor(r, cancel);
     }
+    if (cancel.cancelled()) return false;
     finishMapSection(out);
     return true;
 }
@@ -430,6 +471,20 @@ bool computeCycleSection(const ComputeRequest& r, const CancelToken& cancel, con
     return true;
 }
 
+bool scanPending(const Scene& s) {
+    const Parameters& p = s.parameters;
+    return s.mapStatus == MapStatus::Ready && s.map && !s.map->cancelled && !s.mapScan &&
+           p.control == Control::PID && p.Ki > 0 && p.Kp > 0;
+}
+
+bool computeScanSection(const ComputeRequest& r, const CancelToken& cancel, Scene& out) {
+    if (!scanPending(out)) return true;
+    out.mapScan = mapScanFor(r, cancel);
+    if (cancel.cancelled()) return false;
+    finishMapSection(out);  // the picture holds every fixed point
+    return true;
+}
+
 bool computeOriginSection(const ComputeRequest& r, const CancelToken& cancel, const Scene* previous,
                           Scene& out, bool compute) {
     out.origin.reset();
@@ -487,7 +542,7 @@ struct ComputeWorker::SideJob {
     std::shared_ptr<std::atomic<bool>> cancel;  // the request's
     bool map = false;
     std::promise<std::shared_ptr<Scene>> motion;  // computeMotion's scene; null when cancelled
-    std::promise<MapResult> mapDone;
+    std::promise<ComputedMap> mapDone;
 };
 
 ComputeWorker::ComputeWorker(QObject* parent) : QObject(parent) {
@@ -585,8 +640,10 @@ void ComputeWorker::runSide() {
         }
         if (!job->map) continue;
         try {
-            job->mapDone.set_value(
-                iterationMap(job->request.parameters, mapOptionsFor(job->request), cancel));
+            // The wide scan is left to the worker, after the complete scene (scanPending).
+            ComputedMap done;
+            done.map = iterationMap(job->request.parameters, mapOptionsFor(job->request), cancel);
+            job->mapDone.set_value(std::move(done));
         } catch (...) {
             job->mapDone.set_exception(std::current_exception());
         }
@@ -601,7 +658,7 @@ void ComputeWorker::run() {
         ComputeRequest request;
         std::shared_ptr<std::atomic<bool>> cancelFlag;
         std::future<std::shared_ptr<Scene>> motionJob;  // the side thread's trajectories
-        std::future<MapResult> mapJob;  // and its map, when submit() asked for one
+        std::future<ComputedMap> mapJob;  // and its map, when submit() asked for one
         {
             QMutexLocker lock(&mutex_);
             while (!quit_ && !pending_) wake_.wait(&mutex_);
@@ -653,10 +710,10 @@ void ComputeWorker::run() {
             }
             if (mapToCompute) {
                 // Waited for even when the rest was cancelled (it is cancelled with the request).
-                MapResult map = mapJob.get();
-                if (ok) ok = computeMapSection(request, cancel, last.get(), *scene, &map);
+                ComputedMap map = mapJob.get();
+                if (ok) ok = computeMapSection(request, cancel, last.get(), *scene, &map.map, std::move(map.scan));
             } else if (ok) {
-                ok = computeMapSection(request, cancel, last.get(), *scene);
+                ok = computeMapSection(request, cancel, last.get(), *scene, false);
             }
             if (ok) ok = computeOriginSection(request, cancel, last.get(), *scene, false);
             if (ok && !cancel.cancelled()) {
@@ -671,17 +728,25 @@ void ComputeWorker::run() {
                 // The slower "real or the band's?" goes out after the complete scene, once the
                 // requests pause: while a slider is dragged it would only take the CPU from the
                 // GUI thread's drawing and be cancelled by the next request.
+                // The wide scan of the map (every fixed point) likewise: it takes several times
+                // the map's own time, so a drag's scenes go out without it and the scene the
+                // drag ends on gets it.
                 bool newer = false;
-                if (originPending(*scene)) {
+                if (originPending(*scene) || scanPending(*scene)) {
                     QMutexLocker lock(&mutex_);
                     if (!pending_ && !quit_) wake_.wait(&mutex_, originDelayMs);
                     newer = pending_.has_value() || quit_;
                 }
-                if (originPending(*scene) && !newer && !cancel.cancelled()) {
+                if ((originPending(*scene) || scanPending(*scene)) && !newer && !cancel.cancelled()) {
                     auto withOrigin = std::make_shared<Scene>(*scene);
-                    if (computeOriginSection(request, cancel, previous.get(), *withOrigin) &&
+                    const bool scanned = scanPending(*withOrigin);
+                    if (computeScanSection(request, cancel, *withOrigin) &&
+                        computeOriginSection(request, cancel, previous.get(), *withOrigin) &&
                         !cancel.cancelled()) {
+                        // Only the origin added: the views need not redraw; with the scan, those
+                        // that show the map do.
                         withOrigin->originUpdate = true;
+                        withOrigin->mapScanUpdate = scanned;
                         last = withOrigin;
                         {
                             QMutexLocker lock(&mutex_);
