@@ -103,8 +103,8 @@ QString IterationMapView::paperVersusMotion(const Scene& scene) {
         if (fp.stable && !fp.jump) paper << num(fp.x, 4);
     for (double x : motionCycleAmplitudes(scene)) motion << num(x, 4);
     if (paper.isEmpty() && motion.isEmpty()) return {};
-    return QStringLiteral("paper's map x* = %1; the motion: %2<br><small>(the motion leaves each stick creeping "
-                          "at α = %3 m/s; the map restarts each turn at v = 0)</small>")
+    return QStringLiteral("paper's map x* = %1; the motion: %2<br>(the motion leaves each stick creeping "
+                          "at α = %3 m/s; the map restarts each turn at v = 0)")
         .arg(paper.isEmpty() ? QStringLiteral("none") : paper.join(QStringLiteral(", ")) + QStringLiteral(" m"),
              motion.isEmpty() ? QStringLiteral("no cycle") : motion.join(QStringLiteral(", ")) + QStringLiteral(" m"),
              num(scene.parameters.alpha));
@@ -495,24 +495,29 @@ void IterationMapView::updateItems(const Scene& scene) {
     html += QStringLiteral("</table>");
 
     if (fixedPoints.empty()) {
-        html += scan ? QStringLiteral("map fixed points: none in [%1, %2] m").arg(num(scan->from), num(scan->to))
+        html += scan ? QStringLiteral("map fixed points: none in [%1, %2] m")
+                           .arg(QString::number(scan->from, 'g', 2), QString::number(scan->to, 'g', 2))
                      : QStringLiteral("map fixed points: none in [%1, %2] m").arg(num(a), num(b));
     } else {
         QStringList fps;
         for (const FixedPoint& fp : fixedPoints)
-            fps << (fp.jump ? QStringLiteral("x = %1 m: a jump across the diagonal (basin boundary)").arg(num(fp.x, 4))
+            fps << (fp.jump ? (fp.stable ? QStringLiteral("x = %1 m: a jump across the diagonal that attracts")
+                                         : QStringLiteral("x = %1 m: a jump across the diagonal (basin boundary)"))
+                                  .arg(num(fp.x, 4))
                             : QStringLiteral("x* = %1 m, slope %2 (%3)")
                                   .arg(num(fp.x, 4), num(fp.slope, 2),
                                        fp.stable ? QStringLiteral("stable limit cycle") : QStringLiteral("unstable")));
         html += QStringLiteral("map fixed point%1%2: ")
                     .arg(fps.size() > 1 ? QStringLiteral("s") : QString(),
-                         scan ? QStringLiteral(" in [%1, %2] m").arg(num(scan->from, 2), num(scan->to, 2)) : QString()) +
+                         // Plain digits: a superscript's fallback font makes the line taller.
+                         scan ? QStringLiteral(" in [%1, %2] m")
+                                    .arg(QString::number(scan->from, 'g', 2), QString::number(scan->to, 'g', 2))
+                              : QString()) +
                 fps.join(QStringLiteral("<br>&nbsp;&nbsp;&nbsp;&nbsp;"));
     }
-    if (scan && !scan->summary().empty())
-        html += QStringLiteral("<br>%1%2")
-                    .arg(scan->multistable() ? QStringLiteral("<b>multistable</b>: ") : QString(),
-                         QString::fromStdString(scan->summary()).toHtmlEscaped());
+    // The basins in words only where the map is multistable (the analysis panel always has them).
+    if (scan && scan->multistable())
+        html += QStringLiteral("<br>multistable: %1").arg(QString::fromStdString(scan->summary()).toHtmlEscaped());
     // The paper's map and the motion side by side (they differ on the Karnopp band).
     const QString versus = paperVersusMotion(scene);
     if (!versus.isEmpty()) html += QStringLiteral("<br>") + versus;
