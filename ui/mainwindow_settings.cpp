@@ -14,6 +14,8 @@
 #include <QPushButton>
 #include <QStatusBar>
 
+#include <cstdio>
+
 namespace stickslip::ui {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -23,7 +25,10 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     }
     if (settings_) {
         settings_->saveWindow(*this);
-        settings_->sync();
+        // The window is closing: a settings file that cannot be written is said on standard error.
+        if (!settings_->sync())
+            std::fprintf(stderr, "stickslip-explorer: cannot write the settings file '%s'; the previous settings are kept\n",
+                         qPrintable(settings_->fileName()));
     }
     // A clean exit: nothing to restore next time.
     if (autosave_) autosave_->remove();

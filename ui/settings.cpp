@@ -84,7 +84,10 @@ bool ExplorerSettings::restoreDockState(QMainWindow& window) const {
     return !s.isEmpty() && window.restoreState(s, layoutVersion);
 }
 
-void ExplorerSettings::sync() { settings_->sync(); }
+bool ExplorerSettings::sync() {
+    settings_->sync();
+    return settings_->status() == QSettings::NoError;
+}
 
 QString ExplorerSettings::fileName() const { return settings_->fileName(); }
 

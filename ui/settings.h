@@ -54,7 +54,9 @@ public:
     bool restoreGeometry(QMainWindow& window) const;
     bool restoreDockState(QMainWindow& window) const;
 
-    void sync();
+    // Writes the settings file (QSettings: a temporary file renamed over the old one, which a
+    // failure leaves as it was); false when it could not be written.
+    bool sync();
     QString fileName() const;
 
 private:

@@ -300,6 +300,17 @@ private slots:
         QVERIFY(m.parameters().Ki > ki);
     }
 
+    // A settings file that cannot be written is reported by sync(), not taken for written.
+    void unwritableSettingsAreReported() {
+        QTemporaryDir dir;
+        ExplorerSettings good(dir.filePath(QStringLiteral("settings.ini")));
+        good.setLastDirectory(dir.path());
+        QVERIFY(good.sync());
+        ExplorerSettings bad(QStringLiteral("/proc/stickslip-no-such-folder/settings.ini"));
+        bad.setLastDirectory(dir.path());
+        QVERIFY2(!bad.sync(), "a settings file under /proc was reported as written");
+    }
+
     // In a lecture: the wheel over the panel scrolls it and changes no control it passes (8
     // notches over the step combo set h from 0.001 to 0.02 s); a focused control takes the wheel.
     void wheelOverThePanelChangesNothing() {
