@@ -258,6 +258,13 @@ std::vector<std::pair<PlanePoint, PlanePoint>> foldLines(const AtlasResult& atla
         if (i >= a.cells - 1) return a.value(a.cells - 1);
         return a.logarithmic ? std::sqrt(a.value(i) * a.value(i + 1)) : 0.5 * (a.value(i) + a.value(i + 1));
     };
+    // A fold makes or takes a pair (a stable and an unstable cycle): the count changes by an even
+    // number. A change by one is a cycle leaving the range (to infinity where the loop turns
+    // unstable, to 0 where it settles), not a fold.
+    const auto pairChange = [](const AtlasCell& a, const AtlasCell& b) {
+        const int d = std::abs(int(a.fixedPoints) - int(b.fixedPoints));
+        return d >= 2 && d % 2 == 0;
+    };
     const auto known = [](const AtlasCell& c) {
         return c.kind != CellKind::Pending && c.kind != CellKind::Invalid;
     };
@@ -267,12 +274,12 @@ std::vector<std::pair<PlanePoint, PlanePoint>> foldLines(const AtlasResult& atla
             if (!known(c)) continue;
             if (ix + 1 < nx) {
                 const AtlasCell& r = atlas.cell(ix + 1, iy);
-                if (known(r) && r.fixedPoints != c.fixedPoints)
+                if (known(r) && pairChange(c, r))
                     segments.push_back({{edge(ax, ix), edge(ay, iy - 1)}, {edge(ax, ix), edge(ay, iy)}});
             }
             if (iy + 1 < ny) {
                 const AtlasCell& u = atlas.cell(ix, iy + 1);
-                if (known(u) && u.fixedPoints != c.fixedPoints)
+                if (known(u) && pairChange(c, u))
                     segments.push_back({{edge(ax, ix - 1), edge(ay, iy)}, {edge(ax, ix), edge(ay, iy)}});
             }
         }

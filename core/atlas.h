@@ -80,8 +80,9 @@ struct AtlasResult {
     bool cancelled = false;
     int computed = 0;
     // Fold lines at the cells' resolution: edges between neighbouring computed cells whose
-    // section maps have different numbers of fixed points (a stable and an unstable cycle are
-    // born or meet between them: hunting appears or ends there). Each segment joins the two
+    // section maps differ by a pair of fixed points (a stable and an unstable cycle are born or
+    // meet between them: hunting appears or ends there); a change by one, a cycle leaving the
+    // range, is none. Each segment joins the two
     // corners of the shared edge, halfway between the cells' values (foldLines()).
     std::vector<std::pair<PlanePoint, PlanePoint>> folds;
 

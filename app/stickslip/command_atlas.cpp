@@ -86,7 +86,7 @@ std::string atlasText(const AtlasResult& r) {
     out += r.routhHurwitz.empty() ? "  the Routh–Hurwitz boundary K_d K_p = m K_i does not cross the plane\n"
                                   : "  the Routh–Hurwitz boundary K_d K_p = m K_i crosses the plane (see --json)\n";
     if (!r.folds.empty())
-        out += "  fold lines (the number of cycles changes: hunting appears or ends there): " +
+        out += "  fold lines (a stable and an unstable cycle are born or meet: hunting appears or ends there): " +
                std::to_string(r.folds.size()) + " cell edges (see --json)\n";
     return out;
 }

@@ -107,8 +107,8 @@ Commands:
             (m) where the section map has two attractors or more, whatever the start (the
             motion's own verdict is the CSV/JSON "motion"). Computed on all cores, at most
             65536 cells. --csv: one row per cell; --json adds the Routh–Hurwitz boundary
-            K_d K_p = m K_i as polylines and the fold lines (cell edges where the number of
-            fixed points changes: hunting appears or ends there).
+            K_d K_p = m K_i as polylines and the fold lines (cell edges where the fixed
+            points change by a pair: hunting appears or ends there).
 
 Model options (defaults: Table 2 of the paper, stiction, PID, Karnopp band), the same for
 stickslip-explorer:

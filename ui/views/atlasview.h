@@ -5,7 +5,7 @@
 // bar "cycle amplitude (m)", undecided grey; on the Karnopp band the cells whose cycle the ideal
 // model has no stable cycle at all are hatched (the band's); the multistable cells (more than one
 // attractor of the motion's section map, whatever the start) are dotted over their motion's
-// colour, and the fold lines (cell edges where the map's number of fixed points changes: hunting
+// colour, and the fold lines (cell edges where the map's fixed points change by a pair: hunting
 // starts or stops) are drawn solid magenta on a white halo. The colours are the motion from the
 // atlas's initial state, which the legend states. Over it the Routh–Hurwitz boundary
 // K_d K_p = m K_i of the frictionless loop (when it crosses the plane) and the model's current
