@@ -54,3 +54,15 @@ set_tests_properties(tst_richtextlite PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=off
 # (bench_richtext [QtTest options]).
 add_executable(bench_richtext bench_richtext.cpp viewscenes.h)
 target_link_libraries(bench_richtext PRIVATE stickslip_ui Qt6::Test stickslip_warnings)
+
+# Every view in every theme and at both text scales renders the pixels fingerprinted in
+# export_fingerprints.txt (skipped, and says so, on a stack other than the one they were taken on).
+add_executable(tst_export_identity tst_export_identity.cpp viewscenes.h)
+target_link_libraries(tst_export_identity PRIVATE stickslip_ui Qt6::Test)
+target_compile_definitions(tst_export_identity PRIVATE
+  STICKSLIP_EXPORT_FINGERPRINTS="${CMAKE_CURRENT_SOURCE_DIR}/export_fingerprints.txt")
+if(TARGET stickslip_warnings)
+  target_link_libraries(tst_export_identity PRIVATE stickslip_warnings)
+endif()
+add_test(NAME tst_export_identity COMMAND tst_export_identity)
+set_tests_properties(tst_export_identity PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 600)
