@@ -164,8 +164,8 @@ include(Install)
 include(Packaging)
 # The session file's reader (QtCore only): linked by ui/ and read by tests/fuzz, so it exists in
 # every configuration, also without the GUI.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/session/CMakeLists.txt)
-  add_subdirectory(ui/session)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/persist/CMakeLists.txt)
+  add_subdirectory(ui/persist)
 endif()
 # STICKSLIP_FUZZ: the libraries under the parsers get the fuzz instrumentation.
 if(STICKSLIP_FUZZ)
@@ -176,9 +176,13 @@ if(STICKSLIP_FUZZ)
   endforeach()
   # The explorer's parser only asks the ui library for names (views, export suffixes): built
   # unoptimized, it compiles in a fraction of the time.
-  if(TARGET stickslip_ui)
-    target_compile_options(stickslip_ui PRIVATE -O0)
-  endif()
+  get_property(_stickslip_ui_layers GLOBAL PROPERTY STICKSLIP_LAYERS)
+  foreach(_stickslip_layer IN LISTS _stickslip_ui_layers)
+    get_property(_stickslip_layer_target GLOBAL PROPERTY STICKSLIP_LAYER_${_stickslip_layer}_TARGET)
+    if(TARGET ${_stickslip_layer_target})
+      target_compile_options(${_stickslip_layer_target} PRIVATE -O0)
+    endif()
+  endforeach()
 endif()
 # The fuzz targets and their corpus replay (tests/fuzz), the install tree and the package
 # (tests/install).

@@ -3,10 +3,11 @@
 #include "model_options.h"
 #include "usage_error.h"
 
-#include "ui/animation.h"
-#include "ui/export.h"
-#include "ui/style.h"
-#include "ui/view.h"
+#include "ui/output/animation.h"
+#include "ui/output/export.h"
+#include "ui/style/style.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
 
 #include <QCommandLineParser>
 #include <QDir>

@@ -25,7 +25,7 @@
 
 #include "core/parameters.h"
 #include "core/presets.h"
-#include "ui/theme.h"
+#include "ui/style/theme.h"
 
 #include <QSize>
 #include <QString>
@@ -54,7 +54,7 @@ struct ExplorerOptions {
     QString saveSessionFile;     // --save-session FILE: the model options written as a session
     QString figuresDir;          // --export-figures DIR
     QStringList figureFormats = {QStringLiteral("png")};  // --format png,svg,pdf
-    // --export-animation (ui/animation.h): the views of --view joined by '+', frames per second,
+    // --export-animation (ui/output/animation.h): the views of --view joined by '+', frames per second,
     // run seconds per animation second, the animation's length (NaN: the rest of the run).
     QStringList animationViews;
     int fps = 15;

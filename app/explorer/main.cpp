@@ -8,20 +8,21 @@
 #include "display_check.h"
 #include "explorer_options.h"
 
-#include "ui/animation.h"
-#include "ui/autosave.h"
-#include "ui/computeworker.h"
-#include "ui/explorermodel.h"
-#include "ui/export.h"
-#include "ui/figures.h"
-#include "ui/mainwindow.h"
-#include "ui/settings.h"
-#include "ui/view.h"
-#include "ui/views/analysisplotview.h"
+#include "ui/output/animation.h"
+#include "ui/model/autosave.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/model/explorer_model.h"
+#include "ui/output/export.h"
+#include "ui/output/figures.h"
+#include "ui/window/main_window.h"
+#include "ui/persist/settings.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/frame/analysis_plot_view.h"
 
 #include "core/presets.h"
 #include "core/trajectory.h"
-#include "ui/session/file_writer.h"
+#include "ui/persist/file_writer.h"
 #include "atomic_file.h"
 
 #include <QApplication>
@@ -456,7 +457,7 @@ int main(int argc, char** argv) {
     ui::MainWindow window(&model);
     if (o.screenshot.isEmpty()) window.useSettings(&settings);
     if (o.screenshot.isEmpty()) {
-        // A crash-safe copy of unsaved work (ui/autosave.h); offered back at the next start.
+        // A crash-safe copy of unsaved work (ui/model/autosave.h); offered back at the next start.
         window.useAutosave(ui::Autosave::defaultFile());
     }
     if (!o.sessionFile.isEmpty()) window.adoptSessionFile(QFileInfo(o.sessionFile).absoluteFilePath());

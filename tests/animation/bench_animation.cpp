@@ -3,8 +3,9 @@
 // mechanism+phase-xv at 960 x 540 to GIF and to PNG frames. Run bin/bench_animation (offscreen).
 #include "../views/viewscenes.h"
 
-#include "ui/animation.h"
-#include "ui/view.h"
+#include "ui/output/animation.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
         timer.start();
         for (int k = 0; k < n; ++k) {
             v->setPlayhead(t0 + (t1 - t0) * k / n);
-            v->renderImage(QSize(800, 600));
+            renderViewImage(*v, QSize(800, 600));
         }
         std::printf("%-16s %.2f\n", qPrintable(name), timer.nsecsElapsed() / 1e6 / n);
     }

@@ -5,15 +5,17 @@
 #include "animation_tolerances.h"
 #include "../views/viewscenes.h"
 
-#include "ui/animation.h"
-#include "ui/explorermodel.h"
-#include "ui/mainwindow.h"
-#include "ui/playback.h"
-#include "ui/playbackbar.h"
-#include "ui/view.h"
-#include "ui/views/loopview.h"
-#include "ui/views/mechanismview.h"
-#include "ui/views/plotview.h"
+#include "ui/output/export.h"
+#include "ui/output/animation.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/main_window.h"
+#include "ui/model/playback_clock.h"
+#include "ui/window/playback_bar.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/painted/loop_view.h"
+#include "ui/views/painted/mechanism_view.h"
+#include "ui/views/frame/plot_view.h"
 
 #include "core/playback.h"
 
@@ -270,14 +272,14 @@ private slots:
         // Never shown: a view renders the same frame for the same time without being laid out on
         // screen first (tests/views/tst_playback_layer: no drift between renders).
         v->setPlayhead(a);
-        const QImage imageA = v->renderImage(size);
-        const QImage again = v->renderImage(size);
+        const QImage imageA = renderViewImage(*v, size);
+        const QImage again = renderViewImage(*v, size);
         v->setPlayhead(b);
-        const QImage imageB = v->renderImage(size);
+        const QImage imageB = renderViewImage(*v, size);
         QVERIFY2(imageA == again, "the same playhead draws the same picture");
         QVERIFY2(imageA != imageB, qPrintable(QStringLiteral("%1: moving the playhead moves the marker").arg(name)));
         v->setPlayhead(a);
-        QVERIFY2(v->renderImage(size) == imageA, "back to the first time: the first picture");
+        QVERIFY2(renderViewImage(*v, size) == imageA, "back to the first time: the first picture");
     }
 
     // ---- the mechanism ----------------------------------------------------------------------
@@ -364,9 +366,9 @@ private slots:
             expect("derivative", l.derivative);
         }
         v.setPlayhead(2.7);
-        const QImage a = v.renderImage(QSize(1000, 450));
+        const QImage a = renderViewImage(v, QSize(1000, 450));
         v.setPlayhead(7.31);
-        QVERIFY2(a != v.renderImage(QSize(1000, 450)), "other values, another picture");
+        QVERIFY2(a != renderViewImage(v, QSize(1000, 450)), "other values, another picture");
     }
 
     // ---- export -----------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-# The paper's figures (ui/figures.h): every figure has content beyond its frame, every file of an
+# The paper's figures (ui/output/figures.h): every figure has content beyond its frame, every file of an
 # export exists and is valid, an unwritable folder is refused; offscreen.
 if(NOT STICKSLIP_GUI)
   return()

@@ -1,9 +1,9 @@
-// The paper's figures (ui/figures.h): each has content beyond its frame, an export writes every
+// The paper's figures (ui/output/figures.h): each has content beyond its frame, an export writes every
 // file valid in every format with its caption and tables.md, and a folder that cannot be written
 // is refused before anything is computed.
 #include "figure_tolerances.h"
 
-#include "ui/figures.h"
+#include "ui/output/figures.h"
 
 #include <QDir>
 #include <QFile>

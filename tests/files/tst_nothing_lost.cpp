@@ -6,7 +6,7 @@
 #include "small_tmpfs.h"
 
 #include "atomic_file.h"
-#include "ui/session/session_file.h"
+#include "ui/persist/session_file.h"
 
 #include <QDir>
 #include <QDirIterator>

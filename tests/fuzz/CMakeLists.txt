@@ -1,6 +1,6 @@
 # Fuzz targets of the parsers and the number formatting, and their corpus replay.
 #
-#   fuzz_session          the session-file reader (ui/session/session_file.h; QtCore only)
+#   fuzz_session          the session-file reader (ui/persist/session_file.h; QtCore only)
 #   fuzz_stickslip_args   stickslip's command line (runCommandLine, Stage::ParseOnly)
 #   fuzz_explorer_args    stickslip-explorer's command line (parseExplorerOptions; links the
 #                         ui library, which holds the view and export names the parser checks)

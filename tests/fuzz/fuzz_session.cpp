@@ -1,9 +1,9 @@
-// Fuzz target: the session-file reader (ui/session/session_file.h) on any bytes, as
+// Fuzz target: the session-file reader (ui/persist/session_file.h) on any bytes, as
 // --session FILE and File ▸ Open session read a file. A refused text says why in one line
 // naming the file; an accepted one written back (sessionToText) reads back as the same session.
 #include "fuzz_check.h"
 
-#include "ui/session/session_file.h"
+#include "ui/persist/session_file.h"
 
 #include <QByteArray>
 #include <QString>

@@ -7,10 +7,12 @@
 //  - exportRender: the picture of a finished sweep and atlas at 1600 x 1000 (the export path).
 //  - jobs: the default sweep (40 values) and atlas (32 x 32) of Table 2 computed by the views'
 //    jobs, from Run to the result drawn.
-#include "ui/analysisjobs.h"
-#include "ui/computeworker.h"
-#include "ui/views/atlasview.h"
-#include "ui/views/sweepview.h"
+#include "ui/views/view_factory.h"
+#include "ui/output/export.h"
+#include "ui/compute/analysis_jobs.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/views/analysis/atlas_view.h"
+#include "ui/views/analysis/sweep_view.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
@@ -86,7 +88,7 @@ private slots:
         view->setScene(table2());
         QVERIFY(view->runToCompletion());
         QImage image;
-        QBENCHMARK { image = view->renderImage(QSize(1600, 1000)); }
+        QBENCHMARK { image = renderViewImage(*view, QSize(1600, 1000)); }
         QVERIFY(!image.isNull());
     }
 

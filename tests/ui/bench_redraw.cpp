@@ -17,12 +17,13 @@
 //    and separately once the scene has arrived (the GUI thread then redraws the views).
 //
 // Each prints the median over its runs ("median ..." lines).
-#include "ui/analysispanel.h"
-#include "ui/computeworker.h"
-#include "ui/explorermodel.h"
-#include "ui/mainwindow.h"
-#include "ui/view.h"
-#include "ui/views/plotview.h"
+#include "ui/window/analysis_panel.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/main_window.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/frame/plot_view.h"
 
 #include <qwt_plot.h>
 

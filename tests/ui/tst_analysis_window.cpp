@@ -4,13 +4,15 @@
 // test waits for something that must not happen.
 #include "analysis_tolerances.h"
 
-#include "ui/analysispanel.h"
-#include "ui/compare.h"
-#include "ui/computeworker.h"
-#include "ui/explorermodel.h"
-#include "ui/mainwindow.h"
-#include "ui/undo.h"
-#include "ui/view.h"
+#include "ui/output/export.h"
+#include "ui/window/analysis_panel.h"
+#include "ui/scene/compare.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/main_window.h"
+#include "ui/model/undo.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
 
 #include "core/cycle.h"
 #include "core/paper_tables.h"
@@ -77,7 +79,7 @@ QImage render(const QString& viewName, const ScenePtr& scene) {
     std::unique_ptr<View> v(createView(viewName));
     v->resize(800, 600);
     v->setScene(scene);
-    return v->renderImage(QSize(800, 600));
+    return renderViewImage(*v, QSize(800, 600));
 }
 
 // A model on a preset, its scene computed now (the iteration map too: the comparison names it).
@@ -161,7 +163,7 @@ private slots:
         std::unique_ptr<View> v(createView(QStringLiteral("iteration-map")));
         v->resize(1280, 720);
         v->setScene(s);
-        const QImage map = v->renderImage(QSize(1280, 720));
+        const QImage map = renderViewImage(*v, QSize(1280, 720));
         // To look at them: STICKSLIP_SAVE_IMAGES=DIR writes the panel and the map there.
         if (const QString dir = qEnvironmentVariable("STICKSLIP_SAVE_IMAGES"); !dir.isEmpty()) {
             AnalysisPanel panel;

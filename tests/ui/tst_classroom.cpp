@@ -7,16 +7,16 @@
 // questions are answered by the test (MainWindow::setAsker), so no dialog blocks.
 #include "tests/ui/classroom_tolerances.h"
 
-#include "ui/autosave.h"
-#include "ui/explorermodel.h"
-#include "ui/lessons.h"
-#include "ui/mainwindow.h"
-#include "ui/playback.h"
-#include "ui/reveal.h"
-#include "ui/parameterpanel.h"
-#include "ui/settings.h"
-#include "ui/style.h"
-#include "ui/views/plotview.h"
+#include "ui/model/autosave.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/lessons.h"
+#include "ui/window/main_window.h"
+#include "ui/model/playback_clock.h"
+#include "ui/scene/reveal.h"
+#include "ui/window/parameter_panel.h"
+#include "ui/persist/settings.h"
+#include "ui/style/style.h"
+#include "ui/views/frame/plot_view.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>

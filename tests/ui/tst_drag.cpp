@@ -6,11 +6,11 @@
 //  - requests that arrive while one is computed are dropped except the newest: a burst of
 //    requests behind a long computation makes the worker compute the one in flight and the newest
 //    pending, nothing in between.
-#include "ui/computeworker.h"
-#include "ui/explorermodel.h"
-#include "ui/mainwindow.h"
-#include "ui/view.h"
-#include "ui/views/plotview.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/main_window.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/frame/plot_view.h"
 
 #include <qwt_plot.h>
 

@@ -1,7 +1,8 @@
 // The stickslip-explorer executable through QProcess: headless export, the lists, bad input, and
 // the message without a display. The executable's path is the first argument (ctest passes
 // $<TARGET_FILE:stickslip-explorer>).
-#include "ui/view.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
 
 #include "core/presets.h"
 

@@ -2,8 +2,8 @@
 // the friction verdicts (eqs. 6, 11), the direction field, the cobweb, the bounds, the reasons
 // when something is not available, the sharing of trajectories, the stale map of a partial
 // delivery and the memory of long runs recorded for display.
-#include "ui/computeworker.h"
-#include "ui/scene.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/scene/scene.h"
 
 #include "core/display_trajectory.h"
 #include "core/paper_tables.h"

@@ -1,19 +1,20 @@
-// The sweep and gain-atlas views (ui/views/sweepview.h, atlasview.h) with their background jobs
-// (ui/analysisjobs.h), under QT_QPA_PLATFORM=offscreen: what they draw is core's result for the
+// The sweep and gain-atlas views (ui/views/analysis/sweep_view.h, atlasview.h) with their background jobs
+// (ui/compute/analysis_jobs.h), under QT_QPA_PLATFORM=offscreen: what they draw is core's result for the
 // same inputs, clicks set the model's parameters as one undo step (refused outside a row's
 // range), a changed input cancels the job in flight, cancel keeps a partial atlas, and the
 // headless export (stickslip-explorer --export, whose path is the first argument) has content.
 #include "sweep_atlas_tolerances.h"
 
-#include "ui/analysisjobs.h"
-#include "ui/computeworker.h"
-#include "ui/explorermodel.h"
-#include "ui/mainwindow.h"
-#include "ui/export.h"
-#include "ui/style.h"
-#include "ui/undo.h"
-#include "ui/views/atlasview.h"
-#include "ui/views/sweepview.h"
+#include "ui/views/view_factory.h"
+#include "ui/compute/analysis_jobs.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/main_window.h"
+#include "ui/output/export.h"
+#include "ui/style/style.h"
+#include "ui/model/undo.h"
+#include "ui/views/analysis/atlas_view.h"
+#include "ui/views/analysis/sweep_view.h"
 
 #include "core/atlas.h"
 #include "core/sweep.h"
@@ -515,10 +516,10 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(view.partialsShown() > 0 && view.shown()->cell(0, 0).kind != CellKind::Pending,
                                  T::jobTimeoutMs);
         const QString dir = qEnvironmentVariable("STICKSLIP_SCREENSHOT_DIR");
-        if (!dir.isEmpty()) view.renderImage(T::renderSize).save(QDir(dir).filePath(QStringLiteral("atlas-partial.png")));
+        if (!dir.isEmpty()) renderViewImage(view, T::renderSize).save(QDir(dir).filePath(QStringLiteral("atlas-partial.png")));
         view.cancelRun();
         QTRY_VERIFY_WITH_TIMEOUT(!view.jobRunning(), T::jobTimeoutMs);
-        if (!dir.isEmpty()) view.renderImage(T::renderSize).save(QDir(dir).filePath(QStringLiteral("atlas-cancelled.png")));
+        if (!dir.isEmpty()) renderViewImage(view, T::renderSize).save(QDir(dir).filePath(QStringLiteral("atlas-cancelled.png")));
         QVERIFY(view.result());
         const AtlasResult& a = *view.result();
         QVERIFY(a.cancelled);
@@ -750,7 +751,7 @@ private slots:
         std::unique_ptr<View> empty(createView(name));
         qobject_cast<AnalysisPlotView*>(empty.get())->setAutoRun(false);
         empty->setScene(sceneOf(table2));
-        const QImage frame = empty->renderImage(size);
+        const QImage frame = renderViewImage(*empty, size);
         const double changed = differingFraction(exported, frame);
         QVERIFY2(changed >= T::minContentFraction,
                  qPrintable(QStringLiteral("%1 of the pixels differ from the render without a result, expected at least %2")

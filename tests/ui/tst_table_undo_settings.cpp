@@ -1,11 +1,11 @@
 // The parameter table in the explorer (panel, session), undo and redo, and the settings, under
 // QT_QPA_PLATFORM=offscreen. Settings go to a file of the test's own: never the user's.
-#include "ui/computeworker.h"
-#include "ui/explorermodel.h"
-#include "ui/mainwindow.h"
-#include "ui/parameterpanel.h"
-#include "ui/settings.h"
-#include "ui/undo.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/main_window.h"
+#include "ui/window/parameter_panel.h"
+#include "ui/persist/settings.h"
+#include "ui/model/undo.h"
 
 #include "core/parameter_table.h"
 

@@ -1,4 +1,4 @@
-// Themes (ui/theme.h), offscreen: every view rendered in each theme has the theme's background,
+// Themes (ui/style/theme.h), offscreen: every view rendered in each theme has the theme's background,
 // text and axes that read on it (WCAG contrast >= 4.5), the colours of meaning against it (>= 3) and
 // told apart from each other; the dark render is dark; the projector's pens and markers are
 // thicker. The window follows a theme chosen in View ▸ Theme and remembers it. The mechanism figure
@@ -7,15 +7,17 @@
 #include "tests/ui/classroom_tolerances.h"
 #include "tests/views/viewscenes.h"
 
-#include "ui/explorermodel.h"
-#include "ui/mainwindow.h"
-#include "ui/settings.h"
-#include "ui/style.h"
-#include "ui/theme.h"
-#include "ui/view.h"
-#include "ui/views/analysisplotview.h"
-#include "ui/views/mechanismview.h"
-#include "ui/views/plotview.h"
+#include "ui/output/export.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/main_window.h"
+#include "ui/persist/settings.h"
+#include "ui/style/style.h"
+#include "ui/style/theme.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/frame/analysis_plot_view.h"
+#include "ui/views/painted/mechanism_view.h"
+#include "ui/views/frame/plot_view.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
@@ -188,7 +190,7 @@ private slots:
         QVERIFY(v);
         v->resize(T::renderSize);
         v->setScene(pid_);
-        const QImage image = v->renderImage(T::renderSize);
+        const QImage image = renderViewImage(*v, T::renderSize);
         QVERIFY(!image.isNull());
         if (qEnvironmentVariableIsSet("STICKSLIP_THEME_RENDERS"))
             image.save(QStringLiteral("%1/%2-%3.png")

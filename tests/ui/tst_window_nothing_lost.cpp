@@ -5,10 +5,10 @@
 // disk is a 64 KiB tmpfs mounted by the test (skipped with the reason when it cannot be).
 #include "../files/small_tmpfs.h"
 
-#include "ui/animation.h"
-#include "ui/autosave.h"
-#include "ui/explorermodel.h"
-#include "ui/mainwindow.h"
+#include "ui/output/animation.h"
+#include "ui/model/autosave.h"
+#include "ui/model/explorer_model.h"
+#include "ui/window/main_window.h"
 
 #include <QAction>
 #include <QDir>

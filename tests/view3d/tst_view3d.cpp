@@ -2,10 +2,11 @@
 // wheel and the keyboard, resets exactly, and exports PNG/SVG/PDF without ever leaving a partial
 // file. Runs offscreen (QT_QPA_PLATFORM=offscreen from CTest).
 #include "core/simulation.h"
-#include "ui/computeworker.h"
-#include "ui/style.h"
-#include "ui/views/phase3dgeometry.h"
-#include "ui/views/phase3dview.h"
+#include "ui/output/export.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/style/style.h"
+#include "ui/views/phase3d/phase3d_geometry.h"
+#include "ui/views/phase3d/phase3d_view.h"
 
 #include <QApplication>
 #include <QDir>
@@ -134,7 +135,7 @@ private slots:
 
     void rendersWithoutScene() {
         Phase3DView v;
-        const QImage img = v.renderImage(limits::imageSize);
+        const QImage img = renderViewImage(v, limits::imageSize);
         QCOMPARE(img.size(), limits::imageSize);
         QVERIFY(nonWhitePercent(img) >= 1);  // the empty box and the message
     }
@@ -143,7 +144,7 @@ private slots:
         Phase3DView v;
         v.setScene(pid_);
         v.setLegendVisible(false);  // its line samples would count as mode colours
-        const QImage img = v.renderImage(limits::imageSize);
+        const QImage img = renderViewImage(v, limits::imageSize);
         QCOMPARE(img.size(), limits::imageSize);
         QVERIFY2(distinctColours(img) >= limits::minDistinctColours, "the PID picture is nearly flat");
         QVERIFY(nonWhitePercent(img) >= limits::minNonWhitePercent);
@@ -160,7 +161,7 @@ private slots:
         Phase3DView v;
         v.setScene(pd_);
         v.setLegendVisible(false);
-        const QImage img = v.renderImage(limits::imageSize);
+        const QImage img = renderViewImage(v, limits::imageSize);
         QVERIFY(distinctColours(img) >= limits::minDistinctColours);
         QVERIFY(nonWhitePercent(img) >= limits::minNonWhitePercent);
         // From x = 1 m the PD loop (overdamped with Table 2 gains) slides back and sticks in E_PD.
@@ -174,7 +175,7 @@ private slots:
         Phase3DView w;
         w.setScene(pid_);
         w.setLegendVisible(false);
-        QVERIFY(w.renderImage(limits::imageSize) != img);
+        QVERIFY(renderViewImage(w, limits::imageSize) != img);
     }
 
     void widgetPaintsLikeRenderImage() {
@@ -187,7 +188,7 @@ private slots:
         QCOMPARE(grabbed.size(), limits::imageSize * v.devicePixelRatioF());
         qInfo("widget: device pixel ratio %.2f, logical dpi %d", v.devicePixelRatioF(), v.logicalDpiY());
         if (v.devicePixelRatioF() == 1.0 && v.logicalDpiY() == 96)
-            QVERIFY(grabbed == v.renderImage(limits::imageSize));  // one paint routine
+            QVERIFY(grabbed == renderViewImage(v, limits::imageSize));  // one paint routine
         QVERIFY(distinctColours(grabbed) >= limits::minDistinctColours);
     }
 
@@ -197,7 +198,7 @@ private slots:
         v.resize(limits::imageSize);
         v.show();
         QVERIFY(QTest::qWaitForWindowExposed(&v));
-        const QImage before = v.renderImage(limits::imageSize);
+        const QImage before = renderViewImage(v, limits::imageSize);
         const Camera3D start = v.camera();
 
         QTest::mousePress(&v, Qt::LeftButton, Qt::NoModifier, QPoint(400, 300));
@@ -207,12 +208,12 @@ private slots:
         QVERIFY(v.camera() != start);
         QVERIFY(v.camera().yawDeg != start.yawDeg);
         QVERIFY(v.camera().pitchDeg != start.pitchDeg);
-        const QImage rotated = v.renderImage(limits::imageSize);
+        const QImage rotated = renderViewImage(v, limits::imageSize);
         QVERIFY(rotated != before);
 
         v.resetZoom();
         QVERIFY(v.camera() == Camera3D::defaultView());
-        QVERIFY(v.renderImage(limits::imageSize) == before);
+        QVERIFY(renderViewImage(v, limits::imageSize) == before);
 
         // A double-click resets too.
         QTest::mousePress(&v, Qt::LeftButton, Qt::NoModifier, QPoint(300, 300));
@@ -221,22 +222,22 @@ private slots:
         QVERIFY(v.camera() != start);
         QTest::mouseDClick(&v, Qt::LeftButton, Qt::NoModifier, QPoint(380, 260));
         QVERIFY(v.camera() == Camera3D::defaultView());
-        QVERIFY(v.renderImage(limits::imageSize) == before);
+        QVERIFY(renderViewImage(v, limits::imageSize) == before);
     }
 
     void wheelZooms() {
         Phase3DView v;
         v.setScene(pid_);
         v.resize(limits::imageSize);
-        const QImage before = v.renderImage(limits::imageSize);
+        const QImage before = renderViewImage(v, limits::imageSize);
         const double d0 = v.camera().distance;
         sendWheel(&v, 240);
         QVERIFY(v.camera().distance < d0);
-        QVERIFY(v.renderImage(limits::imageSize) != before);
+        QVERIFY(renderViewImage(v, limits::imageSize) != before);
         sendWheel(&v, -480);
         QVERIFY(v.camera().distance > d0);
         v.resetZoom();
-        QVERIFY(v.renderImage(limits::imageSize) == before);
+        QVERIFY(renderViewImage(v, limits::imageSize) == before);
     }
 
     void keyboardRotates() {
@@ -249,7 +250,7 @@ private slots:
         QVERIFY(v.camera().pitchDeg != start.pitchDeg);
         QTest::keyClick(&v, Qt::Key_P);
         QVERIFY(!v.camera().perspective);
-        QVERIFY(!v.renderImage(limits::imageSize).isNull());
+        QVERIFY(!renderViewImage(v, limits::imageSize).isNull());
         QTest::keyClick(&v, Qt::Key_Home);
         QVERIFY(v.camera() == Camera3D::defaultView());
     }
@@ -302,7 +303,7 @@ private slots:
         v.setScene(pid_);
         const QString path = dir.filePath(name);
         QString error;
-        QVERIFY2(v.exportTo(path, limits::exportSize, limits::exportDpi, &error), qPrintable(error));
+        QVERIFY2(exportView(v, path, limits::exportSize, limits::exportDpi, &error), qPrintable(error));
         QVERIFY(QFileInfo(path).size() > 0);
         const QString suffix = QFileInfo(path).suffix().toLower();
         if (suffix == "png") {
@@ -341,7 +342,7 @@ private slots:
         v.setScene(pid_);
         const QString path = dir.filePath(relative);
         QString error;
-        QVERIFY(!v.exportTo(path, limits::exportSize, limits::exportDpi, &error));
+        QVERIFY(!exportView(v, path, limits::exportSize, limits::exportDpi, &error));
         QVERIFY(!error.isEmpty());
         QVERIFY(!QFileInfo::exists(path));
         QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).size(), 0);
@@ -352,7 +353,7 @@ private slots:
         QTemporaryDir dir;
         Phase3DView v;
         QString error;
-        QVERIFY(!v.exportTo(dir.filePath("a.png"), QSize(0, 10), 96, &error));
+        QVERIFY(!exportView(v, dir.filePath("a.png"), QSize(0, 10), 96, &error));
         QVERIFY(!error.isEmpty());
         QVERIFY(!QFileInfo::exists(dir.filePath("a.png")));
     }
@@ -412,11 +413,11 @@ private slots:
         const ScenePtr s = makeScene(Control::PID, 20.0, {State(0.02, -0.3, 0.0), State(-0.03, 0.1, 0.5)});
         Phase3DView v;
         v.setScene(s);
-        const QImage withLaunched = v.renderImage(limits::imageSize);
+        const QImage withLaunched = renderViewImage(v, limits::imageSize);
         QVERIFY(countColourFamily(withLaunched, style::launchedAccent()) > 0);
         Phase3DView w;
         w.setScene(pid_);
-        QVERIFY(w.renderImage(limits::imageSize) != withLaunched);
+        QVERIFY(renderViewImage(w, limits::imageSize) != withLaunched);
     }
 
 private:

@@ -1,8 +1,9 @@
 // Renders the 3-D phase portrait's standard pictures to PNG (1600x1000) and prints paint times,
 // for judging the view by eye: view3d_snapshots [output dir, default /tmp/view3d].
 #include "core/simulation.h"
-#include "ui/computeworker.h"
-#include "ui/views/phase3dview.h"
+#include "ui/output/export.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/views/phase3d/phase3d_view.h"
 
 #include <QApplication>
 #include <QDir>
@@ -30,7 +31,7 @@ void save(Phase3DView& v, const QString& dir, const QString& name, const Camera3
     v.setCamera(cam);
     QString error;
     const QString path = dir + "/" + name;
-    if (!v.exportTo(path, QSize(1600, 1000), 96, &error))
+    if (!exportView(v, path, QSize(1600, 1000), 96, &error))
         std::fprintf(stderr, "%s: %s\n", qPrintable(path), qPrintable(error));
     else
         std::printf("wrote %s (%.1f ms, %zu samples, %zu drawn)\n", qPrintable(path),

@@ -6,9 +6,9 @@
 //   bench_bands [runs]
 #include "tests/views/viewscenes.h"
 
-#include "ui/style.h"
-#include "ui/views/bandlineitems.h"
-#include "ui/views/plotcommon.h"
+#include "ui/style/style.h"
+#include "ui/views/items/band_line_items.h"
+#include "ui/views/items/plot_common.h"
 
 #include <qwt_plot_zoneitem.h>
 #include <qwt_scale_map.h>

@@ -1,5 +1,5 @@
 // Not a test: the cost of drawing one trajectory in a view, through the explorer's own path
-// (screen-space decimation + PolylineRaster, ui/views/polylineraster.h) against Qwt's own
+// (screen-space decimation + PolylineRaster, ui/render/polyline_raster.h) against Qwt's own
 // (QwtPlotCurve with FilterPointsAggressive, i.e. QwtPointMapper's aggressive filter, and with
 // the default FilterPoints), on the same canvas, pen and data: the Table 2 PID orbit of 20 s
 // (20 001 samples) in the (x, v) plane, 3 px wide and antialiased, into an image the size of a
@@ -9,7 +9,7 @@
 // bench_polyline [runs]   prints the median per path and the ratio.
 #include "tests/views/viewscenes.h"
 
-#include "ui/views/plotitems.h"
+#include "ui/views/items/plot_items.h"
 
 #include <qwt_plot_curve.h>
 #include <qwt_scale_map.h>

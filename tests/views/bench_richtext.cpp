@@ -5,11 +5,11 @@
 // repaint of the same scene).
 #include "viewscenes.h"
 
-#include "ui/style.h"
-#include "ui/views/iterationmapview.h"
-#include "ui/views/legenditems.h"
-#include "ui/views/plotcommon.h"
-#include "ui/views/richtextlite.h"
+#include "ui/style/style.h"
+#include "ui/views/plots/iteration_map_view.h"
+#include "ui/views/items/legend_items.h"
+#include "ui/views/items/plot_common.h"
+#include "ui/render/rich_text_lite.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_item.h>

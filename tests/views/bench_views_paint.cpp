@@ -8,12 +8,14 @@
 //    view's repaint,
 //  - export: renderImage at the same size,
 // and how many times the canvas was painted per setScene (it must be once).
-#include "ui/computeworker.h"
+#include "ui/output/export.h"
+#include "ui/compute/compute_worker.h"
 #include "core/iteration_map.h"
 #include "core/linear_analysis.h"
 #include "core/simulation.h"
-#include "ui/computeworker.h"
-#include "ui/view.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
@@ -114,7 +116,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < runs; ++i) {
             QElapsedTimer t;
             t.start();
-            const QImage image = view->renderImage(size);
+            const QImage image = renderViewImage(*view, size);
             exported.push_back(msSince(t));
         }
         sumSet += median(set);

@@ -10,12 +10,13 @@
 // and look at the pictures that changed (they are written beside the test on a mismatch).
 #include "tests/views/viewscenes.h"
 
-#include "ui/export.h"
-#include "ui/style.h"
-#include "ui/theme.h"
-#include "ui/view.h"
-#include "ui/views/atlasview.h"
-#include "ui/views/sweepview.h"
+#include "ui/output/export.h"
+#include "ui/style/style.h"
+#include "ui/style/theme.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/analysis/atlas_view.h"
+#include "ui/views/analysis/sweep_view.h"
 
 #include "core/parameter_table.h"
 

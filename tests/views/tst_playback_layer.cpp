@@ -7,12 +7,14 @@
 //    renders), and the same image as once shown at that size.
 #include "tests/views/viewscenes.h"
 
-#include "ui/style.h"
-#include "ui/view.h"
-#include "ui/views/analysisplotview.h"
-#include "ui/views/phase3dview.h"
-#include "ui/views/phaseplaneview.h"
-#include "ui/views/plotview.h"
+#include "ui/output/export.h"
+#include "ui/style/style.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/frame/analysis_plot_view.h"
+#include "ui/views/phase3d/phase3d_view.h"
+#include "ui/views/plots/phase_plane_view.h"
+#include "ui/views/frame/plot_view.h"
 
 #include "core/playback.h"
 
@@ -214,17 +216,17 @@ private slots:
         std::unique_ptr<View> v(createView(name));
         v->setScene(pid_);
         const QSize size = Thresholds::renderSize;
-        const QImage first = v->renderImage(size);
+        const QImage first = renderViewImage(*v, size);
         for (int k = 0; k < 3; ++k)
-            QVERIFY2(v->renderImage(size) == first,
+            QVERIFY2(renderViewImage(*v, size) == first,
                      qPrintable(QStringLiteral("render %1 of a view never shown differs from the first").arg(k + 2)));
         const double t = pid_->main->t[pid_->main->size() / 2];
         v->setPlayhead(t);
-        const QImage atT = v->renderImage(size);
+        const QImage atT = renderViewImage(*v, size);
         v->setPlayhead(std::nan(""));
-        QVERIFY2(v->renderImage(size) == first, "a playhead moved and taken away leaves the picture as it was");
+        QVERIFY2(renderViewImage(*v, size) == first, "a playhead moved and taken away leaves the picture as it was");
         v->setPlayhead(t);
-        QVERIFY2(v->renderImage(size) == atT, "the same playhead renders the same frame");
+        QVERIFY2(renderViewImage(*v, size) == atT, "the same playhead renders the same frame");
 
         // Shown at the size it was rendered at, its layout is the one the hidden view took. (The
         // sweep and atlas views start their analysis when shown: they then show its progress.)
@@ -233,7 +235,7 @@ private slots:
         v->show();
         QVERIFY(QTest::qWaitForWindowExposed(v.get()));
         v->setPlayhead(std::nan(""));
-        QVERIFY2(v->renderImage(size) == first, "shown and laid out, the view renders what it rendered unshown");
+        QVERIFY2(renderViewImage(*v, size) == first, "shown and laid out, the view renders what it rendered unshown");
     }
 
 private:

@@ -1,19 +1,20 @@
-// The light rich-text engine (ui/views/richtextlite.h) against Qwt's QwtRichTextEngine: the sizes
+// The light rich-text engine (ui/render/rich_text_lite.h) against Qwt's QwtRichTextEngine: the sizes
 // of the views' real texts, where the ink goes, which texts fall back, sub- and superscripts,
 // alignment. Writes the iteration map's number table rendered by both engines side by side to
 // $RICHTEXT_PNG_DIR (default: the working directory) as richtext-map-table.png, for looking at.
 #include "richtext_tolerances.h"
 #include "viewscenes.h"
 
-#include "ui/export.h"
-#include "ui/style.h"
-#include "ui/view.h"
-#include "ui/views/iterationmapview.h"
-#include "ui/views/legenditems.h"
-#include "ui/views/phasexvview.h"
-#include "ui/views/plotcommon.h"
-#include "ui/views/plotview.h"
-#include "ui/views/richtextlite.h"
+#include "ui/output/export.h"
+#include "ui/style/style.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/plots/iteration_map_view.h"
+#include "ui/views/items/legend_items.h"
+#include "ui/views/plots/phase_xv_view.h"
+#include "ui/views/items/plot_common.h"
+#include "ui/views/frame/plot_view.h"
+#include "ui/render/rich_text_lite.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_item.h>

@@ -6,14 +6,15 @@
 // layout: at a dock's size the canvas keeps most of the view and boxes of text shrink to fit.
 #include "tests/views/viewscenes.h"
 
-#include "ui/export.h"
-#include "ui/style.h"
-#include "ui/view.h"
-#include "ui/views/iterationmapview.h"
-#include "ui/views/legenditems.h"
-#include "ui/views/phaseplaneview.h"
-#include "ui/views/plotitems.h"
-#include "ui/views/polylineraster.h"
+#include "ui/output/export.h"
+#include "ui/style/style.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/plots/iteration_map_view.h"
+#include "ui/views/items/legend_items.h"
+#include "ui/views/plots/phase_plane_view.h"
+#include "ui/views/items/plot_items.h"
+#include "ui/render/polyline_raster.h"
 
 #include <qwt_legend_data.h>
 #include <qwt_plot.h>
@@ -206,9 +207,9 @@ private slots:
         // The same view of the same scene without its motion, map, field or curve: the frame
         // alone (axes, title, legend). The content must differ from it.
         view->setScene(testscenes::emptyScene(full));
-        const QImage frame = view->renderImage(Thresholds::renderSize);
+        const QImage frame = renderViewImage(*view, Thresholds::renderSize);
         view->setScene(full);
-        const QImage image = view->renderImage(Thresholds::renderSize);
+        const QImage image = renderViewImage(*view, Thresholds::renderSize);
         QCOMPARE(image.size(), Thresholds::renderSize);
         const ImageStats s = stats(image);
         QVERIFY2(s.distinctColours >= Thresholds::minDistinctColours,
@@ -246,10 +247,10 @@ private slots:
         IterationMapView view;
         view.setScene(pid_);
         QVERIFY(!view.showsStaleMap());
-        const QImage current = view.renderImage(Thresholds::renderSize);
+        const QImage current = renderViewImage(view, Thresholds::renderSize);
         view.setScene(partial);
         QVERIFY2(view.showsStaleMap(), "the previous parameters' map must be marked as out of date");
-        const QImage stale = view.renderImage(Thresholds::renderSize);
+        const QImage stale = renderViewImage(view, Thresholds::renderSize);
         // Greyed: the same map drawn lighter, so the stale render has less dark ink.
         QVERIFY2(darkFraction(stale) < 0.8 * darkFraction(current),
                  qPrintable(QStringLiteral("dark ink stale %1, current %2: expected the stale map greyed")
@@ -289,9 +290,9 @@ private slots:
         for (const QString& name : viewNames()) {
             std::unique_ptr<View> view(createView(name));
             view->setScene(empty);
-            QCOMPARE(view->renderImage(Thresholds::exportSize).size(), Thresholds::exportSize);
+            QCOMPARE(renderViewImage(*view, Thresholds::exportSize).size(), Thresholds::exportSize);
             view->setScene(nullptr);
-            QCOMPARE(view->renderImage(Thresholds::exportSize).size(), Thresholds::exportSize);
+            QCOMPARE(renderViewImage(*view, Thresholds::exportSize).size(), Thresholds::exportSize);
             view->resetZoom();
         }
     }
@@ -301,7 +302,7 @@ private slots:
         for (const ScenePtr& s : {testscenes::pidSceneWithoutMap(pid_), pd_}) {
             IterationMapView view;
             view.setScene(s);
-            const ImageStats st = stats(view.renderImage(Thresholds::renderSize));
+            const ImageStats st = stats(renderViewImage(view, Thresholds::renderSize));
             QVERIFY(st.distinctColours >= Thresholds::minDistinctColours);
         }
     }
@@ -343,7 +344,7 @@ private slots:
         }
         // The view's own exportTo is the same function.
         const QString again = dir.filePath(QStringLiteral("again.png"));
-        QVERIFY(view->exportTo(again, Thresholds::exportSize, Thresholds::exportDpi, &error));
+        QVERIFY(exportView(*view, again, Thresholds::exportSize, Thresholds::exportDpi, &error));
         QCOMPARE(QImage(again).size(), Thresholds::exportSize);
     }
 
@@ -789,9 +790,9 @@ private slots:
             if (item->isVisible()) box = static_cast<AdaptiveTextBox*>(item);
         QVERIFY(box);
         QVERIFY(box->variants().size() >= 2);
-        (void)view.renderImage(QSize(1600, 1000));
+        (void)renderViewImage(view, QSize(1600, 1000));
         QCOMPARE(box->lastVariant(), 0);  // the whole table
-        (void)view.renderImage(QSize(560, 420));
+        (void)renderViewImage(view, QSize(560, 420));
         QVERIFY(box->lastVariant() > 0);  // a shorter one
     }
 

@@ -4,9 +4,10 @@
 // With "all", SVG and PDF are written beside each PNG.
 #include "tests/views/viewscenes.h"
 
-#include "ui/export.h"
-#include "ui/view.h"
-#include "ui/views/phasexvview.h"
+#include "ui/output/export.h"
+#include "ui/views/frame/view.h"
+#include "ui/views/view_factory.h"
+#include "ui/views/plots/phase_xv_view.h"
 
 #include <QApplication>
 #include <QDir>

@@ -2,8 +2,8 @@
 // builds them (so every derived part, geometry, verdicts, field, cobweb and bounds, is there).
 #pragma once
 
-#include "ui/computeworker.h"
-#include "ui/scene.h"
+#include "ui/compute/compute_worker.h"
+#include "ui/scene/scene.h"
 
 #include "core/paper_tables.h"
 
