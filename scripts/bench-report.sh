@@ -3,12 +3,13 @@
 # every one of them (bench_core; bench_analyses: atlas, sweep, one-core map, cycle; the
 # whole-process `stickslip simulate`; bench_redraw under xvfb-run at 1920x1080; bench_polyline,
 # bench_analysis_views, bench_animation offscreen)
-# and writes the Markdown tables (figure, target, median, met or not) into the README between
-# its bench-report markers (scripts/bench_report.py says how each figure is measured).
+# and writes the Markdown tables (figure, target, median, met or not) into docs/performance.md
+# between its bench-report markers (scripts/bench_report.py says how each figure is measured).
 #
 #   scripts/bench-report.sh            5 repetitions (core), 3 (analyses), 31 process runs,
-#                                      5 redraw runs: about ten minutes on 2 cores; README.md
-#   scripts/bench-report.sh --quick    fewer repetitions, into a temporary file (README
+#                                      5 redraw runs: about ten minutes on 2 cores;
+#                                      into docs/performance.md
+#   scripts/bench-report.sh --quick    fewer repetitions, into a temporary file (docs/performance.md
 #                                      untouched): what .ci/run does, so that the report cannot rot
 #   --output FILE                      write there instead (a file with the markers gets its
 #                                      block rewritten, any other is overwritten)
@@ -28,7 +29,9 @@ while [[ $# -gt 0 ]]; do
         --no-build) build=0 ;;
         --output) [[ $# -ge 2 ]] || { echo "bench-report.sh: --output needs a FILE" >&2; exit 2; }
                   output=$2; shift ;;
-        *) echo "bench-report.sh: unknown argument '$1' (expected --quick, --output FILE, --no-build)" >&2; exit 2 ;;
+        *) echo "bench-report.sh: unknown argument '$1' (expected --quick, --output FILE, --no-build;" \
+                "without --output the report goes into docs/performance.md, with --quick to a temporary file)" >&2
+           exit 2 ;;
     esac
     shift
 done
@@ -46,7 +49,11 @@ if [[ -z $output ]]; then
         tmp=$(mktemp "${TMPDIR:-/tmp}/stickslip-bench.XXXXXX.md")
         output=$tmp
     else
-        output=$ROOT/README.md
+        output=$ROOT/docs/performance.md
+        # The page's prose is around the tables: without its markers the whole page would be
+        # replaced by them.
+        grep -qF '<!-- bench-report:begin' "$output" 2>/dev/null || {
+            echo "bench-report.sh: $output has no bench-report markers (use --output FILE)" >&2; exit 1; }
     fi
 fi
 args=(--bin "$ROOT/build/bin" --output "$output")

@@ -3,7 +3,7 @@
 group (figure, target, median, met or not). Called by scripts/bench-report.sh, which builds the
 benchmarks first; see there for the options. Standard library only.
 
-Each row is a figure of the README's speed section, measured the way the section says:
+Each row is a figure of docs/performance.md, measured the way that page says:
 Google Benchmark medians over --benchmark_repetitions (CPU time unless the row says wall), the
 whole process timed over repeated runs, the explorer's QtTest benchmarks under xvfb-run at
 1920x1080, median over repeated runs of their own medians.
@@ -333,7 +333,7 @@ def markdown(report, quick):
 
 
 def write(path, block):
-    """Into FILE between the markers when it has them (the README), else the whole file."""
+    """Into FILE between the markers when it has them (docs/performance.md), else the whole file."""
     if os.path.exists(path):
         with open(path) as f:
             text = f.read()
@@ -352,7 +352,8 @@ def write(path, block):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--bin", required=True, help="the build's bin/ folder")
-    ap.add_argument("--output", required=True, help="README.md (rewrites its block) or a new file")
+    ap.add_argument("--output", required=True,
+                    help="docs/performance.md or another file with the markers (rewrites its block), or a new file")
     ap.add_argument("--quick", action="store_true", help="fewer repetitions (CI: keeps the report alive)")
     a = ap.parse_args()
     reps, analyses_reps, runs, redraw_runs, min_time = (5, 3, 31, 5, None) if not a.quick else (2, 1, 5, 1, "0.05")
