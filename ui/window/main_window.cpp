@@ -9,6 +9,7 @@
 #include "ui/window/export_dialog.h"
 #include "ui/window/parameter_panel.h"
 #include "ui/window/playback_bar.h"
+#include "ui/window/scene_presenter.h"
 #include "ui/scene/reveal.h"
 #include "ui/persist/settings.h"
 #include "ui/style/style.h"
@@ -82,7 +83,9 @@ const char* builtinHelp =
 }  // namespace
 
 MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
-    : QMainWindow(parent), model_(model ? model : new ExplorerModel(this)) {
+    : QMainWindow(parent),
+      model_(model ? model : new ExplorerModel(this)),
+      presenter_(std::make_unique<ScenePresenter>(model_, [this] { return revealed(); })) {
     setObjectName(QStringLiteral("mainWindow"));
     // The icon is a resource of the executable (tests link the library alone).
     if (QFile::exists(QStringLiteral(":/stickslip/icons/stickslip-explorer.svg")))
@@ -162,7 +165,7 @@ MainWindow::~MainWindow() {
     docks_.clear();
     views_.clear();
     dockVisible_.clear();
-    shown_.clear();
+    presenter_->clear();
     current_.clear();
     qDeleteAll(docks);
 }
@@ -210,60 +213,13 @@ void MainWindow::showScene(const ScenePtr& scene) {
         return;
     }
     const bool windowShown = isVisible();
-    // Each shown view gets the scene; those with long polylines start their layers on the thread
-    // pool (LayerAhead), which takes them in that order. Then every view renders its picture now
-    // (View::prepaint), so that the window's paint only copies them: first those with little or
-    // nothing on the pool, while the pool starts on the others', then the others in the pool's
-    // order, so that their layers are most likely done (one not started yet the view paints
-    // itself).
-    std::vector<View*> light, heavy;
-    for (View* v : std::as_const(views_)) {
-        if (windowShown && !dockVisible_.value(v, true)) continue;
-        pushScene(v);
-        (v->aheadSamples() >= heavyAheadSamples ? heavy : light).push_back(v);
-    }
-    if (!heavy.empty()) {
-        light.insert(light.end(), heavy.begin(), heavy.end());
-        for (View* v : light)
-            if (v->isVisible()) v->prepaint();
-    }
-    // The panel's numbers follow the complete scene (its map section needs the map), or the
-    // partial one when the map is slow to come.
-    if (model_->sceneComplete() || model_->lastComputeMilliseconds() >= ComputeWorker::slowMapMs)
-        analysis_->setScene(scene, model_->lastComputeMilliseconds());
+    std::vector<View*> shown;
+    for (View* v : std::as_const(views_))
+        if (!windowShown || dockVisible_.value(v, true)) shown.push_back(v);
+    presenter_->present(shown);
+    if (presenter_->panelFollows()) analysis_->setScene(scene, model_->lastComputeMilliseconds());
     ++scenesShown_;
     emit sceneShown(scene);
-}
-
-void MainWindow::pushScene(View* v, bool force) {
-    const ScenePtr scene = model_->scene();
-    if (!scene) return;
-    const bool complete = model_->sceneComplete();
-    Shown& shown = shown_[v];
-    if (shown.scene == scene) return;
-    // The complete scene again with "real or the band's?" added: no view draws that; with the
-    // map's wide scan added, only the views that show the map do.
-    if (!force && scene->originUpdate && (!scene->mapScanUpdate || !v->needsMap()) && shown.scene &&
-        shown.complete && shown.scene->generation == scene->generation) {
-        shown.scene = scene;
-        return;
-    }
-    if (!force && shown.scene) {
-        if (!v->needsMap()) {
-            // A complete scene differs from the partial one of its request only in the map: a
-            // view without the map already shows it.
-            if (complete && !shown.complete && shown.scene->generation == scene->generation) {
-                shown.complete = true;
-                return;
-            }
-        } else if (!complete && model_->lastComputeMilliseconds() < ComputeWorker::slowMapMs) {
-            return;  // the new map is moments away: one redraw, with it
-        }
-    }
-    shown.scene = scene;
-    shown.complete = complete;
-    v->setPlayhead(model_->playback()->time());
-    v->setScene(revealed() ? scene : concealedScene(scene));
 }
 
 void MainWindow::setRevealed(bool revealed) {
@@ -274,8 +230,8 @@ void MainWindow::setRevealed(bool revealed) {
         a->setChecked(revealed_);
     }
     for (View* v : std::as_const(views_)) {
-        shown_.remove(v);  // redrawn with or without the answer
-        if (!isVisible() || dockVisible_.value(v, true)) pushScene(v, true);
+        presenter_->forget(v);  // redrawn with or without the answer
+        if (!isVisible() || dockVisible_.value(v, true)) presenter_->push(v, true);
     }
     statusBar()->showMessage(revealed_ ? tr("Revealed") : tr("Hidden: let the class predict, then press R"), 4000);
 }
@@ -410,7 +366,7 @@ void MainWindow::rebuildViews() {
         wireView(v);  // as a view made with the window: launches, and the sweep's and atlas's clicks
         dockVisible_.insert(v, dockVisible_.value(old, true));
         dockVisible_.remove(old);
-        shown_.remove(old);
+        presenter_->forget(old);
         views_[i] = v;
         if (QDockWidget* d = docks_.value(name)) d->setWidget(v);
         disconnect(old, nullptr, this, nullptr);
@@ -420,7 +376,7 @@ void MainWindow::rebuildViews() {
     }
     for (View* v : std::as_const(views_)) {
         v->setPlayhead(model_->playback()->time());
-        if (!isVisible() || dockVisible_.value(v, true)) pushScene(v, true);
+        if (!isVisible() || dockVisible_.value(v, true)) presenter_->push(v, true);
     }
     if (View* v = view(currentName)) setCurrentView(v);
     else if (!views_.isEmpty()) setCurrentView(views_.first());
@@ -480,14 +436,14 @@ bool MainWindow::exportViewTo(const QString& viewName, const QString& fileName, 
         if (error) *error = tr("unknown view '%1'").arg(viewName);
         return false;
     }
-    pushScene(v, true);  // a hidden view may hold an older scene
+    presenter_->push(v, true);  // a hidden view may hold an older scene
     return exportView(*v, fileName, sizePx, dpi, error);
 }
 
 void MainWindow::copyViewToClipboard(const QString& viewName) {
     View* v = viewName.isEmpty() ? currentView() : view(viewName);
     if (!v) return;
-    pushScene(v, true);
+    presenter_->push(v, true);
     QSize size = v->size();
     if (size.width() < 1200 && size.width() > 0) size = size * (1200.0 / size.width());
     if (size.isEmpty()) size = QSize(1200, 900);

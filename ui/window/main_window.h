@@ -23,6 +23,7 @@
 #include <QSize>
 
 #include <functional>
+#include <memory>
 
 class QAction;
 class QComboBox;
@@ -41,6 +42,7 @@ class ExplorerSettings;
 class UndoController;
 class ParameterPanel;
 class PlaybackBar;
+class ScenePresenter;
 class View;
 
 class MainWindow : public QMainWindow {
@@ -130,9 +132,6 @@ public:
     // away), and the phase plane (x, v) and the iteration map side by side with the other views
     // in their tab groups.
     static constexpr QSize compactBelow{1600, 900};
-    // A view that leaves at least this many samples rasterizing on the thread pool renders its
-    // picture after those that leave fewer (showScene).
-    static constexpr long heavyAheadSamples = 2000;
     static bool isCompactSize(QSize size);
     bool compactLayout() const { return compact_; }
     // Undo and redo of every parameter change, preset and session load (Edit menu).
@@ -186,9 +185,6 @@ private:
     void applyDefaultLayout();
     void applyDefaultSizes();
     void showScene(const ScenePtr& scene);
-    // Gives the model's scene to the view unless it already shows it (or, for a partial scene,
-    // nothing it draws would change); `force`: whenever it is a different scene (export, copy).
-    void pushScene(View* view, bool force = false);
     void updateMapWanted();
     void updateTitle();
     void updatePresetCombo();
@@ -204,16 +200,13 @@ private:
     void rememberSession(const QString& fileName);    // File ▸ Recent sessions
 
     ExplorerModel* model_ = nullptr;
+    // Which scene each view draws, in which order they render (ui/window/scene_presenter.h).
+    std::unique_ptr<ScenePresenter> presenter_;
     ParameterPanel* panel_ = nullptr;
     AnalysisPanel* analysis_ = nullptr;
     QList<View*> views_;
     QHash<QString, QDockWidget*> docks_;
     QHash<View*, bool> dockVisible_;
-    struct Shown {
-        ScenePtr scene;         // the scene the view last got
-        bool complete = false;  // whether what it shows is that request's complete result
-    };
-    QHash<View*, Shown> shown_;
     QPointer<View> current_;
     QString maximised_;
     QByteArray stateBeforeMaximise_;

@@ -1,6 +1,7 @@
 // MainWindow: the docks, the default layout and its sizes, a view shown alone, the presentation
 // layout.
 #include "ui/window/main_window.h"
+#include "ui/window/scene_presenter.h"
 
 #include "ui/window/analysis_panel.h"
 #include "ui/compute/compute_worker.h"
@@ -95,7 +96,7 @@ void MainWindow::buildDocks() {
                     if (it == dockVisible_.end()) return;
                     *it = visible;
                     if (visible) view->setPlayhead(model_->playback()->time());
-                    if (visible) pushScene(view);
+                    if (visible) presenter_->push(view);
                     updateMapWanted();
                 });
     }
