@@ -20,7 +20,7 @@ class OutputFile;
 // name(Mode). The samples are copied into small chunks that a second thread formats and writes
 // while the simulation goes on, so that neither the samples nor the text are ever held whole;
 // when that thread falls behind, the simulating thread formats the chunk it hands over itself.
-// The whole 200,000-row run of --step 1e-4 --t-end 20 takes about 20 ms and a few MB.
+// Memory stays a few chunks whatever the length of the run.
 class SampleCsvWriter {
 public:
     explicit SampleCsvWriter(OutputFile& out);

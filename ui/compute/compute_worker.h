@@ -10,8 +10,8 @@
 // A request is delivered in up to two steps, both carrying the request's generation:
 //   1. sceneReady(scene, complete = false): main and launched trajectories and the linear analysis,
 //      with the previous iteration map carried over, so that the phase planes follow a dragged
-//      slider live: the trajectories take a fraction of the map's time (Table 2: 0.6 ms against
-//      4 ms), and the GUI thread draws them while this thread computes the map;
+//      slider live: the trajectories take a fraction of the map's time (docs/performance.md),
+//      and the GUI thread draws them while this thread computes the map;
 //   2. sceneReady(scene, complete = true): everything, including the map when wanted;
 //   3. when the request wants it (the analysis panel is shown) and the run has a cycle on the
 //      Karnopp band, "real or the band's?" (core bandOrigin) is computed after that, once no newer
