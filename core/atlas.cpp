@@ -1,14 +1,13 @@
 #include "core/atlas.h"
 
 #include "core/attractors.h"
+#include "core/parallel.h"
 #include "core/sweep.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace stickslip {
 
@@ -157,89 +156,81 @@ AtlasResult gainAtlas(const Parameters& p, const AtlasOptions& o, const AtlasPro
     co.recordPeriod = false;
     co.multiplier = false;
     co.attractors = o.attractors && p.control == Control::PID;
-    std::atomic<int> next{0};
     std::mutex reporting;
     int done = 0;
-    auto worker = [&] {
+    // The cells in coarse-to-fine order, on every core unless o.threads says otherwise.
+    parallelFor(static_cast<std::size_t>(total), o.threads, [&](std::size_t k) {
         SimulationOptions unused;
-        for (int k = next++; k < total && !cancel.cancelled(); k = next++) {
-            const int index = order[static_cast<std::size_t>(k)];
-            const int ix = index % nx, iy = index / nx;
-            Parameters q = p;
-            o.x.row->set(q, unused, o.x.value(ix));
-            o.y.row->set(q, unused, o.y.value(iy));
-            AtlasCell cell;
-            cell.stride = strides[static_cast<std::size_t>(index)];
-            if (validate(q) || validate(q, co.simulation)) {
-                cell.kind = CellKind::Invalid;
-            } else {
-                CycleReport r;
-                try {
-                    r = limitCycle(q, o.initialState, co, cancel);
-                } catch (const std::exception&) {
-                    // A cell the engines refuse (a run past a limit) is invalid, not the atlas's end.
-                    r = CycleReport{};
-                    r.verdict = CycleVerdict::Undecided;
-                    r.reason = "refused";
-                }
-                if (r.cancelled) break;
-                switch (r.verdict) {
-                case CycleVerdict::Settles: cell.kind = CellKind::Settles; break;
-                case CycleVerdict::LimitCycle: cell.kind = CellKind::LimitCycle; break;
-                case CycleVerdict::Unstable: cell.kind = CellKind::Unstable; break;
-                case CycleVerdict::Undecided: cell.kind = CellKind::Undecided; break;
-                }
-                cell.motion = cell.kind;
-                cell.amplitude = r.amplitude;
-                cell.period = r.period;
-                if (r.attractors) {
-                    const AttractorScan& a = *r.attractors;
-                    cell.attractors = static_cast<unsigned char>(std::min<std::size_t>(a.attractors.size(), 255));
-                    cell.fixedPoints = static_cast<unsigned char>(std::min<std::size_t>(a.fixedPoints.size(), 255));
-                    for (const Attractor& at : a.attractors) {
-                        if (at.kind != AttractorKind::Cycle) continue;
-                        const float amp = static_cast<float>(at.amplitude);
-                        if (cell.smallestCycle == 0.0f || amp < cell.smallestCycle) cell.smallestCycle = amp;
-                        cell.largestCycle = std::max(cell.largestCycle, amp);
-                    }
-                    if (a.multistable()) cell.kind = CellKind::Multistable;
-                }
-                if (cell.motion == CellKind::LimitCycle && o.markBand && q.formulation == Formulation::KarnoppBand &&
-                    q.control == Control::PID && q.integralGain() > 0 && q.Kp > 0 && q.Fs > 0) {
-                    // The band's cycle when the ideal model has no stable cycle whatever the start.
-                    Parameters ideal = q;
-                    ideal.formulation = Formulation::Ideal;
-                    AttractorScanOptions ao = defaultAttractorScanOptions(ideal);
-                    ao.simulation = co.simulation;
-                    ao.simulation.integrator = Integrator::Automatic;
-                    ao.simulation.tEnd = returnTimeLimit(ideal);
-                    ao.simulation.recordSamples = false;
-                    ao.threads = 1;
-                    ao.pointsPerDecade = co.attractorPointsPerDecade;
-                    ao.lowestFactor = co.attractorLowestFactor;
-                    ao.highestFactor = co.attractorHighestFactor;
-                    AttractorScan is;
-                    try {
-                        is = scanAttractors(ideal, ao, cancel);
-                    } catch (const std::exception&) {
-                        is = AttractorScan{};
-                    }
-                    if (is.cancelled) break;
-                    cell.bandArtefact = is.stableCycles() == 0;
-                }
+        const int index = order[k];
+        const int ix = index % nx, iy = index / nx;
+        Parameters q = p;
+        o.x.row->set(q, unused, o.x.value(ix));
+        o.y.row->set(q, unused, o.y.value(iy));
+        AtlasCell cell;
+        cell.stride = strides[static_cast<std::size_t>(index)];
+        if (validate(q) || validate(q, co.simulation)) {
+            cell.kind = CellKind::Invalid;
+        } else {
+            CycleReport r;
+            try {
+                r = limitCycle(q, o.initialState, co, cancel);
+            } catch (const std::exception&) {
+                // A cell the engines refuse (a run past a limit) is invalid, not the atlas's end.
+                r = CycleReport{};
+                r.verdict = CycleVerdict::Undecided;
+                r.reason = "refused";
             }
-            std::lock_guard<std::mutex> lock(reporting);
-            result.cells[static_cast<std::size_t>(index)] = cell;
-            ++done;
-            if (progress) progress(index, cell, done, total);
+            if (r.cancelled) return;  // the cell is left pending; no new one starts
+            switch (r.verdict) {
+            case CycleVerdict::Settles: cell.kind = CellKind::Settles; break;
+            case CycleVerdict::LimitCycle: cell.kind = CellKind::LimitCycle; break;
+            case CycleVerdict::Unstable: cell.kind = CellKind::Unstable; break;
+            case CycleVerdict::Undecided: cell.kind = CellKind::Undecided; break;
+            }
+            cell.motion = cell.kind;
+            cell.amplitude = r.amplitude;
+            cell.period = r.period;
+            if (r.attractors) {
+                const AttractorScan& a = *r.attractors;
+                cell.attractors = static_cast<unsigned char>(std::min<std::size_t>(a.attractors.size(), 255));
+                cell.fixedPoints = static_cast<unsigned char>(std::min<std::size_t>(a.fixedPoints.size(), 255));
+                for (const Attractor& at : a.attractors) {
+                    if (at.kind != AttractorKind::Cycle) continue;
+                    const float amp = static_cast<float>(at.amplitude);
+                    if (cell.smallestCycle == 0.0f || amp < cell.smallestCycle) cell.smallestCycle = amp;
+                    cell.largestCycle = std::max(cell.largestCycle, amp);
+                }
+                if (a.multistable()) cell.kind = CellKind::Multistable;
+            }
+            if (cell.motion == CellKind::LimitCycle && o.markBand && q.formulation == Formulation::KarnoppBand &&
+                q.control == Control::PID && q.integralGain() > 0 && q.Kp > 0 && q.Fs > 0) {
+                // The band's cycle when the ideal model has no stable cycle whatever the start.
+                Parameters ideal = q;
+                ideal.formulation = Formulation::Ideal;
+                AttractorScanOptions ao = defaultAttractorScanOptions(ideal);
+                ao.simulation = co.simulation;
+                ao.simulation.integrator = Integrator::Automatic;
+                ao.simulation.tEnd = returnTimeLimit(ideal);
+                ao.simulation.recordSamples = false;
+                ao.threads = 1;
+                ao.pointsPerDecade = co.attractorPointsPerDecade;
+                ao.lowestFactor = co.attractorLowestFactor;
+                ao.highestFactor = co.attractorHighestFactor;
+                AttractorScan is;
+                try {
+                    is = scanAttractors(ideal, ao, cancel);
+                } catch (const std::exception&) {
+                    is = AttractorScan{};
+                }
+                if (is.cancelled) return;
+                cell.bandArtefact = is.stableCycles() == 0;
+            }
         }
-    };
-    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, total);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+        std::lock_guard<std::mutex> lock(reporting);
+        result.cells[static_cast<std::size_t>(index)] = cell;
+        ++done;
+        if (progress) progress(index, cell, done, total);
+    }, cancel);
     result.computed = done;
     result.cancelled = cancel.cancelled() && done < total;
     if (o.attractors) result.folds = foldLines(result);
