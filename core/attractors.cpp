@@ -2,6 +2,7 @@
 
 #include "core/follow.h"
 #include "core/geometry.h"
+#include "core/parallel.h"
 #include "core/simulation.h"
 
 #include <algorithm>
@@ -9,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <thread>
 
 namespace stickslip {
 
@@ -182,25 +182,16 @@ AttractorScan scanAttractors(const Parameters& p, const AttractorScanOptions& o,
     std::atomic<long> evaluations{0};
     const auto evaluate = [&](std::vector<double> xs) {
         std::vector<MapPoint> pts(xs.size());
-        std::atomic<std::size_t> next{0};
-        const auto worker = [&] {
-            for (std::size_t i = next++; i < xs.size() && !cancel.cancelled(); i = next++) {
-                MapStep s;
-                try {
-                    s = sectionNext(p, o.map, xs[i], sim, cancel);
-                } catch (const std::exception&) {
-                    s = MapStep{};  // a start the engine refuses does not return
-                }
-                ++evaluations;
-                pts[i] = {xs[i], s.returned ? s.next : kNaN, s.returned};
+        parallelFor(xs.size(), o.threads, [&](std::size_t i) {
+            MapStep s;
+            try {
+                s = sectionNext(p, o.map, xs[i], sim, cancel);
+            } catch (const std::exception&) {
+                s = MapStep{};  // a start the engine refuses does not return
             }
-        };
-        int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
-        threads = std::clamp(threads, 1, std::max(1, static_cast<int>(xs.size())));
-        std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-        worker();
-        for (auto& t : pool) t.join();
+            ++evaluations;
+            pts[i] = {xs[i], s.returned ? s.next : kNaN, s.returned};
+        }, cancel);
         return pts;
     };
     const auto grid = [&](double a, double b, bool includeA, bool includeB) {
