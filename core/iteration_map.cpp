@@ -2,6 +2,7 @@
 
 #include "core/follow.h"
 #include "core/geometry.h"
+#include "core/parallel.h"
 #include "core/rk4_batch.h"
 #include "core/simulation.h"
 #include "core/step_limits.h"
@@ -9,10 +10,8 @@
 #include <Eigen/QR>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace stickslip {
 
@@ -310,18 +309,15 @@ MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelTok
     result.points.resize(static_cast<std::size_t>(n));
     const double dx = (o.to - o.from) / (n - 1);
 
-    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, n);
+    const int threads = parallelThreads(o.threads, static_cast<std::size_t>(n));
     const auto xAt = [&](int i) { return i == n - 1 ? o.to : o.from + i * dx; };
     // On the fixed-step engine the starts go through the lanes of core/rk4_batch.h, one
-    // contiguous share of the points per thread.
+    // contiguous share of the points per thread, each share started whatever the token says
+    // (the lanes check it themselves).
     const bool batch = resolveIntegrator(p, o.simulation.integrator) == Integrator::RK4;
-    std::atomic<int> nextIndex{0};
-    std::atomic<int> nextShare{0};
-    auto worker = [&] {
-        if (batch) {
-            const int share = nextShare++;
-            const int first = share * n / threads, last = (share + 1) * n / threads;
+    if (batch) {
+        parallelFor(static_cast<std::size_t>(threads), threads, [&](std::size_t share) {
+            const int first = static_cast<int>(share) * n / threads, last = static_cast<int>(share + 1) * n / threads;
             std::vector<double> xs;
             for (int i = first; i < last; ++i) xs.push_back(xAt(i));
             const std::vector<MapStep> steps = detail::mapNextBatchRK4(p, xs, o.simulation, cancel);
@@ -329,21 +325,14 @@ MapResult iterationMap(const Parameters& p, const MapOptions& o, const CancelTok
                 const MapStep& s = steps[static_cast<std::size_t>(i - first)];
                 result.points[static_cast<std::size_t>(i)] = {xAt(i), s.next, s.returned};
             }
-            return;
-        }
-        for (int i = nextIndex++; i < n && !cancel.cancelled(); i = nextIndex++) {
+        });
+    } else {
+        parallelFor(static_cast<std::size_t>(n), threads, [&](std::size_t k) {
+            const int i = static_cast<int>(k);
             const double xi = xAt(i);
             const MapStep s = mapNext(p, xi, o.simulation, cancel);
-            result.points[static_cast<std::size_t>(i)] = {xi, s.next, s.returned};
-        }
-    };
-    if (threads == 1) {
-        worker();
-    } else {
-        std::vector<std::thread> pool;
-        for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
-        worker();
-        for (auto& t : pool) t.join();
+            result.points[k] = {xi, s.next, s.returned};
+        }, cancel);
     }
     if (cancel.cancelled()) {
         result.cancelled = true;
