@@ -2,6 +2,7 @@
 
 #include "core/cycle.h"
 #include "core/iteration_map.h"
+#include "core/parallel.h"
 #include "core/rk4_batch.h"
 
 #include <algorithm>
@@ -422,29 +423,22 @@ SweepResult continueFixedPoints(const Parameters& base, const SweepOptions& o, c
 
     // The scans, values in parallel; progress in the order of the values, from this thread.
     std::atomic<long> count{0};
-    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, n);
+    const int threads = parallelThreads(o.threads, static_cast<std::size_t>(n));
     {
         std::unique_ptr<std::atomic<bool>[]> finished(new std::atomic<bool>[static_cast<std::size_t>(n)]);
         for (int j = 0; j < n; ++j) finished[static_cast<std::size_t>(j)] = !at(j).valid;
-        std::atomic<int> nextIndex{0};
         int reported = 0;
         auto report = [&] {
             while (progress && reported < n && finished[static_cast<std::size_t>(reported)] && !cancel.cancelled())
                 progress(++reported, n);
         };
-        auto worker = [&](bool caller) {
-            for (int k = nextIndex++; k < static_cast<int>(validIndices.size()) && !cancel.cancelled(); k = nextIndex++) {
-                const int j = validIndices[static_cast<std::size_t>(k)];
-                scanValue(at(j), o, cancel, count);
-                finished[static_cast<std::size_t>(j)] = true;
-                if (caller) report();
-            }
-        };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t) pool.emplace_back(worker, false);
-        worker(true);
-        for (auto& t : pool) t.join();
+        const std::thread::id caller = std::this_thread::get_id();
+        parallelFor(validIndices.size(), threads, [&](std::size_t k) {
+            const int j = validIndices[k];
+            scanValue(at(j), o, cancel, count);
+            finished[static_cast<std::size_t>(j)] = true;
+            if (std::this_thread::get_id() == caller) report();
+        }, cancel);
         report();
     }
 
@@ -753,24 +747,17 @@ SweepResult continueFixedPoints(const Parameters& base, const SweepOptions& o, c
     // The orbit diagram, values in parallel.
     if (o.orbit && !cancel.cancelled()) {
         result.orbit.resize(static_cast<std::size_t>(n));
-        std::atomic<int> nextIndex{0};
-        auto worker = [&] {
-            for (int j = nextIndex++; j < n && !cancel.cancelled(); j = nextIndex++) {
-                const std::size_t k = static_cast<std::size_t>(j);
-                if (!vs[k].valid) {
-                    result.orbit[k] = OrbitColumn{j, result.values[k], {}, OrbitEnd::Leaves};
-                    continue;
-                }
-                std::vector<double> stable;
-                for (const ScanRoot& r : vs[k].roots)
-                    if (r.stable) stable.push_back(r.x);
-                result.orbit[k] = orbitColumn(vs[k].q, o, j, result.values[k], stable, cancel, count);
+        parallelFor(static_cast<std::size_t>(n), threads, [&](std::size_t k) {
+            const int j = static_cast<int>(k);
+            if (!vs[k].valid) {
+                result.orbit[k] = OrbitColumn{j, result.values[k], {}, OrbitEnd::Leaves};
+                return;
             }
-        };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-        worker();
-        for (auto& t : pool) t.join();
+            std::vector<double> stable;
+            for (const ScanRoot& r : vs[k].roots)
+                if (r.stable) stable.push_back(r.x);
+            result.orbit[k] = orbitColumn(vs[k].q, o, j, result.values[k], stable, cancel, count);
+        }, cancel);
         // Invalid values have no column.
         result.orbit.erase(std::remove_if(result.orbit.begin(), result.orbit.end(),
                                           [&](const OrbitColumn& c) { return !vs[static_cast<std::size_t>(c.index)].valid; }),
