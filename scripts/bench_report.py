@@ -126,6 +126,9 @@ def core_rows(report, bindir, reps, min_time):
                  f"{fmt(a)} ms ({fmt(b)} ms)", None if a is None else a <= 2))
     rows.append(("default 36-point map, ideal, Dormand–Prince", "",
                  f"{fmt(ms('map36/ideal_dopri5'))} ms", None))
+    a, b = ms("csvNumbers/formatShortG10"), ms("csvNumbers/to_chars_general_10")
+    rows.append(("the samples CSV's 1,000,005 numbers at 10 digits (`simulate --step 1e-4 --t-end 20`): "
+                 "`formatShortG10` / `std::to_chars`", "", f"{fmt(a)} / {fmt(b)} ms", None))
 
 
 def process_rows(report, bindir, runs):
