@@ -11,9 +11,11 @@ inline constexpr std::size_t kMaxNumberChars = 32;
 
 // Writes v with 10 significant digits in the style of printf("%.10g"): trailing zeros dropped,
 // fixed notation for decimal exponents -4..9, otherwise d.ddde±XX; "nan", "inf", "-inf".
-// Faster than std::to_chars by a factor of about four, which is what makes a 200,000-row CSV
-// cheap. The last digit can differ from printf's correctly rounded one only when the value lies
-// within about 1e-6 of a rounding tie in that digit (the relative error stays below 5e-10 + 1e-15).
+// Faster than std::to_chars(v, general, 10), which is what makes a 200,000-row CSV
+// cheap (bench_core's csvNumbers rows measure both). The last digit can differ from printf's
+// (and std::to_chars's) correctly rounded one only when the value lies within about 1e-6 of a
+// rounding tie in that digit (the relative error stays below 5e-10 + 1e-15): a CSV written with
+// the library's digits would differ in those places.
 // `out` must have room for kMaxNumberChars characters; returns the end of the text.
 char* formatShortG10(char* out, double v);
 
