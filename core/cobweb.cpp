@@ -39,6 +39,9 @@ Cobweb cobweb(const MapResult& map, double x0, const CobwebOptions& options) {
         if (web.onPoints && !interp.covers(x)) break;
         const double next = web.onPoints ? interp(x) : map.fit(x);
         if (!std::isfinite(next)) break;
+        if (!web.onPoints && (next < map.options.from - options.fitReach * range ||
+                              next > map.options.to + options.fitReach * range))
+            break;
         web.path.emplace_back(x, next);
         web.path.emplace_back(next, next);
         ++web.steps;

@@ -1,7 +1,9 @@
 // The cobweb of the iteration map: x_0, x_1 = map(x_0), x_2 = map(x_1), ... drawn as the staircase
 // (x_0, x_0) -> (x_0, x_1) -> (x_1, x_1) -> (x_1, x_2) -> ... between the map and the diagonal.
 // The map between its computed points is their piecewise-linear interpolation; a start outside
-// the points iterates the quadratic fit instead.
+// the points iterates the quadratic fit instead, and only while the iterates stay within
+// CobwebOptions::fitReach map ranges of the range it was fitted on: beyond it the fit says
+// nothing of the map (iterated, a quadratic grows without bound, 1e183 m within 60 steps).
 #pragma once
 
 #include "core/iteration_map.h"
@@ -28,6 +30,7 @@ private:
 struct CobwebOptions {
     int maxSteps = 60;         // iterations at most
     double tolerance = 1e-5;   // stop when a step moves less than this fraction of the map's range
+    double fitReach = 1.0;     // on the fit: stop before an iterate leaves [from, to] widened by this many ranges
 };
 
 struct Cobweb {

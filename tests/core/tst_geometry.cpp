@@ -2,6 +2,7 @@
 // equilibrium sets (eqs. 8, 9), the sticking band (eq. 10), regions P/N, and the linear loop.
 #include "tolerances.h"
 
+#include "core/cobweb.h"
 #include "core/friction.h"
 #include "core/geometry.h"
 #include "core/linear_analysis.h"
@@ -14,6 +15,37 @@ using namespace stickslip;
 class TestGeometry : public QObject {
     Q_OBJECT
 private slots:
+    // A cobweb that starts off the computed points iterates the quadratic fit, and only near the
+    // range it was fitted on: a growing fit (here x -> 0.02 + 1.05 x + 0.5 x^2 on [0.1, 0.5]) once
+    // reached 1.8e183 m in 60 steps and took the map's axes with it.
+    void cobwebOnTheFitStaysNearItsRange() {
+        MapResult map;
+        map.options.from = 0.1;
+        map.options.to = 0.5;
+        map.fit.a0 = 0.02;
+        map.fit.a1 = 1.05;
+        map.fit.a2 = 0.5;
+        map.fit.valid = true;
+        const Cobweb web = cobweb(map, 0.52);
+        QVERIFY2(!web.onPoints, "no points: the cobweb iterates the fit");
+        QVERIFY2(web.steps >= 1 && web.steps < CobwebOptions{}.maxSteps,
+                 qPrintable(QStringLiteral("expected a few steps, then a stop; got %1").arg(web.steps)));
+        const double reach = CobwebOptions{}.fitReach * (map.options.to - map.options.from);
+        for (const auto& [xi, next] : web.path)
+            QVERIFY2(xi >= map.options.from - reach && xi <= map.options.to + reach &&
+                         next >= map.options.from - reach && next <= map.options.to + reach,
+                     qPrintable(QStringLiteral("cobweb vertex (%1, %2) beyond [%3, %4]")
+                                    .arg(xi).arg(next).arg(map.options.from - reach).arg(map.options.to + reach)));
+        // A contracting fit is followed to its fixed point as before.
+        map.fit.a0 = 0.15;
+        map.fit.a1 = 0.5;
+        map.fit.a2 = 0.0;
+        const Cobweb settles = cobweb(map, 0.6);
+        QVERIFY(settles.steps > 5);
+        QVERIFY2(std::abs(settles.path.back().second - 0.3) < 1e-3,
+                 qPrintable(QStringLiteral("expected the fit's fixed point 0.3, got %1").arg(settles.path.back().second)));
+    }
+
     void slipLawsAtTable2() {
         Parameters p;
         p.b = 1.0;
