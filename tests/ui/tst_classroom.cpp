@@ -375,6 +375,47 @@ private slots:
         QVERIFY(start.value(QStringLiteral("Kd")) != 4.0);
     }
 
+    // Loading a session (File ▸ Load, Recent sessions) over unsaved work, restored or not, asks
+    // first: Cancel keeps the work and its autosave; Discard loads; Save writes the work first.
+    void loadingOverUnsavedWorkAsks() {
+        const QString autosave = dir_.filePath(QStringLiteral("data/autosave-load.json"));
+        const QString other = dir_.filePath(QStringLiteral("other-session.json"));
+        ExplorerModel seed;
+        QVERIFY(seed.setValue(QStringLiteral("Kp"), 12.0));
+        QVERIFY(seed.saveSession(other, nullptr));
+
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.useAutosave(autosave);
+        Answers answers;
+        window.setAsker(answers.asker());
+        QVERIFY(model.setValue(QStringLiteral("Kp"), 7.5));
+        QVERIFY(window.autosave()->writeNow());
+        QVERIFY(window.hasUnsavedChanges());
+
+        answers.answer = QMessageBox::Cancel;
+        QString error;
+        QVERIFY2(!window.loadSessionFrom(other, &error, true), "Cancel loads nothing");
+        QCOMPARE(answers.asked.size(), 1);
+        QVERIFY2(answers.asked.first().contains(QStringLiteral("before loading other-session.json")),
+                 qPrintable(answers.asked.first()));
+        QCOMPARE(model.value(QStringLiteral("Kp")), 7.5);
+        QVERIFY2(QFileInfo::exists(autosave), "the unsaved work keeps its autosave");
+
+        answers.answer = QMessageBox::Discard;
+        QVERIFY(window.loadSessionFrom(other, &error, true));
+        QCOMPARE(answers.asked.size(), 2);
+        QCOMPARE(model.value(QStringLiteral("Kp")), 12.0);
+
+        // Nothing unsaved: no question.
+        QVERIFY(window.loadSessionFrom(other, &error, true));
+        QCOMPARE(answers.asked.size(), 2);
+        // Not interactive (the command line, the tests): no question either.
+        QVERIFY(model.setValue(QStringLiteral("Kp"), 9.0));
+        QVERIFY(window.loadSessionFrom(other, &error, false));
+        QCOMPARE(answers.asked.size(), 2);
+    }
+
     // A session the model was loaded from before the window existed (--session) is the
     // window's session file: Save on close writes back to it without asking for a name.
     void adoptedSessionSavedInPlace() {

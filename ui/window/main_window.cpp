@@ -476,6 +476,13 @@ void MainWindow::adoptSessionFile(const QString& fileName) {
 }
 
 bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool interactive) {
+    if (interactive &&
+        !confirmLeaving(tr("The parameters differ from the last saved session. Save them before loading %1?")
+                            .arg(QFileInfo(fileName).fileName()),
+                        tr("The session was not saved; %1 was not loaded.").arg(QFileInfo(fileName).fileName()))) {
+        if (error) *error = tr("not loaded: the unsaved changes were kept");
+        return false;
+    }
     QString why;
     const bool ok = model_->loadSession(fileName, &why);
     if (!ok) {

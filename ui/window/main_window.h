@@ -122,7 +122,8 @@ public:
                       QString* error);
     void copyViewToClipboard(const QString& viewName = {});
     bool saveSessionTo(const QString& fileName, QString* error);
-    // On failure the current session stays and, when `interactive`, a message box says why.
+    // On failure the current session stays and, when `interactive`, a message box says why;
+    // `interactive` also asks first whether to save unsaved changes (Cancel loads nothing).
     bool loadSessionFrom(const QString& fileName, QString* error, bool interactive = false);
 
     // Whether the view is on screen: its dock shown and, in a tab group, the current tab.
@@ -181,6 +182,10 @@ private:
     QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);
     // Closing with unsaved changes: false when the user cancelled (or Save failed).
     bool confirmClose();
+    // Unsaved changes about to be replaced (closing, loading another session): asks whether to
+    // save them first; false when the user cancelled or the save failed (`notSaved` says what
+    // stays then).
+    bool confirmLeaving(const QString& question, const QString& notSaved);
     void exportAnimationInteractive();
     void applyDefaultLayout();
     void applyDefaultSizes();

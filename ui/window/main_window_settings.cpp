@@ -36,11 +36,14 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 bool MainWindow::confirmClose() {
+    return confirmLeaving(tr("The parameters differ from the last saved session. Save them before closing?"),
+                          tr("The session was not saved, the window stays open."));
+}
+
+bool MainWindow::confirmLeaving(const QString& question, const QString& notSaved) {
     if (!autosave_ || !autosave_->unsaved()) return true;
     const QMessageBox::StandardButton answer =
-        ask(tr("Unsaved changes"),
-            tr("The parameters differ from the last saved session. Save them before closing?"),
-            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+        ask(tr("Unsaved changes"), question, QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Discard) return true;
     if (answer != QMessageBox::Save) return false;
     QString file = sessionFile_;
@@ -57,8 +60,7 @@ bool MainWindow::confirmClose() {
     if (file.isEmpty()) return false;
     QString error;
     if (saveSessionTo(file, &error)) return true;
-    ask(tr("Session not saved"), tr("The session was not saved, the window stays open.\n\n%1").arg(error),
-        QMessageBox::Ok);
+    ask(tr("Session not saved"), QStringLiteral("%1\n\n%2").arg(notSaved, error), QMessageBox::Ok);
     return false;
 }
 
