@@ -12,7 +12,7 @@ stickslip_layer(style DIR ui/style
 
 stickslip_layer(scene DIR ui/scene
   SOURCES scene.h scene.cpp compare.h compare.cpp reveal.h reveal.cpp
-          parameter_text.h parameter_text.cpp
+          parameter_text.h parameter_text.cpp analysis_inputs.h analysis_inputs.cpp
   USES core style
   LINKS Qt6::Gui)
 

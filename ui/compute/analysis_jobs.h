@@ -1,6 +1,8 @@
 // The analysis views' background jobs: a sweep of the iteration map's fixed points
 // (core/sweep.h continueFixedPoints) and a gain atlas (core/atlas.h gainAtlas), each run off the
-// GUI thread by QtConcurrent, one job at a time per runner.
+// GUI thread by QtConcurrent, one job at a time per runner. Their inputs and results are the types
+// of ui/scene/analysis_inputs.h; the analysis controller (ui/window/analysis_controller.h) starts
+// them and hands what they deliver to the views.
 //
 // Contract
 // - start() cancels the job in flight through its CancelToken (core checks it inside its loops)
@@ -19,6 +21,8 @@
 //   and the tests); they and the jobs compute exactly the same thing for the same inputs.
 #pragma once
 
+#include "ui/scene/analysis_inputs.h"
+
 #include "core/atlas.h"
 #include "core/sweep.h"
 
@@ -32,25 +36,6 @@
 #include <vector>
 
 namespace stickslip::ui {
-
-using SweepResultPtr = std::shared_ptr<const SweepResult>;
-using AtlasResultPtr = std::shared_ptr<const AtlasResult>;
-
-// What a sweep is computed from: the base parameters and the sweep's options.
-struct SweepInputs {
-    Parameters parameters;
-    SweepOptions options;
-};
-// What an atlas is computed from.
-struct AtlasInputs {
-    Parameters parameters;
-    AtlasOptions options;
-};
-
-// Whether two sweeps (atlases) compute the same thing: every input compared, except the field of
-// the parameter swept (of the two axes), which each value (cell) sets for itself.
-bool sameSweepInputs(const SweepInputs& a, const SweepInputs& b);
-bool sameAtlasInputs(const AtlasInputs& a, const AtlasInputs& b);
 
 SweepResult runSweepNow(const SweepInputs& in, const CancelToken& cancel = {});
 AtlasResult runAtlasNow(const AtlasInputs& in, const CancelToken& cancel = {});
@@ -106,7 +91,7 @@ class SweepJob : public AnalysisJob {
 public:
     using AnalysisJob::AnalysisJob;
 
-    // Precondition: validate(in.parameters, in.options) (the view refuses what core rejects).
+    // Precondition: validate(in.parameters, in.options) (the controller refuses what core rejects).
     void start(const SweepInputs& in);
 
 signals:
@@ -149,6 +134,3 @@ private:
 };
 
 }  // namespace stickslip::ui
-
-Q_DECLARE_METATYPE(stickslip::ui::SweepResultPtr)
-Q_DECLARE_METATYPE(stickslip::ui::AtlasResultPtr)
