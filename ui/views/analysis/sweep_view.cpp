@@ -463,7 +463,8 @@ void SweepView::redraw() {
     // The region: the swept range and x from 0 to the largest point.
     const double from = r ? r->options.from : settings_.from, to = r ? r->options.to : settings_.to;
     const double lo = std::min(from, to), hi = std::max(from, to);
-    const double top = yMax > 0 ? yMax * 1.12 : (scene() ? 1.5 * scene()->parameters.Fs / scene()->parameters.Kp : 0.6);
+    // Without a point: x up to 1.5 times the end of the scene's E_PD, F_s/K_p (eq. 8).
+    const double top = yMax > 0 ? yMax * 1.12 : (scene() ? 1.5 * scene()->geometry.ePD.hi : 0.6);
     if (logarithmic && lo > 0) {
         const double f = std::pow(hi / lo, 0.03);
         bounds_ = QRectF(QPointF(lo / f, 0.0), QPointF(hi * f, top));
