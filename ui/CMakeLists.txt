@@ -95,7 +95,7 @@ stickslip_layer(window DIR ui/window
           analysis_panel.h analysis_panel.cpp parameter_panel.h parameter_panel.cpp
           playback_bar.h playback_bar.cpp dock_title_bar.h dock_title_bar.cpp
           export_dialog.h export_dialog.cpp animation_dialog.h animation_dialog.cpp
-          lessons.h lessons.cpp
+          lessons.h lessons.cpp analysis_controller.h analysis_controller.cpp
   USES core app_common style scene render persist compute model views_items views_frame views_plots
        views_painted views_phase3d views_analysis views output
   LINKS Qt6::Widgets)

@@ -19,6 +19,7 @@
 #include "ui/views/frame/view.h"
 #include "ui/views/view_factory.h"
 #include "ui/views/frame/analysis_plot_view.h"
+#include "ui/window/analysis_controller.h"
 
 #include "core/presets.h"
 #include "core/trajectory.h"
@@ -257,11 +258,14 @@ int exportHeadless(const stickslip::explorer::ExplorerOptions& o) {
 
     view->resize(o.size);
     view->setScene(scene);
-    // The sweep and the atlas draw a job's result: computed here first, with the view's default
-    // settings (a model they cannot sweep is drawn with the reason, as the map view does).
-    if (auto* analysis = qobject_cast<ui::AnalysisPlotView*>(view.get())) {
+    // The sweep and the atlas draw a job's result: computed here first by their controller, with
+    // the view's default settings (a model they cannot sweep is drawn with the reason, as the map
+    // view does).
+    ui::AnalysisController analyses;
+    if (analyses.attach(view.get())) {
+        auto* analysis = qobject_cast<ui::AnalysisPlotView*>(view.get());
         analysis->setAutoRun(false);
-        analysis->runToCompletion();
+        analyses.runToCompletion(analysis);
     }
     QString error;
     if (!ui::exportView(*view, o.exportFile, o.size, o.dpi, &error))

@@ -6,13 +6,14 @@
 //    most every AnalysisJob::progressIntervalMs while cells arrive), for 32 x 32 and 128 x 128.
 //  - exportRender: the picture of a finished sweep and atlas at 1600 x 1000 (the export path).
 //  - jobs: the default sweep (40 values) and atlas (32 x 32) of Table 2 computed by the views'
-//    jobs, from Run to the result drawn.
+//    jobs (run by the analysis controller), from Run to the result drawn.
 #include "ui/views/view_factory.h"
 #include "ui/output/export.h"
 #include "ui/compute/analysis_jobs.h"
 #include "ui/compute/compute_worker.h"
 #include "ui/views/analysis/atlas_view.h"
 #include "ui/views/analysis/sweep_view.h"
+#include "ui/window/analysis_controller.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
@@ -68,9 +69,10 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&view));
         view.setScene(table2());
         const AtlasResultPtr partial = partialAtlas(cells);
+        const AtlasInputs inputs = *view.currentInputs();
         // As the job's cellsArrived: the picture set, the items updated, the canvas repainted now.
         QBENCHMARK {
-            view.drawPartial(partial);
+            view.showPartial(partial, inputs);
             view.plot()->canvas()->repaint();
         }
     }
@@ -85,8 +87,10 @@ private slots:
         std::unique_ptr<View> v(createView(name));
         auto* view = qobject_cast<AnalysisPlotView*>(v.get());
         view->setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(view));
         view->setScene(table2());
-        QVERIFY(view->runToCompletion());
+        QVERIFY(controller.runToCompletion(view));
         QImage image;
         QBENCHMARK { image = renderViewImage(*view, QSize(1600, 1000)); }
         QVERIFY(!image.isNull());
@@ -102,10 +106,12 @@ private slots:
         std::unique_ptr<View> v(createView(name));
         auto* view = qobject_cast<AnalysisPlotView*>(v.get());
         view->setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(view));
         view->setScene(table2());
         QBENCHMARK {
             QSignalSpy shown(view, &AnalysisPlotView::resultShown);
-            QVERIFY(view->run());
+            QVERIFY(controller.run(view));
             QVERIFY(shown.wait(120000));
         }
     }

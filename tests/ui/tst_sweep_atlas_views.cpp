@@ -1,14 +1,16 @@
-// The sweep and gain-atlas views (ui/views/analysis/sweep_view.h, atlasview.h) with their background jobs
-// (ui/compute/analysis_jobs.h), under QT_QPA_PLATFORM=offscreen: what they draw is core's result for the
-// same inputs, clicks set the model's parameters as one undo step (refused outside a row's
-// range), a changed input cancels the job in flight, cancel keeps a partial atlas, and the
-// headless export (stickslip-explorer --export, whose path is the first argument) has content.
+// The sweep and gain-atlas views (ui/views/analysis/sweep_view.h, atlas_view.h) run by the analysis
+// controller (ui/window/analysis_controller.h) and its background jobs (ui/compute/analysis_jobs.h),
+// under QT_QPA_PLATFORM=offscreen: what they draw is core's result for the same inputs, clicks set
+// the model's parameters as one undo step (refused outside a row's range), a changed input cancels
+// the job in flight, cancel keeps a partial atlas, and the headless export (stickslip-explorer
+// --export, whose path is the first argument) has content.
 #include "sweep_atlas_tolerances.h"
 
 #include "ui/views/view_factory.h"
 #include "ui/compute/analysis_jobs.h"
 #include "ui/compute/compute_worker.h"
 #include "ui/model/explorer_model.h"
+#include "ui/window/analysis_controller.h"
 #include "ui/window/main_window.h"
 #include "ui/output/export.h"
 #include "ui/style/style.h"
@@ -123,9 +125,12 @@ private slots:
         const ScenePtr scene = sceneOf(quickRequest());
         SweepView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(scene);
-        QVERIFY(view.setSettings(smallSweep()));
-        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !view.jobRunning(), T::jobTimeoutMs);
+        QVERIFY(controller.setSettings(&view, smallSweep()));
+        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !controller.jobRunning(&view), T::jobTimeoutMs);
+        QVERIFY(!view.jobRunning());
         QVERIFY(view.resultCurrent());
 
         // Core for the same inputs, written out here: the model's parameters, the sweep's
@@ -186,14 +191,17 @@ private slots:
         const ScenePtr scene = sceneOf(r);
         SweepView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(scene);
         SweepView::Settings settings;
         settings.row = findSweepRow("Kp");
         settings.from = 4.5;
         settings.to = 6.0;
         settings.points = 16;
-        QVERIFY(view.setSettings(settings));
-        QVERIFY(view.runToCompletion());
+        QVERIFY(controller.setSettings(&view, settings));
+        QVERIFY(controller.runToCompletion(&view));
+        QVERIFY(!controller.jobRunning(&view));  // the job the settings started is dropped
         QVERIFY(view.resultCurrent());
         const SweepResult& shown = *view.result();
         QCOMPARE(shown.folds.size(), std::size_t(1));
@@ -223,7 +231,8 @@ private slots:
         undo.stack()->clear();
         SweepView view;
         view.setAutoRun(false);
-        connectAnalysisView(&view, &m);
+        AnalysisController controller(&m);
+        QVERIFY(controller.attach(&view));
         view.setScene(m.scene());
         const double before = m.parameters().Kp;
         view.clickAt(QPointF(15.2345, 0.1));
@@ -241,7 +250,8 @@ private slots:
         undo.stack()->clear();
         SweepView view;
         view.setAutoRun(false);
-        connectAnalysisView(&view, &m);
+        AnalysisController controller(&m);
+        QVERIFY(controller.attach(&view));
         view.resize(T::renderSize);
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
@@ -268,7 +278,8 @@ private slots:
         undo.stack()->clear();
         SweepView view;
         view.setAutoRun(false);
-        connectAnalysisView(&view, &m);
+        AnalysisController controller(&m);
+        QVERIFY(controller.attach(&view));
         view.setScene(m.scene());
         const ParameterRow* kp = findSweepRow("Kp");
         QSignalSpy requested(&view, &AnalysisPlotView::valuesRequested);
@@ -287,17 +298,21 @@ private slots:
         const ScenePtr second = sceneOf(r);
         SweepView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(first);
         SweepView::Settings s = smallSweep();
         s.points = 200;  // long enough to be in flight
-        QVERIFY(view.setSettings(s));
-        QVERIFY(view.jobRunning());
+        QVERIFY(controller.setSettings(&view, s));
+        QVERIFY(controller.jobRunning(&view));
+        QVERIFY(view.jobRunning());  // the view says so
         QSignalSpy shown(&view, &AnalysisPlotView::resultShown);
         view.setScene(second);  // the running job's inputs are stale now
-        QCOMPARE(view.job().replaced(), 1);
+        QCOMPARE(controller.job(&view)->replaced(), 1);
+        QVERIFY(!controller.jobRunning(&view));
         QVERIFY(!view.jobRunning());
-        QVERIFY(view.run());
-        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !view.jobRunning(), T::jobTimeoutMs);
+        QVERIFY(controller.run(&view));
+        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !controller.jobRunning(&view), T::jobTimeoutMs);
         // Only the second job's result was ever drawn.
         QCOMPARE(shown.count(), 1);
         QCOMPARE(view.resultsShown(), 1);
@@ -308,11 +323,13 @@ private slots:
     void sweepRerunsByItselfAfterAModelChange() {
         ComputeRequest r = quickRequest();
         SweepView view;
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.resize(T::renderSize);
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
         view.setScene(sceneOf(r));
-        QVERIFY(view.setSettings(smallSweep()));
+        QVERIFY(controller.setSettings(&view, smallSweep()));
         QTRY_VERIFY_WITH_TIMEOUT(view.resultCurrent(), T::jobTimeoutMs);
         r.parameters.b = 1.5;
         view.setScene(sceneOf(r));
@@ -327,6 +344,8 @@ private slots:
     void sweepRefusesBadSettingsWhereTyped() {
         SweepView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(sceneOf(quickRequest()));
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
@@ -354,8 +373,11 @@ private slots:
         r.parameters.control = Control::PD;
         SweepView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(sceneOf(r));
-        QVERIFY(!view.run());
+        QVERIFY(!controller.run(&view));
+        QVERIFY(!controller.jobRunning(&view));
         QVERIFY2(view.messageText().contains(QStringLiteral("PID")), qPrintable(view.messageText()));
     }
 
@@ -364,12 +386,14 @@ private slots:
         const ScenePtr scene = sceneOf(quickRequest());
         AtlasView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.resize(T::renderSize);
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
         view.setScene(scene);
-        QVERIFY(view.setSettings(smallAtlas()));
-        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !view.jobRunning(), T::jobTimeoutMs);
+        QVERIFY(controller.setSettings(&view, smallAtlas()));
+        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !controller.jobRunning(&view), T::jobTimeoutMs);
         const AtlasResult& shown = *view.result();
         QVERIFY(!shown.cancelled);
         QCOMPARE(shown.computed, 30);
@@ -432,9 +456,10 @@ private slots:
         undo.stack()->clear();
         AtlasView view;
         view.setAutoRun(false);
-        connectAnalysisView(&view, &m);
+        AnalysisController controller(&m);
+        QVERIFY(controller.attach(&view));
         view.setScene(m.scene());
-        QVERIFY(view.setSettings(smallAtlas()));
+        QVERIFY(controller.setSettings(&view, smallAtlas()));
         const AtlasAxis x = smallAtlas().x, y = smallAtlas().y;
         // A point inside cell (4, 1), off its centre.
         view.clickAt(QPointF(x.value(4) + 0.2 * (x.value(5) - x.value(4)), y.value(1) - 0.1 * (y.value(1) - y.value(0))));
@@ -450,7 +475,7 @@ private slots:
         QCOMPARE(requested.count(), 0);
         AtlasView::Settings wide = smallAtlas();
         wide.y.to = findSweepRow("Ki")->max * 2;
-        QVERIFY(view.setSettings(wide));
+        QVERIFY(controller.setSettings(&view, wide));
         view.clickAt(QPointF(wide.x.value(0), wide.y.value(wide.y.cells - 1)));
         QCOMPARE(requested.count(), 0);
         QVERIFY(view.statusIsError());
@@ -460,6 +485,8 @@ private slots:
     void atlasRefusesBadSettingsWhereTyped() {
         AtlasView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(sceneOf(quickRequest()));
         // The same parameter on both axes.
         auto* x = view.findChild<QComboBox*>(QStringLiteral("xParameter"));
@@ -490,14 +517,17 @@ private slots:
         const ScenePtr second = sceneOf(r);
         AtlasView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(first);
-        QVERIFY(view.setSettings(smallAtlas(24, 24)));
+        QVERIFY(controller.setSettings(&view, smallAtlas(24, 24)));
+        QVERIFY(controller.jobRunning(&view));
         QVERIFY(view.jobRunning());
         QSignalSpy shown(&view, &AnalysisPlotView::resultShown);
         view.setScene(second);
-        QCOMPARE(view.job().replaced(), 1);
-        QVERIFY(view.setSettings(smallAtlas()));
-        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !view.jobRunning(), T::jobTimeoutMs);
+        QCOMPARE(controller.job(&view)->replaced(), 1);
+        QVERIFY(controller.setSettings(&view, smallAtlas()));
+        QTRY_VERIFY_WITH_TIMEOUT(view.result() && !controller.jobRunning(&view), T::jobTimeoutMs);
         QCOMPARE(shown.count(), 1);
         QCOMPARE(view.result()->parameters.b, 0.5);
         QCOMPARE(view.result()->options.x.cells, 6);
@@ -510,15 +540,18 @@ private slots:
         r.generation = 1;
         AtlasView view;
         view.setAutoRun(false);
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(sceneOf(r));
-        QVERIFY(view.setSettings(smallAtlas(40, 40)));
+        QVERIFY(controller.setSettings(&view, smallAtlas(40, 40)));
         // Until the first cell (the corner of the coarsest block, which covers them all) is drawn.
         QTRY_VERIFY_WITH_TIMEOUT(view.partialsShown() > 0 && view.shown()->cell(0, 0).kind != CellKind::Pending,
                                  T::jobTimeoutMs);
         const QString dir = qEnvironmentVariable("STICKSLIP_SCREENSHOT_DIR");
         if (!dir.isEmpty()) renderViewImage(view, T::renderSize).save(QDir(dir).filePath(QStringLiteral("atlas-partial.png")));
-        view.cancelRun();
-        QTRY_VERIFY_WITH_TIMEOUT(!view.jobRunning(), T::jobTimeoutMs);
+        controller.cancel(&view);
+        QTRY_VERIFY_WITH_TIMEOUT(!controller.jobRunning(&view), T::jobTimeoutMs);
+        QVERIFY(!view.jobRunning());
         if (!dir.isEmpty()) renderViewImage(view, T::renderSize).save(QDir(dir).filePath(QStringLiteral("atlas-cancelled.png")));
         QVERIFY(view.result());
         const AtlasResult& a = *view.result();
@@ -537,26 +570,33 @@ private slots:
 
     // ---- both -----------------------------------------------------------------------------
     // A view closed while its job runs: the job is cancelled and waited for, nothing is delivered
-    // to the freed view (run under ASan or valgrind to see a regression).
+    // to the freed view, and the controller lets the view go (run under ASan or valgrind to see a
+    // regression).
     void viewDestroyedWhileItsJobRuns() {
         ComputeRequest r;
         r.generation = 1;
         const ScenePtr scene = sceneOf(r);
         for (int k = 0; k < 2; ++k) {
+            auto controller = std::make_unique<AnalysisController>();
             auto* atlas = new AtlasView();
             atlas->setAutoRun(false);
+            QVERIFY(controller->attach(atlas));
             atlas->setScene(scene);
-            QVERIFY(atlas->setSettings(smallAtlas(40, 40)));
+            QVERIFY(controller->setSettings(atlas, smallAtlas(40, 40)));
             auto* sweep = new SweepView();
             sweep->setAutoRun(false);
+            QVERIFY(controller->attach(sweep));
             sweep->setScene(scene);
             SweepView::Settings s = smallSweep();
             s.points = 400;
-            QVERIFY(sweep->setSettings(s));
-            QVERIFY(atlas->jobRunning() && sweep->jobRunning());
+            QVERIFY(controller->setSettings(sweep, s));
+            QVERIFY(controller->jobRunning(atlas) && controller->jobRunning(sweep));
             if (k == 1) QTRY_VERIFY_WITH_TIMEOUT(atlas->partialsShown() > 0, T::jobTimeoutMs);
+            const View* atlasKey = atlas;
+            const View* sweepKey = sweep;
             delete atlas;
             delete sweep;
+            QVERIFY(!controller->attached(atlasKey) && !controller->attached(sweepKey));
             QCoreApplication::processEvents();  // anything posted by the jobs is dropped with them
         }
     }
@@ -637,8 +677,10 @@ private slots:
         view.resize(T::renderSize);
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
         view.setScene(scene);
-        QVERIFY(view.setSettings(smallAtlas(6, 5)));
+        QVERIFY(controller.setSettings(&view, smallAtlas(6, 5)));
         auto atlas = std::make_shared<AtlasResult>();
         atlas->parameters = scene->parameters;
         atlas->options = defaultAtlasOptions(scene->parameters);
@@ -659,7 +701,7 @@ private slots:
         atlas->computed = 30;
         atlas->folds = foldLines(*atlas);
         QVERIFY(!atlas->folds.empty());
-        view.drawPartial(atlas);
+        view.showPartial(atlas, *view.currentInputs());
         view.plot()->replot();
         const QImage canvas = view.plot()->canvas()->grab().toImage().convertToFormat(QImage::Format_RGB32);
         // To look at it: STICKSLIP_SAVE_IMAGES=DIR writes the whole view there.

@@ -17,6 +17,7 @@
 #include "ui/views/view_factory.h"
 #include "ui/views/analysis/atlas_view.h"
 #include "ui/views/analysis/sweep_view.h"
+#include "ui/window/analysis_controller.h"
 
 #include "core/parameter_table.h"
 
@@ -60,9 +61,11 @@ QByteArray fingerprint(const QImage& image) {
     return hash.result().toHex();
 }
 
-// Sweep and atlas: a small result computed to the end, so that their plots are drawn, not only
-// their empty state.
+// Sweep and atlas: a small result computed to the end by their controller, so that their plots are
+// drawn, not only their empty state.
 void computeAnalysis(View& view) {
+    AnalysisController controller;
+    QVERIFY(controller.attach(&view));
     if (auto* sweep = qobject_cast<SweepView*>(&view)) {
         SweepView::Settings s;
         s.row = findSweepRow("Kp");
@@ -70,14 +73,14 @@ void computeAnalysis(View& view) {
         s.to = 40.0;
         s.points = 10;
         s.logarithmic = true;
-        QVERIFY(sweep->setSettings(s));
-        QVERIFY(sweep->runToCompletion());
+        QVERIFY(controller.setSettings(sweep, s));
+        QVERIFY(controller.runToCompletion(sweep));
     } else if (auto* atlas = qobject_cast<AtlasView*>(&view)) {
         AtlasView::Settings s;
         s.x = {findSweepRow("Kp"), 2.0, 40.0, 8, false};
         s.y = {findSweepRow("Ki"), 20.0, 300.0, 6, false};
-        QVERIFY(atlas->setSettings(s));
-        QVERIFY(atlas->runToCompletion());
+        QVERIFY(controller.setSettings(atlas, s));
+        QVERIFY(controller.runToCompletion(atlas));
     }
 }
 

@@ -229,7 +229,8 @@ private slots:
         QVERIFY2(renderViewImage(*v, size) == atT, "the same playhead renders the same frame");
 
         // Shown at the size it was rendered at, its layout is the one the hidden view took. (The
-        // sweep and atlas views start their analysis when shown: they then show its progress.)
+        // sweep and atlas views, run by their controller, start their analysis when shown: they
+        // then show its progress.)
         if (qobject_cast<AnalysisPlotView*>(v.get())) return;
         v->resize(size);
         v->show();

@@ -1,5 +1,6 @@
 #include "ui/window/main_window.h"
 
+#include "ui/window/analysis_controller.h"
 #include "ui/window/analysis_panel.h"
 #include "ui/model/autosave.h"
 #include "ui/compute/compute_worker.h"
@@ -92,6 +93,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
                    QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
 
     applyWindowPalette();  // the panels and menus in the theme too
+    analysisController_ = new AnalysisController(model_, this);  // before the views it runs
     buildDocks();
     if (QDockWidget* analysis = docks_.value(QStringLiteral("analysis")))
         connect(analysis, &QDockWidget::visibilityChanged, this, [this] {
@@ -407,7 +409,7 @@ void MainWindow::rebuildViews() {
         if (!v) continue;
         v->setObjectName(old->objectName());
         v->setMinimumSize(old->minimumSize());
-        wireView(v);  // as a view made with the window: launches, and the sweep's and atlas's clicks
+        wireView(v);  // as a view made with the window: launches; the sweep's and atlas's jobs and clicks
         dockVisible_.insert(v, dockVisible_.value(old, true));
         dockVisible_.remove(old);
         shown_.remove(old);
@@ -415,6 +417,7 @@ void MainWindow::rebuildViews() {
         if (QDockWidget* d = docks_.value(name)) d->setWidget(v);
         disconnect(old, nullptr, this, nullptr);
         disconnect(old, nullptr, model_, nullptr);
+        analysisController_->detach(old);  // its job cancelled: the new view runs its own
         old->hide();
         old->deleteLater();  // it may be on the stack (a key event in it)
     }

@@ -9,7 +9,8 @@
 // Presentation layout (F5) shows the two without the panels' other tabs.
 //
 // The window never computes: it forwards the model's scenes to the visible views and the views'
-// launch requests to the model. Views hidden behind others get the newest scene when shown.
+// launch requests to the model; its analysis controller runs the sweep's and the atlas's jobs and
+// sets their clicks on the model. Views hidden behind others get the newest scene when shown.
 #pragma once
 
 #include "ui/output/animation.h"
@@ -34,6 +35,7 @@ class QToolBar;
 
 namespace stickslip::ui {
 
+class AnalysisController;
 class AnalysisPanel;
 class Autosave;
 class ExplorerModel;
@@ -137,6 +139,8 @@ public:
     bool compactLayout() const { return compact_; }
     // Undo and redo of every parameter change, preset and session load (Edit menu).
     UndoController* undoController() const { return undo_; }
+    // Runs the jobs of the sweep and atlas views (those made with the window and those rebuilt).
+    AnalysisController* analysisController() const { return analysisController_; }
     // Remember geometry, dock layout, last directory and recent sessions in `settings` (not
     // owned; it must outlive the window). Without it the window remembers nothing. Call before
     // the window is first shown: the geometry now, the dock layout once the default is laid out.
@@ -174,8 +178,9 @@ private:
     void buildPlayback();  // the transport bar, the clock to the views, File ▸ Export animation
     // New views in place of the old ones (a theme or the presentation scale changed).
     void rebuildViews();
-    // The view's requests to the model (launch a trajectory; the sweep's and the atlas's clicks
-    // set parameters): every view, made with the window or rebuilt for a theme, is wired here.
+    // The view's requests to the model (launch a trajectory) and, for the sweep and the atlas, to
+    // the analysis controller (their jobs; their clicks set parameters): every view, made with the
+    // window or rebuilt for a theme or presentation mode, is wired here.
     void wireView(View* v);
     void showPresentationBar(bool on);
     void applyWindowPalette();  // the theme's palette (dark), or the desktop's
@@ -239,6 +244,7 @@ private:
     bool tearingDown_ = false;  // set first thing in ~MainWindow
     QString lastDirectory_;
     UndoController* undo_ = nullptr;
+    AnalysisController* analysisController_ = nullptr;
     ExplorerSettings* settings_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     PlaybackBar* playbackBar_ = nullptr;

@@ -2,6 +2,7 @@
 // layout.
 #include "ui/window/main_window.h"
 
+#include "ui/window/analysis_controller.h"
 #include "ui/window/analysis_panel.h"
 #include "ui/compute/compute_worker.h"
 #include "ui/window/dock_title_bar.h"
@@ -13,7 +14,6 @@
 #include "ui/style/style.h"
 #include "ui/views/frame/view.h"
 #include "ui/views/view_factory.h"
-#include "ui/views/frame/analysis_plot_view.h"
 
 #include "core/presets.h"
 
@@ -103,7 +103,7 @@ void MainWindow::buildDocks() {
 
 void MainWindow::wireView(View* v) {
     connect(v, &View::launchRequested, model_, &ExplorerModel::launch);
-    connectAnalysisView(v, model_);  // the sweep's and the atlas's clicks set parameters
+    analysisController_->attach(v);  // the sweep and the atlas: their jobs, and clicks that set parameters
 }
 
 bool MainWindow::isCompactSize(QSize size) {

@@ -267,21 +267,7 @@ public:
 AtlasView::AtlasView(QWidget* parent) : AnalysisPlotView(parent) {
     addAxisControls(QStringLiteral("x"), xc_);
     addAxisControls(QStringLiteral("y"), yc_);
-    job_ = new AtlasJob(this);
-    setJob(job_);
-    connect(job_, &AtlasJob::cellsArrived, this, [this](const AtlasResultPtr& partial) {
-        if (jobInputs_) drawPartial(partial);
-    });
-    connect(job_, &AtlasJob::finished, this, [this](const AtlasResultPtr& r) {
-        if (!jobInputs_) return;
-        result_ = r;
-        resultInputs_ = jobInputs_;
-        showAtlas(r);
-    });
-    connect(job_, &AnalysisJob::started, this, [this] {
-        redraw();
-        plot()->replot();
-    });
+    addRunControls();
 
     cells_ = new AtlasCellsItem();
     cells_->attach(plot());
@@ -396,8 +382,8 @@ AtlasAxis AtlasView::defaultAxis(const ParameterRow* row, const Parameters& p) {
     return a;
 }
 
-void AtlasView::settingsToControls() {
-    for (auto [axis, c] : {std::pair{&settings_.x, &xc_}, std::pair{&settings_.y, &yc_}}) {
+void AtlasView::settingsToControls(const Settings& s) {
+    for (auto [axis, c] : {std::pair{&s.x, &xc_}, std::pair{&s.y, &yc_}}) {
         chooseRow(c->row, axis->row);
         setFieldValue(c->from, axis->from);
         setFieldValue(c->to, axis->to);
@@ -436,21 +422,10 @@ std::optional<AtlasView::Settings> AtlasView::settingsFromControls(QString* why,
             return std::nullopt;
         }
     }
-    const Parameters p = scene() ? scene()->parameters : Parameters{};
-    AtlasOptions o = defaultAtlasOptions(p);
-    o.x = s.x;
-    o.y = s.y;
-    if (const auto e = validate(p, o)) {
-        if (e->parameter == "x" || e->parameter == "y" || e->parameter == "cells") {
-            *why = QString::fromStdString(e->message);
-            return std::nullopt;
-        }
-    }
     return s;
 }
 
 void AtlasView::settingEdited(QWidget* which) {
-    Settings before = settings_;
     if (which == xc_.row || which == yc_.row) {
         // A new parameter on that axis: its default range (the other settings kept).
         AxisControls& c = which == xc_.row ? xc_ : yc_;
@@ -463,37 +438,48 @@ void AtlasView::settingEdited(QWidget* which) {
     QWidget* field = which;
     const std::optional<Settings> s = settingsFromControls(&why, &field);
     if (!s) {
-        settings_ = before;
         settingsToControls();
         if (auto* f = qobject_cast<QLineEdit*>(field ? field : which)) markField(f, true);
         setStatus(tr("Refused: %1").arg(why), true);
         return;
     }
-    settings_ = *s;
+    edited_ = which;
+    emit settingsEdited(*s);
+}
+
+void AtlasView::acceptEdit(const Settings& s) {
+    settings_ = s;
     settingsToControls();
     setStatus(QString());
     updateAxes();
-    settingsChanged();
-    refresh();  // texts, items and the axes fitted to the new settings
 }
 
-bool AtlasView::setSettings(const Settings& s) {
-    const Settings old = settings_;
-    settings_ = s;
+void AtlasView::refuseEdit(const QString& why, const QString& parameter) {
+    (void)parameter;  // core names an axis or the cells: the control edited is the one to mark
     settingsToControls();
+    if (auto* f = qobject_cast<QLineEdit*>(edited_)) markField(f, true);
+    setStatus(tr("Refused: %1").arg(why), true);
+}
+
+QString AtlasView::formRefusal(const Settings& s) {
+    settingsToControls(s);
     QString why;
     QWidget* field = nullptr;
-    if (!settingsFromControls(&why, &field)) {
-        settings_ = old;
-        settingsToControls();
-        setStatus(tr("Refused: %1").arg(why), true);
-        return false;
-    }
+    settingsFromControls(&why, &field);
+    settingsToControls();
+    return why;
+}
+
+void AtlasView::refuseSettings(const QString& why) {
+    settingsToControls();
+    setStatus(tr("Refused: %1").arg(why), true);
+}
+
+void AtlasView::showSettings(const Settings& s) {
+    settings_ = s;
+    settingsToControls();
     settingsInitialised_ = true;
     updateAxes();
-    settingsChanged();
-    refresh();  // texts, items and the axes fitted to the new settings
-    return true;
 }
 
 std::optional<AtlasInputs> AtlasView::currentInputs() const {
@@ -514,50 +500,15 @@ bool AtlasView::resultCurrent() const {
     return result_ && resultInputs_ && in && !result_->cancelled && sameAtlasInputs(*resultInputs_, *in);
 }
 
-bool AtlasView::jobCurrent() const {
-    const std::optional<AtlasInputs> in = currentInputs();
-    return jobInputs_ && in && sameAtlasInputs(*jobInputs_, *in);
-}
-
-bool AtlasView::run() {
-    const std::optional<AtlasInputs> in = currentInputs();
-    if (!in) {
-        setStatus(tr("No model yet"), true);
-        return false;
-    }
-    if (const auto e = validate(in->parameters, in->options)) {
-        abandonJob();
-        reason_ = QString::fromStdString(e->message);
-        redraw();
-        plot()->replot();
-        return false;
-    }
-    reason_.clear();
-    jobInputs_ = in;
-    job_->start(*in);
-    return true;
-}
-
-bool AtlasView::runToCompletion() {
-    const std::optional<AtlasInputs> in = currentInputs();
-    if (!in) return false;
-    if (const auto e = validate(in->parameters, in->options)) {
-        reason_ = QString::fromStdString(e->message);
-        redraw();
-        plot()->replot();
-        return false;
-    }
-    abandonJob();
-    reason_.clear();
-    result_ = std::make_shared<const AtlasResult>(runAtlasNow(*in));
-    resultInputs_ = in;
+void AtlasView::showResult(const AtlasResultPtr& result, const AtlasInputs& inputs) {
+    result_ = result;
+    resultInputs_ = inputs;
     showAtlas(result_);
-    return true;
 }
 
-void AtlasView::drawPartial(const AtlasResultPtr& partial) {
+void AtlasView::showPartial(const AtlasResultPtr& partial, const AtlasInputs& inputs) {
     shown_ = partial;
-    shownInputs_ = jobInputs_ && jobRunning() ? jobInputs_ : currentInputs();
+    shownInputs_ = inputs;
     ++partialsShown_;
     const QRectF before = bounds_;
     redraw();
@@ -583,12 +534,6 @@ void AtlasView::sceneArrived(const Scene& scene) {
         settingsToControls();
         updateAxes();
     }
-    // Why there is no atlas for these parameters and settings, said on the plot.
-    if (const std::optional<AtlasInputs> in = currentInputs()) {
-        const auto e = validate(in->parameters, in->options);
-        reason_ = e ? QString::fromStdString(e->message) : QString();
-    }
-    redraw();
 }
 
 void AtlasView::updateAxes() {

@@ -13,10 +13,11 @@
 // present, the band's hatching and the boundary; the colour bar the amplitudes. Hovering shows a cell's values; clicking a cell loads its two
 // values into the model (one undo step).
 //
-// Computed in the background on all cores, coarse first: while cells arrive (at most at frame
-// rate, ui/compute/analysis_jobs.h) every pending cell is drawn from its covering coarser cell, so the
-// picture refines in place. Cancel keeps what was computed, marked as cancelled. Re-run as
-// AnalysisPlotView says (automatic after a model change, or on Run with "auto" off).
+// Computed in the background on all cores, coarse first, by the job the analysis controller
+// (ui/window/analysis_controller.h) starts: while cells arrive (at most at frame rate, showPartial)
+// every pending cell is drawn from its covering coarser cell, so the picture refines in place.
+// Cancel keeps what was computed, marked as cancelled. Re-run as AnalysisPlotView says (automatic
+// after a model change, or on Run with "auto" off).
 //
 // Settings: for each axis the parameter, from, to, cells (1 to maxCellsPerAxis) and lin/log.
 // Defaults: K_p 1 .. 40 × K_i 10 .. 300, 32 × 32, linear (core's defaultAtlasOptions within the
@@ -25,7 +26,7 @@
 // row's range when the value is 0).
 #pragma once
 
-#include "ui/compute/analysis_jobs.h"
+#include "ui/scene/analysis_inputs.h"
 #include "ui/views/frame/analysis_plot_view.h"
 
 #include <optional>
@@ -68,9 +69,23 @@ public:
     };
     static AmplitudeScale amplitudeScaleFor(const AtlasResult& atlas);
     AmplitudeScale amplitudeScale() const { return barScale_; }
+    // The settings in force (what the next atlas computes).
     Settings settings() const { return settings_; }
-    bool setSettings(const Settings& s);
     static AtlasAxis defaultAxis(const ParameterRow* row, const Parameters& p);
+    // Settings accepted by the controller (not typed): in force and in the controls; a new scene
+    // keeps them.
+    void showSettings(const Settings& s);
+    // Why the controls cannot hold `s` ("y cells: "200" is not a whole number from 1 to 128"),
+    // empty when they can; the controls are left as they were.
+    QString formRefusal(const Settings& s);
+    // What was typed (settingsEdited) is accepted: in force and in the controls, the status line
+    // cleared.
+    void acceptEdit(const Settings& s);
+    // What was typed is refused for `why` (core's, naming `parameter`): the accepted settings
+    // back in the controls, the field edited marked, the reason in the status line.
+    void refuseEdit(const QString& why, const QString& parameter);
+    // Settings not typed are refused: the accepted ones stay, the reason in the status line.
+    void refuseSettings(const QString& why);
 
     std::optional<AtlasInputs> currentInputs() const;
     // The atlas drawn: the finished result, or while a job runs the cells computed so far.
@@ -80,10 +95,11 @@ public:
     int resultsShown() const { return resultsShown_; }
     // Partial pictures drawn while the job in flight computed (frame-rate updates).
     int partialsShown() const { return partialsShown_; }
-    const AtlasJob& job() const { return *job_; }
-    // One frame of the refining picture: the cells computed so far, the rest drawn from their
-    // covering cells (the job's cellsArrived, at most at frame rate; benchmarks).
-    void drawPartial(const AtlasResultPtr& partial);
+    // Draws a finished (or cancelled) atlas computed from `inputs`.
+    void showResult(const AtlasResultPtr& result, const AtlasInputs& inputs);
+    // One frame of the refining picture: the cells of `inputs` computed so far, the rest drawn
+    // from their covering cells (a job's cells as they arrive, at most at frame rate).
+    void showPartial(const AtlasResultPtr& partial, const AtlasInputs& inputs);
 
     // "(y, x, v)" of a state, the view's numbers.
     static QString stateText(const State& z);
@@ -99,15 +115,18 @@ public:
     // The tracker's text for a plot position (rich text; empty outside the plane).
     QString describeAt(QPointF p) const;
 
-    bool run() override;
-    bool runToCompletion() override;
     bool resultCurrent() const override;
     bool hasResult() const override { return bool(result_); }
 
+signals:
+    // The controls were edited into `settings` (they parse; a chosen parameter brings its
+    // default range): the controller accepts (acceptEdit) or refuses them (refuseEdit).
+    void settingsEdited(const stickslip::ui::AtlasView::Settings& settings);
+
 protected:
     void sceneArrived(const Scene& scene) override;
+    void redraw() override;
     void clicked(QPointF plotPosition) override;
-    bool jobCurrent() const override;
     void settingEdited(QWidget* which) override;
     QRectF dataBounds() const override { return bounds_; }
     bool boundsIncludeMargin() const override { return true; }
@@ -123,10 +142,12 @@ private:
         QCheckBox* log = nullptr;
     };
     void addAxisControls(const QString& which, AxisControls& c);
-    void settingsToControls();
+    void settingsToControls() { settingsToControls(settings_); }
+    void settingsToControls(const Settings& s);
+    // The controls parsed (numbers, whole numbers of cells from 1 to maxCellsPerAxis); nullopt
+    // with the reason and the field otherwise.
     std::optional<Settings> settingsFromControls(QString* why, QWidget** field) const;
     void showAtlas(const AtlasResultPtr& atlas);
-    void redraw();
     void updateAxes();
     void updateColourBar();
     void updateCrossHair(const Scene& scene);
@@ -134,16 +155,15 @@ private:
     Settings settings_;
     bool settingsInitialised_ = false;
     AxisControls xc_, yc_;
-    AtlasJob* job_ = nullptr;
     AtlasResultPtr result_, shown_;
-    std::optional<AtlasInputs> resultInputs_, jobInputs_, shownInputs_;
+    std::optional<AtlasInputs> resultInputs_, shownInputs_;
     int resultsShown_ = 0, partialsShown_ = 0;
     QRectF bounds_;
     bool logX_ = false, logY_ = false;
     AmplitudeScale barScale_;
     bool colourBar_ = false;
-    QString reason_;
     QString axisTitleX_, axisTitleY_;
+    QWidget* edited_ = nullptr;  // the control of the last settingsEdited
 
     AtlasCellsItem* cells_ = nullptr;
     CrossHairItem* crossHair_ = nullptr;

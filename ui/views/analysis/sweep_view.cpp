@@ -46,15 +46,7 @@ SweepView::SweepView(QWidget* parent) : AnalysisPlotView(parent) {
     log_ = addCheck(second, QStringLiteral("sweepLog"), tr("log"),
                     tr("Values spaced geometrically (both ends above 0)"));
     second->addStretch(1);
-    job_ = new SweepJob(this);
-    setJob(job_);
-    connect(job_, &SweepJob::finished, this, [this](const SweepResultPtr& r) {
-        if (jobInputs_) showResult(r, *jobInputs_);
-    });
-    connect(job_, &AnalysisJob::started, this, [this] {
-        redraw();
-        replotNow();
-    });
+    addRunControls();
 
     stableLegend_ = addCurve(plot(), tr("stable fixed point (limit cycle)"),
                              QPen(style::analysis::fixedPointBranch(), 3.0), 30);
@@ -137,13 +129,13 @@ SweepView::Settings SweepView::defaultSettings(const ParameterRow* row, const Pa
     return s;
 }
 
-void SweepView::settingsToControls() {
-    chooseRow(param_, settings_.row);
-    setFieldValue(from_, settings_.from);
-    setFieldValue(to_, settings_.to);
-    points_->setText(QString::number(settings_.points));
+void SweepView::settingsToControls(const Settings& s) {
+    chooseRow(param_, s.row);
+    setFieldValue(from_, s.from);
+    setFieldValue(to_, s.to);
+    points_->setText(QString::number(s.points));
     points_->setModified(false);
-    log_->setChecked(settings_.logarithmic);
+    log_->setChecked(s.logarithmic);
     for (QLineEdit* f : {from_, to_, points_}) markField(f, false);
 }
 
@@ -170,68 +162,68 @@ std::optional<SweepView::Settings> SweepView::settingsFromControls(QString* why,
         *field = points_;
         return std::nullopt;
     }
-    // Core's word on the settings (the model's parameters are checked when it runs).
-    SweepOptions o = defaultSweepOptions();
-    o.row = s.row;
-    o.from = s.from;
-    o.to = s.to;
-    o.points = s.points;
-    o.logarithmic = s.logarithmic;
-    Parameters p = scene() ? scene()->parameters : Parameters{};
-    p.control = Control::PID;  // not a setting of the sweep
-    if (const auto e = validate(p, o)) {
-        *why = QString::fromStdString(e->message);
-        if (e->parameter == "points") *field = points_;
-        else if (e->parameter == "log") *field = log_;
-        return std::nullopt;
-    }
     return s;
 }
 
 void SweepView::settingEdited(QWidget* which) {
+    Settings s;
     if (which == param_) {
         // A new parameter: the defaults around its current value.
         const Parameters p = scene() ? scene()->parameters : Parameters{};
-        settings_ = defaultSettings(chosenRow(param_), p);
-        settingsToControls();
-        setStatus(QString());
+        s = defaultSettings(chosenRow(param_), p);
+        settingsToControls(s);
     } else {
         QString why;
         QWidget* field = which;
-        const std::optional<Settings> s = settingsFromControls(&why, &field);
-        if (!s) {
+        const std::optional<Settings> parsed = settingsFromControls(&why, &field);
+        if (!parsed) {
             // Refused where typed: the last accepted settings back, the field marked, the reason said.
             settingsToControls();
             if (auto* f = qobject_cast<QLineEdit*>(field ? field : which)) markField(f, true);
             setStatus(tr("Refused: %1").arg(why), true);
             return;
         }
-        settings_ = *s;
-        for (QLineEdit* f : {from_, to_, points_}) markField(f, false);
-        setStatus(QString());
+        s = *parsed;
     }
-    updateAxisTitles();
-    settingsChanged();
-    refresh();  // texts, items and the axes fitted to the new settings
+    edited_ = which;
+    emit settingsEdited(s);
 }
 
-bool SweepView::setSettings(const Settings& s) {
-    const Settings old = settings_;
+void SweepView::acceptEdit(const Settings& s) {
     settings_ = s;
+    for (QLineEdit* f : {from_, to_, points_}) markField(f, false);
+    setStatus(QString());
+    updateAxisTitles();
+}
+
+void SweepView::refuseEdit(const QString& why, const QString& parameter) {
+    QWidget* field = edited_;
+    if (parameter == QLatin1String("points")) field = points_;
+    else if (parameter == QLatin1String("log")) field = log_;
     settingsToControls();
+    if (auto* f = qobject_cast<QLineEdit*>(field)) markField(f, true);
+    setStatus(tr("Refused: %1").arg(why), true);
+}
+
+QString SweepView::formRefusal(const Settings& s) {
+    settingsToControls(s);
     QString why;
     QWidget* field = nullptr;
-    if (!settingsFromControls(&why, &field)) {
-        settings_ = old;
-        settingsToControls();
-        setStatus(tr("Refused: %1").arg(why), true);
-        return false;
-    }
+    settingsFromControls(&why, &field);
+    settingsToControls();
+    return why;
+}
+
+void SweepView::refuseSettings(const QString& why) {
+    settingsToControls();
+    setStatus(tr("Refused: %1").arg(why), true);
+}
+
+void SweepView::showSettings(const Settings& s) {
+    settings_ = s;
+    settingsToControls();
     settingsInitialised_ = true;
     updateAxisTitles();
-    settingsChanged();
-    refresh();  // texts, items and the axes fitted to the new settings
-    return true;
 }
 
 std::optional<SweepInputs> SweepView::currentInputs() const {
@@ -255,45 +247,6 @@ bool SweepView::resultCurrent() const {
     return result_ && resultInputs_ && in && !result_->cancelled && sameSweepInputs(*resultInputs_, *in);
 }
 
-bool SweepView::jobCurrent() const {
-    const std::optional<SweepInputs> in = currentInputs();
-    return jobInputs_ && in && sameSweepInputs(*jobInputs_, *in);
-}
-
-bool SweepView::run() {
-    const std::optional<SweepInputs> in = currentInputs();
-    if (!in) {
-        setStatus(tr("No model yet"), true);
-        return false;
-    }
-    if (const auto e = validate(in->parameters, in->options)) {
-        abandonJob();
-        reason_ = QString::fromStdString(e->message);
-        redraw();
-        replotNow();
-        return false;
-    }
-    reason_.clear();
-    jobInputs_ = in;
-    job_->start(*in);
-    return true;
-}
-
-bool SweepView::runToCompletion() {
-    const std::optional<SweepInputs> in = currentInputs();
-    if (!in) return false;
-    if (const auto e = validate(in->parameters, in->options)) {
-        reason_ = QString::fromStdString(e->message);
-        redraw();
-        replotNow();
-        return false;
-    }
-    abandonJob();
-    reason_.clear();
-    showResult(std::make_shared<const SweepResult>(runSweepNow(*in)), *in);
-    return true;
-}
-
 void SweepView::showResult(const SweepResultPtr& result, const SweepInputs& inputs) {
     result_ = result;
     resultInputs_ = inputs;
@@ -312,12 +265,6 @@ void SweepView::sceneArrived(const Scene& scene) {
         settingsToControls();
         updateAxisTitles();
     }
-    // Why there is no sweep for these parameters (PD control), said on the plot.
-    if (const std::optional<SweepInputs> in = currentInputs()) {
-        const auto e = validate(in->parameters, in->options);
-        reason_ = e ? QString::fromStdString(e->message) : QString();
-    }
-    redraw();
 }
 
 void SweepView::updateAxisTitles() {

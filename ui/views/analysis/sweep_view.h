@@ -12,11 +12,12 @@
 // Settings (controls above the plot): the parameter (any sweepable row), from, to, points and
 // linear or logarithmic. Defaults follow the current value when the parameter is chosen (and at
 // the first scene): 0.25x .. 4x, logarithmic, for a positive value, within the row's range when
-// that allows; the row's range, linear, otherwise; 40 points. Re-run: automatic after a change
-// of the model (AnalysisPlotView: rerunDelayMs without further change), or on Run with "auto" off.
+// that allows; the row's range, linear, otherwise; 40 points. The sweep drawn is computed by the
+// analysis controller (ui/window/analysis_controller.h): after a change of the model with "auto"
+// on, on Run, and when the settings change.
 #pragma once
 
-#include "ui/compute/analysis_jobs.h"
+#include "ui/scene/analysis_inputs.h"
 #include "ui/views/frame/analysis_plot_view.h"
 
 #include <optional>
@@ -46,33 +47,50 @@ public:
         int points = defaultPoints;
         bool logarithmic = false;
     };
+    // The settings in force (what the next sweep computes).
     Settings settings() const { return settings_; }
-    // Sets the controls (and runs when the inputs changed); false, with the reason in the status
-    // line, for settings core refuses.
-    bool setSettings(const Settings& s);
     // The defaults for `row` around its value in `p`.
     static Settings defaultSettings(const ParameterRow* row, const Parameters& p);
+    // Settings accepted by the controller (not typed): in force and in the controls; a new scene
+    // keeps them.
+    void showSettings(const Settings& s);
+    // Why the controls cannot hold `s` ("from: "nan" is not a number"), empty when they can; the
+    // controls are left as they were.
+    QString formRefusal(const Settings& s);
+    // What was typed (settingsEdited) is accepted: in force, the fields unmarked, the status
+    // line cleared.
+    void acceptEdit(const Settings& s);
+    // What was typed is refused for `why`: the accepted settings back in the controls, the field
+    // of core's `parameter` ("points", "log"; otherwise the one edited) marked, the reason in
+    // the status line.
+    void refuseEdit(const QString& why, const QString& parameter);
+    // Settings not typed are refused: the accepted ones stay, the reason in the status line.
+    void refuseSettings(const QString& why);
 
     // The job's inputs for the current scene and settings (nullopt without a scene).
     std::optional<SweepInputs> currentInputs() const;
+    // Draws a sweep computed from `inputs` (finished, or cancelled).
+    void showResult(const SweepResultPtr& result, const SweepInputs& inputs);
     // The result drawn (null before the first), and the inputs it was computed from.
     const SweepResultPtr& result() const { return result_; }
     // Results drawn since construction (each finished job of the current inputs adds one).
     int resultsShown() const { return resultsShown_; }
-    const SweepJob& job() const { return *job_; }
 
-    bool run() override;
-    bool runToCompletion() override;
     bool resultCurrent() const override;
     bool hasResult() const override { return bool(result_); }
 
+signals:
+    // The controls were edited into `settings` (they parse; a chosen parameter brings its
+    // defaults): the controller accepts (acceptEdit) or refuses them (refuseEdit).
+    void settingsEdited(const stickslip::ui::SweepView::Settings& settings);
+
 protected:
     void sceneArrived(const Scene& scene) override;
+    void redraw() override;
     void clicked(QPointF plotPosition) override;
     // The current-value line is a handle: dragged, it previews the value; released, sets it.
     bool grabsAt(QPointF px) const override;
     void dragTo(QPointF plotPosition) override;
-    bool jobCurrent() const override;
     void settingEdited(QWidget* which) override;
     QRectF dataBounds() const override { return bounds_; }
     bool boundsIncludeMargin() const override { return true; }
@@ -80,23 +98,23 @@ protected:
     QString plotDetails(const Scene& scene) const override;
 
 private:
-    void showResult(const SweepResultPtr& result, const SweepInputs& inputs);
-    void redraw();  // items from result_ and the scene; no replot
     void replotNow();
     void updateMarker(const Scene& scene);
-    void settingsToControls();
+    void settingsToControls() { settingsToControls(settings_); }
+    void settingsToControls(const Settings& s);
+    // The controls parsed (numbers, a whole number of points); nullopt with the reason and the
+    // field otherwise.
     std::optional<Settings> settingsFromControls(QString* why, QWidget** field) const;
     void updateAxisTitles();
 
     Settings settings_;
     bool settingsInitialised_ = false;
-    SweepJob* job_ = nullptr;
     SweepResultPtr result_;
-    std::optional<SweepInputs> resultInputs_, jobInputs_;
+    std::optional<SweepInputs> resultInputs_;
     int resultsShown_ = 0;
     QRectF bounds_;
     bool logAxis_ = false;
-    QString reason_;  // why there is no sweep for these parameters (empty when there is)
+    QWidget* edited_ = nullptr;  // the control of the last settingsEdited
 
     QComboBox* param_ = nullptr;
     QLineEdit* from_ = nullptr;

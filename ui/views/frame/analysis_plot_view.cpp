@@ -2,9 +2,6 @@
 
 #include "ui/style/style.h"
 
-#include "ui/compute/analysis_jobs.h"
-#include "ui/model/explorer_model.h"
-
 #include "core/parameter_table.h"
 #include "core/sweep.h"
 
@@ -25,7 +22,6 @@
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -129,17 +125,6 @@ AnalysisPlotView::AnalysisPlotView(QWidget* parent) : PlotView(parent) {
     status_->hide();
     outer->addWidget(status_);
 
-    rerun_ = new QTimer(this);
-    rerun_->setSingleShot(true);
-    rerun_->setInterval(rerunDelayMs);
-    connect(rerun_, &QTimer::timeout, this, [this] {
-        if (!isVisible()) {
-            pendingRun_ = true;  // run when shown
-            return;
-        }
-        run();
-    });
-
     // After PlotView's zoomer and pickers: this filter sees the canvas's events first.
     plot()->canvas()->installEventFilter(this);
 }
@@ -154,8 +139,7 @@ QHBoxLayout* AnalysisPlotView::addControlRow() {
     return row;
 }
 
-void AnalysisPlotView::setJob(AnalysisJob* job) {
-    job_ = job;
+void AnalysisPlotView::addRunControls() {
     auto* row = new QHBoxLayout();
     row->setSpacing(4);
     runColumn_->addLayout(row);
@@ -174,44 +158,44 @@ void AnalysisPlotView::setJob(AnalysisJob* job) {
     auto_ = new QCheckBox(tr("auto"), controls_);
     auto_->setObjectName(QStringLiteral("autoRun"));
     auto_->setChecked(true);
-    auto_->setToolTip(tr("Re-run by itself when the model's parameters change (%1 ms after the last "
-                         "change, while this view is shown); otherwise only on Run")
-                          .arg(rerunDelayMs));
+    auto_->setToolTip(tr("Re-run by itself when the model's parameters change (while this view is "
+                         "shown); otherwise only on Run"));
     row->addWidget(auto_);
 
     connect(runButton_, &QPushButton::clicked, this, [this] {
-        if (jobRunning()) cancelRun();
-        else run();
+        if (jobRunning_) emit cancelRequested();
+        else emit runRequested();
     });
-    connect(auto_, &QCheckBox::toggled, this, [this](bool on) {
-        if (on) maybeSchedule();
-    });
-    connect(job_, &AnalysisJob::started, this, [this] {
-        progress_->setValue(0);
-        updateRunButton();
-    });
-    connect(job_, &AnalysisJob::ended, this, [this] { updateRunButton(); });
-    connect(job_, &AnalysisJob::progress, this, [this](int done, int total) {
-        progress_->setValue(total > 0 ? int(std::lround(100.0 * done / total)) : 0);
-    });
+    connect(auto_, &QCheckBox::toggled, this, &AnalysisPlotView::autoRunToggled);
     updateRunButton();
+}
+
+void AnalysisPlotView::setAutoRunDelay(int milliseconds) {
+    if (!auto_) return;
+    auto_->setToolTip(tr("Re-run by itself when the model's parameters change (%1 ms after the last "
+                         "change, while this view is shown); otherwise only on Run")
+                          .arg(milliseconds));
 }
 
 void AnalysisPlotView::updateRunButton() {
     if (!runButton_) return;
-    const bool running = jobRunning();
-    runButton_->setText(running ? tr("Cancel") : tr("Run"));
+    runButton_->setText(jobRunning_ ? tr("Cancel") : tr("Run"));
 }
 
-bool AnalysisPlotView::jobRunning() const { return job_ && job_->running(); }
-
-void AnalysisPlotView::cancelRun() {
-    if (job_) job_->cancel();
-}
-
-void AnalysisPlotView::abandonJob() {
-    if (job_) job_->abandon();
+void AnalysisPlotView::setJobRunning(bool running) {
+    jobRunning_ = running;
+    if (running && progress_) progress_->setValue(0);
     updateRunButton();
+    if (running) redrawNow();
+}
+
+void AnalysisPlotView::showProgress(int done, int total) {
+    if (progress_) progress_->setValue(total > 0 ? int(std::lround(100.0 * done / total)) : 0);
+}
+
+void AnalysisPlotView::redrawNow() {
+    redraw();
+    plot()->replot();
 }
 
 void AnalysisPlotView::setAutoRun(bool on) {
@@ -319,32 +303,14 @@ double AnalysisPlotView::roundClicked(double value) {
 }
 
 void AnalysisPlotView::updateItems(const Scene& scene) {
-    if (jobRunning() && !jobCurrent()) abandonJob();  // before drawing: it is no longer coming
     sceneArrived(scene);
-    maybeSchedule();
-}
-
-void AnalysisPlotView::maybeSchedule() {
-    if (!scene() || !autoRun()) return;
-    if (resultCurrent() || (jobRunning() && jobCurrent())) {
-        rerun_->stop();
-        pendingRun_ = false;
-        return;
-    }
-    rerun_->start();
-}
-
-void AnalysisPlotView::settingsChanged() {
-    if (jobRunning() && !jobCurrent()) abandonJob();
-    if (scene() && !resultCurrent()) run();
+    emit sceneReceived();  // a job of other inputs dropped, the reason set: before drawing
+    redraw();
 }
 
 void AnalysisPlotView::showEvent(QShowEvent* event) {
     PlotView::showEvent(event);
-    if (pendingRun_) {
-        pendingRun_ = false;
-        if (autoRun() && !resultCurrent() && !jobRunning()) rerun_->start();
-    }
+    emit viewShown();
 }
 
 bool AnalysisPlotView::eventFilter(QObject* watched, QEvent* event) {
@@ -391,20 +357,6 @@ bool AnalysisPlotView::eventFilter(QObject* watched, QEvent* event) {
         }
     }
     return PlotView::eventFilter(watched, event);
-}
-
-void connectAnalysisView(View* view, ExplorerModel* model) {
-    auto* v = qobject_cast<AnalysisPlotView*>(view);
-    if (!v || !model) return;
-    QObject::connect(v, &AnalysisPlotView::valuesRequested, model,
-                     [model](const QStringList& keys, const QList<double>& values) {
-                         Parameters p = model->parameters();
-                         SimulationOptions o = model->simulation();
-                         for (int i = 0; i < keys.size() && i < values.size(); ++i)
-                             if (const ParameterRow* row = findSweepRow(keys[i].toStdString()))
-                                 row->set(p, o, values[i]);
-                         model->setParameters(p);  // one accepted change: one undo step
-                     });
 }
 
 }  // namespace stickslip::ui
