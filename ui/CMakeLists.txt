@@ -49,8 +49,7 @@ stickslip_layer(views_items DIR ui/views/items
 stickslip_layer(views_frame DIR ui/views/frame
   SOURCES view.h view.cpp plot_view.h plot_view.cpp painted_view.h painted_view.cpp
           analysis_plot_view.h analysis_plot_view.cpp
-  # compute and model: only until the sweep and atlas jobs move out of their views.
-  USES core scene style render views_items compute model
+  USES core scene style render views_items
   LINKS Qwt::Qwt Qt6::Widgets)
 
 stickslip_layer(views_plots DIR ui/views/plots
@@ -74,8 +73,7 @@ stickslip_layer(views_phase3d DIR ui/views/phase3d
 
 stickslip_layer(views_analysis DIR ui/views/analysis
   SOURCES sweep_view.h sweep_view.cpp atlas_view.h atlas_view.cpp
-  # compute: only until the sweep and atlas jobs move out of their views.
-  USES core scene style render views_items views_frame compute
+  USES core scene style render views_items views_frame
   LINKS Qwt::Qwt Qt6::Widgets)
 
 # The one place that knows every view: creates one by name.
