@@ -2,8 +2,9 @@
 // controller (ui/window/analysis_controller.h) and its background jobs (ui/compute/analysis_jobs.h),
 // under QT_QPA_PLATFORM=offscreen: what they draw is core's result for the same inputs, clicks set
 // the model's parameters as one undo step (refused outside a row's range), a changed input cancels
-// the job in flight, cancel keeps a partial atlas, and the headless export (stickslip-explorer
-// --export, whose path is the first argument) has content.
+// the job in flight, cancel keeps a partial atlas, the views' Run and Cancel reach the controller,
+// and the headless export (stickslip-explorer --export, whose path is the first argument) has
+// content.
 #include "sweep_atlas_tolerances.h"
 
 #include "ui/views/view_factory.h"
@@ -34,6 +35,7 @@
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QProcess>
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -571,12 +573,12 @@ private slots:
     // ---- both -----------------------------------------------------------------------------
     // A view closed while its job runs: the job is cancelled and waited for, nothing is delivered
     // to the freed view, and the controller lets the view go (run under ASan or valgrind to see a
-    // regression).
+    // regression). The same when the controller goes first: its jobs stop, the views stay whole.
     void viewDestroyedWhileItsJobRuns() {
         ComputeRequest r;
         r.generation = 1;
         const ScenePtr scene = sceneOf(r);
-        for (int k = 0; k < 2; ++k) {
+        for (int k = 0; k < 3; ++k) {
             auto controller = std::make_unique<AnalysisController>();
             auto* atlas = new AtlasView();
             atlas->setAutoRun(false);
@@ -591,14 +593,72 @@ private slots:
             s.points = 400;
             QVERIFY(controller->setSettings(sweep, s));
             QVERIFY(controller->jobRunning(atlas) && controller->jobRunning(sweep));
-            if (k == 1) QTRY_VERIFY_WITH_TIMEOUT(atlas->partialsShown() > 0, T::jobTimeoutMs);
+            if (k >= 1) QTRY_VERIFY_WITH_TIMEOUT(atlas->partialsShown() > 0, T::jobTimeoutMs);
+            if (k == 2) {
+                const int sweeps = sweep->resultsShown(), atlases = atlas->resultsShown(), partials = atlas->partialsShown();
+                controller.reset();  // the jobs cancelled and waited for; nothing reaches the views
+                QCoreApplication::processEvents();
+                QCOMPARE(sweep->resultsShown(), sweeps);
+                QCOMPARE(atlas->resultsShown(), atlases);
+                QCOMPARE(atlas->partialsShown(), partials);
+            }
             const View* atlasKey = atlas;
             const View* sweepKey = sweep;
             delete atlas;
             delete sweep;
-            QVERIFY(!controller->attached(atlasKey) && !controller->attached(sweepKey));
+            if (controller) QVERIFY(!controller->attached(atlasKey) && !controller->attached(sweepKey));
             QCoreApplication::processEvents();  // anything posted by the jobs is dropped with them
         }
+    }
+
+    // The view's Run and Cancel are requests: alone, the view starts nothing; attached, the
+    // controller runs the job, the button turns to Cancel and cancels it (the partial atlas drawn,
+    // marked cancelled). "auto" states the controller's delay.
+    void runAndCancelAreRequestsToTheController() {
+        ComputeRequest r;  // Table 2: the Karnopp band on the fixed step, slower per cell
+        r.generation = 1;
+        AtlasView view;
+        view.setAutoRun(false);
+        view.setScene(sceneOf(r));
+        auto* button = view.findChild<QPushButton*>(QStringLiteral("runButton"));
+        QVERIFY(button);
+        QSignalSpy runs(&view, &AnalysisPlotView::runRequested);
+        QSignalSpy cancels(&view, &AnalysisPlotView::cancelRequested);
+        button->click();
+        QCOMPARE(runs.count(), 1);
+        QVERIFY2(!view.jobRunning(), "a view alone starts no job");
+        QCOMPARE(button->text(), QStringLiteral("Run"));
+
+        AnalysisController controller;
+        QVERIFY(controller.attach(&view));
+        QVERIFY(controller.attach(&view));  // once, however often asked
+        QVERIFY(controller.attached(&view));
+        auto* autoRun = view.findChild<QCheckBox*>(QStringLiteral("autoRun"));
+        QVERIFY(autoRun);
+        QVERIFY2(autoRun->toolTip().contains(QString::number(AnalysisController::rerunDelayMs)),
+                 qPrintable(autoRun->toolTip()));
+        button->click();
+        QCOMPARE(runs.count(), 2);
+        QVERIFY(controller.jobRunning(&view));
+        QVERIFY(view.jobRunning());
+        QCOMPARE(button->text(), QStringLiteral("Cancel"));
+        button->click();
+        QCOMPARE(cancels.count(), 1);
+        QTRY_VERIFY_WITH_TIMEOUT(!controller.jobRunning(&view), T::jobTimeoutMs);
+        QVERIFY(!view.jobRunning());
+        QCOMPARE(button->text(), QStringLiteral("Run"));
+        QVERIFY(view.result());
+        QVERIFY(view.result()->cancelled);
+        QCOMPARE(controller.job(&view)->replaced(), 0);
+
+        // Detached, the view's requests reach nothing again.
+        controller.detach(&view);
+        QVERIFY(!controller.attached(&view));
+        QVERIFY(!controller.job(&view));
+        button->click();
+        QCOMPARE(runs.count(), 3);
+        QVERIFY(!view.jobRunning());
+        QVERIFY2(!controller.attach(nullptr), "nothing to attach");
     }
 
     // In the window: tabs beside the iteration map (the map in front) at 1920x1080 and at
@@ -628,6 +688,7 @@ private slots:
             QVERIFY(!w.isViewShown(name));  // the map is in front
             auto* view = qobject_cast<AnalysisPlotView*>(w.view(name));
             QVERIFY(view);
+            QVERIFY(w.analysisController()->attached(view));
             QVERIFY(!view->hasResult());  // nothing computed behind the tab
             dock->raise();
             QTRY_VERIFY_WITH_TIMEOUT(view->resultCurrent(), T::jobTimeoutMs);

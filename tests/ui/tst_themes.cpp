@@ -15,8 +15,12 @@
 #include "ui/style/theme.h"
 #include "ui/views/frame/view.h"
 #include "ui/views/view_factory.h"
+#include "ui/model/undo.h"
+#include "ui/views/analysis/atlas_view.h"
+#include "ui/views/analysis/sweep_view.h"
 #include "ui/views/frame/analysis_plot_view.h"
 #include "ui/views/painted/mechanism_view.h"
+#include "ui/window/analysis_controller.h"
 #include "ui/views/frame/plot_view.h"
 
 #include <qwt_plot.h>
@@ -28,10 +32,12 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QImage>
 #include <QLabel>
 #include <QPen>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <map>
@@ -294,6 +300,7 @@ private slots:
             for (const char* name : {"sweep", "atlas"}) {
                 auto* v = qobject_cast<AnalysisPlotView*>(window.view(QString::fromLatin1(name)));
                 QVERIFY2(v, name);
+                QVERIFY2(window.analysisController()->attached(v), name);
                 kp += 1.5;
                 emit v->valuesRequested({QStringLiteral("Kp")}, {kp});
                 QVERIFY2(std::abs(model.parameters().Kp - kp) < 1e-12,
@@ -303,6 +310,68 @@ private slots:
                                         .arg(model.parameters().Kp)
                                         .arg(kp)));
             }
+        }
+    }
+
+    // The sweep and the atlas made with the window, rebuilt for a theme and rebuilt again for
+    // presentation mode (entered and left) are wired alike: a click in each sets the model's
+    // parameters, one undo step per click.
+    void analysisClicksAreOneUndoStepInEveryBuildOfTheViews() {
+        ExplorerModel model;
+        model.computeNow();
+        MainWindow window(&model);
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QUndoStack* undo = window.undoController()->stack();
+        QAction* dark = window.action(QStringLiteral("theme_dark"));
+        QVERIFY(dark);
+        QList<View*> seen;
+        double kp = 12.0;
+        for (int round = 0; round < 3; ++round) {
+            const QString when = round == 0   ? QStringLiteral("made with the window")
+                                 : round == 1 ? QStringLiteral("after a theme switch")
+                                              : QStringLiteral("after presentation mode");
+            if (round == 1) {
+                dark->trigger();
+            } else if (round == 2) {
+                window.setPresentationMode(true);
+                window.setPresentationMode(false);
+            }
+            auto* sweep = qobject_cast<SweepView*>(window.view(QStringLiteral("sweep")));
+            auto* atlas = qobject_cast<AtlasView*>(window.view(QStringLiteral("atlas")));
+            QVERIFY2(sweep && atlas, qPrintable(when));
+            QVERIFY2(!seen.contains(sweep) && !seen.contains(atlas), qPrintable(when + QStringLiteral(": new views")));
+            seen << sweep << atlas;
+            QVERIFY2(window.analysisController()->attached(sweep) && window.analysisController()->attached(atlas),
+                     qPrintable(when));
+
+            // The sweep: a click sets the swept parameter (K_p).
+            window.dock(QStringLiteral("sweep"))->raise();
+            QTRY_VERIFY2(sweep->scene(), qPrintable(when));
+            const double kpBefore = model.parameters().Kp;
+            int steps = undo->count();
+            kp += 1.5;
+            sweep->clickAt(QPointF(kp, 0.1));
+            QVERIFY2(!sweep->statusIsError(), qPrintable(sweep->statusText()));
+            QVERIFY2(model.parameters().Kp != kpBefore, qPrintable(when + QStringLiteral(": K_p unchanged")));
+            QCOMPARE(model.parameters().Kp, kp);
+            QCOMPARE(undo->count(), steps + 1);
+
+            // The atlas: a click loads its cell's two values, together.
+            window.dock(QStringLiteral("atlas"))->raise();
+            QTRY_VERIFY2(atlas->scene(), qPrintable(when));
+            const AtlasAxis x = atlas->settings().x, y = atlas->settings().y;
+            const Parameters before = model.parameters();
+            steps = undo->count();
+            const int ix = 3 + round, iy = 5 + round;
+            atlas->clickAt(QPointF(x.value(ix), y.value(iy)));
+            QVERIFY2(!atlas->statusIsError(), qPrintable(atlas->statusText()));
+            QVERIFY2(model.parameters().Kp != before.Kp && model.parameters().Ki != before.Ki,
+                     qPrintable(when + QStringLiteral(": K_p or K_i unchanged")));
+            QCOMPARE(model.parameters().Kp, x.value(ix));
+            QCOMPARE(model.parameters().Ki, y.value(iy));
+            QCOMPARE(undo->count(), steps + 1);
         }
     }
 
