@@ -12,7 +12,7 @@ stickslip_layer(style DIR ui/style
 
 stickslip_layer(scene DIR ui/scene
   SOURCES scene.h scene.cpp compare.h compare.cpp reveal.h reveal.cpp
-          parameter_text.h parameter_text.cpp
+          parameter_text.h parameter_text.cpp analysis_inputs.h analysis_inputs.cpp
   USES core style
   LINKS Qt6::Gui)
 
@@ -49,8 +49,7 @@ stickslip_layer(views_items DIR ui/views/items
 stickslip_layer(views_frame DIR ui/views/frame
   SOURCES view.h view.cpp plot_view.h plot_view.cpp painted_view.h painted_view.cpp
           analysis_plot_view.h analysis_plot_view.cpp
-  # compute and model: only until the sweep and atlas jobs move out of their views.
-  USES core scene style render views_items compute model
+  USES core scene style render views_items
   LINKS Qwt::Qwt Qt6::Widgets)
 
 stickslip_layer(views_plots DIR ui/views/plots
@@ -74,8 +73,7 @@ stickslip_layer(views_phase3d DIR ui/views/phase3d
 
 stickslip_layer(views_analysis DIR ui/views/analysis
   SOURCES sweep_view.h sweep_view.cpp atlas_view.h atlas_view.cpp
-  # compute: only until the sweep and atlas jobs move out of their views.
-  USES core scene style render views_items views_frame compute
+  USES core scene style render views_items views_frame
   LINKS Qwt::Qwt Qt6::Widgets)
 
 # The one place that knows every view: creates one by name.
@@ -95,7 +93,7 @@ stickslip_layer(window DIR ui/window
           analysis_panel.h analysis_panel.cpp parameter_panel.h parameter_panel.cpp
           playback_bar.h playback_bar.cpp dock_title_bar.h dock_title_bar.cpp
           export_dialog.h export_dialog.cpp animation_dialog.h animation_dialog.cpp
-          lessons.h lessons.cpp
+          lessons.h lessons.cpp analysis_controller.h analysis_controller.cpp
   USES core app_common style scene render persist compute model views_items views_frame views_plots
        views_painted views_phase3d views_analysis views output
   LINKS Qt6::Widgets)
