@@ -456,24 +456,20 @@ void AtlasView::acceptEdit(const Settings& s) {
 
 void AtlasView::refuseEdit(const QString& why, const QString& parameter) {
     (void)parameter;  // core names an axis or the cells: the control edited is the one to mark
-    settingsToControls();
-    if (auto* f = qobject_cast<QLineEdit*>(edited_)) markField(f, true);
-    setStatus(tr("Refused: %1").arg(why), true);
+    refuseInForm(why, edited_, [this] { settingsToControls(); });
 }
 
 QString AtlasView::formRefusal(const Settings& s) {
-    settingsToControls(s);
-    QString why;
-    QWidget* field = nullptr;
-    settingsFromControls(&why, &field);
-    settingsToControls();
-    return why;
+    return formRefusalOf([this, &s] { settingsToControls(s); },
+                         [this] {
+                             QString why;
+                             QWidget* field = nullptr;
+                             return settingsFromControls(&why, &field) ? QString() : why;
+                         },
+                         [this] { settingsToControls(); });
 }
 
-void AtlasView::refuseSettings(const QString& why) {
-    settingsToControls();
-    setStatus(tr("Refused: %1").arg(why), true);
-}
+void AtlasView::refuseSettings(const QString& why) { refuseInForm(why, nullptr, [this] { settingsToControls(); }); }
 
 void AtlasView::showSettings(const Settings& s) {
     settings_ = s;

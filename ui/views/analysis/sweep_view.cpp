@@ -200,24 +200,20 @@ void SweepView::refuseEdit(const QString& why, const QString& parameter) {
     QWidget* field = edited_;
     if (parameter == QLatin1String("points")) field = points_;
     else if (parameter == QLatin1String("log")) field = log_;
-    settingsToControls();
-    if (auto* f = qobject_cast<QLineEdit*>(field)) markField(f, true);
-    setStatus(tr("Refused: %1").arg(why), true);
+    refuseInForm(why, field, [this] { settingsToControls(); });
 }
 
 QString SweepView::formRefusal(const Settings& s) {
-    settingsToControls(s);
-    QString why;
-    QWidget* field = nullptr;
-    settingsFromControls(&why, &field);
-    settingsToControls();
-    return why;
+    return formRefusalOf([this, &s] { settingsToControls(s); },
+                         [this] {
+                             QString why;
+                             QWidget* field = nullptr;
+                             return settingsFromControls(&why, &field) ? QString() : why;
+                         },
+                         [this] { settingsToControls(); });
 }
 
-void SweepView::refuseSettings(const QString& why) {
-    settingsToControls();
-    setStatus(tr("Refused: %1").arg(why), true);
-}
+void SweepView::refuseSettings(const QString& why) { refuseInForm(why, nullptr, [this] { settingsToControls(); }); }
 
 void SweepView::showSettings(const Settings& s) {
     settings_ = s;

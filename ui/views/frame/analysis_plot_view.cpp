@@ -288,6 +288,20 @@ void AnalysisPlotView::markField(QLineEdit* field, bool refused) {
     field->setStyleSheet(refused ? QStringLiteral("QLineEdit { border: 2px solid #C00000; }") : QString());
 }
 
+void AnalysisPlotView::refuseInForm(const QString& why, QWidget* field, const std::function<void()>& restore) {
+    restore();
+    if (auto* f = qobject_cast<QLineEdit*>(field)) markField(f, true);
+    setStatus(tr("Refused: %1").arg(why), true);
+}
+
+QString AnalysisPlotView::formRefusalOf(const std::function<void()>& show, const std::function<QString()>& parse,
+                                        const std::function<void()>& restore) {
+    show();
+    const QString why = parse();
+    restore();
+    return why;
+}
+
 QString AnalysisPlotView::outsideRange(const ParameterRow& row, double value) {
     if (value >= row.min && value <= row.max) return {};
     return tr("%1 = %2 is outside its range %3 … %4%5: not set")

@@ -29,6 +29,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <functional>
+
 class QCheckBox;
 class QwtPlotItem;
 class QwtScaleEngine;
@@ -125,6 +127,13 @@ protected:
     QwtPlotItem* addVeil();
     // Marks a field as refused (red) or accepted.
     static void markField(QLineEdit* field, bool refused);
+    // The settings form's answers, the same in the sweep and the atlas. A refusal: `restore`
+    // puts the accepted settings back in the controls, `field` (a line edit, or null) is marked
+    // and the reason goes to the status line. Whether the controls can hold settings: `show`
+    // puts them in, `parse` reads them back (its reason, empty when they parse), `restore` undoes.
+    void refuseInForm(const QString& why, QWidget* field, const std::function<void()>& restore);
+    static QString formRefusalOf(const std::function<void()>& show, const std::function<QString()>& parse,
+                                 const std::function<void()>& restore);
 
     // The scene arrived (no physics): the settings' defaults at the first one. The items are
     // drawn next (redraw), after sceneReceived.
