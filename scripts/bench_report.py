@@ -305,12 +305,19 @@ def polyline_rows(report, bindir):
     runs = number_after(out, r"median of ([0-9]+) paints")
     rows = report.group("Drawing one orbit (`bench_polyline`)",
                         f"The 20 001-sample Table 2 orbit, 3 px antialiased, new data each time; "
-                        f"median of {int(runs) if runs else '?'} paints, offscreen.")
-    for w, h, mine, aggressive, points in re.findall(
-            r"^\s*(\d+)x(\d+)\s+([0-9.]+) ms\s+([0-9.]+) ms\s+([0-9.]+) ms", out, re.M):
+                        f"median of {int(runs) if runs else '?'} paints, offscreen; every path of the "
+                        f"decimated polygon includes its decimation.")
+    for w, h, mine, aggressive, points, polyline, curve in re.findall(
+            r"^\s*(\d+)x(\d+)\s+([0-9.]+) ms\s+([0-9.]+) ms\s+([0-9.]+) ms(?:\s+([0-9.]+) ms\s+([0-9.]+) ms)?",
+            out, re.M):
         rows.append((f"{w}×{h}: the explorer's path (decimation + `PolylineRaster`) / `QwtPlotCurve` "
                      "FilterPointsAggressive / FilterPoints", "",
                      f"{fmt(float(mine))} / {fmt(float(aggressive))} / {fmt(float(points))} ms", None))
+        # The same decimated polygon without PolylineRaster (decimation included).
+        rows.append((f"{w}×{h}: the explorer's decimated polygon through `QPainter::drawPolyline` / "
+                     "through `QwtPlotCurve`", "",
+                     f"{fmt(float(polyline)) if polyline else '—'} / {fmt(float(curve)) if curve else '—'} ms",
+                     None))
     if not rows:
         rows.append(("the explorer's path against QwtPlotCurve", "", "—", None))
 

@@ -23,7 +23,8 @@ add_executable(bench_views_paint bench_views_paint.cpp)
 target_link_libraries(bench_views_paint PRIVATE stickslip_ui stickslip_warnings)
 
 # Not a test: the explorer's polyline path (decimation + PolylineRaster) against Qwt's own
-# (QwtPlotCurve with FilterPointsAggressive / FilterPoints) for one trajectory (bench_polyline [runs]).
+# (QwtPlotCurve with FilterPointsAggressive / FilterPoints) and against the same decimated polygon
+# through QPainter::drawPolyline and QwtPlotCurve, for one trajectory (bench_polyline [runs [folder]]).
 add_executable(bench_polyline bench_polyline.cpp viewscenes.h)
 target_link_libraries(bench_polyline PRIVATE stickslip_ui stickslip_warnings)
 
