@@ -29,6 +29,11 @@ void setError(QString* error, const QString& message) {
 }
 
 // Maps colours to the nearest palette entry (weighted RGB distance), remembering each answer.
+// Not QImage::convertToFormat(Format_Indexed8, palette, flags): for a 32-bit image Qt takes the
+// entry with the smallest plain sum of channel differences and ignores the dither flags, which
+// turns the tints of a colour the palette lacks (the limit-cycle highlight, light or dark) into
+// greys and blue-greys where this weighting keeps a purplish hue; docs/performance.md compares
+// the two on exported frames.
 class Quantizer {
 public:
     explicit Quantizer(const QVector<QRgb>& palette) : palette_(palette) {}
