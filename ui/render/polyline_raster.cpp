@@ -1,5 +1,7 @@
 #include "ui/render/polyline_raster.h"
 
+#include <qwt_scale_map.h>
+
 #include <QPaintDevice>
 #include <QPaintEngine>
 #include <QPainter>
@@ -9,6 +11,7 @@
 
 #include <array>
 #include <chrono>
+#include <iterator>
 #include <limits>
 
 namespace stickslip::ui {
@@ -397,6 +400,18 @@ bool RasterLayer::Key::operator==(const Key& o) const {
     for (int k = 0; k < 8; ++k)
         if (maps[k] != o.maps[k]) return false;
     return canvas == o.canvas && device == o.device && content == o.content;
+}
+
+RasterLayer::Key RasterLayer::keyFor(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvas,
+                                     const QTransform& device, quint64 content) {
+    Key key;
+    const double maps[8] = {xMap.s1(), xMap.s2(), xMap.p1(), xMap.p2(),
+                            yMap.s1(), yMap.s2(), yMap.p1(), yMap.p2()};
+    std::copy(std::begin(maps), std::end(maps), std::begin(key.maps));
+    key.canvas = canvas;
+    key.device = device;
+    key.content = content;
+    return key;
 }
 
 bool RasterLayer::blitIfValid(QPainter* painter, const Key& k) const {

@@ -42,6 +42,7 @@
 
 class QPainter;
 class QPen;
+class QwtScaleMap;
 
 namespace stickslip::ui {
 
@@ -104,6 +105,10 @@ struct RasterLayer {
         quint64 content = 0;  // data and style, as the item sees them
         bool operator==(const Key& o) const;
     };
+    // The key of a painting of `content` through the scale maps (everything of them that decides
+    // where a sample lands) onto `canvas`, on a device of transform `device`.
+    static Key keyFor(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvas,
+                      const QTransform& device, quint64 content);
     QImage image;    // ARGB32_Premultiplied; transparent outside `dirty`
     QRect dirty;     // painted pixels, in image coordinates
     QPoint origin;   // device position of the image's pixel (0, 0)

@@ -21,12 +21,6 @@ namespace stickslip::ui {
 
 namespace {
 
-// What decides where a sample lands (the raster layers' keys).
-void mapKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, double out[8]) {
-    out[0] = xMap.s1(), out[1] = xMap.s2(), out[2] = xMap.p1(), out[3] = xMap.p2();
-    out[4] = yMap.s1(), out[5] = yMap.s2(), out[6] = yMap.p1(), out[7] = yMap.p2();
-}
-
 quint64 nextSerial() {
     static quint64 serial = 0;
     return ++serial;
@@ -106,16 +100,6 @@ void strokeBand(PolylineRaster& raster, const std::vector<QPointF>& points, cons
     raster.stroke(line, color, raster.deviceWidth(QPen(Qt::black, overlay::cycleHighlightWidth)));
 }
 
-RasterLayer::Key bandKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect,
-                         const QTransform& device, quint64 serial) {
-    RasterLayer::Key key;
-    mapKey(xMap, yMap, key.maps);
-    key.canvas = canvasRect;
-    key.device = device;
-    key.content = serial;
-    return key;
-}
-
 }  // namespace
 
 CycleHighlightItem::CycleHighlightItem()
@@ -139,7 +123,7 @@ int CycleHighlightItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& y
                                    const QRectF& canvasRect) {
     ahead_.reset();
     if (points_->size() < 2 || !isVisible() || !testRenderHint(QwtPlotItem::RenderAntialiased)) return 0;
-    ahead_ = LayerAhead::start(canvasRect, bandKey(xMap, yMap, canvasRect, QTransform(), serial_),
+    ahead_ = LayerAhead::start(canvasRect, RasterLayer::keyFor(xMap, yMap, canvasRect, QTransform(), serial_),
                                [points = points_, xMap, yMap,
                                 color = overlay::cycleHighlightColor()](PolylineRaster& raster) {
                                    strokeBand(raster, *points, xMap, yMap, color);
@@ -152,7 +136,8 @@ void CycleHighlightItem::draw(QPainter* painter, const QwtScaleMap& xMap, const 
     const std::vector<QPointF>& points = *points_;
     if (points.size() < 2) return;
     if (PolylineRaster::usable(painter)) {
-        const RasterLayer::Key key = bandKey(xMap, yMap, canvasRect, painter->deviceTransform(), serial_);
+        const RasterLayer::Key key =
+            RasterLayer::keyFor(xMap, yMap, canvasRect, painter->deviceTransform(), serial_);
         const std::shared_ptr<LayerAhead> ahead = std::move(ahead_);
         if (ahead && ahead->adoptInto(&layer_, painter, key)) {
             PolylineRaster::blit(painter, layer_);
@@ -227,10 +212,7 @@ void ReferenceTrajectoryItem::draw(QPainter* painter, const QwtScaleMap& xMap, c
     QTransform toDevice;
     RasterLayer::Key key;
     if (PolylineRaster::usable(painter)) {
-        mapKey(xMap, yMap, key.maps);
-        key.canvas = canvasRect;
-        key.device = painter->deviceTransform();
-        key.content = serial_;
+        key = RasterLayer::keyFor(xMap, yMap, canvasRect, painter->deviceTransform(), serial_);
         if (layer_.blitIfValid(painter, key)) return;
         raster.emplace(painter, canvasRect, &layer_);
         toDevice = raster->transform();

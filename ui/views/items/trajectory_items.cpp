@@ -44,12 +44,6 @@ QRectF TrajectorySeries::boundingRect() const {
 
 namespace {
 
-// Everything of two scale maps that decides where a sample lands.
-void mapKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, double out[8]) {
-    out[0] = xMap.s1(), out[1] = xMap.s2(), out[2] = xMap.p1(), out[3] = xMap.p2();
-    out[4] = yMap.s1(), out[5] = yMap.s2(), out[6] = yMap.p1(), out[7] = yMap.p2();
-}
-
 quint64 mix(quint64 h, quint64 v) {
     h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
     return h;
@@ -82,16 +76,6 @@ QPolygonF mapPolyline(const QwtSeriesData<QPointF>& series, const QwtScaleMap& x
 }
 
 namespace {
-
-RasterLayer::Key layerKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect,
-                          const QTransform& device, quint64 content) {
-    RasterLayer::Key key;
-    mapKey(xMap, yMap, key.maps);
-    key.canvas = canvasRect;
-    key.device = device;
-    key.content = content;
-    return key;
-}
 
 // Plot coordinates to the raster's device pixels (its transform scales and translates only).
 struct ToDevice {
@@ -199,7 +183,8 @@ int SmoothCurve::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, co
         return 0;
     const int from = 0, to = n - 1;  // what QwtPlotCurve::drawSeries asks for
     const ArraySample sample{ts->horizontalValues().data(), ts->verticalValues().data()};
-    ahead_ = LayerAhead::start(canvasRect, layerKey(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
+    const RasterLayer::Key key = RasterLayer::keyFor(xMap, yMap, canvasRect, QTransform(), contentKey(from, to));
+    ahead_ = LayerAhead::start(canvasRect, key,
                                [keep = ts->keepAlive(), sample, from, to, xMap, yMap, columns = columns_,
                                 p = pen()](PolylineRaster& raster) {
                                    strokeCurve(raster, sample, from, to, xMap, yMap, columns, p);
@@ -213,7 +198,7 @@ void SmoothCurve::drawLines(QPainter* painter, const QwtScaleMap& xMap, const Qw
     const QPen& p = pen();
     if (rastered(to - from + 1) && PolylineRaster::usable(painter)) {
         const RasterLayer::Key key =
-            layerKey(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
+            RasterLayer::keyFor(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
         const std::shared_ptr<LayerAhead> ahead = std::move(ahead_);
         if (ahead && ahead->adoptInto(&layer_, painter, key)) {
             PolylineRaster::blit(painter, layer_);
@@ -287,7 +272,7 @@ int ModeTrajectoryItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& y
     const int from = 0, to = n - 1;  // what QwtPlotSeriesItem::draw asks for
     const ArraySample sample{series->horizontalValues().data(), series->verticalValues().data()};
     ahead_ = LayerAhead::start(
-        canvasRect, layerKey(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
+        canvasRect, RasterLayer::keyFor(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
         [keep = series->keepAlive(), sample, modes = modes_, from, to, xMap, yMap,
          width = penWidth_, colors = ModeColors()](PolylineRaster& raster) {
             strokeModeRuns(raster, sample, *modes, from, to, xMap, yMap, width, colors);
@@ -309,7 +294,7 @@ void ModeTrajectoryItem::drawSeries(QPainter* painter, const QwtScaleMap& xMap,
     const ArraySample sample{series->horizontalValues().data(), series->verticalValues().data()};
     if (PolylineRaster::usable(painter)) {
         const RasterLayer::Key key =
-            layerKey(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
+            RasterLayer::keyFor(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
         const std::shared_ptr<LayerAhead> ahead = std::move(ahead_);
         if (ahead && ahead->adoptInto(&layer_, painter, key)) {
             PolylineRaster::blit(painter, layer_);
