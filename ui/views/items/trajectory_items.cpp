@@ -124,18 +124,15 @@ struct ModeColors {
     }
 };
 
-// A trajectory's runs of equal mode over samples [from, to], each run decimated and stroked in
-// its mode's colour; returns the vertices stroked.
-int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std::vector<Mode>& modes,
-                   int from, int to, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                   double penWidth, const ModeColors& colors) {
-    const ToDevice toDevice(xMap, yMap, raster.transform());
-    const double width = raster.deviceWidth(QPen(Qt::black, penWidth));
+// A trajectory's runs of equal mode over samples [from, to], each decimated in device pixels
+// (toDevice) and handed to draw(polyline, mode), which may change the polyline. A run is
+// [runStart, runEnd], runEnd being the first sample of the next run (drawn with this run, so that
+// the line is unbroken).
+template <class ToDeviceFn, class Draw>
+void forEachModeRun(const ArraySample& sample, const std::vector<Mode>& modes, int from, int to,
+                    const ToDeviceFn& toDevice, Draw&& draw) {
     QPolygonF polyline;
     polyline.reserve(4096);
-    int drawn = 0;
-    // Runs of one mode: [runStart, runEnd], runEnd being the first sample of the next run (drawn
-    // with this run, so that the line is unbroken).
     int runStart = from;
     while (runStart < to) {
         const Mode m = modes[runStart];
@@ -144,10 +141,22 @@ int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std:
         polyline.clear();
         decimatePolyline(sample, runStart, runEnd, toDevice, decimationRadiusPx, decimationDeviationPx,
                          &polyline);
-        drawn += int(polyline.size());
-        raster.stroke(polyline, colors(m), width);
+        draw(polyline, m);
         runStart = runEnd;
     }
+}
+
+// The runs of equal mode stroked in their mode's colour; returns the vertices stroked.
+int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std::vector<Mode>& modes,
+                   int from, int to, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                   double penWidth, const ModeColors& colors) {
+    const double width = raster.deviceWidth(QPen(Qt::black, penWidth));
+    int drawn = 0;
+    forEachModeRun(sample, modes, from, to, ToDevice(xMap, yMap, raster.transform()),
+                   [&](const QPolygonF& polyline, Mode m) {
+                       drawn += int(polyline.size());
+                       raster.stroke(polyline, colors(m), width);
+                   });
     return drawn;
 }
 
@@ -313,28 +322,17 @@ void ModeTrajectoryItem::drawSeries(QPainter* painter, const QwtScaleMap& xMap,
 
     // Vector devices (SVG, PDF): QPainter's own stroking of the decimated runs. Segments beyond
     // the canvas are cut a little outside it, so clipping artefacts stay hidden.
-    const auto& modes = *modes_;
     const double margin = penWidth_ + 2.0;
     const QRectF clipRect = canvasRect.adjusted(-margin, -margin, margin, margin);
     auto toDevice = [&](double x, double y) { return QPointF(xMap.transform(x), yMap.transform(y)); };
-    QPolygonF polyline;
-    polyline.reserve(4096);
     painter->setBrush(Qt::NoBrush);
-    int runStart = from;
-    while (runStart < to) {
-        const Mode m = modes[runStart];
-        int runEnd = runStart + 1;
-        while (runEnd < to && modes[runEnd] == m) ++runEnd;
-        polyline.clear();
-        decimatePolyline(sample, runStart, runEnd, toDevice, decimationRadiusPx, decimationDeviationPx,
-                         &polyline);
-        runStart = runEnd;
-        if (polyline.size() < 2) continue;
+    forEachModeRun(sample, *modes_, from, to, toDevice, [&](QPolygonF& polyline, Mode m) {
+        if (polyline.size() < 2) return;
         QwtClipper::clipPolygonF(clipRect, polyline, false);
         lastDrawn_ += int(polyline.size());
         painter->setPen(QPen(style::modeColor(m), penWidth_, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         QwtPainter::drawPolyline(painter, polyline);
-    }
+    });
 }
 
 
