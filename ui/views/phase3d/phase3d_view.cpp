@@ -87,7 +87,9 @@ QString formatTick(double value, const AxisScale& s) {
 
 
 // ---------------------------------------------------------------------------------------------
-// Text with subscripts: "E_{PID}" draws PID as a subscript.
+// Text with subscripts, in the markup of every view's labels (Qt's rich text, as the Qwt views'
+// legends and boxes): "E<sub>PID</sub>" draws PID as a subscript. Of that markup the 3-D view's
+// labels use only <sub>; everything else is drawn as it is written.
 // ---------------------------------------------------------------------------------------------
 struct TextRun {
     QString text;
@@ -95,21 +97,18 @@ struct TextRun {
 };
 
 std::vector<TextRun> parseRuns(const QString& s) {
+    static const QString open = QStringLiteral("<sub>"), close = QStringLiteral("</sub>");
     std::vector<TextRun> runs;
-    QString cur;
-    for (int i = 0; i < s.size(); ++i) {
-        if (s[i] == QLatin1Char('_') && i + 1 < s.size() && s[i + 1] == QLatin1Char('{')) {
-            const int close = s.indexOf(QLatin1Char('}'), i + 2);
-            if (close > 0) {
-                if (!cur.isEmpty()) runs.push_back({cur, false}), cur.clear();
-                runs.push_back({s.mid(i + 2, close - i - 2), true});
-                i = close;
-                continue;
-            }
-        }
-        cur += s[i];
+    int from = 0;
+    while (from < s.size()) {
+        const int start = s.indexOf(open, from);
+        const int end = start < 0 ? -1 : s.indexOf(close, start + open.size());
+        if (end < 0) break;
+        if (start > from) runs.push_back({s.mid(from, start - from), false});
+        runs.push_back({s.mid(start + open.size(), end - start - open.size()), true});
+        from = end + close.size();
     }
-    if (!cur.isEmpty()) runs.push_back({cur, false});
+    if (from < s.size()) runs.push_back({s.mid(from), false});
     return runs;
 }
 
@@ -249,10 +248,10 @@ std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
     if (g->pid) {
         e.push_back({LegendEntry::Swatch, style::stickingBandFill(), QStringLiteral("sticking band S")});
         if (g->hasEquilibrium)
-            e.push_back({LegendEntry::ThickLine, style::equilibriumSet(), QStringLiteral("E_{PID} (x = v = 0)")});
+            e.push_back({LegendEntry::ThickLine, style::equilibriumSet(), QStringLiteral("E<sub>PID</sub> (x = v = 0)")});
     } else {
         e.push_back({LegendEntry::Swatch, style::stickingBandFill(),
-                     QStringLiteral("E_{PD}: |x| \u2264 F_{s}/K_{p}, v = 0")});
+                     QStringLiteral("E<sub>PD</sub>: |x| \u2264 F<sub>s</sub>/K<sub>p</sub>, v = 0")});
     }
     return e;
 }
@@ -450,7 +449,7 @@ public:
         if (!g_) return;
         if (equilibriumLabel_) {
             // Not over S1 or S2 (a small view brings them together; the legend names E_PID too).
-            const QString e = QStringLiteral("E_{PID}"), s1 = QStringLiteral("S_{1}"), s2 = QStringLiteral("S_{2}");
+            const QString e = QStringLiteral("E<sub>PID</sub>"), s1 = QStringLiteral("S<sub>1</sub>"), s2 = QStringLiteral("S<sub>2</sub>");
             const QRectF re = centredRect(*equilibriumLabel_, measure(e, f_.band, p_->device()));
             bool clear = true;
             if (g_->pid && g_->hasS1)
@@ -460,10 +459,10 @@ public:
             if (clear) drawLabelBoxed(p_, *equilibriumLabel_, e, f_.band, style::equilibriumSet(), u_);
         }
         if (g_->pid) {
-            if (g_->hasS1) drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("S_{1}"), f_.band, look::bandLabel(), u_);
-            if (g_->hasS2) drawLabelBoxed(p_, at(g_->s2Centre), QStringLiteral("S_{2}"), f_.band, look::bandLabel(), u_);
+            if (g_->hasS1) drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("S<sub>1</sub>"), f_.band, look::bandLabel(), u_);
+            if (g_->hasS2) drawLabelBoxed(p_, at(g_->s2Centre), QStringLiteral("S<sub>2</sub>"), f_.band, look::bandLabel(), u_);
         } else if (g_->hasS1) {
-            drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("E_{PD}"), f_.band, look::bandLabel(), u_);
+            drawLabelBoxed(p_, at(g_->s1Centre), QStringLiteral("E<sub>PD</sub>"), f_.band, look::bandLabel(), u_);
         }
     }
 
@@ -478,7 +477,7 @@ public:
         const QPointF along = unit(b - a);
         QPointF normal(-along.y(), along.x());
         if (normal.y() > 0) normal = -normal;
-        const QSizeF s = measure(QStringLiteral("E_{PID}"), f_.band, p_->device());
+        const QSizeF s = measure(QStringLiteral("E<sub>PID</sub>"), f_.band, p_->device());
         const QPointF end = a.x() > b.x() ? a : b;
         const QPointF c = end + normal * (extentAlong(s, normal) + 6 * u_) + QPointF(s.width() * 0.35, 0);
         equilibriumLabel_ = c;
