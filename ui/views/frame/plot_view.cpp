@@ -261,7 +261,7 @@ PlotView::PlotView(QWidget* parent) : View(parent) {
         pal.setColor(role, style::ink());
     plot_->setPalette(pal);
     plot_->setAutoFillBackground(true);
-    plot_->setContentsMargins(8, 8, 12, 4);
+    plot_->setContentsMargins(contentsMargins);
     layout_->addWidget(plot_, 1);
 
     auto* canvas = new LayeredCanvas();

@@ -25,6 +25,7 @@
 
 #include "ui/views/frame/view.h"
 
+#include <QMargins>
 #include <QPointF>
 #include <QRectF>
 
@@ -72,6 +73,9 @@ public:
     static constexpr int footerDetailsMinWidth = 1000;
     // The legend below the canvas folds away when it would take more of the plot's height.
     static constexpr double legendMaxShare = 0.1;
+    // The margins of the figure around the plot's title, axes, legend and footer (pixels at 96
+    // dpi); the 3-D view lays its frame out with the same.
+    static constexpr QMargins contentsMargins{8, 8, 12, 4};
 
     explicit PlotView(QWidget* parent = nullptr);
     ~PlotView() override;

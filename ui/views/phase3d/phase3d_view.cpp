@@ -6,6 +6,7 @@
 #include "core/parameters.h"
 #include "core/trajectory.h"
 #include "ui/style/style.h"
+#include "ui/views/frame/plot_view.h"
 #include "ui/views/items/cycle_overlay.h"
 #include "ui/render/polyline_raster.h"
 
@@ -226,10 +227,6 @@ struct Layout {
     std::vector<Placed> legend;          // legend entries, placed
 };
 
-// The footer shows when the view is at least this high and the legend is inset like the plots'
-// (pixels at 96 dpi, as PlotView::footerMinHeight).
-constexpr double footerMinHeight = 560.0;
-
 std::vector<LegendEntry> legendEntries(const Phase3DView::Geometry* g) {
     std::vector<LegendEntry> e{
         {LegendEntry::Line, style::modeColor(Mode::Stick), style::modeLabel(Mode::Stick)},
@@ -262,8 +259,9 @@ QString pdNote() { return QStringLiteral("PD: the phase space is the (x, v) plan
 Layout computeLayout(const QRectF& rect, double u, const Fonts& f, const Phase3DView::Geometry* g,
                      bool showLegend, QPaintDevice* device) {
     Layout l;
-    // The plots' contents margins (8, 8, 12, 4) and spacings.
-    const QRectF inner = rect.adjusted(8 * u, 8 * u, -12 * u, -4 * u);
+    // The plots' contents margins and spacings.
+    const QMargins m = PlotView::contentsMargins;
+    const QRectF inner = rect.adjusted(m.left() * u, m.top() * u, -m.right() * u, -m.bottom() * u);
     const QFontMetricsF ft(f.title, device), fs(f.subtitle, device), fl(f.legend, device);
     const bool warning = g && !g->warning.isEmpty();
     l.title = QRectF(inner.left(), inner.top(), inner.width(), ft.height() + (warning ? fs.height() : 0.0));
@@ -304,7 +302,8 @@ Layout computeLayout(const QRectF& rect, double u, const Fonts& f, const Phase3D
         }
         bottom -= 2 * u;
     }
-    if (g && !g->subtitle.isEmpty() && rect.height() / u >= footerMinHeight) {
+    // The footer where a plot of this size has one (PlotView::footerFor): the model line.
+    if (g && !g->subtitle.isEmpty() && PlotView::footerFor(rect.size() / u) != PlotView::Footer::None) {
         l.footer = QRectF(inner.left(), bottom - fs.height(), inner.width(), fs.height());
         bottom = l.footer.top() - 2 * u;
     }
