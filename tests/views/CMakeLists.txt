@@ -23,7 +23,8 @@ add_executable(bench_views_paint bench_views_paint.cpp)
 target_link_libraries(bench_views_paint PRIVATE stickslip_ui stickslip_warnings)
 
 # Not a test: the explorer's polyline path (decimation + PolylineRaster) against Qwt's own
-# (QwtPlotCurve with FilterPointsAggressive / FilterPoints) for one trajectory (bench_polyline [runs]).
+# (QwtPlotCurve with FilterPointsAggressive / FilterPoints) and against the same decimated polygon
+# through QPainter::drawPolyline and QwtPlotCurve, for one trajectory (bench_polyline [runs [folder]]).
 add_executable(bench_polyline bench_polyline.cpp viewscenes.h)
 target_link_libraries(bench_polyline PRIVATE stickslip_ui stickslip_warnings)
 
@@ -50,8 +51,8 @@ endif()
 add_test(NAME tst_richtextlite COMMAND tst_richtextlite)
 set_tests_properties(tst_richtextlite PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 300)
 
-# Not a test: the map's number table measured and drawn, RichTextLite against QwtRichTextEngine
-# (bench_richtext [QtTest options]).
+# Not a test: the map's number table measured and drawn, RichTextLite against QwtRichTextEngine and
+# against Qwt's layout cached (QStaticText, a QPixmap per text) (bench_richtext [QtTest options]).
 add_executable(bench_richtext bench_richtext.cpp viewscenes.h)
 target_link_libraries(bench_richtext PRIVATE stickslip_ui Qt6::Test stickslip_warnings)
 

@@ -44,12 +44,6 @@ QRectF TrajectorySeries::boundingRect() const {
 
 namespace {
 
-// Everything of two scale maps that decides where a sample lands.
-void mapKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, double out[8]) {
-    out[0] = xMap.s1(), out[1] = xMap.s2(), out[2] = xMap.p1(), out[3] = xMap.p2();
-    out[4] = yMap.s1(), out[5] = yMap.s2(), out[6] = yMap.p1(), out[7] = yMap.p2();
-}
-
 quint64 mix(quint64 h, quint64 v) {
     h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
     return h;
@@ -82,16 +76,6 @@ QPolygonF mapPolyline(const QwtSeriesData<QPointF>& series, const QwtScaleMap& x
 }
 
 namespace {
-
-RasterLayer::Key layerKey(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect,
-                          const QTransform& device, quint64 content) {
-    RasterLayer::Key key;
-    mapKey(xMap, yMap, key.maps);
-    key.canvas = canvasRect;
-    key.device = device;
-    key.content = content;
-    return key;
-}
 
 // Plot coordinates to the raster's device pixels (its transform scales and translates only).
 struct ToDevice {
@@ -140,18 +124,15 @@ struct ModeColors {
     }
 };
 
-// A trajectory's runs of equal mode over samples [from, to], each run decimated and stroked in
-// its mode's colour; returns the vertices stroked.
-int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std::vector<Mode>& modes,
-                   int from, int to, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                   double penWidth, const ModeColors& colors) {
-    const ToDevice toDevice(xMap, yMap, raster.transform());
-    const double width = raster.deviceWidth(QPen(Qt::black, penWidth));
+// A trajectory's runs of equal mode over samples [from, to], each decimated in device pixels
+// (toDevice) and handed to draw(polyline, mode), which may change the polyline. A run is
+// [runStart, runEnd], runEnd being the first sample of the next run (drawn with this run, so that
+// the line is unbroken).
+template <class ToDeviceFn, class Draw>
+void forEachModeRun(const ArraySample& sample, const std::vector<Mode>& modes, int from, int to,
+                    const ToDeviceFn& toDevice, Draw&& draw) {
     QPolygonF polyline;
     polyline.reserve(4096);
-    int drawn = 0;
-    // Runs of one mode: [runStart, runEnd], runEnd being the first sample of the next run (drawn
-    // with this run, so that the line is unbroken).
     int runStart = from;
     while (runStart < to) {
         const Mode m = modes[runStart];
@@ -160,10 +141,22 @@ int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std:
         polyline.clear();
         decimatePolyline(sample, runStart, runEnd, toDevice, decimationRadiusPx, decimationDeviationPx,
                          &polyline);
-        drawn += int(polyline.size());
-        raster.stroke(polyline, colors(m), width);
+        draw(polyline, m);
         runStart = runEnd;
     }
+}
+
+// The runs of equal mode stroked in their mode's colour; returns the vertices stroked.
+int strokeModeRuns(PolylineRaster& raster, const ArraySample& sample, const std::vector<Mode>& modes,
+                   int from, int to, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                   double penWidth, const ModeColors& colors) {
+    const double width = raster.deviceWidth(QPen(Qt::black, penWidth));
+    int drawn = 0;
+    forEachModeRun(sample, modes, from, to, ToDevice(xMap, yMap, raster.transform()),
+                   [&](const QPolygonF& polyline, Mode m) {
+                       drawn += int(polyline.size());
+                       raster.stroke(polyline, colors(m), width);
+                   });
     return drawn;
 }
 
@@ -199,7 +192,8 @@ int SmoothCurve::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& yMap, co
         return 0;
     const int from = 0, to = n - 1;  // what QwtPlotCurve::drawSeries asks for
     const ArraySample sample{ts->horizontalValues().data(), ts->verticalValues().data()};
-    ahead_ = LayerAhead::start(canvasRect, layerKey(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
+    const RasterLayer::Key key = RasterLayer::keyFor(xMap, yMap, canvasRect, QTransform(), contentKey(from, to));
+    ahead_ = LayerAhead::start(canvasRect, key,
                                [keep = ts->keepAlive(), sample, from, to, xMap, yMap, columns = columns_,
                                 p = pen()](PolylineRaster& raster) {
                                    strokeCurve(raster, sample, from, to, xMap, yMap, columns, p);
@@ -213,7 +207,7 @@ void SmoothCurve::drawLines(QPainter* painter, const QwtScaleMap& xMap, const Qw
     const QPen& p = pen();
     if (rastered(to - from + 1) && PolylineRaster::usable(painter)) {
         const RasterLayer::Key key =
-            layerKey(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
+            RasterLayer::keyFor(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
         const std::shared_ptr<LayerAhead> ahead = std::move(ahead_);
         if (ahead && ahead->adoptInto(&layer_, painter, key)) {
             PolylineRaster::blit(painter, layer_);
@@ -287,7 +281,7 @@ int ModeTrajectoryItem::paintAhead(const QwtScaleMap& xMap, const QwtScaleMap& y
     const int from = 0, to = n - 1;  // what QwtPlotSeriesItem::draw asks for
     const ArraySample sample{series->horizontalValues().data(), series->verticalValues().data()};
     ahead_ = LayerAhead::start(
-        canvasRect, layerKey(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
+        canvasRect, RasterLayer::keyFor(xMap, yMap, canvasRect, QTransform(), contentKey(from, to)),
         [keep = series->keepAlive(), sample, modes = modes_, from, to, xMap, yMap,
          width = penWidth_, colors = ModeColors()](PolylineRaster& raster) {
             strokeModeRuns(raster, sample, *modes, from, to, xMap, yMap, width, colors);
@@ -309,7 +303,7 @@ void ModeTrajectoryItem::drawSeries(QPainter* painter, const QwtScaleMap& xMap,
     const ArraySample sample{series->horizontalValues().data(), series->verticalValues().data()};
     if (PolylineRaster::usable(painter)) {
         const RasterLayer::Key key =
-            layerKey(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
+            RasterLayer::keyFor(xMap, yMap, canvasRect, painter->deviceTransform(), contentKey(from, to));
         const std::shared_ptr<LayerAhead> ahead = std::move(ahead_);
         if (ahead && ahead->adoptInto(&layer_, painter, key)) {
             PolylineRaster::blit(painter, layer_);
@@ -328,28 +322,17 @@ void ModeTrajectoryItem::drawSeries(QPainter* painter, const QwtScaleMap& xMap,
 
     // Vector devices (SVG, PDF): QPainter's own stroking of the decimated runs. Segments beyond
     // the canvas are cut a little outside it, so clipping artefacts stay hidden.
-    const auto& modes = *modes_;
     const double margin = penWidth_ + 2.0;
     const QRectF clipRect = canvasRect.adjusted(-margin, -margin, margin, margin);
     auto toDevice = [&](double x, double y) { return QPointF(xMap.transform(x), yMap.transform(y)); };
-    QPolygonF polyline;
-    polyline.reserve(4096);
     painter->setBrush(Qt::NoBrush);
-    int runStart = from;
-    while (runStart < to) {
-        const Mode m = modes[runStart];
-        int runEnd = runStart + 1;
-        while (runEnd < to && modes[runEnd] == m) ++runEnd;
-        polyline.clear();
-        decimatePolyline(sample, runStart, runEnd, toDevice, decimationRadiusPx, decimationDeviationPx,
-                         &polyline);
-        runStart = runEnd;
-        if (polyline.size() < 2) continue;
+    forEachModeRun(sample, *modes_, from, to, toDevice, [&](QPolygonF& polyline, Mode m) {
+        if (polyline.size() < 2) return;
         QwtClipper::clipPolygonF(clipRect, polyline, false);
         lastDrawn_ += int(polyline.size());
         painter->setPen(QPen(style::modeColor(m), penWidth_, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         QwtPainter::drawPolyline(painter, polyline);
-    }
+    });
 }
 
 
