@@ -5,10 +5,13 @@
 #include "core/trajectory.h"
 #include "ui/style/theme.h"
 
+#include <qwt_color_map.h>
+#include <qwt_interval.h>
+
 #include <QColor>
+#include <QString>
 
 #include <cmath>
-#include <QString>
 
 namespace stickslip::ui::style {
 
@@ -165,18 +168,26 @@ inline QColor pendingCell() { return QColor(0xF2, 0xF2, 0xF2); }
 inline QColor bandArtefactHatch() { return QColor(0x00, 0x00, 0x00, 170); }
 inline QColor routhHurwitz() { return QColor(0x00, 0x00, 0x00); }
 // The cycle amplitude's colour map: viridis (perceptually uniform, readable in grey and with
-// colour-vision deficiencies), t in [0, 1] from small to large.
-inline QColor amplitude(double t) {
-    static const QColor stops[] = {QColor(0x44, 0x01, 0x54), QColor(0x47, 0x2D, 0x7B), QColor(0x3B, 0x52, 0x8B),
-                                   QColor(0x2C, 0x72, 0x8E), QColor(0x21, 0x91, 0x8C), QColor(0x28, 0xAE, 0x80),
-                                   QColor(0x5E, 0xC9, 0x62), QColor(0xAD, 0xDC, 0x30), QColor(0xFD, 0xE7, 0x25)};
-    constexpr int last = int(sizeof stops / sizeof stops[0]) - 1;
-    const double c = std::isfinite(t) ? (t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t) : 0.0;
-    const double s = c * last;
-    const int i = int(s) < last ? int(s) : last - 1;
-    return mix(stops[i], stops[i + 1], s - i);
-}
+// colour-vision deficiencies), its stops evenly spaced, interpolated in RGB by Qwt.
 constexpr int amplitudeStops = 9;
+inline const QwtLinearColorMap& amplitudeMap() {
+    struct Viridis : QwtLinearColorMap {
+        Viridis() : QwtLinearColorMap(stop(0), stop(amplitudeStops - 1)) {
+            for (int i = 1; i < amplitudeStops - 1; ++i) addColorStop(double(i) / (amplitudeStops - 1), stop(i));
+        }
+        static QColor stop(int i) {
+            static const QRgb stops[amplitudeStops] = {0x440154, 0x472D7B, 0x3B528B, 0x2C728E, 0x21918C,
+                                                       0x28AE80, 0x5EC962, 0xADDC30, 0xFDE725};
+            return QColor(stops[i]);
+        }
+    };
+    static const Viridis map;
+    return map;
+}
+// t in [0, 1] from small to large (clamped; not a number: the smallest).
+inline QColor amplitude(double t) {
+    return QColor::fromRgb(amplitudeMap().rgb(QwtInterval(0.0, 1.0), std::isfinite(t) ? t : 0.0));
+}
 }  // namespace analysis
 
 }  // namespace stickslip::ui::style
