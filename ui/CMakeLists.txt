@@ -91,7 +91,8 @@ stickslip_layer(output DIR ui/output
 
 stickslip_layer(window DIR ui/window
   SOURCES main_window.h main_window.cpp main_window_actions.cpp main_window_layout.cpp
-          main_window_playback.cpp main_window_settings.cpp scene_presenter.h scene_presenter.cpp
+          main_window_playback.cpp main_window_settings.cpp main_window_lessons.cpp
+          scene_presenter.h scene_presenter.cpp
           analysis_panel.h analysis_panel.cpp parameter_panel.h parameter_panel.cpp
           playback_bar.h playback_bar.cpp dock_title_bar.h dock_title_bar.cpp
           export_dialog.h export_dialog.cpp animation_dialog.h animation_dialog.cpp

@@ -1,5 +1,7 @@
-// The classroom: the lessons' presets load and their answers stay hidden until revealed; damaged
-// session files of several kinds are refused with the current session kept. Presentation mode in
+// The classroom: the lessons' presets load and their answers stay hidden until revealed; a lesson
+// runs in a dock beside the views (at 1280 x 720 too) that stays while it runs, and a plain R
+// reveals its answer from anywhere but a field that takes typed text; damaged session files of
+// several kinds are refused with the current session kept. Presentation mode in
 // the window: text and pens at least 1.6x, the panel reduced to a lesson's controls with large
 // hit targets, all back on Esc. Sessions that survive: the autosave appears after a change, is
 // offered back after a crash, is gone after a clean close; closing with unsaved changes asks, and
@@ -40,8 +42,14 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QPen>
+#include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTemporaryDir>
+#include <QToolButton>
+#include <QDockWidget>
 #include <QtTest>
 
 #include <algorithm>
@@ -78,6 +86,20 @@ Sizes sizesOf(View* v) {
     if (QwtPlotCurve* c = curveTitled(plot, QStringLiteral("E<sub>PD"))) s.pen = c->pen().widthF();
     return s;
 }
+
+// Counts the presses of one key that reach the watched widget.
+class KeyCounter : public QObject {
+public:
+    KeyCounter(int key, int* count) : key_(key), count_(count) {}
+    bool eventFilter(QObject*, QEvent* event) override {
+        if (event->type() == QEvent::KeyPress && static_cast<QKeyEvent*>(event)->key() == key_) ++*count_;
+        return false;
+    }
+
+private:
+    int key_;
+    int* count_;
+};
 
 // The window's questions answered by the test; every question asked is kept.
 struct Answers {
@@ -125,29 +147,283 @@ private slots:
     }
     void sevenLessons() { QCOMPARE(int(lessons().size()), 7); }
 
-    // Predict, then reveal: the answer is not on screen until Reveal (or R), and is hidden again
-    // for the next lesson.
+    // Predict, then reveal: the answer is not on screen until Reveal, and is hidden again for the
+    // next lesson, which loads its starting point.
     void revealHidesAndShows() {
         ExplorerModel model;
-        LessonsDialog dialog(&model);
-        auto* answer = dialog.findChild<QLabel*>(QStringLiteral("lessonAnswer"));
-        auto* reveal = dialog.findChild<QPushButton*>(QStringLiteral("lessonReveal"));
+        LessonPanel panel(&model);
+        auto* answer = panel.findChild<QLabel*>(QStringLiteral("lessonAnswer"));
+        auto* reveal = panel.findChild<QPushButton*>(QStringLiteral("lessonReveal"));
         QVERIFY(answer && reveal);
-        const QString secret = lessons()[0].reveal.left(30).toHtmlEscaped();
-        QVERIFY(!dialog.revealed());
+        const QString secret = lessons()[0].reveal.left(30);
+        QVERIFY(!panel.revealed());
         QVERIFY2(!answer->text().contains(secret), "the answer must be hidden before Reveal");
         reveal->click();
-        QVERIFY(dialog.revealed());
+        QVERIFY(panel.revealed());
         QVERIFY2(answer->text().contains(secret), "Reveal must show the answer");
-        QKeyEvent r(QEvent::KeyPress, Qt::Key_R, Qt::NoModifier, QStringLiteral("r"));
-        QApplication::sendEvent(&dialog, &r);
-        QVERIFY2(!dialog.revealed() && !answer->text().contains(secret), "R again hides it");
-        dialog.setRevealed(true);
-        dialog.selectLesson(3);
-        QVERIFY2(!dialog.revealed(), "a new lesson starts with its answer hidden");
-        QVERIFY(!answer->text().contains(lessons()[3].reveal.left(30).toHtmlEscaped()));
-        QVERIFY(dialog.startLesson());
+        reveal->click();
+        QVERIFY2(!panel.revealed() && !answer->text().contains(secret), "Reveal again hides it");
+        panel.setRevealed(true);
+        QVERIFY(panel.selectLesson(3));
+        QVERIFY2(!panel.revealed(), "a new lesson starts with its answer hidden");
+        QVERIFY(!answer->text().contains(lessons()[3].reveal.left(30)));
         QCOMPARE(model.presetName(), lessons()[3].preset);
+        QVERIFY(!panel.selectLesson(int(lessons().size())));
+        QCOMPARE(panel.currentLesson(), 3);
+    }
+
+    // The lessons' texts in the views' notation: subscripts typeset (K<sub>i</sub>, never a raw
+    // "K_i" or "x_{i+1}"), and no ASCII stand-ins for symbols.
+    void lessonTextsTypeset() {
+        const QRegularExpression raw(QStringLiteral("[A-Za-z]_[A-Za-z0-9{]|->|<=|>=|\\+/-|\\bS[12]\\b"));
+        for (const Lesson& l : lessons()) {
+            for (const QString& text : {l.title, l.question, l.change, l.reveal}) {
+                const QRegularExpressionMatch m = raw.match(text);
+                QVERIFY2(!m.hasMatch(), qPrintable(QStringLiteral("%1: raw notation '%2' in: %3")
+                                                       .arg(l.title, m.captured(), text)));
+            }
+            QVERIFY2(!l.title.contains(QLatin1Char('<')), qPrintable(l.title + QStringLiteral(": a title is plain text")));
+        }
+        QVERIFY(lessons()[5].question.contains(QStringLiteral("x<sub>i+1</sub>")));
+    }
+
+    // The lesson is a dock beside the views, not a window over them: at 1280 x 720 it is in
+    // the parameters' column, the phase plane and the iteration map keep their width beside it,
+    // every button and the text are inside the screen and the dock, the text wraps.
+    void lessonDockBesideTheViews() {
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.resize(1280, 720);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QApplication::setActiveWindow(&window);
+        QTRY_VERIFY(window.isVisible());
+        QTest::qWait(50);  // the first layout pass
+        const int xvWidth = window.dock(QStringLiteral("phase-xv"))->width();
+        const int mapWidth = window.dock(QStringLiteral("iteration-map"))->width();
+        QDockWidget* dock = window.lessonDock();
+        QVERIFY(dock && dock->isHidden());
+        QVERIFY(!window.lessonRunning());
+
+        QTest::keyClick(&window, Qt::Key_F2);
+        QVERIFY2(window.lessonRunning() && dock->isVisible(), "F2 opens the lesson's dock");
+        QVERIFY(!dock->isFloating());
+        QTest::qWait(50);  // the dock's sizes are set once the layout has it
+        QCOMPARE(model.presetName(), lessons()[0].preset);
+        QCOMPARE(dock->windowTitle(), QStringLiteral("Lesson 1 of 7"));
+        const QRect windowRect = window.rect();
+        auto rectIn = [&window](QWidget* w) { return QRect(w->mapTo(&window, QPoint(0, 0)), w->size()); };
+        const QRect lessonRect = rectIn(dock);
+        QVERIFY2(windowRect.contains(lessonRect), "the dock is inside the window");
+        for (const char* name : {"phase-xv", "iteration-map"}) {
+            QVERIFY2(window.isViewShown(QLatin1String(name)), name);
+            const QRect r = rectIn(window.dock(QLatin1String(name)));
+            QVERIFY2(!r.intersects(lessonRect),
+                     qPrintable(QStringLiteral("the lesson covers %1").arg(QLatin1String(name))));
+        }
+        QVERIFY2(window.dock(QStringLiteral("phase-xv"))->width() >= xvWidth - 8 &&
+                     window.dock(QStringLiteral("iteration-map"))->width() >= mapWidth - 8,
+                 qPrintable(QStringLiteral("the views gave up room: %1 and %2 px, were %3 and %4")
+                                .arg(window.dock(QStringLiteral("phase-xv"))->width())
+                                .arg(window.dock(QStringLiteral("iteration-map"))->width())
+                                .arg(xvWidth)
+                                .arg(mapWidth)));
+        QVERIFY2(window.parameterPanel()->isVisible(), "the parameters stay in sight below the lesson");
+        // Every control of the lesson inside the dock, on screen, large enough to hit.
+        LessonPanel* panel = window.lessonPanel();
+        QStringList names{QStringLiteral("lessonReveal"), QStringLiteral("lessonPrevious"), QStringLiteral("lessonNext"),
+                          QStringLiteral("lessonRestart"), QStringLiteral("lessonEnd")};
+        for (int i = 1; i <= int(lessons().size()); ++i) names << QStringLiteral("lessonPick_%1").arg(i);
+        for (const QString& name : names) {
+            auto* w = panel->findChild<QAbstractButton*>(name);
+            QVERIFY2(w && w->isVisible(), qPrintable(name));
+            QVERIFY2(lessonRect.contains(rectIn(w)), qPrintable(name + QStringLiteral(" is cut by the dock")));
+            QVERIFY2(w->fontMetrics().horizontalAdvance(w->text()) <= w->contentsRect().width(),
+                     qPrintable(name + QStringLiteral(": its text is cut")));
+        }
+        auto* reveal = panel->findChild<QPushButton*>(QStringLiteral("lessonReveal"));
+        QVERIFY(reveal->height() >= T::minHitTarget);
+        // The text wraps to the dock's width: nothing runs off to the right.
+        for (const char* name : {"lessonTitle", "lessonText", "lessonAnswer"}) {
+            auto* label = panel->findChild<QLabel*>(QLatin1String(name));
+            QVERIFY2(label && label->wordWrap(), name);
+            QVERIFY2(rectIn(label).right() <= lessonRect.right(), name);
+        }
+        auto* scroll = panel->findChild<QScrollArea*>(QStringLiteral("lessonScroll"));
+        QVERIFY(scroll && !scroll->horizontalScrollBar()->isVisible());
+        // The longest title wraps rather than being cut.
+        QVERIFY(panel->selectLesson(6));
+        QTest::qWait(20);
+        auto* title = panel->findChild<QLabel*>(QStringLiteral("lessonTitle"));
+        QVERIFY(title->height() >= title->heightForWidth(title->width()));
+        // The lesson's question in sight without scrolling.
+        auto* text = panel->findChild<QLabel*>(QStringLiteral("lessonText"));
+        QVERIFY2(scroll->viewport()->height() >= std::min(text->height(), 4 * text->fontMetrics().height()),
+                 "the question is scrolled out of sight");
+    }
+
+    // R reveals the lesson's answer wherever the focus is (a slider of the parameter panel, the
+    // lesson's own buttons, a view), but a field that takes typed text keeps the key: "r" types.
+    void plainRRevealsExceptInTextFields() {
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.resize(1280, 720);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QApplication::setActiveWindow(&window);
+        window.startLesson(1);
+        LessonPanel* panel = window.lessonPanel();
+        QVERIFY(!panel->revealed());
+        QAction* reveal = window.action(QStringLiteral("action_reveal"));
+        QVERIFY2(reveal->isEnabled(), "R works while a lesson runs, presentation mode or not");
+
+        QSlider* slider = window.parameterPanel()->slider(QStringLiteral("Kp"));
+        slider->setFocus();
+        QVERIFY(slider->hasFocus());
+        const int sliderValue = slider->value();
+        QTest::keyClick(slider, Qt::Key_R);
+        QVERIFY2(panel->revealed(), "R with the focus in a slider reveals");
+        QVERIFY(reveal->isChecked());
+        QCOMPARE(slider->value(), sliderValue);
+        QTest::keyClick(slider, Qt::Key_R);
+        QVERIFY2(!panel->revealed(), "R again hides");
+
+        auto* pick = panel->findChild<QAbstractButton*>(QStringLiteral("lessonPick_3"));
+        pick->setFocus();
+        QVERIFY(pick->hasFocus());
+        QTest::keyClick(pick, Qt::Key_R);
+        QVERIFY2(panel->revealed(), "R with the focus in the lesson's list reveals");
+        QCOMPARE(panel->currentLesson(), 1);
+        QTest::keyClick(pick, Qt::Key_R);
+        QVERIFY(!panel->revealed());
+        View* map = window.view(QStringLiteral("iteration-map"));
+        map->setFocus();
+        QTest::keyClick(map, Qt::Key_R);
+        QVERIFY2(panel->revealed(), "R with the focus in a view reveals");
+        panel->setRevealed(false);
+
+        // A number field: the key goes to the field, the answer stays hidden.
+        QDoubleSpinBox* spin = window.parameterPanel()->spinBox(QStringLiteral("Kd"));
+        spin->setFocus();
+        QVERIFY(spin->hasFocus());
+        int keysInField = 0;
+        KeyCounter counter(Qt::Key_R, &keysInField);
+        spin->installEventFilter(&counter);
+        QTest::keyClick(spin, Qt::Key_R);
+        spin->removeEventFilter(&counter);
+        QVERIFY2(!panel->revealed(), "R in a number field must not reveal");
+        QCOMPARE(keysInField, 1);
+        // A text field: "r" types.
+        auto* field = new QLineEdit(window.parameterPanel());
+        field->show();
+        field->setFocus();
+        QVERIFY(field->hasFocus());
+        QTest::keyClicks(field, QStringLiteral("run r"));
+        QCOMPARE(field->text(), QStringLiteral("run r"));
+        QVERIFY2(!panel->revealed(), "typing r into a text field must not reveal");
+        delete field;
+
+        // Without a lesson (and outside presentation mode) R does nothing.
+        window.endLesson();
+        QVERIFY(!reveal->isEnabled());
+        slider->setFocus();
+        QTest::keyClick(slider, Qt::Key_R);
+        QVERIFY(!panel->revealed());
+    }
+
+    // The dock stays while the lesson runs: through parameter changes, the next lesson, the
+    // presentation layout and mode (where R reveals the lesson and the views together), a reset
+    // of the layout; End lesson and the dock's close button end it.
+    void lessonDockStaysWhileTheLessonRuns() {
+        ExplorerModel model;
+        MainWindow window(&model);
+        Answers answers;
+        window.setAsker(answers.asker());
+        window.resize(1280, 720);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QApplication::setActiveWindow(&window);
+        window.startLesson(0);
+        QDockWidget* dock = window.lessonDock();
+        LessonPanel* panel = window.lessonPanel();
+        QVERIFY(dock->isVisible());
+        QVERIFY(model.setValue(QStringLiteral("Kd"), 12.0));
+        QVERIFY(dock->isVisible());
+        auto* next = panel->findChild<QPushButton*>(QStringLiteral("lessonNext"));
+        QTest::mouseClick(next, Qt::LeftButton);
+        QCOMPARE(panel->currentLesson(), 1);
+        QCOMPARE(model.presetName(), lessons()[1].preset);
+        QCOMPARE(dock->windowTitle(), QStringLiteral("Lesson 2 of 7"));
+        QVERIFY(dock->isVisible());
+        auto* pick = panel->findChild<QAbstractButton*>(QStringLiteral("lessonPick_6"));
+        QTest::mouseClick(pick, Qt::LeftButton);
+        QCOMPARE(panel->currentLesson(), 5);
+        QCOMPARE(model.presetName(), lessons()[5].preset);
+        auto* previous = panel->findChild<QPushButton*>(QStringLiteral("lessonPrevious"));
+        QTest::mouseClick(previous, Qt::LeftButton);
+        QCOMPARE(panel->currentLesson(), 4);
+
+        window.setPresentationLayout(true);
+        QTest::qWait(20);
+        QVERIFY2(dock->isVisible(), "the lesson stays in the presentation layout");
+        window.setPresentationLayout(false);
+        QTest::qWait(20);
+        QVERIFY(dock->isVisible());
+        window.restoreDefaultLayout();
+        QTest::qWait(20);
+        QVERIFY2(dock->isVisible(), "the lesson stays through Reset layout");
+        window.maximiseView(QStringLiteral("time"));
+        QTest::qWait(20);
+        QVERIFY(dock->isVisible());
+        window.maximiseView(QString());
+        QTest::qWait(20);
+        QVERIFY(dock->isVisible());
+
+        // Presentation mode: the lesson stays, and R reveals its answer and the views' together.
+        window.setPresentationMode(true);
+        QTest::qWait(20);
+        QVERIFY(dock->isVisible());
+        QVERIFY(!window.revealed() && !panel->revealed());
+        QAction* reveal = window.action(QStringLiteral("action_reveal"));
+        reveal->trigger();
+        QVERIFY(window.revealed() && panel->revealed());
+        QTest::mouseClick(next, Qt::LeftButton);
+        QVERIFY2(!window.revealed() && !panel->revealed(), "the next question hides both answers");
+        QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("lessonReveal")), Qt::LeftButton);
+        QVERIFY2(window.revealed() && panel->revealed(), "the lesson's Reveal reveals the views too");
+        window.setPresentationMode(false);
+        QTest::qWait(20);
+        QVERIFY2(dock->isVisible(), "the lesson stays after presentation mode");
+        QVERIFY(reveal->isEnabled());
+
+        // End lesson: the dock goes, R is off; F2 brings the lesson back where it was.
+        QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("lessonEnd")), Qt::LeftButton);
+        QVERIFY(!window.lessonRunning() && dock->isHidden());
+        QVERIFY(!reveal->isEnabled());
+        window.setPresentationLayout(true);
+        window.setPresentationLayout(false);
+        QTest::qWait(20);
+        QVERIFY2(dock->isHidden(), "an ended lesson does not come back with a restored layout");
+        QTest::keyClick(&window, Qt::Key_F2);
+        QVERIFY(window.lessonRunning() && dock->isVisible());
+        QCOMPARE(panel->currentLesson(), 5);
+        // The dock's own close button ends the lesson too.
+        auto* close = dock->findChild<QToolButton*>(QStringLiteral("button_close"));
+        QVERIFY(close);
+        QTest::mouseClick(close, Qt::LeftButton);
+        QTRY_VERIFY(!window.lessonRunning());
+        QVERIFY(dock->isHidden());
+        // Help ▸ Lesson by title starts that lesson.
+        QAction* seventh = window.action(QStringLiteral("action_lesson_7"));
+        QVERIFY(seventh);
+        QCOMPARE(seventh->text(), lessons()[6].title);
+        seventh->trigger();
+        QVERIFY(window.lessonRunning() && dock->isVisible());
+        QCOMPARE(panel->currentLesson(), 6);
+        // The menu's tooltip counts the lessons.
+        QVERIFY2(window.action(QStringLiteral("action_lessons"))->toolTip().startsWith(
+                     QStringLiteral("%1 short lessons").arg(int(lessons().size()))),
+                 qPrintable(window.action(QStringLiteral("action_lessons"))->toolTip()));
     }
 
     // Presentation mode hides the orbit and the map's fixed point until revealed (R), and shows

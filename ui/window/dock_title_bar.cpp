@@ -15,7 +15,8 @@ namespace stickslip::ui {
 // A dock's title bar: the title in bold, tinted while its view is the current one (the one
 // export and copy act on), and buttons to show the view alone, float it or hide it. Mouse events
 // it does not use go on to the QDockWidget, which drags and docks as usual.
-DockTitleBar::DockTitleBar(QDockWidget* dock, const std::function<void()>& showAlone) : QWidget(dock) {
+DockTitleBar::DockTitleBar(QDockWidget* dock, const std::function<void()>& showAlone, const QString& closeTip)
+    : QWidget(dock) {
     setObjectName(QStringLiteral("titlebar_") + dock->objectName());
     setAutoFillBackground(true);
     auto* row = new QHBoxLayout(this);
@@ -53,7 +54,8 @@ DockTitleBar::DockTitleBar(QDockWidget* dock, const std::function<void()>& showA
                                    QStringLiteral("button_float"));
     connect(floating, &QToolButton::clicked, dock, [dock] { dock->setFloating(!dock->isFloating()); });
     QToolButton* close = button(QStyle::SP_TitleBarCloseButton,
-                                QObject::tr("Hide this panel (the View menu shows it again)"),
+                                closeTip.isEmpty() ? QObject::tr("Hide this panel (the View menu shows it again)")
+                                                   : closeTip,
                                 QStringLiteral("button_close"));
     connect(close, &QToolButton::clicked, dock, &QDockWidget::close);
     connect(dock, &QWidget::windowTitleChanged, title_, &QLabel::setText);

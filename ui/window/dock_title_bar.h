@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+#include <QString>
+
 #include <functional>
 
 class QDockWidget;
@@ -14,8 +16,9 @@ namespace stickslip::ui {
 
 class DockTitleBar : public QWidget {
 public:
-    // `showAlone` (may be empty: no such button) is called by the "show alone" button.
-    DockTitleBar(QDockWidget* dock, const std::function<void()>& showAlone);
+    // `showAlone` (may be empty: no such button) is called by the "show alone" button;
+    // `closeTip` is the close button's tooltip (empty: the panels' "Hide this panel …").
+    DockTitleBar(QDockWidget* dock, const std::function<void()>& showAlone, const QString& closeTip = {});
     void setCurrent(bool current);
 
 protected:

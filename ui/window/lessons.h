@@ -1,26 +1,32 @@
 // Guided lessons (Help ▸ Lessons): each a preset, a question for the class, what to change, and
-// the answer, which stays hidden until the teacher reveals it (predict, then reveal).
+// the answer, which stays hidden until the teacher reveals it (predict, then reveal). A running
+// lesson is a narrow panel docked beside the views (MainWindow::startLesson), so the class sees
+// the views it is asked to watch and the question together.
 #pragma once
 
 #include "core/parameters.h"
 
-#include <QDialog>
+#include <QList>
 #include <QString>
+#include <QWidget>
 
 #include <optional>
 #include <utility>
 #include <vector>
 
+class QAbstractButton;
+class QButtonGroup;
 class QLabel;
-class QListWidget;
 class QPushButton;
+class QScrollArea;
 
 namespace stickslip::ui {
 
 class ExplorerModel;
 
 struct Lesson {
-    QString title;
+    QString title;     // plain text, numbered: "6. Reading the iteration map"
+    // Rich text in the paper's typeset notation (K<sub>i</sub>, x<sub>i+1</sub>, S₁):
     QString question;  // asked before anything is changed
     QString change;    // what to change, and what to watch
     QString reveal;    // the answer, in the paper's terms
@@ -39,31 +45,47 @@ const std::vector<Lesson>& lessons();
 // *error set and the model as the failed step left it, when a step is refused.
 bool applyLesson(ExplorerModel& model, const Lesson& lesson, QString* error = nullptr);
 
-// The lessons: a list, the question and what to change, and the answer behind Reveal.
-class LessonsDialog : public QDialog {
+// The running lesson, narrow enough for a dock beside the views at 1280 x 720: the lessons by
+// number (their titles as tooltips), the title, the question and what to change (wrapped, and
+// scrolled when the answer is long), the answer behind Reveal, Previous / Next, Start again
+// (the lesson's starting point once more) and End lesson. The buttons are large targets for a
+// lectern. R reveals from anywhere in the window (MainWindow's action_reveal).
+class LessonPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit LessonsDialog(ExplorerModel* model, QWidget* parent = nullptr);
+    explicit LessonPanel(ExplorerModel* model, QWidget* parent = nullptr);
 
-    int currentLesson() const;
-    void selectLesson(int index);  // shows its question, hides the answer
-    bool revealed() const { return revealed_; }
-    void setRevealed(bool on);     // the answer shown or hidden (the R key in the dialog)
-    // Loads the selected lesson into the model (the Start button).
+    int currentLesson() const { return index_; }
+    // Shows lesson `index` with its answer hidden and loads its starting point into the model.
+    // False with *error when the index is out of range or the model refused a step.
+    bool selectLesson(int index, QString* error = nullptr);
+    // Loads the current lesson's starting point again (Start again).
     bool startLesson(QString* error = nullptr);
+    bool revealed() const { return revealed_; }
+    void setRevealed(bool on);
 
-protected:
-    void keyPressEvent(QKeyEvent* event) override;
+signals:
+    void lessonChanged(int index);
+    void revealedChanged(bool revealed);
+    // The model refused a step of the lesson's starting point (the model says why too).
+    void lessonFailed(const QString& error);
+    void endRequested();
 
 private:
     void showLesson();
+    void showAnswer();
 
     ExplorerModel* model_ = nullptr;
-    QListWidget* list_ = nullptr;
+    int index_ = -1;
+    bool revealed_ = false;
+    QButtonGroup* picks_ = nullptr;
+    QLabel* title_ = nullptr;
     QLabel* text_ = nullptr;
     QLabel* answer_ = nullptr;
+    QScrollArea* scroll_ = nullptr;
     QPushButton* reveal_ = nullptr;
-    bool revealed_ = false;
+    QPushButton* previous_ = nullptr;
+    QPushButton* next_ = nullptr;
 };
 
 }  // namespace stickslip::ui

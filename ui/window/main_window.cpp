@@ -7,6 +7,7 @@
 #include "ui/model/explorer_model.h"
 #include "ui/output/export.h"
 #include "ui/window/export_dialog.h"
+#include "ui/window/lessons.h"
 #include "ui/window/parameter_panel.h"
 #include "ui/window/playback_bar.h"
 #include "ui/window/scene_presenter.h"
@@ -107,6 +108,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
     buildToolBar();
     buildStatusBar();
     buildPlayback();
+    buildLessons();
     applyWindowPalette();  // again: the transport bar now exists
     applyDefaultLayout();
     defaultState_ = saveState();
@@ -225,10 +227,7 @@ void MainWindow::showScene(const ScenePtr& scene) {
 void MainWindow::setRevealed(bool revealed) {
     if (revealed_ == revealed) return;
     revealed_ = revealed;
-    if (QAction* a = action(QStringLiteral("action_reveal"))) {
-        const QSignalBlocker block(a);
-        a->setChecked(revealed_);
-    }
+    updateRevealAction();
     for (View* v : std::as_const(views_)) {
         presenter_->forget(v);  // redrawn with or without the answer
         if (!isVisible() || dockVisible_.value(v, true)) presenter_->push(v, true);
@@ -265,6 +264,8 @@ void MainWindow::setPresentationMode(bool on) {
         revealed_ = true;
         setPresentationLayout(true);
         setRevealed(false);
+        // A running lesson stays, above the lesson's controls, its answer hidden with the views'.
+        if (lessonRunning_) lessonPanel_->setRevealed(false);
         if (!fullScreenBeforePresentation_) showFullScreen();
     } else {
         presentationMode_ = false;
@@ -274,9 +275,10 @@ void MainWindow::setPresentationMode(bool on) {
         if (!fullScreenBeforePresentation_) showNormal();
     }
     showPresentationBar(on);  // after the layout: leaving it restores the toolbars it had
-    for (const char* name : {"action_reveal", "action_leavePresentation", "action_presentationPlay",
-                             "action_presentationBack", "action_presentationForward"})
+    for (const char* name : {"action_leavePresentation", "action_presentationPlay", "action_presentationBack",
+                             "action_presentationForward"})
         if (QAction* a = action(QLatin1String(name))) a->setEnabled(on);
+    updateRevealAction();
     if (QAction* a = action(QStringLiteral("action_presentationMode"))) {
         const QSignalBlocker block(a);
         a->setChecked(on);
@@ -586,6 +588,12 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if (event->type() == QEvent::ApplicationPaletteChange && watched == this) {
         // The colour key's swatches follow the desktop theme.
         if (auto* key = findChild<QLabel*>(QStringLiteral("modeLegend"))) key->setText(legendHtml());
+    }
+    if (watched == lessonDock_ && event->type() == QEvent::Close) {
+        // The dock's close button ends the lesson.
+        QTimer::singleShot(0, this, [this] {
+            if (!tearingDown_ && lessonDock_->isHidden()) endLesson();
+        });
     }
     if (event->type() == QEvent::MouseButtonDblClick) {
         if (auto* d = qobject_cast<QDockWidget*>(watched); d && d->widget()) {

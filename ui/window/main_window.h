@@ -39,6 +39,7 @@ class AnalysisPanel;
 class Autosave;
 class ExplorerModel;
 class ExplorerSettings;
+class LessonPanel;
 class UndoController;
 class ParameterPanel;
 class PlaybackBar;
@@ -84,6 +85,18 @@ public:
     bool revealed() const { return !presentationMode_ || revealed_; }
     // The smallest side of a button or control of presentation mode, in pixels.
     static constexpr int presentationHitTarget = 44;
+
+    // Lessons (Help ▸ Lessons, F2; ui/window/lessons.h): the running lesson is a dock beside the
+    // views, above the parameters in their column (at the right edge when the parameters are not
+    // docked), shown until the lesson ends; the views keep their room. startLesson shows lesson
+    // `index` from its starting point; R (action_reveal) reveals its answer wherever the keyboard
+    // focus is, except in a field that takes typed text. In presentation mode revealing the answer
+    // reveals the views too.
+    void startLesson(int index);
+    void endLesson();
+    bool lessonRunning() const { return lessonRunning_; }
+    QDockWidget* lessonDock() const { return lessonDock_; }
+    LessonPanel* lessonPanel() const { return lessonPanel_; }
 
     // Themes (ui/style/theme.h, View ▸ Theme): makes `theme` current, gives the window its palette and
     // rebuilds the views (they take their colours when built; their zoom starts afresh).
@@ -172,6 +185,15 @@ private:
                                                           const QIcon&, const QString&)>& make);
     void buildStatusBar();
     void buildPlayback();  // the transport bar, the clock to the views, File ▸ Export animation
+    void buildLessons();   // the lesson's dock (hidden until a lesson starts)
+    void placeLessonDock();
+    // After a layout is restored: the lesson's dock shown while a lesson runs, hidden otherwise.
+    void keepLessonDock();
+    // The width the lesson's dock takes in a column of its own beside the views; 0 when it is
+    // hidden, floating or in the parameters' column.
+    int lessonColumnWidth() const;
+    void updateRevealAction();  // R: enabled in presentation mode and while a lesson runs
+    void applyPresentationSizes();
     // New views in place of the old ones (a theme or the presentation scale changed).
     void rebuildViews();
     // The view's requests to the model (launch a trajectory; the sweep's and the atlas's clicks
@@ -243,6 +265,9 @@ private:
     QToolBar* presentationBar_ = nullptr;
     Autosave* autosave_ = nullptr;
     QString sessionFile_;
+    QDockWidget* lessonDock_ = nullptr;
+    LessonPanel* lessonPanel_ = nullptr;
+    bool lessonRunning_ = false;
     Asker asker_;
     std::function<QString()> saveFileChooser_;
 };

@@ -170,11 +170,17 @@ void MainWindow::buildActions() {
                                         "hidden until R reveals them; Esc leaves"));
     presentationMode->setCheckable(true);
     connect(presentationMode, &QAction::triggered, this, [this](bool on) { setPresentationMode(on); });
+    // A plain R wherever the focus is: a window shortcut gives way only to a field that takes typed
+    // text (a line edit or spin box accepts the key's ShortcutOverride), so "r" still types there.
     QAction* reveal = make(QStringLiteral("action_reveal"), tr("&Reveal"), QKeySequence(Qt::Key_R), {},
-                           tr("Show the orbit and the map's fixed point (presentation mode)"));
+                           tr("Show the lesson's answer, and in presentation mode the orbit and the map's "
+                              "fixed point; again to hide them"));
     reveal->setCheckable(true);
     reveal->setEnabled(false);
-    connect(reveal, &QAction::triggered, this, [this](bool on) { setRevealed(on); });
+    connect(reveal, &QAction::triggered, this, [this](bool on) {
+        if (lessonRunning_) lessonPanel_->setRevealed(on);  // and the views in presentation mode
+        else setRevealed(on);
+    });
     QAction* leave = make(QStringLiteral("action_leavePresentation"), tr("&Leave presentation"),
                           QKeySequence(Qt::Key_Escape), {}, tr("Back to the normal window"));
     leave->setEnabled(false);
@@ -191,12 +197,15 @@ void MainWindow::buildActions() {
                          QKeySequence(Qt::Key_F1), st->standardIcon(QStyle::SP_DialogHelpButton),
                          tr("A lesson in five steps, the colours, mouse and keys"));
     connect(help, &QAction::triggered, this, &MainWindow::showHelp);
-    QAction* lessonsAction = make(QStringLiteral("action_lessons"), tr("&Lessons\u2026"), QKeySequence(Qt::Key_F2), {},
-                                  tr("Six short lessons: a preset, a question for the class, what to change, the answer"));
+    QAction* lessonsAction =
+        make(QStringLiteral("action_lessons"), tr("&Lessons"), QKeySequence(Qt::Key_F2), {},
+             tr("%1 short lessons beside the views: a preset, a question for the class, what to change, "
+                "the answer behind Reveal (R)")
+                 .arg(int(lessons().size())));
+    // The running lesson comes to the front; otherwise the last one shown starts again.
     connect(lessonsAction, &QAction::triggered, this, [this] {
-        auto* dialog = new LessonsDialog(model_, this);
-        dialog->setAttribute(Qt::WA_DeleteOnClose);
-        dialog->show();  // not modal: the class watches the views while the lesson runs
+        if (lessonRunning_) lessonDock_->raise();
+        else startLesson(lessonPanel_ ? lessonPanel_->currentLesson() : 0);
     });
     QAction* theory = make(QStringLiteral("action_theory"), tr("&Theory\u2026"), {}, {},
                            tr("The equations of the model in the paper's notation"));
@@ -305,6 +314,14 @@ void MainWindow::buildActions() {
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(help);
     helpMenu->addAction(lessonsAction);
+    // Every lesson by its whole title.
+    QMenu* lessonMenu = helpMenu->addMenu(tr("Lesson &by title"));
+    lessonMenu->setObjectName(QStringLiteral("menu_lessons"));
+    for (int i = 0; i < int(lessons().size()); ++i) {
+        QAction* a = lessonMenu->addAction(lessons()[std::size_t(i)].title);
+        a->setObjectName(QStringLiteral("action_lesson_%1").arg(i + 1));
+        connect(a, &QAction::triggered, this, [this, i] { startLesson(i); });
+    }
     helpMenu->addAction(theory);
 }
 

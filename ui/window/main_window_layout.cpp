@@ -211,6 +211,7 @@ void MainWindow::applyDefaultSizes() {
                      : compact_     ? params->minimumSizeHint().width()
                                     : std::max(params->minimumSizeHint().width(), 380);
     const int right = placed(analysis) && !compact_ ? std::max(analysis->minimumSizeHint().width(), 330) : 0;
+    const int lesson = lessonColumnWidth();  // a running lesson at the right edge
     QList<QDockWidget*> row;
     QList<int> widths;
     QList<QDockWidget*> columns;
@@ -218,7 +219,7 @@ void MainWindow::applyDefaultSizes() {
         if (placed(dock)) columns << dock;
     const int column = columns.isEmpty()
                            ? 0
-                           : std::max(300, (w - side - right - 12) / int(columns.size()));
+                           : std::max(300, (w - side - right - lesson - 12) / int(columns.size()));
     if (side > 0) {
         row << params;
         widths << side;
@@ -230,6 +231,10 @@ void MainWindow::applyDefaultSizes() {
     if (right > 0) {
         row << analysis;
         widths << right;
+    }
+    if (lesson > 0) {
+        row << lessonDock_;
+        widths << lesson;
     }
     resizeDocks(row, widths, Qt::Horizontal);
     if (compact_) return;  // the views below share the upper ones' tab groups
@@ -257,6 +262,7 @@ void MainWindow::showEvent(QShowEvent* event) {
                 applyDefaultSizes();
             defaultState_ = saveState();
             if (settings_) settings_->restoreDockState(*this);  // the layout the user left
+            keepLessonDock();
         });
     }
 }
@@ -270,6 +276,7 @@ void MainWindow::restoreDefaultLayout() {
         a->setChecked(false);
     }
     applyDefaultLayout();
+    if (lessonRunning_) placeLessonDock();  // beside the views again
     updateMapWanted();
 }
 
@@ -278,6 +285,7 @@ void MainWindow::maximiseView(const QString& name) {
         if (!maximised_.isEmpty()) {
             maximised_.clear();
             restoreState(stateBeforeMaximise_);
+            keepLessonDock();
         }
     } else {
         QDockWidget* target = docks_.value(name);
@@ -300,12 +308,19 @@ void MainWindow::maximiseView(const QString& name) {
         }
         target->show();
         target->raise();
+        if (lessonRunning_) placeLessonDock();  // above the panel again, beside the view
         // The panel keeps its width; the view takes the rest (once the layout has settled).
         if (params && !params->isHidden()) {
             QTimer::singleShot(0, this, [this, params, target, panelWidth] {
                 if (maximised_.isEmpty()) return;
-                resizeDocks({params, target}, {panelWidth, std::max(400, width() - panelWidth)},
-                            Qt::Horizontal);
+                const int lesson = lessonColumnWidth();
+                QList<QDockWidget*> row{params, target};
+                QList<int> widths{panelWidth, std::max(400, width() - panelWidth - lesson)};
+                if (lesson > 0) {
+                    row << lessonDock_;
+                    widths << lesson;
+                }
+                resizeDocks(row, widths, Qt::Horizontal);
             });
         }
         if (View* v = view(name)) setCurrentView(v);
@@ -337,6 +352,7 @@ void MainWindow::setPresentationLayout(bool on) {
         if (!maximised_.isEmpty()) {
             maximised_.clear();
             restoreState(stateBeforeMaximise_);
+            keepLessonDock();
         }
         stateBeforePresentation_ = saveState();
         presentation_ = true;
@@ -358,24 +374,10 @@ void MainWindow::setPresentationLayout(bool on) {
             d->raise();
             previous = d;
         }
-        QTimer::singleShot(0, this, [this, params, xv, map, animated] {
+        if (lessonRunning_) placeLessonDock();  // above the panel, beside the two views
+        QTimer::singleShot(0, this, [this, animated] {
             setAnimated(animated);
-            if (!presentation_) return;
-            // The panel as narrow as its controls allow: the room goes to the two views.
-            const int side = params ? params->minimumSizeHint().width() : 0;
-            const int rest = std::max(600, width() - side - 12);
-            QList<QDockWidget*> row;
-            QList<int> widths;
-            if (params) {
-                row << params;
-                widths << side;
-            }
-            for (QDockWidget* d : {xv, map}) {
-                if (!d) continue;
-                row << d;
-                widths << rest / ((xv && map) ? 2 : 1);
-            }
-            resizeDocks(row, widths, Qt::Horizontal);
+            if (presentation_) applyPresentationSizes();
         });
         if (xv)
             if (View* v = view(QStringLiteral("phase-xv"))) setCurrentView(v);
@@ -383,12 +385,40 @@ void MainWindow::setPresentationLayout(bool on) {
         presentation_ = false;
         maximised_.clear();
         restoreState(stateBeforePresentation_);
+        keepLessonDock();
         setAnimated(animated);
     }
     for (QAction* a : maximiseMenu_->actions())
         a->setChecked(a->objectName() == QStringLiteral("maximise_") + maximised_);
     check(on);
     updateMapWanted();
+}
+
+void MainWindow::applyPresentationSizes() {
+    QDockWidget* params = docks_.value(QStringLiteral("parameters"));
+    QDockWidget* xv = docks_.value(QStringLiteral("phase-xv"));
+    QDockWidget* map = docks_.value(QStringLiteral("iteration-map"));
+    // The panel as narrow as its controls allow, a running lesson as narrow as its column: the
+    // room goes to the two views.
+    const int side = params ? params->minimumSizeHint().width() : 0;
+    const int lesson = lessonColumnWidth();
+    const int rest = std::max(600, width() - side - lesson - 12);
+    QList<QDockWidget*> row;
+    QList<int> widths;
+    if (params) {
+        row << params;
+        widths << side;
+    }
+    for (QDockWidget* d : {xv, map}) {
+        if (!d) continue;
+        row << d;
+        widths << rest / ((xv && map) ? 2 : 1);
+    }
+    if (lesson > 0) {
+        row << lessonDock_;
+        widths << lesson;
+    }
+    resizeDocks(row, widths, Qt::Horizontal);
 }
 
 }  // namespace stickslip::ui
