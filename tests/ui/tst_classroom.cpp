@@ -1,7 +1,8 @@
 // The classroom: the lessons' presets load and their answers stay hidden until revealed; a lesson
 // runs in a dock beside the views (at 1280 x 720 too) that stays while it runs, and a plain R
-// reveals its answer from anywhere but a field that takes typed text; damaged session files of
-// several kinds are refused with the current session kept. Presentation mode in
+// reveals its answer from anywhere but a field that takes typed text; the title names the session
+// file and marks unsaved changes. Damaged session files of several kinds are refused with the
+// current session kept. Presentation mode in
 // the window: text and pens at least 1.6x, the panel reduced to a lesson's controls with large
 // hit targets, all back on Esc. Sessions that survive: the autosave appears after a change, is
 // offered back after a crash, is gone after a clean close; closing with unsaved changes asks, and
@@ -49,6 +50,7 @@
 #include <QScrollBar>
 #include <QTemporaryDir>
 #include <QToolButton>
+#include <QWindow>
 #include <QDockWidget>
 #include <QtTest>
 
@@ -816,6 +818,50 @@ private slots:
         QVERIFY2(error.contains(expected), qPrintable(QStringLiteral("expected '%1' in: %2").arg(expected, error)));
         QVERIFY2(error.contains(file), qPrintable(QStringLiteral("the message should name the file: ") + error));
         QVERIFY2(model.snapshot() == before, "the current session must be kept");
+    }
+
+    // The title names the session file and marks unsaved changes as desktop programs do
+    // ("a.json* — …"): unsaved relative to the last save or load, not "differs from the preset".
+    void titleNamesTheSessionAndMarksUnsavedChanges() {
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.useAutosave(dir_.filePath(QStringLiteral("data/autosave-title.json")));
+        Answers answers;
+        answers.answer = QMessageBox::Discard;
+        window.setAsker(answers.asker());
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto shown = [&window] { return window.windowHandle()->title(); };
+        QVERIFY2(!shown().contains(QLatin1Char('*')), qPrintable(shown()));
+        QVERIFY2(shown().contains(QStringLiteral("table2")), qPrintable(shown()));
+        QVERIFY(!shown().contains(QStringLiteral("(modified)")));
+
+        QVERIFY(model.setValue(QStringLiteral("Kp"), 11.0));
+        QVERIFY(window.isWindowModified());
+        QVERIFY2(shown().startsWith(QStringLiteral("preset table2* \u2014 ")), qPrintable(shown()));
+        QVERIFY2(!shown().contains(QStringLiteral("(modified)")), "\"modified\" in the title reads as unsaved");
+
+        const QString file = dir_.filePath(QStringLiteral("lecture.json"));
+        QVERIFY(window.saveSessionTo(file, nullptr));
+        QCOMPARE(shown(), QStringLiteral("lecture.json \u2014 preset table2 \u2014 Stick-slip explorer"));
+        QVERIFY(!window.isWindowModified());
+        QVERIFY(model.setValue(QStringLiteral("Kp"), 12.0));
+        QCOMPARE(shown(), QStringLiteral("lecture.json* \u2014 preset table2 \u2014 Stick-slip explorer"));
+        // Back to the saved value: nothing unsaved.
+        QVERIFY(model.setValue(QStringLiteral("Kp"), 11.0));
+        QVERIFY2(!shown().contains(QLatin1Char('*')), qPrintable(shown()));
+        // A launched trajectory is unsaved work too.
+        model.launch(State(0.0, 0.3, 0.0));
+        QVERIFY2(shown().startsWith(QStringLiteral("lecture.json*")), qPrintable(shown()));
+
+        // Another session opened: its name, nothing unsaved.
+        ExplorerModel seed;
+        QVERIFY(seed.applyPreset(QStringLiteral("fig4-pd")));
+        const QString other = dir_.filePath(QStringLiteral("pd-demo.json"));
+        QVERIFY(seed.saveSession(other, nullptr));
+        QVERIFY(window.loadSessionFrom(other, nullptr, true));
+        QVERIFY2(shown().startsWith(QStringLiteral("pd-demo.json \u2014 ")), qPrintable(shown()));
+        QVERIFY(!window.isWindowModified());
     }
 
     // Saved and opened: the same parameters, options, initial state, launched states.

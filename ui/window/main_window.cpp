@@ -118,6 +118,9 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
         updatePresetCombo();
         updateTitle();
     });
+    // The title's unsaved mark follows every change.
+    connect(model_, &ExplorerModel::stateChanged, this, &MainWindow::updateTitle);
+    connect(model_, &ExplorerModel::launchedCountChanged, this, &MainWindow::updateTitle);
     connect(model_, &ExplorerModel::rejected, this, &MainWindow::onRejected);
     connect(model_, &ExplorerModel::computeFailed, this, [this](const QString& message) {
         stopLabel_->setText(tr("computation failed: %1").arg(message));
@@ -401,10 +404,17 @@ void MainWindow::updateMapWanted() {
 }
 
 void MainWindow::updateTitle() {
+    // As desktop programs name their document: the session file (when there is one) with "*"
+    // while the model holds changes not saved (hasUnsavedChanges: since the last save or load,
+    // or since the window started), the preset it started from, then the program. Whether the
+    // values still are the preset's is said by the preset box ("(modified)").
     QString preset = model_->presetName();
-    if (preset.isEmpty()) preset = tr("custom");
-    else if (model_->presetModified()) preset += tr(" (modified)");
-    setWindowTitle(tr("Stick-slip explorer \u2014 %1").arg(preset));
+    preset = preset.isEmpty() ? tr("custom values") : tr("preset %1").arg(preset);
+    // "[*]" is where Qt shows the "*" of setWindowModified.
+    setWindowTitle(sessionFile_.isEmpty()
+                       ? tr("%1[*] \u2014 Stick-slip explorer").arg(preset)
+                       : tr("%1[*] \u2014 %2 \u2014 Stick-slip explorer").arg(QFileInfo(sessionFile_).fileName(), preset));
+    setWindowModified(hasUnsavedChanges());
 }
 
 void MainWindow::updatePresetCombo() {
@@ -467,6 +477,7 @@ bool MainWindow::saveSessionTo(const QString& fileName, QString* error) {
         rememberSession(fileName);
         sessionFile_ = fileName;
         if (autosave_) autosave_->setBaseline();  // saved: nothing unsaved any more
+        updateTitle();
     }
     return ok;
 }
@@ -475,6 +486,7 @@ void MainWindow::adoptSessionFile(const QString& fileName) {
     rememberSession(fileName);
     sessionFile_ = fileName;
     if (autosave_) autosave_->setBaseline();
+    updateTitle();
 }
 
 bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool interactive) {
@@ -499,6 +511,7 @@ bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool i
         rememberSession(fileName);
         sessionFile_ = fileName;
         if (autosave_) autosave_->setBaseline();
+        updateTitle();
         statusBar()->showMessage(tr("Loaded %1").arg(QDir::toNativeSeparators(fileName)), 4000);
     }
     return ok;

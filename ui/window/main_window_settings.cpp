@@ -83,6 +83,7 @@ void MainWindow::useAutosave(const QString& fileName) {
             statusBar()->showMessage(text, 10000);
             ask(tr("Autosave failed"), text, QMessageBox::Ok);
         });
+    updateTitle();  // the unsaved mark now follows the autosave's baseline
 }
 
 bool MainWindow::hasUnsavedChanges() const { return autosave_ && autosave_->unsaved(); }
