@@ -1,8 +1,8 @@
 // The classroom: the lessons' presets load and their answers stay hidden until revealed; a lesson
 // runs in a dock beside the views (at 1280 x 720 too) that stays while it runs, and a plain R
 // reveals its answer from anywhere but a field that takes typed text; the title names the session
-// file and marks unsaved changes. Damaged session files of several kinds are refused with the
-// current session kept. Presentation mode in
+// file and marks unsaved changes; a click on a view's tab makes it the current view. Damaged
+// session files of several kinds are refused with the current session kept. Presentation mode in
 // the window: text and pens at least 1.6x, the panel reduced to a lesson's controls with large
 // hit targets, all back on Esc. Sessions that survive: the autosave appears after a change, is
 // offered back after a crash, is gone after a clean close; closing with unsaved changes asks, and
@@ -49,6 +49,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QTemporaryDir>
+#include <QTabBar>
 #include <QToolButton>
 #include <QWindow>
 #include <QDockWidget>
@@ -862,6 +863,41 @@ private slots:
         QVERIFY(window.loadSessionFrom(other, nullptr, true));
         QVERIFY2(shown().startsWith(QStringLiteral("pd-demo.json \u2014 ")), qPrintable(shown()));
         QVERIFY(!window.isWindowModified());
+    }
+
+    // A click on a view's tab in a tab group makes that view the current one (Export and Copy
+    // act on it; the status bar says so), also on the tab already in front.
+    void tabClickMakesTheViewCurrent() {
+        ExplorerModel model;
+        MainWindow window(&model);
+        window.resize(1280, 720);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QTest::qWait(50);
+        QCOMPARE(window.currentView()->viewName(), QStringLiteral("phase-xv"));
+        auto* status = window.findChild<QLabel*>(QStringLiteral("status_current"));
+        QVERIFY(status);
+        auto clickTab = [&window](const QString& title) {
+            for (QTabBar* bar : window.findChildren<QTabBar*>()) {
+                if (!bar->isVisible()) continue;
+                for (int i = 0; i < bar->count(); ++i)
+                    if (bar->tabText(i).endsWith(title)) {
+                        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(i).center());
+                        return true;
+                    }
+            }
+            return false;
+        };
+        const QString timeTitle = window.view(QStringLiteral("time"))->viewTitle();
+        QVERIFY2(clickTab(timeTitle), "no tab of the time series");
+        QCOMPARE(window.currentView()->viewName(), QStringLiteral("time"));
+        QVERIFY2(window.isViewShown(QStringLiteral("time")), "the click brings the tab to the front");
+        QVERIFY2(status->text().contains(timeTitle), qPrintable(status->text()));
+        // The tab already in front of the other group.
+        const QString mapTitle = window.view(QStringLiteral("iteration-map"))->viewTitle();
+        QVERIFY2(clickTab(mapTitle), "no tab of the iteration map");
+        QCOMPARE(window.currentView()->viewName(), QStringLiteral("iteration-map"));
+        QVERIFY2(status->text().contains(mapTitle), qPrintable(status->text()));
     }
 
     // Saved and opened: the same parameters, options, initial state, launched states.

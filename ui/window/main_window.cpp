@@ -41,6 +41,7 @@
 #include <QShortcut>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTabBar>
 #include <QTextBrowser>
 #include <QTimer>
 #include <QToolBar>
@@ -607,6 +608,25 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
         QTimer::singleShot(0, this, [this] {
             if (!tearingDown_ && lessonDock_->isHidden()) endLesson();
         });
+    }
+    if (event->type() == QEvent::MouseButtonPress) {
+        // A click on the tab of a view's dock in a tab group makes that view the current one,
+        // as a click into the view does (also on the tab already in front).
+        if (auto* bar = qobject_cast<QTabBar*>(watched)) {
+            bool ours = false;
+            for (QWidget* w = bar->parentWidget(); w && !ours; w = w->parentWidget()) ours = w == this;
+            const int tab = ours ? bar->tabAt(static_cast<QMouseEvent*>(event)->position().toPoint()) : -1;
+            if (tab >= 0) {
+                const QString title = bar->tabText(tab);
+                for (View* v : std::as_const(views_)) {
+                    QDockWidget* d = docks_.value(v->viewName());
+                    if (d && d->windowTitle() == title) {
+                        setCurrentView(v);
+                        break;
+                    }
+                }
+            }
+        }
     }
     if (event->type() == QEvent::MouseButtonDblClick) {
         if (auto* d = qobject_cast<QDockWidget*>(watched); d && d->widget()) {

@@ -62,7 +62,8 @@ public:
     QComboBox* presetCombo() const { return presetCombo_; }
     QAction* action(const QString& objectName) const;
 
-    // The view that export and copy act on: the last one clicked (phase-xv at first).
+    // The view that export and copy act on: the last one clicked, or whose tab was clicked
+    // (phase-xv at first).
     View* currentView() const;
     void setCurrentView(View* view);
 

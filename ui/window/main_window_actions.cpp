@@ -469,7 +469,7 @@ void MainWindow::buildStatusBar() {
     bar->addWidget(stopLabel_, 1);
     currentLabel_ = new QLabel(bar);
     currentLabel_->setObjectName(QStringLiteral("status_current"));
-    currentLabel_->setToolTip(tr("Export and Copy act on this view: click into another to change it"));
+    currentLabel_->setToolTip(tr("Export and Copy act on this view: click into another, or on its tab, to change it"));
     timeLabel_ = new QLabel(bar);
     timeLabel_->setObjectName(QStringLiteral("status_time"));
     timeLabel_->setToolTip(tr("How long the last complete computation took (trajectories and map)"));
