@@ -1,8 +1,9 @@
 // The classroom: the lessons' presets load and their answers stay hidden until revealed; a lesson
 // runs in a dock beside the views (at 1280 x 720 too) that stays while it runs, and a plain R
 // reveals its answer from anywhere but a field that takes typed text; the title names the session
-// file and marks unsaved changes; a click on a view's tab makes it the current view. Damaged
-// session files of several kinds are refused with the current session kept. Presentation mode in
+// file and marks unsaved changes; a click on a view's tab makes it the current view; Home and the
+// playback bar's button go to the start. Damaged session files of several kinds are refused with
+// the current session kept. Presentation mode in
 // the window: text and pens at least 1.6x, the panel reduced to a lesson's controls with large
 // hit targets, all back on Esc. Sessions that survive: the autosave appears after a change, is
 // offered back after a crash, is gone after a clean close; closing with unsaved changes asks, and
@@ -17,6 +18,7 @@
 #include "ui/model/playback_clock.h"
 #include "ui/scene/reveal.h"
 #include "ui/window/parameter_panel.h"
+#include "ui/window/playback_bar.h"
 #include "ui/persist/settings.h"
 #include "ui/style/style.h"
 #include "ui/views/frame/plot_view.h"
@@ -539,7 +541,7 @@ private slots:
                 QVERIFY2(w->width() >= T::minHitTarget && w->height() >= T::minHitTarget,
                          qPrintable(QStringLiteral("%1: %2 x %3 px, expected >= 44").arg(a->text()).arg(w->width()).arg(w->height())));
             }
-        QCOMPARE(buttons, 5);  // step back, play, step forward, reveal, leave
+        QCOMPARE(buttons, 6);  // go to start, step back, play, step forward, reveal, leave
         // The painted views take the scale too (their text is sized at paint time).
         QCOMPARE(style::textScale(), style::presentationScale);
 
@@ -898,6 +900,60 @@ private slots:
         QVERIFY2(clickTab(mapTitle), "no tab of the iteration map");
         QCOMPARE(window.currentView()->viewName(), QStringLiteral("iteration-map"));
         QVERIFY2(status->text().contains(mapTitle), qPrintable(status->text()));
+    }
+
+    // Go to start: the bar's button and Home put the playback at the start of the run; a field
+    // that takes typed text and the 3-D view keep Home for themselves.
+    void goToStart() {
+        ExplorerModel model;
+        QVERIFY(model.computeNow());
+        MainWindow window(&model);
+        window.resize(1280, 720);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QApplication::setActiveWindow(&window);
+        PlaybackClock* clock = model.playback();
+        QVERIFY(clock->end() > clock->start());
+        const double middle = 0.5 * (clock->start() + clock->end());
+        QAction* start = window.playbackBar()->goToStartAction();
+        QVERIFY(start);
+        QCOMPARE(start->shortcut(), QKeySequence(Qt::Key_Home));
+        QVERIFY(!start->toolTip().isEmpty());
+        QWidget* button = window.playbackBar()->widgetForAction(start);
+        QVERIFY(button && button->isVisible());
+        QVERIFY(clock->setTime(middle));
+        QTest::mouseClick(button, Qt::LeftButton);
+        QCOMPARE(clock->time(), clock->start());
+
+        // Home with the focus in a slider of the panel.
+        QVERIFY(clock->setTime(middle));
+        QSlider* slider = window.parameterPanel()->slider(QStringLiteral("Kp"));
+        slider->setFocus();
+        const int sliderValue = slider->value();
+        QTest::keyClick(slider, Qt::Key_Home);
+        QCOMPARE(clock->time(), clock->start());
+        QCOMPARE(slider->value(), sliderValue);
+        // Playing goes on from the start.
+        QVERIFY(clock->setTime(middle));
+        clock->play();
+        QTest::keyClick(slider, Qt::Key_Home);
+        QVERIFY(clock->time() < middle);
+        QVERIFY(clock->playing());
+        clock->pause();
+
+        // A number field: Home moves its cursor, the playback stays.
+        QVERIFY(clock->setTime(middle));
+        QDoubleSpinBox* spin = window.parameterPanel()->spinBox(QStringLiteral("Kd"));
+        spin->setFocus();
+        QTest::keyClick(spin, Qt::Key_End);
+        QTest::keyClick(spin, Qt::Key_Home);
+        QCOMPARE(clock->time(), middle);
+        // The 3-D view: Home is its default camera.
+        window.dock(QStringLiteral("phase-3d"))->raise();
+        View* p3d = window.view(QStringLiteral("phase-3d"));
+        p3d->setFocus();
+        QTest::keyClick(p3d, Qt::Key_Home);
+        QCOMPARE(clock->time(), middle);
     }
 
     // Saved and opened: the same parameters, options, initial state, launched states.

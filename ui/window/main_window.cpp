@@ -292,7 +292,8 @@ void MainWindow::setPresentationMode(bool on) {
 void MainWindow::showPresentationBar(bool on) {
     if (on && !presentationBar_) {
         // The lesson's buttons, large enough to hit on a touch screen or from the lectern
-        // (>= presentationHitTarget pixels): step back, play or pause, step forward, reveal, leave.
+        // (>= presentationHitTarget pixels): go to start, step back, play or pause, step forward,
+        // reveal, leave.
         presentationBar_ = new QToolBar(tr("Presentation"), this);
         presentationBar_->setObjectName(QStringLiteral("toolbar_presentation"));
         presentationBar_->setMovable(false);
@@ -301,7 +302,8 @@ void MainWindow::showPresentationBar(bool on) {
         QFont f = presentationBar_->font();
         f.setPointSizeF(f.pointSizeF() * 1.4);
         presentationBar_->setFont(f);
-        const QList<QAction*> actions{playbackBar_ ? playbackBar_->stepBackAction() : nullptr,
+        const QList<QAction*> actions{playbackBar_ ? playbackBar_->goToStartAction() : nullptr,
+                                      playbackBar_ ? playbackBar_->stepBackAction() : nullptr,
                                       playbackBar_ ? playbackBar_->playAction() : nullptr,
                                       playbackBar_ ? playbackBar_->stepForwardAction() : nullptr,
                                       action(QStringLiteral("action_reveal")),

@@ -17,6 +17,12 @@ QList<double> PlaybackBar::speeds() { return {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.
 
 PlaybackBar::PlaybackBar(PlaybackClock* clock, QWidget* parent) : QToolBar(tr("Playback"), parent), clock_(clock) {
     setObjectName(QStringLiteral("playbackBar"));
+    // Home: a plain key; a field that takes typed text keeps it (its cursor to the start), as
+    // does a view that uses it (the 3-D view's default camera).
+    start_ = addAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), tr("Go to start"));
+    start_->setObjectName(QStringLiteral("action_goToStart"));
+    start_->setShortcut(QKeySequence(Qt::Key_Home));
+    start_->setToolTip(tr("Back to the start of the run; playing goes on from there (Home)"));
     back_ = addAction(style()->standardIcon(QStyle::SP_MediaSeekBackward), tr("Step back"));
     back_->setObjectName(QStringLiteral("action_stepBack"));
     back_->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Left));
@@ -51,6 +57,7 @@ PlaybackBar::PlaybackBar(PlaybackClock* clock, QWidget* parent) : QToolBar(tr("P
         if (on) clock_->play();
         else clock_->pause();
     });
+    connect(start_, &QAction::triggered, clock_, [this] { clock_->setTime(clock_->start()); });
     connect(back_, &QAction::triggered, clock_, &PlaybackClock::stepBackward);
     connect(forward_, &QAction::triggered, clock_, &PlaybackClock::stepForward);
     connect(scrubber_, &QSlider::valueChanged, this, [this](int v) {

@@ -1,6 +1,6 @@
-// PlaybackBar: the transport of the animation, bound to the model's PlaybackClock: play/pause
-// (Space in the window), single steps back and forward, a time scrubber over the run, the speed
-// (0.1× to 10×, real time by default) and the time shown.
+// PlaybackBar: the transport of the animation, bound to the model's PlaybackClock: back to the
+// start (Home), play/pause (Ctrl+Space), single steps back and forward, a time scrubber over the
+// run, the speed (0.1× to 10×, real time by default) and the time shown.
 #pragma once
 
 #include <QToolBar>
@@ -22,6 +22,7 @@ public:
 
     PlaybackBar(PlaybackClock* clock, QWidget* parent = nullptr);
 
+    QAction* goToStartAction() const { return start_; }
     QAction* playAction() const { return play_; }
     QAction* stepBackAction() const { return back_; }
     QAction* stepForwardAction() const { return forward_; }
@@ -37,6 +38,7 @@ private:
     void showSpeed(double speed);
 
     PlaybackClock* clock_;
+    QAction* start_ = nullptr;
     QAction* play_ = nullptr;
     QAction* back_ = nullptr;
     QAction* forward_ = nullptr;

@@ -1050,6 +1050,38 @@ void Phase3DView::wheelEvent(QWheelEvent* event) {
     event->accept();
 }
 
+namespace {
+
+// The keys keyPressEvent uses.
+bool cameraKey(int key) {
+    switch (key) {
+    case Qt::Key_Left:
+    case Qt::Key_Right:
+    case Qt::Key_Up:
+    case Qt::Key_Down:
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+    case Qt::Key_Minus:
+    case Qt::Key_Home:
+    case Qt::Key_P: return true;
+    default: return false;
+    }
+}
+
+}  // namespace
+
+bool Phase3DView::event(QEvent* event) {
+    if (event->type() == QEvent::ShortcutOverride) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        const Qt::KeyboardModifiers mods = key->modifiers() & ~Qt::KeypadModifier;
+        if ((mods == Qt::NoModifier || mods == Qt::ShiftModifier) && cameraKey(key->key())) {
+            event->accept();  // the key press comes to keyPressEvent
+            return true;
+        }
+    }
+    return View::event(event);
+}
+
 void Phase3DView::keyPressEvent(QKeyEvent* event) {
     Camera3D c = camera_;
     switch (event->key()) {

@@ -83,6 +83,9 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    // The keys of keyPressEvent stay the view's while it has the focus: the window's plain-key
+    // shortcuts (Home: playback to the start) give way to them.
+    bool event(QEvent* event) override;
 
 protected:
     void playheadChanged() override { update(); }
