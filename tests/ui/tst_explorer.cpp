@@ -28,6 +28,7 @@
 #include <QImage>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPointer>
@@ -36,6 +37,7 @@
 #include <QToolBar>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStandardItemModel>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -1024,6 +1026,31 @@ private slots:
         QCOMPARE(dialog.result(), int(QDialog::Accepted));
         QCOMPARE(dialog.sizePx(), QSize(1024, 768));
         QCOMPARE(dialog.dpi(), 200);
+    }
+
+    // Every label of the export dialog with a mnemonic ("&File") has the field it names as its
+    // buddy: Alt+letter goes there and the "&" is never shown as text.
+    void exportDialogMnemonicsReachTheirFields() {
+        ExportDialog dialog(viewNames(), viewNames(), QStringLiteral("time"));
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        QApplication::setActiveWindow(&dialog);
+        QStringList mnemonics;
+        for (QLabel* label : dialog.findChildren<QLabel*>()) {
+            if (!label->text().contains(QLatin1Char('&'))) continue;
+            mnemonics << label->text();
+            QVERIFY2(label->buddy(), qPrintable(label->text() + QStringLiteral(" has no buddy: its & shows as text")));
+        }
+        for (const char* text : {"&File", "&Size"})
+            QVERIFY2(mnemonics.contains(QLatin1String(text)), text);
+        auto* file = dialog.findChild<QLineEdit*>(QStringLiteral("export_file"));
+        auto* width = dialog.findChild<QSpinBox*>(QStringLiteral("export_width"));
+        QVERIFY(file && width);
+        dialog.findChild<QComboBox*>(QStringLiteral("export_view"))->setFocus();
+        QTest::keyClick(&dialog, Qt::Key_F, Qt::AltModifier);
+        QVERIFY2(file->hasFocus(), "Alt+F should move to the file field");
+        QTest::keyClick(&dialog, Qt::Key_S, Qt::AltModifier);
+        QVERIFY2(width->hasFocus(), "Alt+S should move to the width");
     }
 
     void presetComboAppliesPreset() {

@@ -39,7 +39,11 @@ ExportDialog::ExportDialog(const QStringList& viewNames, const QStringList& view
     connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
     fileRow->addWidget(file_, 1);
     fileRow->addWidget(browse);
-    form->addRow(tr("&File"), fileRow);
+    // A row of several widgets gets no buddy from the form: the label names its field, so that
+    // the mnemonic works (Alt+F) and the "&" is not shown.
+    auto* fileLabel = new QLabel(tr("&File"), this);
+    fileLabel->setBuddy(file_);
+    form->addRow(fileLabel, fileRow);
 
     auto* sizeRow = new QHBoxLayout;
     width_ = new QSpinBox(this);
@@ -56,7 +60,9 @@ ExportDialog::ExportDialog(const QStringList& viewNames, const QStringList& view
     sizeRow->addWidget(new QLabel(QStringLiteral("\u00D7"), this));
     sizeRow->addWidget(height_);
     sizeRow->addStretch(1);
-    form->addRow(tr("&Size"), sizeRow);
+    auto* sizeLabel = new QLabel(tr("&Size"), this);
+    sizeLabel->setBuddy(width_);
+    form->addRow(sizeLabel, sizeRow);
 
     dpi_ = new QSpinBox(this);
     dpi_->setObjectName(QStringLiteral("export_dpi"));
