@@ -330,8 +330,10 @@ void MainWindow::buildActions() {
 void MainWindow::buildCompareActions(
     QMenu* edit, const std::function<QAction*(const QString&, const QString&, const QKeySequence&,
                                               const QIcon&, const QString&)>& make) {
+    // A push pin (a resource of the executable; the tests link the library alone, without it).
+    const QString pinIcon = QStringLiteral(":/stickslip/icons/pin.svg");
     QAction* pin = make(QStringLiteral("action_pinReference"), tr("&Pin as reference"),
-                        QKeySequence(Qt::CTRL | Qt::Key_P), style()->standardIcon(QStyle::SP_DialogApplyButton),
+                        QKeySequence(Qt::CTRL | Qt::Key_P), QFile::exists(pinIcon) ? QIcon(pinIcon) : QIcon(),
                         tr("Keep the current runs as a reference: the next runs are drawn over it, muted "
                            "and dashed, and the analysis states the differences"));
     pin->setIconText(tr("Pin reference"));
