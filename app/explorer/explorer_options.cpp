@@ -143,7 +143,7 @@ std::optional<ExplorerOptions> parseExplorerOptions(const QStringList& arguments
                                     QStringLiteral("N"));
     const auto figuresOpt = valueOption(
         QStringLiteral("export-figures"),
-        QStringLiteral("Write the paper's figures (Figs. 3-9, each with a caption NAME.txt) and tables.md "
+        QStringLiteral("Write the paper's figures (Figs. 1\u20139, each with a caption NAME.txt) and tables.md "
                        "into DIR (created if missing) and exit."),
         QStringLiteral("DIR"));
     const auto formatOpt = valueOption(QStringLiteral("format"),

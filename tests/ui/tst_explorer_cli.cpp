@@ -13,6 +13,7 @@
 #include <QImage>
 #include <QProcess>
 #include <QProcessEnvironment>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -518,6 +519,12 @@ private slots:
         QVERIFY(r.out.contains("--presentation"));
         QVERIFY(!r.out.contains("--screenshot"));  // hidden
         QVERIFY2(r.out.startsWith("Usage: stickslip-explorer "), qPrintable(QStringLiteral("expected the program's name in the usage line, got: ") + QString::fromUtf8(r.out.left(60))));
+        // Ranges with an en dash, as the man page prints them; every figure the option writes.
+        const QString help = QString::fromUtf8(r.out);
+        QVERIFY2(help.contains(QStringLiteral("Figs. 1\u20139")), qPrintable(help));
+        const QRegularExpression asciiRange(QStringLiteral("\\b\\d+-\\d+\\b"));
+        QVERIFY2(!asciiRange.match(help).hasMatch(),
+                 qPrintable(QStringLiteral("an ASCII hyphen in a range: ") + asciiRange.match(help).captured()));
         r = run({QStringLiteral("--version")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.startsWith("stickslip-explorer "));
