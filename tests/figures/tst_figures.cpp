@@ -91,6 +91,51 @@ private slots:
         QVERIFY(makePaperFigure(QStringLiteral("fig99-nothing"), data_) == nullptr);
     }
 
+    // The pictures write the notation as the views do (typeset subscripts, never a raw "x_{i+1}"
+    // or "F_s", no "->", the law's name as the views spell it); the captions use the parameter
+    // table's plain symbols with no ASCII stand-ins for symbols. Fig. 7's legend and caption say
+    // that the fits' fixed points of the Coulomb law are step noise, not cycles; Figs. 8 and 9
+    // call theirs cycles.
+    void figuresWriteTheViewsNotation() {
+        QTemporaryDir tmp;
+        const QRegularExpression raw(QStringLiteral("[A-Za-z]_[A-Za-z0-9{]|->|<=|\\+/-|\\bcoulomb\\b|\\^"));
+        const QRegularExpression rawCaption(
+            QStringLiteral("->|<=|>=|\\+/-|\\balpha\\b|\\bS[12]\\b|\\ba[0-2]\\b|\\^|\\bm s\\b|\\bN s/m"));
+        for (const QString& name : paperFigureNames()) {
+            const std::unique_ptr<PaperFigure> figure = makePaperFigure(name, data_);
+            QVERIFY(figure);
+            const QRegularExpressionMatch c = rawCaption.match(figure->caption());
+            QVERIFY2(!c.hasMatch(), qPrintable(QStringLiteral("%1's caption: '%2' in %3").arg(name, c.captured(), figure->caption())));
+            const QString file = tmp.filePath(name + QStringLiteral(".svg"));
+            QString error;
+            QVERIFY2(exportPainting(figure->painting(), file, paperFigureSize(), 96, &error, name), qPrintable(error));
+            QFile svg(file);
+            QVERIFY(svg.open(QIODevice::ReadOnly));
+            // The texts drawn: the contents of the SVG's <text> elements.
+            QStringList texts;
+            const QRegularExpression element(QStringLiteral("<text[^>]*>([^<]*)</text>"));
+            for (auto it = element.globalMatch(QString::fromUtf8(svg.readAll())); it.hasNext();)
+                texts << it.next().captured(1);
+            const QString drawn = texts.join(QLatin1Char('\n'));
+            QVERIFY2(!texts.isEmpty(), qPrintable(name + QStringLiteral(": no text drawn")));
+            // The painted views (Figs. 1, 2) keep their own plain labels; the plots are checked.
+            if (!name.startsWith(QLatin1String("fig3")) && !name.startsWith(QLatin1String("fig7")) &&
+                !name.startsWith(QLatin1String("fig8")) && !name.startsWith(QLatin1String("fig9")))
+                continue;
+            const QRegularExpressionMatch m = raw.match(drawn);
+            QVERIFY2(!m.hasMatch(), qPrintable(QStringLiteral("%1 draws '%2' in: %3").arg(name, m.captured(), drawn)));
+            if (name.startsWith(QLatin1String("fig7"))) {
+                QCOMPARE(drawn.count(QStringLiteral("step noise")), 3);
+                QVERIFY2(!drawn.contains(QStringLiteral("cycle, x")), qPrintable(drawn));
+                QCOMPARE(figure->caption().count(QStringLiteral("step noise")), 3);
+                QVERIFY(drawn.contains(QStringLiteral("Coulomb")));
+            } else if (!name.startsWith(QLatin1String("fig3"))) {
+                QCOMPARE(drawn.count(QStringLiteral("cycle, x = ")), 3);
+                QVERIFY(!drawn.contains(QStringLiteral("step noise")));
+            }
+        }
+    }
+
     void tablesMarkdown() {
         const QString md = paperTablesMarkdown(data_);
         for (const char* heading : {"## Table 1", "## Table 3", "## Table 4", "## Table 5"})

@@ -1,10 +1,16 @@
-// ui/output/figures.h: the paper's figures from the explorer's own views (figs. 4-6) and from plots of
-// several parameter sets at once (fig. 3, figs. 7-9), all painted through the export path.
+// ui/output/figures.h: the paper's figures from the explorer's own views (Figs. 1, 2, 4–6) and from
+// plots of several parameter sets at once (Fig. 3, Figs. 7–9), all painted through the export path.
+//
+// Notation: the pictures write it as the views do, rich text with <sub> in legends
+// (x<sub>i+1</sub>, F<sub>s</sub>) and Unicode subscripts in plain titles (xᵢ₊₁, S₁); the
+// captions (plain text files) use the parameter table's plain symbols throughout (K_p, F_s,
+// x_{i+1}, S_1, a_0) with Unicode for the operators and Greek letters (→, ≤, ±, −, ², α).
 #include "ui/output/figures.h"
 
 #include "ui/compute/compute_worker.h"
 #include "ui/persist/file_writer.h"
 #include "ui/style/style.h"
+#include "ui/views/frame/plot_view.h"
 #include "ui/views/frame/view.h"
 #include "ui/views/view_factory.h"
 
@@ -19,6 +25,7 @@
 #include <qwt_plot_legenditem.h>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_renderer.h>
+#include <qwt_scale_draw.h>
 #include <qwt_symbol.h>
 #include <qwt_text.h>
 
@@ -26,6 +33,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QPainter>
+#include <QTextDocument>
 #include <QTemporaryFile>
 #include <QTextStream>
 
@@ -51,19 +59,33 @@ QString qs(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size()
 // The parameters of a run in the paper's symbols, for captions.
 QString parameterLines(const Parameters& p) {
     QString control = p.control == Control::PID
-                          ? QStringLiteral("PID: K_p = %1 N/m, K_i = %2 N/(m s), K_d = %3 N s/m")
+                          ? QStringLiteral("PID: K_p = %1 N/m, K_i = %2 N/(m\u00B7s), K_d = %3 N\u00B7s/m")
                                 .arg(num(p.Kp), num(p.Ki), num(p.Kd))
-                          : QStringLiteral("PD: K_p = %1 N/m, K_d = %2 N s/m").arg(num(p.Kp), num(p.Kd));
-    return QStringLiteral("Plant: m = %1 kg, F_s = %2 N, F_k = %3 N, b = %4 N s/m, v_0 = %5 m/s\n"
-                          "Slip law: %6; %7 (alpha = %8 m/s)\n"
+                          : QStringLiteral("PD: K_p = %1 N/m, K_d = %2 N\u00B7s/m").arg(num(p.Kp), num(p.Kd));
+    return QStringLiteral("Plant: m = %1 kg, F_s = %2 N, F_k = %3 N, b = %4 N\u00B7s/m, v_0 = %5 m/s\n"
+                          "Slip law: %6; %7 (\u03B1 = %8 m/s)\n"
                           "Control: %9\n")
         .arg(num(p.m), num(p.Fs), num(p.Fk), num(p.b), num(p.v0), qs(title(p.law)),
              qs(title(p.formulation)), num(p.alpha), control);
 }
 
 QString runLines(const SimulationOptions& o, const State& z0) {
-    return QStringLiteral("Run: y(0) = %1 m s, x(0) = %2 m, v(0) = %3 m/s, t_end = %4 s, %5\n")
+    return QStringLiteral("Run: y(0) = %1 m\u00B7s, x(0) = %2 m, v(0) = %3 m/s, t_end = %4 s, %5\n")
         .arg(num(z0[0]), num(z0[1]), num(z0[2]), num(o.tEnd), qs(title(o.integrator)));
+}
+
+// Tick labels as the views write them: a true minus sign, no exponent noise.
+class NumberScaleDraw : public QwtScaleDraw {
+public:
+    QwtText label(double value) const override {
+        if (qFuzzyCompare(value + 1.0, 1.0)) value = 0.0;
+        return QwtText(PlotView::num(value, 6));
+    }
+};
+
+// A title for a plot item: rich text when it has tags (x<sub>i</sub>), else plain.
+QwtText itemText(const QString& text) {
+    return QwtText(text, Qt::mightBeRichText(text) ? QwtText::RichText : QwtText::PlainText);
 }
 
 QFont pointFont(int pointSize, bool bold = false) {
@@ -156,10 +178,11 @@ private:
             canvas->setLineWidth(1);
         }
         for (auto [axis, text] : {std::pair{QwtAxis::XBottom, xTitle}, std::pair{QwtAxis::YLeft, yTitle}}) {
-            QwtText at(text);
+            QwtText at = itemText(text);
             at.setFont(pointFont(style::axisTitlePointSize));
             plot->setAxisTitle(axis, at);
             plot->setAxisFont(axis, pointFont(style::axisLabelPointSize));
+            plot->setAxisScaleDraw(axis, new NumberScaleDraw());
         }
         auto* grid = new QwtPlotGrid();
         grid->setMajorPen(QPen(style::grid(), 1.0));
@@ -186,7 +209,7 @@ private:
 
 QwtPlotCurve* lineCurve(QwtPlot* plot, const QString& title, const QPen& pen,
                         const QVector<QPointF>& points, bool inLegend = true) {
-    auto* c = new QwtPlotCurve(title);
+    auto* c = new QwtPlotCurve(itemText(title));
     c->setPen(pen);
     c->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     c->setSamples(points);
@@ -206,9 +229,9 @@ std::unique_ptr<PaperFigure> frictionLawsFigure() {
     base.b = 1.0;     // a little viscous friction, so Coulomb's line is not the F_s level
     QString caption = QStringLiteral(
         "Fig. 3. The slipping force F_slip(v) of the three classes of eq. (7) on one plot: Coulomb "
-        "(F_s sgn v + b v), stiction (F_k sgn v + b v) and exponential (F_k + (F_s - F_k) "
-        "exp(-|v|/v_0)) sgn v + b v. The dashed lines are the static levels +/-F_s; at v = 0 the "
-        "sticking force takes any value in [-F_s, F_s] (eq. 4, the vertical segment).\n");
+        "(F_s sgn v + b v), stiction (F_k sgn v + b v) and exponential (F_k + (F_s \u2212 F_k) "
+        "exp(\u2212|v|/v_0)) sgn v + b v. The dashed lines are the static levels \u00B1F_s; at v = 0 "
+        "the sticking force takes any value in [\u2212F_s, F_s] (eq. 4, the vertical segment).\n");
     caption += parameterLines(base);
     auto build = [base](QwtPlot* plot, bool withData) {
         // One velocity range for all three: the widest the friction-law view would show.
@@ -246,10 +269,10 @@ std::unique_ptr<PaperFigure> frictionLawsFigure() {
             m->setLinePen(QPen(style::staticLevel(), 1.5, Qt::DashLine));
             m->attach(plot);
         }
-        lineCurve(plot, QStringLiteral("\u00B1F_s (static level)"),
+        lineCurve(plot, QStringLiteral("\u00B1F<sub>s</sub> (static level)"),
                   QPen(style::staticLevel(), 1.5, Qt::DashLine), {}, true);
         if (!withData) return;
-        lineCurve(plot, QStringLiteral("stick: F in [\u2212F_s, F_s] at v = 0 (eq. 4)"),
+        lineCurve(plot, QStringLiteral("stick: F \u2208 [\u2212F<sub>s</sub>, F<sub>s</sub>] at v = 0 (eq. 4)"),
                   QPen(style::modeColor(Mode::Stick), 4.0 * style::lineScale()), {QPointF(0, -base.Fs), QPointF(0, base.Fs)});
         int i = 0;
         for (const Curve& c : curves) {
@@ -268,7 +291,7 @@ std::unique_ptr<PaperFigure> frictionLawsFigure() {
     return std::make_unique<PlotFigure>(QStringLiteral("fig3-friction-laws"), caption,
                                         QStringLiteral("Fig. 3: the three classes of friction law"),
                                         QStringLiteral("velocity v (m/s)"),
-                                        QStringLiteral("friction force F_slip (N)"), build);
+                                        QStringLiteral("friction force F<sub>slip</sub> (N)"), build);
 }
 
 ScenePtr sceneOf(const Preset& preset, const std::vector<State>& launched) {
@@ -302,37 +325,58 @@ std::unique_ptr<PaperFigure> viewFigure(const QString& name, const QString& what
     return std::make_unique<ViewFigure>(name, caption, view, scene, playhead);
 }
 
+// Whether the fit's fixed point is a limit cycle: the map itself has a stable fixed point there.
+// On the Coulomb law (Table 3) the fits cross the diagonal at a few millimetres, below the
+// computed range, where the map has no fixed point of its own: the step noise of the fixed-step
+// map on the Karnopp band (the ideal model's fits cross at 0), not a cycle.
+bool fitFixedPointIsCycle(const MapResult& r) {
+    if (!r.fitFixed.found) return false;
+    const double near = std::max(std::isfinite(r.fitFixed.epsilon) ? r.fitFixed.epsilon : 0.0, 0.05 * r.fitFixed.x);
+    return std::any_of(r.fixedPoints.begin(), r.fixedPoints.end(), [&](const FixedPoint& f) {
+        return f.stable && !f.jump && std::abs(f.x - r.fitFixed.x) <= near;
+    });
+}
+
 std::unique_ptr<PaperFigure> mapsFigure(int table, const PaperFigureData& data) {
     std::vector<const RecomputedCase*> cases;
     for (const RecomputedCase& c : data.cases)
         if (c.paper.table == table) cases.push_back(&c);
     if (cases.empty()) return nullptr;
     const SlipLaw law = cases.front()->paper.law;
-    const int figure = table + 4;  // Table 3 -> Fig. 7, 4 -> 8, 5 -> 9
+    const int figure = table + 4;  // Table 3 → Fig. 7, 4 → 8, 5 → 9
     const QString lawName = qs(title(law));
-    auto setLabel = [table](const PaperCase& p) {
-        return table == 5 ? QStringLiteral("b = %1 N s/m, v_0 = %2 m/s").arg(num(p.b), num(p.v0))
-                          : QStringLiteral("b = %1 N s/m").arg(num(p.b));
+    // In a sentence the law is lower case, but Coulomb is a name.
+    const QString inSentence = law == SlipLaw::Coulomb ? lawName : lawName.left(1).toLower() + lawName.mid(1);
+    // The parameter set of a column: plain for the caption, rich text for the legend.
+    auto setLabel = [table](const PaperCase& p, bool rich) {
+        const QString v0 = rich ? QStringLiteral("v<sub>0</sub>") : QStringLiteral("v_0");
+        return table == 5 ? QStringLiteral("b = %1 N\u00B7s/m, %2 = %3 m/s").arg(num(p.b), v0, num(p.v0))
+                          : QStringLiteral("b = %1 N\u00B7s/m").arg(num(p.b));
     };
     QString caption = QStringLiteral(
-                          "Fig. %1. Iteration maps x_i -> x_{i+1} of the %2 law (x_i in S1 mapped to "
-                          "the next x in S1) for the three parameter sets of Table %3, each with its "
-                          "quadratic fit x_{i+1} = a0 + a1 x_i + a2 x_i^2, and the diagonal "
-                          "x_{i+1} = x_i: where a fit crosses it is the fixed point x (a limit "
-                          "cycle of that amplitude).\n")
-                          .arg(figure).arg(lawName.toLower()).arg(table);
+                          "Fig. %1. Iteration maps x_i \u2192 x_{i+1} of the %2 law (x_i in S_1 mapped to "
+                          "the next x in S_1) for the three parameter sets of Table %3, each with its "
+                          "quadratic fit x_{i+1} = a_0 + a_1 x_i + a_2 x_i\u00B2, and the diagonal "
+                          "x_{i+1} = x_i: where a fit crosses it beside a fixed point of the map itself is "
+                          "the fixed point x, a limit cycle of that amplitude.\n")
+                          .arg(figure).arg(inSentence).arg(table);
     caption += parameterLines(cases.front()->paper.parameters());
-    caption += QStringLiteral("Map: Karnopp band, RK4, h = 1e-3 s, 36 starting points\n");
+    caption += QStringLiteral("Map: Karnopp band, RK4, h = 10\u207B\u00B3 s, 36 starting points\n");
     for (const RecomputedCase* c : cases) {
         const MapResult& r = c->karnopp;
-        caption += QStringLiteral("%1: a0 = %2, a1 = %3, a2 = %4, fixed point x = %5 m "
-                                  "(paper: a0 = %6, a1 = %7, a2 = %8, x = %9 m)\n")
-                       .arg(setLabel(c->paper), r.fit.valid ? num(r.fit.a0, 4) : QStringLiteral("-"),
-                            r.fit.valid ? num(r.fit.a1, 4) : QStringLiteral("-"),
-                            r.fit.valid ? num(r.fit.a2, 4) : QStringLiteral("-"),
-                            r.fitFixed.found ? num(r.fitFixed.x, 4) : QStringLiteral("none"),
-                            num(c->paper.a0, 3), num(c->paper.a1, 3), num(c->paper.a2, 3),
-                            num(c->paper.x, 3));
+        QString fixed = QStringLiteral("no fixed point of the fit");
+        if (r.fitFixed.found && fitFixedPointIsCycle(r))
+            fixed = QStringLiteral("fixed point x = %1 m").arg(num(r.fitFixed.x, 4));
+        else if (r.fitFixed.found)
+            fixed = QStringLiteral("the fit's fixed point x = %1 m is step noise of the fixed-step map, not a limit "
+                                   "cycle: the map itself has no fixed point there")
+                        .arg(num(r.fitFixed.x, 4));
+        caption += QStringLiteral("%1: a_0 = %2, a_1 = %3, a_2 = %4, %5 "
+                                  "(paper: a_0 = %6, a_1 = %7, a_2 = %8, x = %9 m)\n")
+                       .arg(setLabel(c->paper, false), r.fit.valid ? num(r.fit.a0, 4) : QStringLiteral("\u2013"),
+                            r.fit.valid ? num(r.fit.a1, 4) : QStringLiteral("\u2013"),
+                            r.fit.valid ? num(r.fit.a2, 4) : QStringLiteral("\u2013"), fixed,
+                            num(c->paper.a0, 3), num(c->paper.a1, 3), num(c->paper.a2, 3), num(c->paper.x, 3));
     }
     auto build = [cases, setLabel](QwtPlot* plot, bool withData) {
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -348,8 +392,8 @@ std::unique_ptr<PaperFigure> mapsFigure(int table, const PaperFigureData& data) 
         hi += pad;
         plot->setAxisScale(QwtAxis::XBottom, lo, hi);
         plot->setAxisScale(QwtAxis::YLeft, lo, hi);
-        lineCurve(plot, QStringLiteral("diagonal x_{i+1} = x_i"), QPen(style::diagonal(), 1.5, Qt::DashLine),
-                  {QPointF(lo, lo), QPointF(hi, hi)});
+        lineCurve(plot, QStringLiteral("diagonal x<sub>i+1</sub> = x<sub>i</sub>"),
+                  QPen(style::diagonal(), 1.5, Qt::DashLine), {QPointF(lo, lo), QPointF(hi, hi)});
         if (!withData) return;
         int i = 0;
         for (const RecomputedCase* c : cases) {
@@ -363,9 +407,16 @@ std::unique_ptr<PaperFigure> mapsFigure(int table, const PaperFigureData& data) 
                     xLo = std::min(xLo, p.x);
                     xHi = std::max(xHi, p.x);
                 }
-            QString label = setLabel(c->paper);
-            if (r.fitFixed.found) label += QStringLiteral(": x = %1 m").arg(num(r.fitFixed.x, 3));
-            auto* points = new QwtPlotCurve(label);
+            // The fit's fixed point as what it is: a cycle's amplitude, or the step noise of the
+            // fixed-step map where the map has no fixed point (Table 3).
+            QString label = setLabel(c->paper, true);
+            if (fitFixedPointIsCycle(r))
+                label += QStringLiteral(": cycle, x = %1 m").arg(num(r.fitFixed.x, 3));
+            else if (r.fitFixed.found)
+                label += QStringLiteral(": no cycle (the fit's x = %1 m is step noise)").arg(num(r.fitFixed.x, 2));
+            else
+                label += QStringLiteral(": no cycle");
+            auto* points = new QwtPlotCurve(itemText(label));
             points->setStyle(QwtPlotCurve::NoCurve);
             points->setSymbol(new QwtSymbol(seriesSymbol(i), QBrush(colour), QPen(colour.darker(130), 1.0), QSize(9, 9)));
             points->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
@@ -393,12 +444,12 @@ std::unique_ptr<PaperFigure> mapsFigure(int table, const PaperFigureData& data) 
             ++i;
         }
     };
-    const QString titleText = QStringLiteral("Fig. %1: iteration maps, %2 law (Table %3)")
-                                  .arg(figure).arg(lawName.toLower()).arg(table);
+    const QString titleText = QStringLiteral("Fig. %1: iteration maps x\u1D62 \u2192 x\u1D62\u208A\u2081, %2 (Table %3)")
+                                  .arg(figure).arg(lawName).arg(table);
     const QString names[] = {QStringLiteral("fig7-coulomb-maps"), QStringLiteral("fig8-stiction-maps"),
                              QStringLiteral("fig9-exponential-maps")};
     return std::make_unique<PlotFigure>(names[table - 3], caption, titleText,
-                                        QStringLiteral("x_i (m)"), QStringLiteral("x_{i+1} (m)"), build);
+                                        QStringLiteral("x\u1D62 (m)"), QStringLiteral("x\u1D62\u208A\u2081 (m)"), build);
 }
 
 QString md(double v, int digits) { return num(v, digits).replace(QChar(0x2212), QLatin1Char('-')); }
@@ -427,8 +478,8 @@ std::unique_ptr<PaperFigure> makePaperFigure(const QString& name, const PaperFig
                           "fig6-pid", QStringLiteral("mechanism"), {}, mechanismTime);
     if (name == QLatin1String("fig2-loop"))
         return viewFigure(name,
-                          QStringLiteral("Fig. 2. The loop: the PID regulator u = -(K_i y + K_p x + K_d v) "
-                                         "(eq. 5) acting on the block m v' = u - F_d through the friction "
+                          QStringLiteral("Fig. 2. The loop: the PID regulator u = \u2212(K_i y + K_p x + K_d v) "
+                                         "(eq. 5) acting on the block m v\u2032 = u \u2212 F_d through the friction "
                                          "F_d, with each signal's value at the time shown."),
                           "fig6-pid", QStringLiteral("loop"), {}, mechanismTime);
     if (name == QLatin1String("fig3-friction-laws")) return frictionLawsFigure();
@@ -436,21 +487,21 @@ std::unique_ptr<PaperFigure> makePaperFigure(const QString& name, const PaperFig
         return viewFigure(name,
                           QStringLiteral("Fig. 4. PD control: trajectories in the (x, v) plane from "
                                          "several starts spiral clockwise into the equilibrium set "
-                                         "E_PD = {v = 0, |x| <= F_s/K_p} (eq. 8) and stop on it."),
+                                         "E_PD = {v = 0, |x| \u2264 F_s/K_p} (eq. 8) and stop on it."),
                           "fig4-pd", QStringLiteral("phase-xv"),
                           {State(0, -3.0, 0), State(0, 1.5, 2.0), State(0, -1.0, -3.0)});
     if (name == QLatin1String("fig5-sticking-band"))
         return viewFigure(name,
                           QStringLiteral("Fig. 5. PID control, the (y, x) plane: the sticking band "
-                                         "S = {y_L <= y + (K_p/K_i) x <= y_H} (eq. 10) with its halves "
-                                         "S1 (x > 0) and S2 (x < 0), the set E_PID = {x = v = 0, "
-                                         "|y| <= F_s/K_i} (eq. 9) and the trajectory through them."),
+                                         "S = {y_L \u2264 y + (K_p/K_i) x \u2264 y_H} (eq. 10) with its "
+                                         "halves S_1 (x > 0) and S_2 (x < 0), the set E_PID = {x = v = 0, "
+                                         "|y| \u2264 F_s/K_i} (eq. 9) and the trajectory through them."),
                           "fig6-pid", QStringLiteral("sticking-plane"), {});
     if (name == QLatin1String("fig6-pid-trajectory"))
         return viewFigure(name,
                           QStringLiteral("Fig. 6. PID control with stiction: the trajectory in "
                                          "(y, x, v), coloured by mode, sticks on both sides of the "
-                                         "origin (in S1 and in S2) and does not settle."),
+                                         "origin (in S_1 and in S_2) and does not settle."),
                           "fig6-pid", QStringLiteral("phase-3d"), {});
     if (name == QLatin1String("fig7-coulomb-maps")) return mapsFigure(3, data);
     if (name == QLatin1String("fig8-stiction-maps")) return mapsFigure(4, data);

@@ -7,9 +7,9 @@
 //   fig3-friction-laws     the three slip laws F_slip(v) of eq. (7) on one plot, ±F_s, the stick
 //                          segment at v = 0 (eq. 4)                         (Fig. 3)
 //   fig4-pd-portrait       several PD trajectories in (x, v) spiralling clockwise into E_PD (eq. 8)
-//   fig5-sticking-band     the (y, x) plane: the band S, S1, S2 and E_PID (eqs. 9, 10)
+//   fig5-sticking-band     the (y, x) plane: the band S, S_1, S_2 and E_PID (eqs. 9, 10)
 //   fig6-pid-trajectory    the PID trajectory in (y, x, v), sticking on both sides of the origin
-//   fig7-coulomb-maps      the iteration maps x_i -> x_{i+1} of the three columns of Table 3,
+//   fig7-coulomb-maps      the iteration maps x_i → x_{i+1} of the three columns of Table 3,
 //   fig8-stiction-maps     of Table 4,
 //   fig9-exponential-maps  of Table 5, each with its quadratic fit and the diagonal
 //   tables.md              Tables 1, 3, 4 and 5 recomputed beside the paper's values
