@@ -320,6 +320,53 @@ private slots:
         QCOMPARE(v.figure(target, 96).staticLimitPx, pid_->parameters.Fs * newtonPx);
     }
 
+    // The static limits ±F_s are forces: marked on a force gauge below the ruler, fixed in the
+    // picture (not moving with the block), at F_s from the gauge's zero to the arrows' scale; the
+    // gauge's bars are the arrows from that zero, and while stuck the friction's stays inside.
+    void mechanismStaticLimitsOnAForceGauge() {
+        MechanismView v;
+        v.setScene(pid_);
+        const QRectF target(0, 0, 1000, 600);
+        const Trajectory& t = *pid_->main;
+        // Two moments with the block on either side of the target.
+        std::size_t far = 0;
+        for (std::size_t i = 0; i < t.size(); ++i)
+            if (t.x[i] * t.x.front() < t.x[far] * t.x.front()) far = i;
+        v.setPlayhead(t.t.front());
+        const MechanismView::Figure a = v.figure(target, 96);
+        v.setPlayhead(t.t[far]);
+        const MechanismView::Figure b = v.figure(target, 96);
+        QVERIFY(a.valid && b.valid);
+        QVERIFY2(std::abs(a.block.center().x() - b.block.center().x()) > 20, "the block moved");
+        QVERIFY2(!a.gauge.isEmpty(), "a view of 1000 x 600 has the force gauge");
+        double rulerBottom = 0;
+        for (int i = 0; i < b.labels.size(); ++i)
+            if (b.labelNames[i].startsWith(QLatin1String("ruler ")) || b.labelNames[i] == QLatin1String("unit"))
+                rulerBottom = std::max(rulerBottom, b.labels[i].bottom());
+        for (const char* name : {"-Fs", "+Fs"}) {
+            const QRectF ra = a.labels[a.labelNames.indexOf(QLatin1String(name))];
+            const QRectF rb = b.labels[b.labelNames.indexOf(QLatin1String(name))];
+            QCOMPARE(ra, rb);  // they do not move with the block
+            QVERIFY2(rb.top() > rulerBottom, qPrintable(QStringLiteral("%1 on the ruler of positions").arg(QLatin1String(name))));
+            QVERIFY2(b.gauge.contains(rb), name);
+            const double side = QLatin1String(name) == QLatin1String("-Fs") ? -1.0 : 1.0;
+            QVERIFY2(std::abs(rb.center().x() - (b.gaugeZeroX + side * b.staticLimitPx)) < 1.0,
+                     qPrintable(QStringLiteral("%1 at F_s on the force scale").arg(QLatin1String(name))));
+        }
+        QVERIFY(b.gauge.top() > b.surfaceY);
+        QCOMPARE(b.gaugeZeroX, a.gaugeZeroX);
+        QVERIFY(b.labelNames.contains(QStringLiteral("gauge unit")));
+        for (const MechanismView::Figure* f : {&a, &b}) {
+            QVERIFY(std::abs(f->gaugeControl.dx() - f->controlArrow.dx()) < tol::arrowPx);
+            QVERIFY(std::abs(f->gaugeFriction.dx() - f->frictionArrow.dx()) < tol::arrowPx);
+            QCOMPARE(f->gaugeControl.x1(), f->gaugeZeroX);
+            if (f->stuck) QVERIFY(std::abs(f->gaugeFriction.dx()) <= f->staticLimitPx + tol::arrowPx);
+        }
+        // Too small for the gauge: the block keeps its room, no limit labels left on the ruler.
+        const MechanismView::Figure small = v.figure(QRectF(0, 0, 320, 200), 96);
+        if (small.valid && small.gauge.isEmpty()) QVERIFY(!small.labelNames.contains(QStringLiteral("-Fs")));
+    }
+
     void mechanismArrowsGrowWithTheForce() {
         // Stuck, the integral winds up: |u| grows and so do both arrows (F_d = u while stuck).
         const Trajectory& t = *pid_->main;

@@ -18,6 +18,7 @@ namespace {
 constexpr double margin = 16.0;
 constexpr double arrowWidth = 5.0;
 constexpr double headLength = 16.0;
+constexpr double gaugeBarWidth = 7.0;  // the force gauge's bars
 QColor ink() { return style::ink(); }
 QColor subtle() { return style::subtleInk(); }
 QColor ground() { return style::ground(); }
@@ -61,8 +62,9 @@ double fillScale(const QRectF& target, double dpi) {
 
 MechanismView::MechanismView(QWidget* parent) : PaintedView(parent) {
     setToolTip(tr("The block of the paper's Fig. 1 at the playback time: displacement x to scale, "
-                  "control force u and friction on the block (\u2212F_d, eq. 3) to one force scale, "
-                  "\u00b1F_s the static limit (eq. 4)."));
+                  "control force u and friction on the block (\u2212F_d, eq. 3) to one force scale; "
+                  "below the ruler the same forces on a gauge in newtons, between the static limits "
+                  "\u00b1F_s (eq. 4)."));
 }
 
 MechanismView::Figure MechanismView::figure(const QRectF& target, double dpi) const {
@@ -121,11 +123,18 @@ MechanismView::Figure MechanismView::figure(const QRectF& target, double dpi) co
     const double above = rowH * 2.3;           // target and displacement labels
     const double below = groundDepth + 2 * u + sh;  // ground and ruler numbers
     const double gap = lh * 1.2;                // picture to legend
-    const double room = avail - legendH - gap - above - below;
+    // The force gauge below the ruler: the ±F_s labels, a bar for u and one for -F_d, the axis
+    // and its numbers. A view too small for it keeps the block and leaves the gauge out.
+    const double barWidth = gaugeBarWidth * u;
+    const double gaugeGap = lh * 0.8;
+    const double gaugeH = gaugeGap + 2 * sh + 2 * barWidth + 11 * u;
+    double room = avail - legendH - gap - above - below - gaugeH;
+    const bool withGauge = room >= 60 * u;
+    if (!withGauge) room += gaugeH;
     const double bw = std::max(60.0 * u, std::min(width * 0.22, room * 0.9 / 0.85));
     const double bh = std::max(30.0 * u, std::min({std::max(bw * 0.85, room * 0.5), bw * 1.25, room * 0.8}));
     const double picture = above + bh + below;
-    const double spare = std::max(0.0, avail - legendH - gap - picture);
+    const double spare = std::max(0.0, avail - legendH - gap - picture - (withGauge ? gaugeH : 0.0));
     const double pictureTop = top + spare * 0.5;
     f.drawing = QRectF(target.left() + m, top, width, pictureTop + picture - top);
     f.surfaceY = pictureTop + above + bh;
@@ -159,17 +168,6 @@ MechanismView::Figure MechanismView::figure(const QRectF& target, double dpi) co
     double dxLeft = (f.targetX + cx) / 2 - dw / 2;
     if (std::abs(cx - f.targetX) < dw * 0.6) dxLeft = cx >= f.targetX ? f.targetX + 4 * u : f.targetX - 4 * u - dw;
     addLabel(QStringLiteral("displacement"), QRectF(dxLeft, pictureTop + rowH * 1.15, dw, lh), dx);
-    // ±F_s above their marks, clear of the block (beside it when the marks are under it).
-    const double fsW = small.horizontalAdvance(QStringLiteral("\u2212F_s")) + 6 * u;
-    for (int side : {-1, 1}) {
-        const double lx = cx + side * f.staticLimitPx;
-        QRectF r(lx - fsW / 2, fy - 14 * u - sh, fsW, sh);
-        if (r.intersects(f.block)) {
-            r.moveLeft(side < 0 ? f.block.left() - fsW - 2 * u : f.block.right() + 2 * u);
-        }
-        addLabel(side < 0 ? QStringLiteral("-Fs") : QStringLiteral("+Fs"), r,
-                 side < 0 ? QStringLiteral("\u2212F_s") : QStringLiteral("+F_s"));
-    }
     // The ruler's numbers below the ground, the unit at the right end.
     const QRectF& d = f.drawing;
     const double rulerY = f.surfaceY + groundDepth + 1 * u;
@@ -186,13 +184,48 @@ MechanismView::Figure MechanismView::figure(const QRectF& target, double dpi) co
         addLabel(QStringLiteral("ruler ") + text, QRectF(px - w / 2, rulerY, w, sh), text);
     }
     addLabel(QStringLiteral("unit"), QRectF(d.right() - unitWidth + 24 * u, rulerY, unitWidth - 24 * u, sh), unit);
+    // The force gauge: fixed under the picture's centre (the target), its zero where the
+    // forces' arrows would start, to their scale.
+    double legendFrom = f.drawing.bottom();
+    if (withGauge) {
+        const double gTop = f.drawing.bottom() + gaugeGap;
+        f.gauge = QRectF(d.left(), gTop, d.width(), gaugeH - gaugeGap);
+        f.gaugeZeroX = f.targetX;
+        const double uY = gTop + sh + 2 * u + barWidth * 0.5;
+        const double fY = uY + barWidth + 1 * u;
+        f.gaugeControl = QLineF(f.gaugeZeroX, uY, f.gaugeZeroX + s->u * f.newtonPx, uY);
+        f.gaugeFriction = QLineF(f.gaugeZeroX, fY, f.gaugeZeroX - s->friction * f.newtonPx, fY);
+        const double axisY = fY + barWidth * 0.5 + 2 * u;
+        const double fsW = small.horizontalAdvance(QStringLiteral("\u2212F_s")) + 6 * u;
+        for (int side : {-1, 1})
+            addLabel(side < 0 ? QStringLiteral("-Fs") : QStringLiteral("+Fs"),
+                     QRectF(f.gaugeZeroX + side * f.staticLimitPx - fsW / 2, gTop, fsW, sh),
+                     side < 0 ? QStringLiteral("\u2212F_s") : QStringLiteral("+F_s"));
+        // The numbers under the axis, the unit beyond its right end.
+        const double numbersY = axisY + 6 * u;
+        const double fStep = niceStep(2 * fMax, 6);
+        double lastRight = d.left();
+        for (double fn = -std::floor(fMax / fStep) * fStep; fn <= fMax + 1e-12; fn += fStep) {
+            const double px = f.gaugeZeroX + fn * f.newtonPx;
+            const QString text = std::abs(fn) < 1e-9 * fStep ? QStringLiteral("0") : PlotView::num(fn);
+            const double w = small.horizontalAdvance(text) + 4 * u;
+            if (px - w / 2 < d.left() || px + w / 2 > d.right()) continue;
+            addLabel(QStringLiteral("gauge ") + text, QRectF(px - w / 2, numbersY, w, sh), text);
+            lastRight = px + w / 2;
+        }
+        const QString gaugeUnit = QStringLiteral("F (N)");
+        const double unitW = small.horizontalAdvance(gaugeUnit) + 4 * u;
+        const double unitLeft = std::min(std::max(lastRight, f.gaugeZeroX + 0.26 * d.width()) + 8 * u, d.right() - unitW);
+        addLabel(QStringLiteral("gauge unit"), QRectF(unitLeft, numbersY, unitW, sh), gaugeUnit);
+        legendFrom = f.gauge.bottom();
+    }
     // The legend, one row each: the values behind the arrows and the limit.
     const Parameters& p = sc.parameters;
     const QString rows[] = {
         tr("control force u = %1 N").arg(PlotView::num(s->u)),
         tr("friction on the block \u2212F_d  (F_d = %1 N)").arg(PlotView::num(s->friction)),
         tr("static limit F_s = %1 N: |F_d| \u2264 F_s while stuck").arg(PlotView::num(p.Fs))};
-    const double legendTop = f.drawing.bottom() + gap;
+    const double legendTop = legendFrom + gap;
     for (int i = 0; i < 3; ++i) {
         const double w = label.horizontalAdvance(rows[i]) + 4 * u;
         addLabel(QStringLiteral("legend %1").arg(i + 1),
@@ -274,14 +307,6 @@ void MechanismView::paint(QPainter* painter, const QRectF& target, double dpi) c
     painter->setPen(ink());
     text(QStringLiteral("displacement"));
 
-    // The static limit ±F_s: where the friction arrow stops while stuck.
-    const double fy = f.frictionArrow.p1().y();
-    painter->setPen(QPen(style::staticLevel(), 2.0 * u, Qt::DashLine));
-    for (int side : {-1, 1}) {
-        const double lx = cx + side * f.staticLimitPx;
-        painter->drawLine(QPointF(lx, fy - 14 * u), QPointF(lx, fy + 10 * u));
-    }
-
     // The block, in its mode's colour.
     painter->setPen(QPen(ink(), 1.5 * u));
     const QColor blockColour = style::mix(style::background(), modeColor, 0.75);
@@ -295,13 +320,41 @@ void MechanismView::paint(QPainter* painter, const QRectF& target, double dpi) c
     drawArrow(painter, f.controlArrow, style::controlForce(), u, f.arrowWidth);
     drawArrow(painter, f.frictionArrow, style::frictionForce(), u, f.arrowWidth);
 
-    // The ±F_s labels over everything, on the background's colour.
-    painter->setFont(smallFont);
-    for (const char* name : {"-Fs", "+Fs"}) {
-        const int i = f.labelNames.indexOf(QLatin1String(name));
-        painter->fillRect(f.labels[i], style::panel(200));
+    // The force gauge: the band the friction stays in while stuck (±F_s, dashed at its ends),
+    // the bars of u and -F_d from one zero, the axis in newtons.
+    if (!f.gauge.isEmpty()) {
+        const QRectF fsLabel = f.labels[f.labelNames.indexOf(QStringLiteral("-Fs"))];
+        const double barWidth = gaugeBarWidth * u;
+        const double barTop = f.gaugeControl.y1() - 0.5 * barWidth - 1 * u;
+        const double axisY = f.gaugeFriction.y1() + 0.5 * barWidth + 2 * u;
+        const QRectF band(f.gaugeZeroX - f.staticLimitPx, barTop, 2 * f.staticLimitPx, axisY - barTop);
+        painter->fillRect(band, style::mix(style::background(), style::staticLevel(), 0.14));
+        painter->setPen(QPen(style::staticLevel(), 2.0 * u, Qt::DashLine));
+        for (int side : {-1, 1}) {
+            const double lx = f.gaugeZeroX + side * f.staticLimitPx;
+            painter->drawLine(QPointF(lx, fsLabel.bottom() + 2 * u), QPointF(lx, axisY + 5 * u));
+        }
+        painter->setPen(QPen(style::controlForce(), barWidth, Qt::SolidLine, Qt::FlatCap));
+        painter->drawLine(f.gaugeControl);
+        painter->setPen(QPen(style::frictionForce(), barWidth, Qt::SolidLine, Qt::FlatCap));
+        painter->drawLine(f.gaugeFriction);
+        const double half = f.gaugeZeroX - f.gauge.left();
+        painter->setPen(QPen(ink(), 1.2 * u));
+        painter->drawLine(QPointF(f.gaugeZeroX - std::min(half, 0.26 * f.gauge.width()), axisY),
+                          QPointF(f.gaugeZeroX + std::min(half, 0.26 * f.gauge.width()), axisY));
+        painter->drawLine(QPointF(f.gaugeZeroX, barTop), QPointF(f.gaugeZeroX, axisY + 5 * u));  // zero
+        painter->setFont(smallFont);
+        for (int i = 0; i < f.labels.size(); ++i) {
+            if (!f.labelNames[i].startsWith(QLatin1String("gauge ")) || f.labelNames[i] == QLatin1String("gauge unit"))
+                continue;
+            const double px = f.labels[i].center().x();
+            painter->setPen(QPen(ink(), 1.0 * u));
+            painter->drawLine(QPointF(px, axisY), QPointF(px, axisY + 5 * u));
+            painter->drawText(f.labels[i], Qt::AlignHCenter | Qt::AlignTop, f.labelTexts[i]);
+        }
+        text(QStringLiteral("gauge unit"), Qt::AlignLeft | Qt::AlignTop);
         painter->setPen(style::legibleOn(style::background(), style::staticLevel()));
-        painter->drawText(f.labels[i], Qt::AlignCenter, f.labelTexts[i]);
+        for (const char* name : {"-Fs", "+Fs"}) text(QLatin1String(name));
     }
 
     // The legend, one row each: the values behind the arrows and the limit.

@@ -1,8 +1,10 @@
 // mechanism: the paper's Fig. 1 at the playhead. The block on its surface, the target position
 // x_d = 0, the block displaced by x to scale (a ruler in metres along the surface), the control
-// force u and the friction force on the block (-F_d) as arrows to one force scale, the static
-// level F_s marked on both sides as the limit the friction arrow cannot pass while stuck, and the
-// block coloured and labelled by its mode (the palette's stick and slip colours).
+// force u and the friction force on the block (-F_d) as arrows to one force scale, and the block
+// coloured and labelled by its mode (the palette's stick and slip colours). Below the ruler a
+// force gauge in newtons, fixed in the picture: u and -F_d as bars from one zero to the arrows'
+// scale, between the static limits ±F_s that the friction cannot pass while stuck. The limits are
+// forces, so they are on the gauge, not on the ruler of positions nor moving with the block.
 //
 // Scales are fixed per scene (the largest |x|, |u|, |F_d| and F_s of the main run), so that the
 // picture does not breathe during playback: a force twice as large is an arrow twice as long.
@@ -40,13 +42,18 @@ public:
         QRectF block;
         QLineF controlArrow;   // u, from the block's centre
         QLineF frictionArrow;  // -F_d, along the contact
-        double staticLimitPx = 0;  // F_s in pixels: the limit marks at block centre ± this
+        double staticLimitPx = 0;  // F_s in pixels: the limit marks at gaugeZeroX ± this
+        // The force gauge (empty when the view is too small for it): its zero, and the bars of u
+        // and of the friction on the block (-F_d), as the arrows from that zero.
+        QRectF gauge;
+        double gaugeZeroX = 0;
+        QLineF gaugeControl, gaugeFriction;
         bool stuck = false;
         double arrowWidth = 0;     // the arrows' shaft, pixels
         // Every text of the picture and where it goes (they never overlap; the tests check).
         QList<QRectF> labels;
         QStringList labelNames;    // "title", "status", "target", "displacement", "-Fs", "+Fs",
-                                   // "ruler 0.1", "unit", "legend 1" ...
+                                   // "ruler 0.1", "unit", "gauge 2", "gauge unit", "legend 1" ...
         QStringList labelTexts;
     };
     Figure figure(const QRectF& target, double dpi) const;
