@@ -384,10 +384,14 @@ private slots:
         QTest::qWait(20);
         QVERIFY(dock->isVisible());
 
-        // Presentation mode: the lesson stays, and R reveals its answer and the views' together.
+        // Presentation mode: the lesson stays, its text larger, and R reveals its answer and the
+        // views' together.
+        auto* lessonText = panel->findChild<QLabel*>(QStringLiteral("lessonText"));
+        const int normalText = pixels(lessonText->font());
         window.setPresentationMode(true);
         QTest::qWait(20);
         QVERIFY(dock->isVisible());
+        QVERIFY2(pixels(lessonText->font()) > normalText, "the lesson's text is larger in presentation mode");
         QVERIFY(!window.revealed() && !panel->revealed());
         QAction* reveal = window.action(QStringLiteral("action_reveal"));
         reveal->trigger();
@@ -399,6 +403,7 @@ private slots:
         window.setPresentationMode(false);
         QTest::qWait(20);
         QVERIFY2(dock->isVisible(), "the lesson stays after presentation mode");
+        QCOMPARE(pixels(lessonText->font()), normalText);
         QVERIFY(reveal->isEnabled());
 
         // End lesson: the dock goes, R is off; F2 brings the lesson back where it was.

@@ -180,10 +180,7 @@ constexpr int hitTarget = 44;
 
 LessonPanel::LessonPanel(ExplorerModel* model, QWidget* parent) : QWidget(parent), model_(model) {
     setObjectName(QStringLiteral("lessonPanel"));
-    // A little larger than the panels' text: read from the back of the room.
-    QFont big = font();
-    big.setPointSizeF(big.pointSizeF() * 1.1);
-    setFont(big);
+    baseFont_ = font();
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(8, 6, 8, 8);
@@ -211,9 +208,6 @@ LessonPanel::LessonPanel(ExplorerModel* model, QWidget* parent) : QWidget(parent
     title_->setObjectName(QStringLiteral("lessonTitle"));
     title_->setWordWrap(true);
     title_->setTextFormat(Qt::PlainText);
-    QFont heading = big;
-    heading.setBold(true);
-    title_->setFont(heading);
     layout->addWidget(title_);
 
     // The question, what to change and the answer: wrapped to the panel's width, scrolled when
@@ -295,8 +289,26 @@ LessonPanel::LessonPanel(ExplorerModel* model, QWidget* parent) : QWidget(parent
 
     // Narrow: the picture gets the room. Wide enough for the row of numbers and the buttons.
     setMinimumWidth(260);
+    applyFonts();
     index_ = 0;
     showLesson();
+}
+
+void LessonPanel::setPresentationMode(bool on) {
+    if (on == presentation_) return;
+    presentation_ = on;
+    applyFonts();
+}
+
+void LessonPanel::applyFonts() {
+    // A little larger than the panels' text, read from the back of the room; in presentation
+    // mode as large as the presentation bar's.
+    QFont f = baseFont_;
+    f.setPointSizeF(baseFont_.pointSizeF() * (presentation_ ? 1.4 : 1.1));
+    setFont(f);
+    QFont heading = f;
+    heading.setBold(true);
+    title_->setFont(heading);
 }
 
 bool LessonPanel::selectLesson(int index, QString* error) {

@@ -6,6 +6,7 @@
 
 #include "core/parameters.h"
 
+#include <QFont>
 #include <QList>
 #include <QString>
 #include <QWidget>
@@ -63,6 +64,9 @@ public:
     bool startLesson(QString* error = nullptr);
     bool revealed() const { return revealed_; }
     void setRevealed(bool on);
+    // Presentation mode: the text as large as the presentation bar's.
+    void setPresentationMode(bool on);
+    bool presentationMode() const { return presentation_; }
 
 signals:
     void lessonChanged(int index);
@@ -74,10 +78,13 @@ signals:
 private:
     void showLesson();
     void showAnswer();
+    void applyFonts();
 
     ExplorerModel* model_ = nullptr;
     int index_ = -1;
     bool revealed_ = false;
+    bool presentation_ = false;
+    QFont baseFont_;
     QButtonGroup* picks_ = nullptr;
     QLabel* title_ = nullptr;
     QLabel* text_ = nullptr;

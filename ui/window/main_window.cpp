@@ -262,6 +262,7 @@ void MainWindow::setPresentationMode(bool on) {
     setCurrentTextScale(on ? style::presentationScale : 1.0);
     rebuildViews();
     panel_->setPresentationMode(on);
+    if (lessonPanel_) lessonPanel_->setPresentationMode(on);
     if (on) {
         fullScreenBeforePresentation_ = isFullScreen();
         presentationMode_ = true;
