@@ -8,6 +8,7 @@
 #include "ui/model/explorer_model.h"
 #include "ui/output/export.h"
 #include "ui/window/export_dialog.h"
+#include "ui/window/lessons.h"
 #include "ui/window/parameter_panel.h"
 #include "ui/window/playback_bar.h"
 #include "ui/window/scene_presenter.h"
@@ -41,6 +42,7 @@
 #include <QShortcut>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTabBar>
 #include <QTextBrowser>
 #include <QTimer>
 #include <QToolBar>
@@ -109,6 +111,7 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
     buildToolBar();
     buildStatusBar();
     buildPlayback();
+    buildLessons();
     applyWindowPalette();  // again: the transport bar now exists
     applyDefaultLayout();
     defaultState_ = saveState();
@@ -118,6 +121,9 @@ MainWindow::MainWindow(ExplorerModel* model, QWidget* parent)
         updatePresetCombo();
         updateTitle();
     });
+    // The title's unsaved mark follows every change.
+    connect(model_, &ExplorerModel::stateChanged, this, &MainWindow::updateTitle);
+    connect(model_, &ExplorerModel::launchedCountChanged, this, &MainWindow::updateTitle);
     connect(model_, &ExplorerModel::rejected, this, &MainWindow::onRejected);
     connect(model_, &ExplorerModel::computeFailed, this, [this](const QString& message) {
         stopLabel_->setText(tr("computation failed: %1").arg(message));
@@ -227,10 +233,7 @@ void MainWindow::showScene(const ScenePtr& scene) {
 void MainWindow::setRevealed(bool revealed) {
     if (revealed_ == revealed) return;
     revealed_ = revealed;
-    if (QAction* a = action(QStringLiteral("action_reveal"))) {
-        const QSignalBlocker block(a);
-        a->setChecked(revealed_);
-    }
+    updateRevealAction();
     for (View* v : std::as_const(views_)) {
         presenter_->forget(v);  // redrawn with or without the answer
         if (!isVisible() || dockVisible_.value(v, true)) presenter_->push(v, true);
@@ -261,12 +264,15 @@ void MainWindow::setPresentationMode(bool on) {
     setCurrentTextScale(on ? style::presentationScale : 1.0);
     rebuildViews();
     panel_->setPresentationMode(on);
+    if (lessonPanel_) lessonPanel_->setPresentationMode(on);
     if (on) {
         fullScreenBeforePresentation_ = isFullScreen();
         presentationMode_ = true;
         revealed_ = true;
         setPresentationLayout(true);
         setRevealed(false);
+        // A running lesson stays, above the lesson's controls, its answer hidden with the views'.
+        if (lessonRunning_) lessonPanel_->setRevealed(false);
         if (!fullScreenBeforePresentation_) showFullScreen();
     } else {
         presentationMode_ = false;
@@ -276,9 +282,10 @@ void MainWindow::setPresentationMode(bool on) {
         if (!fullScreenBeforePresentation_) showNormal();
     }
     showPresentationBar(on);  // after the layout: leaving it restores the toolbars it had
-    for (const char* name : {"action_reveal", "action_leavePresentation", "action_presentationPlay",
-                             "action_presentationBack", "action_presentationForward"})
+    for (const char* name : {"action_leavePresentation", "action_presentationPlay", "action_presentationBack",
+                             "action_presentationForward"})
         if (QAction* a = action(QLatin1String(name))) a->setEnabled(on);
+    updateRevealAction();
     if (QAction* a = action(QStringLiteral("action_presentationMode"))) {
         const QSignalBlocker block(a);
         a->setChecked(on);
@@ -288,7 +295,8 @@ void MainWindow::setPresentationMode(bool on) {
 void MainWindow::showPresentationBar(bool on) {
     if (on && !presentationBar_) {
         // The lesson's buttons, large enough to hit on a touch screen or from the lectern
-        // (>= presentationHitTarget pixels): step back, play or pause, step forward, reveal, leave.
+        // (>= presentationHitTarget pixels): go to start, step back, play or pause, step forward,
+        // reveal, leave.
         presentationBar_ = new QToolBar(tr("Presentation"), this);
         presentationBar_->setObjectName(QStringLiteral("toolbar_presentation"));
         presentationBar_->setMovable(false);
@@ -297,7 +305,8 @@ void MainWindow::showPresentationBar(bool on) {
         QFont f = presentationBar_->font();
         f.setPointSizeF(f.pointSizeF() * 1.4);
         presentationBar_->setFont(f);
-        const QList<QAction*> actions{playbackBar_ ? playbackBar_->stepBackAction() : nullptr,
+        const QList<QAction*> actions{playbackBar_ ? playbackBar_->goToStartAction() : nullptr,
+                                      playbackBar_ ? playbackBar_->stepBackAction() : nullptr,
                                       playbackBar_ ? playbackBar_->playAction() : nullptr,
                                       playbackBar_ ? playbackBar_->stepForwardAction() : nullptr,
                                       action(QStringLiteral("action_reveal")),
@@ -402,10 +411,17 @@ void MainWindow::updateMapWanted() {
 }
 
 void MainWindow::updateTitle() {
+    // As desktop programs name their document: the session file (when there is one) with "*"
+    // while the model holds changes not saved (hasUnsavedChanges: since the last save or load,
+    // or since the window started), the preset it started from, then the program. Whether the
+    // values still are the preset's is said by the preset box ("(modified)").
     QString preset = model_->presetName();
-    if (preset.isEmpty()) preset = tr("custom");
-    else if (model_->presetModified()) preset += tr(" (modified)");
-    setWindowTitle(tr("Stick-slip explorer \u2014 %1").arg(preset));
+    preset = preset.isEmpty() ? tr("custom values") : tr("preset %1").arg(preset);
+    // "[*]" is where Qt shows the "*" of setWindowModified.
+    setWindowTitle(sessionFile_.isEmpty()
+                       ? tr("%1[*] \u2014 Stick-slip explorer").arg(preset)
+                       : tr("%1[*] \u2014 %2 \u2014 Stick-slip explorer").arg(QFileInfo(sessionFile_).fileName(), preset));
+    setWindowModified(hasUnsavedChanges());
 }
 
 void MainWindow::updatePresetCombo() {
@@ -468,6 +484,7 @@ bool MainWindow::saveSessionTo(const QString& fileName, QString* error) {
         rememberSession(fileName);
         sessionFile_ = fileName;
         if (autosave_) autosave_->setBaseline();  // saved: nothing unsaved any more
+        updateTitle();
     }
     return ok;
 }
@@ -476,6 +493,7 @@ void MainWindow::adoptSessionFile(const QString& fileName) {
     rememberSession(fileName);
     sessionFile_ = fileName;
     if (autosave_) autosave_->setBaseline();
+    updateTitle();
 }
 
 bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool interactive) {
@@ -500,6 +518,7 @@ bool MainWindow::loadSessionFrom(const QString& fileName, QString* error, bool i
         rememberSession(fileName);
         sessionFile_ = fileName;
         if (autosave_) autosave_->setBaseline();
+        updateTitle();
         statusBar()->showMessage(tr("Loaded %1").arg(QDir::toNativeSeparators(fileName)), 4000);
     }
     return ok;
@@ -589,6 +608,31 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if (event->type() == QEvent::ApplicationPaletteChange && watched == this) {
         // The colour key's swatches follow the desktop theme.
         if (auto* key = findChild<QLabel*>(QStringLiteral("modeLegend"))) key->setText(legendHtml());
+    }
+    if (watched == lessonDock_ && event->type() == QEvent::Close) {
+        // The dock's close button ends the lesson.
+        QTimer::singleShot(0, this, [this] {
+            if (!tearingDown_ && lessonDock_->isHidden()) endLesson();
+        });
+    }
+    if (event->type() == QEvent::MouseButtonPress) {
+        // A click on the tab of a view's dock in a tab group makes that view the current one,
+        // as a click into the view does (also on the tab already in front).
+        if (auto* bar = qobject_cast<QTabBar*>(watched)) {
+            bool ours = false;
+            for (QWidget* w = bar->parentWidget(); w && !ours; w = w->parentWidget()) ours = w == this;
+            const int tab = ours ? bar->tabAt(static_cast<QMouseEvent*>(event)->position().toPoint()) : -1;
+            if (tab >= 0) {
+                const QString title = bar->tabText(tab);
+                for (View* v : std::as_const(views_)) {
+                    QDockWidget* d = docks_.value(v->viewName());
+                    if (d && d->windowTitle() == title) {
+                        setCurrentView(v);
+                        break;
+                    }
+                }
+            }
+        }
     }
     if (event->type() == QEvent::MouseButtonDblClick) {
         if (auto* d = qobject_cast<QDockWidget*>(watched); d && d->widget()) {
