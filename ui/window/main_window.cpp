@@ -174,6 +174,15 @@ MainWindow::~MainWindow() {
     presenter_->clear();
     current_.clear();
     qDeleteAll(docks);
+    // The lesson's dock too, with nothing of this window listening.
+    if (lessonDock_) {
+        lessonDock_->removeEventFilter(this);
+        disconnect(lessonDock_, nullptr, this, nullptr);
+        disconnect(lessonPanel_, nullptr, this, nullptr);
+        delete lessonDock_;
+        lessonDock_ = nullptr;
+        lessonPanel_ = nullptr;
+    }
 }
 
 View* MainWindow::view(const QString& name) const {
