@@ -581,13 +581,14 @@ private slots:
             }
             ~Release() { now(); }
         } releaser{release};
-        std::atomic<int> running{0};
+        std::atomic<int> running{0}, finished{0};
         const QRectF canvas(0, 0, 40, 30);
         const RasterLayer::Key key;
         const auto blocking = [&](PolylineRaster& raster) {
             ++running;
             released.wait();
             raster.stroke(QPolygonF{QPointF(2, 2), QPointF(38, 28)}, Qt::black, 2.0);
+            ++finished;
         };
         std::vector<std::shared_ptr<LayerAhead>> busy;
         for (int k = 0; k < threads; ++k) busy.push_back(LayerAhead::start(canvas, key, blocking));
@@ -617,6 +618,11 @@ private slots:
         QVERIFY(notYet.dirty.isEmpty());
 
         releaser.now();
+        // Finished (on a loaded machine a pool thread may take longer than adoptWaitMs to get a
+        // core after its release: this is about a finished layer, so wait until they all are).
+        guard.restart();
+        while (finished.load() < threads && guard.elapsed() < 10000) QThread::msleep(1);
+        QCOMPARE(finished.load(), threads);
         for (std::size_t k = 1; k < busy.size(); ++k) {
             RasterLayer done;
             QVERIFY2(busy[k]->adoptInto(&done, &painter, key), "expected a finished layer to be adopted");
